@@ -1,0 +1,7 @@
+find_package(benchmark REQUIRED)
+file(GLOB FLEXHEX_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(FLEXHEX_BENCH_SOURCES)
+  add_executable(flexhex_bench ${FLEXHEX_BENCH_SOURCES})
+  target_link_libraries(flexhex_bench PRIVATE flexhex::flexhex flexhex_warnings benchmark::benchmark)
+  target_compile_definitions(flexhex_bench PRIVATE FLEXHEX_DATA_DIR="${FLEXHEX_DATA_DIR}")
+endif()

@@ -1,0 +1,17 @@
+# Every dependency is a Debian package (scripts/setup.sh installs them).
+find_package(PkgConfig REQUIRED)
+
+if(NOT TARGET flexhex::gmp)
+  pkg_check_modules(FLEXHEX_GMPXX REQUIRED IMPORTED_TARGET gmpxx gmp)
+  add_library(flexhex::gmp INTERFACE IMPORTED)
+  target_link_libraries(flexhex::gmp INTERFACE PkgConfig::FLEXHEX_GMPXX)
+endif()
+
+if(NOT TARGET flexhex::clp)
+  pkg_check_modules(FLEXHEX_CLP REQUIRED IMPORTED_TARGET clp)
+  add_library(flexhex::clp INTERFACE IMPORTED)
+  target_link_libraries(flexhex::clp INTERFACE PkgConfig::FLEXHEX_CLP)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)

@@ -1,0 +1,60 @@
+#pragma once
+/// A tet mesh with a seamless map (per-tet corner parameters), optional motorcycle-complex
+/// wall facets and explicit feature markers: the validated input of every stage (DESIGN §2).
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "flexhex/core/rational.hpp"
+#include "flexhex/mesh/tet_mesh.hpp"
+
+namespace flexhex::mesh {
+
+using core::Rational;
+using core::Vec3Q;
+
+/// Corner parameters of one tet, in that tet's chart, in the tet's corner order.
+using TetParams = std::array<Vec3Q, 4>;
+using TetParamsD = std::array<Vec3d, 4>;
+
+/// Features marked explicitly in the input (the boundary and sharp singular edges are added
+/// by the analysis, not here). Each list is sorted and free of duplicates.
+struct ExplicitFeatures {
+  std::vector<VertexId> vertices;
+  std::vector<EdgeId> edges;
+  std::vector<FaceId> faces;
+};
+
+struct SeamlessMap {
+  TetMesh mesh;
+  /// Exact corner parameters, 4 per tet.
+  IdVector<TetId, TetParams> params;
+  /// The same parameters rounded to double.
+  IdVector<TetId, TetParamsD> paramsD;
+  /// Motorcycle-complex wall facets (sorted, unique). Empty for plain files.
+  std::vector<FaceId> walls;
+  ExplicitFeatures features;
+  /// True if every parameter was written as an integer or num/den (exact input); false if any
+  /// used decimal notation (usually only approximately seamless).
+  bool exactSyntax = true;
+  /// True if the file carried a walls section (even an empty one).
+  bool hasWallSection = false;
+  /// The file the map was read from (for messages); empty if built in memory.
+  std::string source;
+
+  /// Parameter of tet t's local corner c.
+  [[nodiscard]] const Vec3Q& param(TetId t, int corner) const { return params[t][corner]; }
+  /// Parameter of vertex v in tet t's chart (v must be a corner of t).
+  [[nodiscard]] const Vec3Q& param(TetId t, VertexId v) const {
+    return params[t][mesh.localCorner(t, v)];
+  }
+};
+
+/// Exact parametric volume ×6 of t in its own chart.
+Rational parametricVolume6(const SeamlessMap& map, TetId t);
+
+/// Rebuilds the double mirror from the exact parameters.
+void refreshDoubleParams(SeamlessMap& map);
+
+}  // namespace flexhex::mesh

@@ -1,0 +1,132 @@
+#include "flexhex/core/rational.hpp"
+
+#include <cctype>
+#include <string>
+
+namespace flexhex::core {
+namespace {
+
+bool isDigit(char c) { return c >= '0' && c <= '9'; }
+
+/// Reads a run of digits starting at `pos`; returns its length.
+std::size_t digitRun(std::string_view s, std::size_t pos) {
+  std::size_t n = 0;
+  while (pos + n < s.size() && isDigit(s[pos + n])) ++n;
+  return n;
+}
+
+std::optional<Rational> fail(RationalParseError* error, RationalParseError what) {
+  if (error != nullptr) *error = what;
+  return std::nullopt;
+}
+
+mpz_class digitsToInteger(std::string_view digits) {
+  mpz_class z;
+  if (digits.empty()) return z;
+  // mpz_set_str needs a NUL-terminated string; the digits were validated before.
+  z.set_str(std::string(digits), 10);
+  return z;
+}
+
+}  // namespace
+
+bool isIntegerOrFractionSyntax(std::string_view token) {
+  return token.find_first_of(".eE") == std::string_view::npos;
+}
+
+std::optional<Rational> parseRational(std::string_view s, RationalParseError* error,
+                                      const RationalParseLimits& limits) {
+  if (s.empty()) return fail(error, RationalParseError::kEmpty);
+  std::size_t pos = 0;
+  bool negative = false;
+  if (s[pos] == '+' || s[pos] == '-') {
+    negative = s[pos] == '-';
+    ++pos;
+  }
+  const std::size_t intLen = digitRun(s, pos);
+  const std::string_view intDigits = s.substr(pos, intLen);
+  pos += intLen;
+  if (intLen > limits.maxDigits) return fail(error, RationalParseError::kTooLong);
+
+  if (pos < s.size() && s[pos] == '/') {
+    // num/den
+    if (intLen == 0) return fail(error, RationalParseError::kSyntax);
+    ++pos;
+    const std::size_t denLen = digitRun(s, pos);
+    if (denLen == 0 || pos + denLen != s.size()) return fail(error, RationalParseError::kSyntax);
+    if (denLen > limits.maxDigits) return fail(error, RationalParseError::kTooLong);
+    mpz_class den = digitsToInteger(s.substr(pos, denLen));
+    if (den == 0) return fail(error, RationalParseError::kZeroDenominator);
+    mpz_class num = digitsToInteger(intDigits);
+    if (negative) num = -num;
+    Rational q(num, den);
+    q.canonicalize();
+    return q;
+  }
+
+  std::string_view fracDigits;
+  if (pos < s.size() && s[pos] == '.') {
+    ++pos;
+    const std::size_t fracLen = digitRun(s, pos);
+    fracDigits = s.substr(pos, fracLen);
+    pos += fracLen;
+    if (fracLen > limits.maxDigits) return fail(error, RationalParseError::kTooLong);
+  }
+  if (intLen == 0 && fracDigits.empty()) return fail(error, RationalParseError::kSyntax);
+
+  long exponent = 0;
+  if (pos < s.size() && (s[pos] == 'e' || s[pos] == 'E')) {
+    ++pos;
+    bool expNegative = false;
+    if (pos < s.size() && (s[pos] == '+' || s[pos] == '-')) {
+      expNegative = s[pos] == '-';
+      ++pos;
+    }
+    const std::size_t expLen = digitRun(s, pos);
+    if (expLen == 0) return fail(error, RationalParseError::kSyntax);
+    if (expLen > 9) return fail(error, RationalParseError::kExponentTooLarge);
+    for (std::size_t i = 0; i < expLen; ++i) exponent = exponent * 10 + (s[pos + i] - '0');
+    if (exponent > limits.maxDecimalExponent) return fail(error, RationalParseError::kExponentTooLarge);
+    if (expNegative) exponent = -exponent;
+    pos += expLen;
+  }
+  if (pos != s.size()) return fail(error, RationalParseError::kSyntax);
+
+  std::string mantissa;
+  mantissa.reserve(intDigits.size() + fracDigits.size());
+  mantissa.append(intDigits);
+  mantissa.append(fracDigits);
+  mpz_class num = digitsToInteger(mantissa);
+  if (negative) num = -num;
+  const long scale = exponent - static_cast<long>(fracDigits.size());
+  mpz_class pow10;
+  mpz_ui_pow_ui(pow10.get_mpz_t(), 10, static_cast<unsigned long>(scale < 0 ? -scale : scale));
+  Rational q;
+  if (scale >= 0) {
+    q = Rational(num * pow10);
+  } else {
+    q = Rational(num, pow10);
+    q.canonicalize();
+  }
+  return q;
+}
+
+std::string_view describe(RationalParseError error) {
+  switch (error) {
+    case RationalParseError::kEmpty:
+      return "empty number";
+    case RationalParseError::kSyntax:
+      return "not a number";
+    case RationalParseError::kZeroDenominator:
+      return "zero denominator";
+    case RationalParseError::kTooLong:
+      return "number has too many digits";
+    case RationalParseError::kExponentTooLarge:
+      return "decimal exponent too large";
+  }
+  return "invalid number";
+}
+
+std::string toString(const Rational& q) { return q.get_str(); }
+
+}  // namespace flexhex::core

@@ -1,0 +1,278 @@
+// .hexex text → raw records, line by line. One record per line; blank lines are ignored.
+#include <charconv>
+#include <cmath>
+#include <string>
+
+#include "hexex_raw.hpp"
+
+namespace flexhex::io::detail {
+namespace {
+
+using core::Error;
+using core::ErrorCode;
+
+bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+
+/// Walks the text line by line, splitting each line into whitespace-separated tokens.
+class LineReader {
+ public:
+  LineReader(std::string_view text, std::string source) : text_(text), source_(std::move(source)) {
+    for (char c : text_)
+      if (c == '\n') ++totalLines_;
+    if (!text_.empty() && text_.back() != '\n') ++totalLines_;
+  }
+
+  /// Next non-blank line's tokens; false at end of text.
+  bool next(std::vector<std::string_view>& tokens) {
+    tokens.clear();
+    while (pos_ < text_.size()) {
+      std::size_t end = text_.find('\n', pos_);
+      if (end == std::string_view::npos) end = text_.size();
+      const std::string_view line = text_.substr(pos_, end - pos_);
+      pos_ = end + 1;
+      ++line_;
+      if (line.find('\0') != std::string_view::npos) fail("NUL byte in text");
+      split(line, tokens);
+      if (!tokens.empty()) return true;
+    }
+    return false;
+  }
+
+  [[nodiscard]] std::size_t line() const { return line_; }
+  [[nodiscard]] std::size_t remainingLines() const { return totalLines_ - line_; }
+  [[noreturn]] void fail(const std::string& message) const {
+    throw Error(ErrorCode::kParse, message, {source_, line_});
+  }
+
+ private:
+  static void split(std::string_view line, std::vector<std::string_view>& tokens) {
+    std::size_t i = 0;
+    while (i < line.size()) {
+      while (i < line.size() && isSpace(line[i])) ++i;
+      std::size_t j = i;
+      while (j < line.size() && !isSpace(line[j])) ++j;
+      if (j > i) tokens.push_back(line.substr(i, j - i));
+      i = j;
+    }
+  }
+
+  std::string_view text_;
+  std::string source_;
+  std::size_t pos_ = 0;
+  std::size_t line_ = 0;
+  std::size_t totalLines_ = 0;
+};
+
+std::string quoted(std::string_view token) {
+  constexpr std::size_t kMax = 40;
+  std::string s(token.substr(0, kMax));
+  for (char& c : s)
+    if (static_cast<unsigned char>(c) < 32 || static_cast<unsigned char>(c) > 126) c = '?';
+  if (token.size() > kMax) s += "...";
+  return "'" + s + "'";
+}
+
+class Parser {
+ public:
+  Parser(std::string_view text, std::string_view source) : in_(text, std::string(source)) {
+    raw_.source = std::string(source);
+  }
+
+  RawHexex run() {
+    const std::size_t nVertices = readCount("vertex count");
+    raw_.vertices.reserve(nVertices);
+    for (std::size_t i = 0; i < nVertices; ++i) readVertex(i, nVertices);
+
+    const std::size_t nTets = readCount("tet count", /*optional=*/false);
+    raw_.tets.reserve(nTets);
+    for (std::size_t i = 0; i < nTets; ++i) readTet(i, nTets);
+
+    // Sections after the tets are optional, but a started section must be complete.
+    if (!in_.next(tokens_)) return std::move(raw_);
+    raw_.hasWallSection = true;
+    const std::size_t nWalls = countFromTokens("wall facet count");
+    raw_.walls.reserve(nWalls);
+    for (std::size_t i = 0; i < nWalls; ++i) readWall(i, nWalls);
+
+    if (!in_.next(tokens_)) return std::move(raw_);
+    raw_.hasFeatureSection = true;
+    if (tokens_.size() != 3) {
+      in_.fail("expected 3 feature counts (vertices edges faces), found " +
+               std::to_string(tokens_.size()) + " values");
+    }
+    std::array<std::size_t, 3> counts{};
+    for (int k = 0; k < 3; ++k) counts[k] = parseCount(tokens_[k], "feature count");
+    const std::size_t total = counts[0] + counts[1] + counts[2];
+    if (total < counts[0] || total > in_.remainingLines()) {
+      in_.fail("feature counts " + std::to_string(counts[0]) + " " + std::to_string(counts[1]) +
+               " " + std::to_string(counts[2]) + " exceed the " +
+               std::to_string(in_.remainingLines()) + " lines left in the file");
+    }
+    readFeatures(raw_.featureVertices, counts[0], "feature vertex");
+    readFeatures(raw_.featureEdges, counts[1], "feature edge");
+    readFeatures(raw_.featureFaces, counts[2], "feature face");
+
+    if (in_.next(tokens_)) in_.fail("unexpected content after the feature section: " + quoted(tokens_[0]));
+    return std::move(raw_);
+  }
+
+ private:
+  std::size_t readCount(const char* what, bool optional = false) {
+    if (!in_.next(tokens_)) {
+      if (optional) return 0;
+      in_.fail(std::string("file ends before the ") + what);
+    }
+    return countFromTokens(what);
+  }
+
+  std::size_t countFromTokens(const char* what) {
+    if (tokens_.size() != 1) {
+      in_.fail(std::string("expected a single ") + what + ", found " + std::to_string(tokens_.size()) +
+               " values");
+    }
+    const std::size_t n = parseCount(tokens_[0], what);
+    if (n > in_.remainingLines()) {
+      in_.fail(std::string(what) + " " + std::to_string(n) + " exceeds the " +
+               std::to_string(in_.remainingLines()) + " lines left in the file");
+    }
+    return n;
+  }
+
+  std::size_t parseCount(std::string_view token, const char* what) {
+    std::uint64_t n = 0;
+    const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), n);
+    if (ec != std::errc() || ptr != token.data() + token.size()) {
+      in_.fail(std::string(what) + " is not a non-negative integer: " + quoted(token));
+    }
+    return static_cast<std::size_t>(n);
+  }
+
+  std::uint64_t parseIndex(std::string_view token, const char* what) {
+    std::uint64_t n = 0;
+    const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), n);
+    if (ec != std::errc() || ptr != token.data() + token.size()) {
+      in_.fail(std::string(what) + " is not a non-negative integer index: " + quoted(token));
+    }
+    return n;
+  }
+
+  double parseDouble(std::string_view token, const char* what) {
+    // Validate with the exact grammar first (from_chars accepts "inf", "nan", hex floats).
+    core::RationalParseError err{};
+    if (!core::parseRational(token, &err)) {
+      in_.fail(std::string(what) + ": " + std::string(core::describe(err)) + ": " + quoted(token));
+    }
+    double d = 0;
+    const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), d);
+    if (token.find('/') != std::string_view::npos) {
+      d = core::parseRational(token)->get_d();
+    } else if (ec != std::errc() || ptr != token.data() + token.size() || !std::isfinite(d)) {
+      in_.fail(std::string(what) + " is out of the double range: " + quoted(token));
+    }
+    return d;
+  }
+
+  void expectTokens(std::size_t expected, const std::string& what, std::size_t i, std::size_t n) {
+    if (tokens_.size() != expected) {
+      in_.fail(what + " " + std::to_string(i) + " of " + std::to_string(n) + ": expected " +
+               std::to_string(expected) + " values, found " + std::to_string(tokens_.size()));
+    }
+  }
+
+  void nextRecord(const std::string& what, std::size_t i, std::size_t n) {
+    if (!in_.next(tokens_)) {
+      in_.fail("file ends after " + std::to_string(i) + " of " + std::to_string(n) + " " +
+                    what + " records (truncated?)");
+    }
+  }
+
+  void readVertex(std::size_t i, std::size_t n) {
+    nextRecord("vertex", i, n);
+    expectTokens(3, "vertex", i, n);
+    RawVertex v{{}, in_.line()};
+    for (int k = 0; k < 3; ++k) v.position[k] = parseDouble(tokens_[k], "vertex coordinate");
+    raw_.vertices.push_back(v);
+  }
+
+  void readTet(std::size_t i, std::size_t n) {
+    nextRecord("tet", i, n);
+    expectTokens(16, "tet", i, n);
+    RawTet t;
+    t.line = in_.line();
+    for (int k = 0; k < 4; ++k) t.vertices[k] = parseIndex(tokens_[k], "tet vertex index");
+    for (int c = 0; c < 4; ++c) {
+      for (int k = 0; k < 3; ++k) {
+        const std::string_view token = tokens_[4 + 3 * c + k];
+        core::RationalParseError err{};
+        std::optional<core::Rational> q = core::parseRational(token, &err);
+        if (!q) {
+          in_.fail("tet " + std::to_string(i) + " parameter: " + std::string(core::describe(err)) +
+                   ": " + quoted(token));
+        }
+        if (!core::isIntegerOrFractionSyntax(token)) raw_.exactSyntax = false;
+        t.params[c][k] = std::move(*q);
+      }
+    }
+    raw_.tets.push_back(std::move(t));
+  }
+
+  void readWall(std::size_t i, std::size_t n) {
+    nextRecord("wall facet", i, n);
+    if (tokens_.size() != 3 && tokens_.size() != 4) {
+      in_.fail("wall facet " + std::to_string(i) + " of " + std::to_string(n) +
+               ": expected 3 vertex indices and an optional distance, found " +
+               std::to_string(tokens_.size()) + " values");
+    }
+    RawWall w{{}, in_.line()};
+    for (int k = 0; k < 3; ++k) w.vertices[k] = parseIndex(tokens_[k], "wall vertex index");
+    if (tokens_.size() == 4) parseDouble(tokens_[3], "wall distance");
+    raw_.walls.push_back(w);
+  }
+
+  template <std::size_t N>
+  void readFeatures(std::vector<RawFeature<N>>& out, std::size_t n, const char* what) {
+    out.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      nextRecord(what, i, n);
+      expectTokens(N, what, i, n);
+      RawFeature<N> f{{}, in_.line()};
+      for (std::size_t k = 0; k < N; ++k) f.vertices[k] = parseIndex(tokens_[k], "feature vertex index");
+      out.push_back(f);
+    }
+  }
+
+  LineReader in_;
+  RawHexex raw_;
+  std::vector<std::string_view> tokens_;
+};
+
+}  // namespace
+
+RawHexex parseRaw(std::string_view text, std::string_view sourceName) {
+  return Parser(text, sourceName).run();
+}
+
+void ProblemList::add(std::size_t line, std::string message) {
+  if (count_ == 0) {
+    firstLine_ = line;
+    firstMessage_ = message;
+  }
+  ++count_;
+  if (listed_.size() < maxListed_) {
+    listed_.push_back(line > 0 ? "line " + std::to_string(line) + ": " + message : message);
+  }
+}
+
+void ProblemList::throwIfAny() const {
+  if (count_ == 0) return;
+  if (count_ == 1) throw core::Error(code_, firstMessage_, {source_, firstLine_});
+  std::string message = std::to_string(count_) + " problems, first at line " +
+                        std::to_string(firstLine_) + ":";
+  for (const std::string& s : listed_) message += "\n  " + s;
+  if (count_ > listed_.size()) {
+    message += "\n  ... and " + std::to_string(count_ - listed_.size()) + " more";
+  }
+  throw core::Error(code_, message, {source_, firstLine_});
+}
+
+}  // namespace flexhex::io::detail

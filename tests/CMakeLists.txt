@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB FLEXHEX_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(flexhex_unit_tests ${FLEXHEX_UNIT_TESTS})
+target_link_libraries(flexhex_unit_tests PRIVATE flexhex::flexhex flexhex_warnings GTest::gtest_main)
+target_include_directories(flexhex_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gtest_discover_tests(flexhex_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+file(GLOB FLEXHEX_DATA_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/*.cpp)
+if(FLEXHEX_DATA_TESTS)
+  add_executable(flexhex_data_tests ${FLEXHEX_DATA_TESTS})
+  target_link_libraries(flexhex_data_tests PRIVATE flexhex::flexhex flexhex_warnings GTest::gtest_main)
+  target_include_directories(flexhex_data_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(flexhex_data_tests PRIVATE FLEXHEX_DATA_DIR="${FLEXHEX_DATA_DIR}")
+  gtest_discover_tests(flexhex_data_tests PROPERTIES LABELS data DISCOVERY_TIMEOUT 60)
+endif()
+
+# Compile-fail test: indexing an id-indexed array with the wrong id kind must not compile.
+try_compile(FLEXHEX_WRONG_ID_COMPILES
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/wrong_id_kind.cpp
+  CMAKE_FLAGS "-DINCLUDE_DIRECTORIES=${PROJECT_SOURCE_DIR}/include"
+  CXX_STANDARD 20)
+add_test(NAME compile_fail.wrong_id_kind
+  COMMAND ${CMAKE_COMMAND} -E echo "wrong id kind compiles: ${FLEXHEX_WRONG_ID_COMPILES}")
+set_tests_properties(compile_fail.wrong_id_kind PROPERTIES LABELS unit
+  FAIL_REGULAR_EXPRESSION "compiles: TRUE")
