@@ -1,1 +1,71 @@
-int main() { return 0; }
+// flexhex: command-line front end. Each subcommand lives in its own cmd_*.cpp.
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "cli_common.hpp"
+
+namespace flexhex::cli {
+
+ExitCode exitCodeFor(core::ErrorCode code) {
+  using core::ErrorCode;
+  switch (code) {
+    case ErrorCode::kInvalidArgument:
+      return ExitCode::kUsage;
+    case ErrorCode::kIo:
+      return ExitCode::kIo;
+    case ErrorCode::kParse:
+    case ErrorCode::kInvalidInput:
+      return ExitCode::kBadInput;
+    case ErrorCode::kNotSeamless:
+    case ErrorCode::kNotAligned:
+      return ExitCode::kNotSeamless;
+    case ErrorCode::kInvalidStructure:
+      return ExitCode::kValidation;
+    case ErrorCode::kUnsupported:
+      return ExitCode::kUnsupported;
+    case ErrorCode::kInternal:
+      return ExitCode::kInternal;
+  }
+  return ExitCode::kInternal;
+}
+
+void printJson(const Json& j) {
+  std::cout << j.dump(2) << std::endl;
+}
+
+}  // namespace flexhex::cli
+
+int main(int argc, char** argv) {
+  using namespace flexhex::cli;
+  CLI::App app{"flexhex: hexahedral meshing from seamless maps with flexible singularities"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "flexhex 0.1.0");
+  CommandBody selected;
+  addInfoCommand(app, selected);
+  addGenerateCommand(app, selected);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return static_cast<int>(ExitCode::kUsage);
+  }
+  try {
+    return static_cast<int>(selected ? selected() : ExitCode::kUsage);
+  } catch (const flexhex::core::Error& e) {
+    std::cerr << "flexhex: " << e.what() << std::endl;
+    return static_cast<int>(exitCodeFor(e.code()));
+  } catch (const std::bad_alloc&) {
+    std::cerr << "flexhex: out of memory" << std::endl;
+    return static_cast<int>(ExitCode::kInternal);
+  } catch (const std::exception& e) {
+    std::cerr << "flexhex: internal error: " << e.what() << std::endl;
+    return static_cast<int>(ExitCode::kInternal);
+  }
+}

@@ -10,7 +10,9 @@ LogSink& sink() {
 }
 }  // namespace
 
-void setLogSink(LogSink s) { sink() = std::move(s); }
+void setLogSink(LogSink s) {
+  sink() = std::move(s);
+}
 
 void log(LogLevel level, std::string_view message) {
   if (sink()) sink()(level, message);

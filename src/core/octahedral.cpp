@@ -46,7 +46,8 @@ constexpr Tables buildTables() {
   for (int a = 0; a < Rotation::kCount; ++a) {
     for (int b = 0; b < Rotation::kCount; ++b) {
       // a.then(b) = B·A
-      t.then[a][b] = static_cast<std::uint8_t>(findMatrix(t.matrices, multiply(t.matrices[b], t.matrices[a])));
+      t.then[a][b] =
+          static_cast<std::uint8_t>(findMatrix(t.matrices, multiply(t.matrices[b], t.matrices[a])));
     }
   }
   for (int a = 0; a < Rotation::kCount; ++a)
@@ -72,7 +73,9 @@ static_assert(kTables.matrices[0] == IntMatrix3{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}
 
 }  // namespace
 
-char axisName(Axis a) { return "uvw"[axisIndex(a)]; }
+char axisName(Axis a) {
+  return "uvw"[axisIndex(a)];
+}
 
 std::ostream& operator<<(std::ostream& os, Direction d) {
   return os << (d.isPositive() ? '+' : '-') << axisName(d.axis());
@@ -109,11 +112,17 @@ std::optional<Rotation> Rotation::mapping(Direction a1, Direction b1, Direction 
   return std::nullopt;
 }
 
-const IntMatrix3& Rotation::matrix() const { return kTables.matrices[index_]; }
+const IntMatrix3& Rotation::matrix() const {
+  return kTables.matrices[index_];
+}
 
-Rotation Rotation::then(Rotation next) const { return fromIndex(kTables.then[index_][next.index_]); }
+Rotation Rotation::then(Rotation next) const {
+  return fromIndex(kTables.then[index_][next.index_]);
+}
 
-Rotation Rotation::inverse() const { return fromIndex(kTables.inverse[index_]); }
+Rotation Rotation::inverse() const {
+  return fromIndex(kTables.inverse[index_]);
+}
 
 Direction Rotation::apply(Direction d) const {
   return Direction::fromIndex(kTables.direction[index_][d.index()]);

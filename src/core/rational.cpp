@@ -6,7 +6,9 @@
 namespace flexhex::core {
 namespace {
 
-bool isDigit(char c) { return c >= '0' && c <= '9'; }
+bool isDigit(char c) {
+  return c >= '0' && c <= '9';
+}
 
 /// Reads a run of digits starting at `pos`; returns its length.
 std::size_t digitRun(std::string_view s, std::size_t pos) {
@@ -84,9 +86,13 @@ std::optional<Rational> parseRational(std::string_view s, RationalParseError* er
     }
     const std::size_t expLen = digitRun(s, pos);
     if (expLen == 0) return fail(error, RationalParseError::kSyntax);
-    if (expLen > 9) return fail(error, RationalParseError::kExponentTooLarge);
-    for (std::size_t i = 0; i < expLen; ++i) exponent = exponent * 10 + (s[pos + i] - '0');
-    if (exponent > limits.maxDecimalExponent) return fail(error, RationalParseError::kExponentTooLarge);
+    // Leading zeros do not make an exponent large ("1e0000000003" is 1000).
+    std::size_t expStart = 0;
+    while (expStart + 1 < expLen && s[pos + expStart] == '0') ++expStart;
+    if (expLen - expStart > 9) return fail(error, RationalParseError::kExponentTooLarge);
+    for (std::size_t i = expStart; i < expLen; ++i) exponent = exponent * 10 + (s[pos + i] - '0');
+    if (exponent > limits.maxDecimalExponent)
+      return fail(error, RationalParseError::kExponentTooLarge);
     if (expNegative) exponent = -exponent;
     pos += expLen;
   }
@@ -127,6 +133,8 @@ std::string_view describe(RationalParseError error) {
   return "invalid number";
 }
 
-std::string toString(const Rational& q) { return q.get_str(); }
+std::string toString(const Rational& q) {
+  return q.get_str();
+}
 
 }  // namespace flexhex::core

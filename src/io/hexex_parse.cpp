@@ -1,6 +1,9 @@
 // .hexex text → raw records, line by line. One record per line; blank lines are ignored.
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <string>
 
 #include "hexex_raw.hpp"
@@ -11,15 +14,31 @@ namespace {
 using core::Error;
 using core::ErrorCode;
 
-bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+bool isSpace(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
+}
+
+// Ids are 32-bit (core::Id, kInvalidValue reserved) and the tet mesh's adjacency offsets are
+// 32-bit with up to 12 entries per tet, so larger counts cannot be represented.
+constexpr std::uint64_t kMaxVertices = std::uint64_t{1} << 31;
+constexpr std::uint64_t kMaxTets = std::uint64_t{1} << 28;
 
 /// Walks the text line by line, splitting each line into whitespace-separated tokens.
 class LineReader {
  public:
   LineReader(std::string_view text, std::string source) : text_(text), source_(std::move(source)) {
-    for (char c : text_)
-      if (c == '\n') ++totalLines_;
-    if (!text_.empty() && text_.back() != '\n') ++totalLines_;
+    // Only non-blank lines can hold records: counting them up front lets every count be checked
+    // before anything is allocated for it (a file of newlines must not justify a huge count).
+    bool blank = true;
+    for (char c : text_) {
+      if (c == '\n') {
+        if (!blank) ++recordLines_;
+        blank = true;
+      } else if (!isSpace(c)) {
+        blank = false;
+      }
+    }
+    if (!blank) ++recordLines_;
   }
 
   /// Next non-blank line's tokens; false at end of text.
@@ -33,15 +52,24 @@ class LineReader {
       ++line_;
       if (line.find('\0') != std::string_view::npos) fail("NUL byte in text");
       split(line, tokens);
-      if (!tokens.empty()) return true;
+      if (!tokens.empty()) {
+        ++recordLinesRead_;
+        return true;
+      }
     }
     return false;
   }
 
-  [[nodiscard]] std::size_t line() const { return line_; }
-  [[nodiscard]] std::size_t remainingLines() const { return totalLines_ - line_; }
+  /// Current line; at the end of the text the last line (line 1 for an empty text), so that
+  /// "file ends ..." messages still carry a line number.
+  [[nodiscard]] std::size_t line() const { return std::max<std::size_t>(line_, 1); }
+  /// Non-blank lines not read yet: an upper bound for the number of records still to come.
+  [[nodiscard]] std::size_t remainingLines() const { return recordLines_ - recordLinesRead_; }
+  [[nodiscard]] std::size_t remainingBytes() const {
+    return pos_ < text_.size() ? text_.size() - pos_ : 0;
+  }
   [[noreturn]] void fail(const std::string& message) const {
-    throw Error(ErrorCode::kParse, message, {source_, line_});
+    throw Error(ErrorCode::kParse, message, {source_, line()});
   }
 
  private:
@@ -60,8 +88,15 @@ class LineReader {
   std::string source_;
   std::size_t pos_ = 0;
   std::size_t line_ = 0;
-  std::size_t totalLines_ = 0;
+  std::size_t recordLines_ = 0;
+  std::size_t recordLinesRead_ = 0;
 };
+
+/// Whether q can be mirrored as a finite double (SeamlessMap::paramsD, vertex positions).
+bool fitsDouble(const core::Rational& q) {
+  static const core::Rational kMax(std::numeric_limits<double>::max());
+  return abs(q) <= kMax;
+}
 
 std::string quoted(std::string_view token) {
   constexpr std::size_t kMax = 40;
@@ -79,19 +114,21 @@ class Parser {
   }
 
   RawHexex run() {
-    const std::size_t nVertices = readCount("vertex count");
-    raw_.vertices.reserve(nVertices);
+    const std::size_t nVertices = readCount("vertex count", kMaxVertices);
+    raw_.vertexCountLine = in_.line();
+    reserveRecords(raw_.vertices, nVertices, 3);
     for (std::size_t i = 0; i < nVertices; ++i) readVertex(i, nVertices);
 
-    const std::size_t nTets = readCount("tet count", /*optional=*/false);
-    raw_.tets.reserve(nTets);
+    const std::size_t nTets = readCount("tet count", kMaxTets);
+    raw_.tetCountLine = in_.line();
+    reserveRecords(raw_.tets, nTets, 16);
     for (std::size_t i = 0; i < nTets; ++i) readTet(i, nTets);
 
     // Sections after the tets are optional, but a started section must be complete.
     if (!in_.next(tokens_)) return std::move(raw_);
     raw_.hasWallSection = true;
-    const std::size_t nWalls = countFromTokens("wall facet count");
-    raw_.walls.reserve(nWalls);
+    const std::size_t nWalls = countFromTokens("wall facet count", kNoLimit);
+    reserveRecords(raw_.walls, nWalls, 3);
     for (std::size_t i = 0; i < nWalls; ++i) readWall(i, nWalls);
 
     if (!in_.next(tokens_)) return std::move(raw_);
@@ -101,75 +138,95 @@ class Parser {
                std::to_string(tokens_.size()) + " values");
     }
     std::array<std::size_t, 3> counts{};
-    for (int k = 0; k < 3; ++k) counts[k] = parseCount(tokens_[k], "feature count");
-    const std::size_t total = counts[0] + counts[1] + counts[2];
-    if (total < counts[0] || total > in_.remainingLines()) {
+    for (std::size_t k = 0; k < 3; ++k) counts[k] = parseCount(tokens_[k], "feature count");
+    // Compared one by one: the plain sum of three 64-bit counts can wrap around.
+    const std::size_t left = in_.remainingLines();
+    if (counts[0] > left || counts[1] > left - counts[0] ||
+        counts[2] > left - counts[0] - counts[1]) {
       in_.fail("feature counts " + std::to_string(counts[0]) + " " + std::to_string(counts[1]) +
-               " " + std::to_string(counts[2]) + " exceed the " +
-               std::to_string(in_.remainingLines()) + " lines left in the file");
+               " " + std::to_string(counts[2]) + " exceed the " + std::to_string(left) +
+               " non-blank lines left in the file");
     }
     readFeatures(raw_.featureVertices, counts[0], "feature vertex");
     readFeatures(raw_.featureEdges, counts[1], "feature edge");
     readFeatures(raw_.featureFaces, counts[2], "feature face");
 
-    if (in_.next(tokens_)) in_.fail("unexpected content after the feature section: " + quoted(tokens_[0]));
+    if (in_.next(tokens_)) {
+      in_.fail("unexpected content after the feature section: " + quoted(tokens_[0]));
+    }
     return std::move(raw_);
   }
 
  private:
-  std::size_t readCount(const char* what, bool optional = false) {
-    if (!in_.next(tokens_)) {
-      if (optional) return 0;
-      in_.fail(std::string("file ends before the ") + what);
-    }
-    return countFromTokens(what);
+  static constexpr std::uint64_t kNoLimit = std::numeric_limits<std::uint64_t>::max();
+
+  std::size_t readCount(const char* what, std::uint64_t maxCount) {
+    if (!in_.next(tokens_)) in_.fail(std::string("file ends before the ") + what);
+    return countFromTokens(what, maxCount);
   }
 
-  std::size_t countFromTokens(const char* what) {
+  std::size_t countFromTokens(const char* what, std::uint64_t maxCount) {
     if (tokens_.size() != 1) {
-      in_.fail(std::string("expected a single ") + what + ", found " + std::to_string(tokens_.size()) +
-               " values");
+      in_.fail(std::string("expected a single ") + what + ", found " +
+               std::to_string(tokens_.size()) + " values");
     }
     const std::size_t n = parseCount(tokens_[0], what);
     if (n > in_.remainingLines()) {
       in_.fail(std::string(what) + " " + std::to_string(n) + " exceeds the " +
-               std::to_string(in_.remainingLines()) + " lines left in the file");
+               std::to_string(in_.remainingLines()) + " non-blank lines left in the file");
+    }
+    if (n > maxCount) {
+      in_.fail(std::string(what) + " " + std::to_string(n) + " exceeds the supported maximum " +
+               std::to_string(maxCount));
+    }
+    return n;
+  }
+
+  /// Reserves for n records of `tokens` tokens each, but never more than the rest of the text
+  /// can hold (a record needs at least 2·tokens bytes, separators and newline included): a count
+  /// that lines of junk make plausible must not cost more memory than the junk itself.
+  template <class T>
+  void reserveRecords(std::vector<T>& v, std::size_t n, std::size_t tokens) {
+    v.reserve(std::min(n, (in_.remainingBytes() + 1) / (2 * tokens)));
+  }
+
+  std::uint64_t parseUnsigned(std::string_view token, const std::string& what) {
+    std::uint64_t n = 0;
+    const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), n);
+    if (ec == std::errc::result_out_of_range) in_.fail(what + " is too large: " + quoted(token));
+    if (ec != std::errc() || ptr != token.data() + token.size()) {
+      in_.fail(what + " is not a non-negative integer: " + quoted(token));
     }
     return n;
   }
 
   std::size_t parseCount(std::string_view token, const char* what) {
-    std::uint64_t n = 0;
-    const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), n);
-    if (ec != std::errc() || ptr != token.data() + token.size()) {
-      in_.fail(std::string(what) + " is not a non-negative integer: " + quoted(token));
-    }
-    return static_cast<std::size_t>(n);
+    return static_cast<std::size_t>(parseUnsigned(token, what));
   }
 
   std::uint64_t parseIndex(std::string_view token, const char* what) {
-    std::uint64_t n = 0;
-    const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), n);
-    if (ec != std::errc() || ptr != token.data() + token.size()) {
-      in_.fail(std::string(what) + " is not a non-negative integer index: " + quoted(token));
-    }
-    return n;
+    return parseUnsigned(token, std::string(what));
   }
 
   double parseDouble(std::string_view token, const char* what) {
     // Validate with the exact grammar first (from_chars accepts "inf", "nan", hex floats).
     core::RationalParseError err{};
-    if (!core::parseRational(token, &err)) {
+    const std::optional<core::Rational> q = core::parseRational(token, &err);
+    if (!q) {
       in_.fail(std::string(what) + ": " + std::string(core::describe(err)) + ": " + quoted(token));
     }
-    double d = 0;
-    const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), d);
-    if (token.find('/') != std::string_view::npos) {
-      d = core::parseRational(token)->get_d();
-    } else if (ec != std::errc() || ptr != token.data() + token.size() || !std::isfinite(d)) {
+    // Checked on the exact value: a fraction such as 10^400/1 converts to infinity.
+    if (!fitsDouble(*q))
       in_.fail(std::string(what) + " is out of the double range: " + quoted(token));
+    if (token.find('/') == std::string_view::npos) {
+      // from_chars rounds a decimal correctly (get_d truncates) but rejects a leading '+'.
+      const std::string_view number = token.front() == '+' ? token.substr(1) : token;
+      double d = 0;
+      const auto [ptr, ec] = std::from_chars(number.data(), number.data() + number.size(), d);
+      if (ec == std::errc() && ptr == number.data() + number.size()) return d;
     }
-    return d;
+    // Fractions, and decimals so close to zero that from_chars reports an underflow.
+    return q->get_d();
   }
 
   void expectTokens(std::size_t expected, const std::string& what, std::size_t i, std::size_t n) {
@@ -181,8 +238,8 @@ class Parser {
 
   void nextRecord(const std::string& what, std::size_t i, std::size_t n) {
     if (!in_.next(tokens_)) {
-      in_.fail("file ends after " + std::to_string(i) + " of " + std::to_string(n) + " " +
-                    what + " records (truncated?)");
+      in_.fail("file ends after " + std::to_string(i) + " of " + std::to_string(n) + " " + what +
+               " records (truncated?)");
     }
   }
 
@@ -209,6 +266,11 @@ class Parser {
           in_.fail("tet " + std::to_string(i) + " parameter: " + std::string(core::describe(err)) +
                    ": " + quoted(token));
         }
+        // The map keeps a double mirror of every parameter (SeamlessMap::paramsD).
+        if (!fitsDouble(*q)) {
+          in_.fail("tet " + std::to_string(i) +
+                   " parameter is out of the double range: " + quoted(token));
+        }
         if (!core::isIntegerOrFractionSyntax(token)) raw_.exactSyntax = false;
         t.params[c][k] = std::move(*q);
       }
@@ -231,12 +293,13 @@ class Parser {
 
   template <std::size_t N>
   void readFeatures(std::vector<RawFeature<N>>& out, std::size_t n, const char* what) {
-    out.reserve(n);
+    reserveRecords(out, n, N);
     for (std::size_t i = 0; i < n; ++i) {
       nextRecord(what, i, n);
       expectTokens(N, what, i, n);
       RawFeature<N> f{{}, in_.line()};
-      for (std::size_t k = 0; k < N; ++k) f.vertices[k] = parseIndex(tokens_[k], "feature vertex index");
+      for (std::size_t k = 0; k < N; ++k)
+        f.vertices[k] = parseIndex(tokens_[k], "feature vertex index");
       out.push_back(f);
     }
   }
@@ -266,8 +329,8 @@ void ProblemList::add(std::size_t line, std::string message) {
 void ProblemList::throwIfAny() const {
   if (count_ == 0) return;
   if (count_ == 1) throw core::Error(code_, firstMessage_, {source_, firstLine_});
-  std::string message = std::to_string(count_) + " problems, first at line " +
-                        std::to_string(firstLine_) + ":";
+  std::string message =
+      std::to_string(count_) + " problems, first at line " + std::to_string(firstLine_) + ":";
   for (const std::string& s : listed_) message += "\n  " + s;
   if (count_ > listed_.size()) {
     message += "\n  ... and " + std::to_string(count_ - listed_.size()) + " more";

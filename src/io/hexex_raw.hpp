@@ -37,6 +37,9 @@ struct RawFeature {
 
 struct RawHexex {
   std::string source;
+  /// Lines of the vertex and tet counts (for problems about the whole section).
+  std::size_t vertexCountLine = 0;
+  std::size_t tetCountLine = 0;
   std::vector<RawVertex> vertices;
   std::vector<RawTet> tets;
   bool hasWallSection = false;

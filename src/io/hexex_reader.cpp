@@ -40,8 +40,9 @@ void validateIndices(const RawHexex& raw, const HexexReadOptions& options) {
     bool inRange = true;
     for (std::uint64_t v : t.vertices) {
       if (v >= n) {
-        problems.add(t.line, "tet " + std::to_string(i) + " references vertex " + std::to_string(v) +
-                                 ", but there are only " + std::to_string(n) + " vertices");
+        problems.add(t.line, "tet " + std::to_string(i) + " references vertex " +
+                                 std::to_string(v) + ", but there are only " + std::to_string(n) +
+                                 " vertices");
         inRange = false;
       }
     }
@@ -193,8 +194,9 @@ mesh::SeamlessMap parseHexex(std::string_view text, std::string_view sourceName,
   core::IdVector<core::TetId, mesh::TetVertices> tetVertices;
   tetVertices.reserve(raw.tets.size());
   for (const auto& t : raw.tets) {
-    tetVertices.push_back({core::VertexId::fromIndex(t.vertices[0]), core::VertexId::fromIndex(t.vertices[1]),
-                           core::VertexId::fromIndex(t.vertices[2]), core::VertexId::fromIndex(t.vertices[3])});
+    tetVertices.push_back(
+        {core::VertexId::fromIndex(t.vertices[0]), core::VertexId::fromIndex(t.vertices[1]),
+         core::VertexId::fromIndex(t.vertices[2]), core::VertexId::fromIndex(t.vertices[3])});
   }
 
   mesh::SeamlessMap map;
@@ -232,7 +234,8 @@ mesh::SeamlessMap parseHexex(std::string_view text, std::string_view sourceName,
   ProblemList problems(map.source, ErrorCode::kInvalidInput, options.maxReportedProblems);
   auto vid = [](std::uint64_t i) { return core::VertexId::fromIndex(i); };
   for (const auto& w : raw.walls) {
-    const core::FaceId f = map.mesh.findFace(vid(w.vertices[0]), vid(w.vertices[1]), vid(w.vertices[2]));
+    const core::FaceId f =
+        map.mesh.findFace(vid(w.vertices[0]), vid(w.vertices[1]), vid(w.vertices[2]));
     if (!f.isValid()) {
       problems.add(w.line, "wall facet " + idList({w.vertices[0], w.vertices[1], w.vertices[2]}) +
                                " is not a face of the mesh");
@@ -242,7 +245,8 @@ mesh::SeamlessMap parseHexex(std::string_view text, std::string_view sourceName,
   }
   for (const auto& fv : raw.featureVertices) {
     if (map.mesh.vertexTets(vid(fv.vertices[0])).empty()) {
-      problems.add(fv.line, "feature vertex " + std::to_string(fv.vertices[0]) + " belongs to no tet");
+      problems.add(fv.line,
+                   "feature vertex " + std::to_string(fv.vertices[0]) + " belongs to no tet");
     } else {
       map.features.vertices.push_back(vid(fv.vertices[0]));
     }
@@ -260,7 +264,8 @@ mesh::SeamlessMap parseHexex(std::string_view text, std::string_view sourceName,
     const core::FaceId f =
         map.mesh.findFace(vid(ff.vertices[0]), vid(ff.vertices[1]), vid(ff.vertices[2]));
     if (!f.isValid()) {
-      problems.add(ff.line, "feature face " + idList({ff.vertices[0], ff.vertices[1], ff.vertices[2]}) +
+      problems.add(ff.line, "feature face " +
+                                idList({ff.vertices[0], ff.vertices[1], ff.vertices[2]}) +
                                 " is not a face of the mesh");
     } else {
       map.features.faces.push_back(f);
@@ -276,7 +281,8 @@ mesh::SeamlessMap parseHexex(std::string_view text, std::string_view sourceName,
   };
   report.duplicateWalls = sortUnique(map.walls);
   if (report.duplicateWalls > 0) {
-    report.warnings.push_back(std::to_string(report.duplicateWalls) + " wall facets are listed twice");
+    report.warnings.push_back(std::to_string(report.duplicateWalls) +
+                              " wall facets are listed twice");
   }
   sortUnique(map.features.vertices);
   sortUnique(map.features.edges);
@@ -304,7 +310,8 @@ mesh::SeamlessMap readHexex(const std::filesystem::path& path, const HexexReadOp
   }
   in.seekg(0, std::ios::beg);
   std::string text(static_cast<std::size_t>(size), '\0');
-  if (size > 0 && !in.read(text.data(), size)) throw Error(ErrorCode::kIo, "read failed", {name, 0});
+  if (size > 0 && !in.read(text.data(), size))
+    throw Error(ErrorCode::kIo, "read failed", {name, 0});
   return parseHexex(text, name, options, report);
 }
 

@@ -238,8 +238,7 @@ HalfFaceId TetMesh::opposite(HalfFaceId h) const {
 std::array<VertexId, 3> TetMesh::halfFaceVertices(HalfFaceId h) const {
   const TetId t = tetOf(h);
   const int f = localFaceOf(h);
-  return {tets_[t][kFaceCorners[f][0]], tets_[t][kFaceCorners[f][1]],
-          tets_[t][kFaceCorners[f][2]]};
+  return {tets_[t][kFaceCorners[f][0]], tets_[t][kFaceCorners[f][1]], tets_[t][kFaceCorners[f][2]]};
 }
 
 std::span<const TetId> TetMesh::edgeFan(EdgeId e) const {
@@ -283,7 +282,8 @@ FaceId TetMesh::findFace(VertexId a, VertexId b, VertexId c) const {
 
 double TetMesh::signedVolume6(TetId t) const {
   const auto& v = tets_[t];
-  return core::tripleProduct(positions_[v[1]] - positions_[v[0]], positions_[v[2]] - positions_[v[0]],
+  return core::tripleProduct(positions_[v[1]] - positions_[v[0]],
+                             positions_[v[2]] - positions_[v[0]],
                              positions_[v[3]] - positions_[v[0]]);
 }
 

@@ -130,7 +130,8 @@ TEST(Octahedral, AboutAxisQuarterTurns) {
   int fixingAxis = 0;
   for (int a = 0; a < 24; ++a)
     for (int ax = 0; ax < 3; ++ax)
-      if (Rotation::fromIndex(a).quarterTurnsAbout(Direction(flexhex::core::axisFromIndex(ax), true)))
+      if (Rotation::fromIndex(a).quarterTurnsAbout(
+              Direction(flexhex::core::axisFromIndex(ax), true)))
         ++fixingAxis;
   EXPECT_EQ(fixingAxis, 3 * 4);  // each axis is fixed by 4 rotations
 }

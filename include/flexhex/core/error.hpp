@@ -10,15 +10,15 @@
 namespace flexhex::core {
 
 enum class ErrorCode {
-  kInvalidArgument,    ///< caller passed something unusable (bad option value, …)
-  kIo,                 ///< file could not be opened, read or written
-  kParse,              ///< input text is malformed (syntax, counts, numbers, truncation)
-  kInvalidInput,       ///< input parses but violates a mesh/map precondition
-  kNotSeamless,        ///< a face transition is not in Oct × translation exactly
-  kNotAligned,         ///< a singular or feature element is not parametric-axis aligned
-  kInvalidStructure,   ///< a stage's output failed its own validation (a bug or unsupported case)
-  kUnsupported,        ///< input is valid but uses something not implemented yet
-  kInternal,           ///< invariant broken inside the library
+  kInvalidArgument,   ///< caller passed something unusable (bad option value, …)
+  kIo,                ///< file could not be opened, read or written
+  kParse,             ///< input text is malformed (syntax, counts, numbers, truncation)
+  kInvalidInput,      ///< input parses but violates a mesh/map precondition
+  kNotSeamless,       ///< a face transition is not in Oct × translation exactly
+  kNotAligned,        ///< a singular or feature element is not parametric-axis aligned
+  kInvalidStructure,  ///< a stage's output failed its own validation (a bug or unsupported case)
+  kUnsupported,       ///< input is valid but uses something not implemented yet
+  kInternal,          ///< invariant broken inside the library
 };
 
 std::string_view toString(ErrorCode code);

@@ -51,6 +51,10 @@ struct NodeTag {};
 struct ArcTag {};
 struct PatchTag {};
 struct BlockTag {};
+// Map analysis entities.
+struct SingularCurveTag {};
+struct FeatureCurveTag {};
+struct FeatureSurfaceTag {};
 
 using VertexId = Id<VertexTag>;
 using EdgeId = Id<EdgeTag>;
@@ -62,6 +66,9 @@ using NodeId = Id<NodeTag>;
 using ArcId = Id<ArcTag>;
 using PatchId = Id<PatchTag>;
 using BlockId = Id<BlockTag>;
+using SingularCurveId = Id<SingularCurveTag>;
+using FeatureCurveId = Id<FeatureCurveTag>;
+using FeatureSurfaceId = Id<FeatureSurfaceTag>;
 
 /// Iterable range [0, n) of ids of one kind.
 template <class IdT>

@@ -17,8 +17,12 @@ namespace flexhex::core {
 /// One of the three parametric axes u, v, w.
 enum class Axis : std::uint8_t { kU = 0, kV = 1, kW = 2 };
 
-inline constexpr int axisIndex(Axis a) { return static_cast<int>(a); }
-inline constexpr Axis axisFromIndex(int i) { return static_cast<Axis>(i); }
+inline constexpr int axisIndex(Axis a) {
+  return static_cast<int>(a);
+}
+inline constexpr Axis axisFromIndex(int i) {
+  return static_cast<Axis>(i);
+}
 char axisName(Axis a);
 
 /// A signed axis direction: +u, −u, +v, −v, +w, −w (index 2·axis + (negative ? 1 : 0)).

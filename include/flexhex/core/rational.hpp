@@ -16,8 +16,8 @@ using Vec3Q = Vec3<Rational>;
 
 /// Limits that keep a hostile token from exhausting memory or time.
 struct RationalParseLimits {
-  std::size_t maxDigits = 4096;       ///< digits in numerator, denominator or mantissa
-  long maxDecimalExponent = 4096;     ///< |e| in decimal scientific notation
+  std::size_t maxDigits = 4096;    ///< digits in numerator, denominator or mantissa
+  long maxDecimalExponent = 4096;  ///< |e| in decimal scientific notation
 };
 
 /// Why a token is not a rational number.
@@ -35,11 +35,17 @@ std::string_view describe(RationalParseError error);
 /// Whether the token uses the exact `num/den` syntax or an integer (no decimal point/exponent).
 bool isIntegerOrFractionSyntax(std::string_view token);
 
-inline double toDouble(const Rational& q) { return q.get_d(); }
-inline Vec3d toDouble(const Vec3Q& v) { return Vec3d(v[0].get_d(), v[1].get_d(), v[2].get_d()); }
+inline double toDouble(const Rational& q) {
+  return q.get_d();
+}
+inline Vec3d toDouble(const Vec3Q& v) {
+  return Vec3d(v[0].get_d(), v[1].get_d(), v[2].get_d());
+}
 
 /// Exact conversion of a finite double to a rational.
-inline Rational fromDouble(double d) { return Rational(d); }
+inline Rational fromDouble(double d) {
+  return Rational(d);
+}
 
 std::string toString(const Rational& q);
 

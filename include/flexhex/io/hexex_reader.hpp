@@ -28,9 +28,9 @@ struct HexexReadOptions {
 /// Non-fatal findings (the input is usable).
 struct HexexReadReport {
   std::vector<std::string> warnings;
-  std::size_t invertedObjectTets = 0;   ///< tets with non-positive object-space volume
-  std::size_t unreferencedVertices = 0; ///< vertices in no tet
-  std::size_t duplicateWalls = 0;       ///< repeated wall facets (merged)
+  std::size_t invertedObjectTets = 0;    ///< tets with non-positive object-space volume
+  std::size_t unreferencedVertices = 0;  ///< vertices in no tet
+  std::size_t duplicateWalls = 0;        ///< repeated wall facets (merged)
 };
 
 /// Reads and validates a .hexex file. Throws core::Error.
@@ -39,6 +39,7 @@ mesh::SeamlessMap readHexex(const std::filesystem::path& path, const HexexReadOp
 
 /// Same, from text already in memory; `sourceName` is used in messages.
 mesh::SeamlessMap parseHexex(std::string_view text, std::string_view sourceName,
-                             const HexexReadOptions& options = {}, HexexReadReport* report = nullptr);
+                             const HexexReadOptions& options = {},
+                             HexexReadReport* report = nullptr);
 
 }  // namespace flexhex::io

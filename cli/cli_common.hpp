@@ -1,0 +1,39 @@
+#pragma once
+// Shared pieces of the flexhex subcommands: exit codes, JSON output, option helpers.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "flexhex/core/error.hpp"
+
+namespace flexhex::cli {
+
+using Json = nlohmann::ordered_json;
+
+/// Documented in README.md ("Exit codes").
+enum class ExitCode : int {
+  kOk = 0,
+  kUsage = 1,
+  kIo = 2,
+  kBadInput = 3,     ///< parse error or invalid mesh/map
+  kNotSeamless = 4,  ///< not exactly seamless / not aligned
+  kValidation = 5,   ///< a stage's output failed validation
+  kUnsupported = 6,
+  kInternal = 7,
+};
+
+ExitCode exitCodeFor(core::ErrorCode code);
+
+/// A subcommand's body; returns the exit code.
+using CommandBody = std::function<ExitCode()>;
+
+/// Registers subcommands; each returns the body to run if it was selected.
+void addInfoCommand(CLI::App& app, CommandBody& selected);
+void addGenerateCommand(CLI::App& app, CommandBody& selected);
+
+/// Prints a JSON value (pretty) to stdout.
+void printJson(const Json& j);
+
+}  // namespace flexhex::cli

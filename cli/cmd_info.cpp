@@ -1,0 +1,170 @@
+// flexhex info FILE [--json] [--vtk PREFIX] [--tolerance EPS]
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "cli_common.hpp"
+#include "flexhex/analysis/map_summary.hpp"
+#include "flexhex/core/stopwatch.hpp"
+#include "flexhex/io/analysis_vtk.hpp"
+#include "flexhex/io/hexex_reader.hpp"
+
+namespace flexhex::cli {
+namespace {
+
+struct InfoOptions {
+  std::string input;
+  bool json = false;
+  std::string vtkPrefix;
+  double tolerance = -1;
+};
+
+std::string indexKey(int index) {
+  return index > 0 ? "+" + std::to_string(index) : std::to_string(index);
+}
+
+Json indexCounts(const std::map<int, std::size_t>& counts) {
+  Json j = Json::object();
+  for (const auto& [index, n] : counts) j[indexKey(index)] = n;
+  return j;
+}
+
+std::string indexText(const std::map<int, std::size_t>& counts) {
+  if (counts.empty()) return "none";
+  std::string s;
+  for (const auto& [index, n] : counts)
+    s += fmt::format("{}{} index {}", s.empty() ? "" : ", ", n, indexKey(index));
+  return s;
+}
+
+ExitCode runInfo(const InfoOptions& o) {
+  core::Stopwatch total;
+  core::Stopwatch watch;
+  io::HexexReadReport readReport;
+  const mesh::SeamlessMap map = io::readHexex(o.input, {}, &readReport);
+  const double readSeconds = watch.seconds();
+
+  analysis::AnalysisOptions ao;
+  ao.requireAligned = false;  // info reports alignment problems instead of failing on them
+  if (o.tolerance >= 0) ao.transitions.tolerance = o.tolerance;
+  const analysis::MapAnalysis analysis = analysis::analyzeMap(map, ao);
+  watch.restart();
+  const analysis::MapSummary s = analysis::summarize(map, analysis);
+  const double summarySeconds = watch.seconds();
+  const std::vector<std::string> alignment = analysis::alignmentProblems(map, analysis);
+
+  if (!o.vtkPrefix.empty()) io::writeAnalysisVtk(map, analysis, o.vtkPrefix);
+  const double totalSeconds = total.seconds();
+
+  if (o.json) {
+    Json j;
+    j["file"] = o.input;
+    j["exact_syntax"] = map.exactSyntax;
+    j["vertices"] = s.vertices;
+    j["tets"] = s.tets;
+    j["faces"] = s.faces;
+    j["edges"] = s.edges;
+    j["boundary_faces"] = s.boundaryFaces;
+    j["mesh_components"] = s.meshComponents;
+    j["boundary_euler_characteristics"] = s.boundaryEuler;
+    j["param_volume"] = s.paramVolume.get_d();
+    j["param_volume_exact"] = s.paramVolume.get_str();
+    j["wall_facets"] = s.wallFacets;
+    j["blocks_from_walls"] = s.blocksFromWalls;
+    j["nonidentity_transitions"] = s.nonIdentityTransitions;
+    j["exactly_seamless"] = analysis.transitions.isExact();
+    j["max_residual"] = s.maxSeamResidual;
+    j["singular_edges"] = {{"interior", indexCounts(s.singularInterior)},
+                           {"boundary", indexCounts(s.singularBoundary)}};
+    j["singular_curves"] = s.singularCurves;
+    j["singular_nodes"] = s.singularNodes;
+    j["feature_vertices"] = s.featureVertices;
+    j["feature_edges"] = s.featureEdges;
+    j["feature_faces"] = s.featureFaces;
+    j["explicit_feature_vertices"] = s.explicitFeatureVertices;
+    j["explicit_feature_edges"] = s.explicitFeatureEdges;
+    j["explicit_feature_faces"] = s.explicitFeatureFaces;
+    j["feature_curve_breaks"] = s.featureCurveBreaks;
+    j["feature_curves"] = s.featureCurves;
+    j["feature_surfaces"] = s.featureSurfaces;
+    j["unaligned_singular_edges"] = s.unalignedSingularEdges;
+    j["unaligned_feature_edges"] = s.unalignedFeatureEdges;
+    j["unaligned_feature_faces"] = s.unalignedFeatureFaces;
+    j["aligned"] = alignment.empty();
+    j["warnings"] = readReport.warnings;
+    j["seconds"] = {{"read", readSeconds},
+                    {"transitions", analysis.seconds.transitions},
+                    {"singularities", analysis.seconds.singularities},
+                    {"features", analysis.seconds.features},
+                    {"summary", summarySeconds},
+                    {"total", totalSeconds}};
+    j["peak_memory_bytes"] = core::peakMemoryBytes();
+    printJson(j);
+    return ExitCode::kOk;
+  }
+
+  std::cout << fmt::format("input          {} ({})\n", o.input,
+                           map.exactSyntax ? "exact rationals" : "decimal parameters");
+  std::cout << fmt::format(
+      "mesh           {} vertices, {} tets, {} faces ({} boundary), {} edges, {} component(s)\n",
+      s.vertices, s.tets, s.faces, s.boundaryFaces, s.edges, s.meshComponents);
+  std::string euler;
+  for (long chi : s.boundaryEuler) euler += fmt::format("{}{}", euler.empty() ? "" : ", ", chi);
+  std::cout << fmt::format("boundary       {} component(s), Euler characteristic {}\n",
+                           s.boundaryEuler.size(), euler);
+  std::cout << fmt::format("param volume   {:.6g}\n", s.paramVolume.get_d());
+  if (map.hasWallSection) {
+    std::cout << fmt::format("walls          {} wall facets, {} blocks\n", s.wallFacets,
+                             s.blocksFromWalls);
+  } else {
+    std::cout << "walls          none (plain .hexex)\n";
+  }
+  std::cout << fmt::format(
+      "transitions    {} faces with a non-identity transition, {}\n", s.nonIdentityTransitions,
+      analysis.transitions.isExact()
+          ? std::string("exactly seamless")
+          : fmt::format("seamless within {:.3g} (max residual)", s.maxSeamResidual));
+  std::cout << fmt::format("singular edges interior: {}; boundary: {}\n",
+                           indexText(s.singularInterior), indexText(s.singularBoundary));
+  std::cout << fmt::format("singularities  {} curves, {} nodes\n", s.singularCurves,
+                           s.singularNodes);
+  std::cout << fmt::format(
+      "features       {} vertices, {} edges, {} faces (explicit: {}, {}, {})\n", s.featureVertices,
+      s.featureEdges, s.featureFaces, s.explicitFeatureVertices, s.explicitFeatureEdges,
+      s.explicitFeatureFaces);
+  std::cout << fmt::format("               {} feature curves, {} feature surfaces\n",
+                           s.featureCurves, s.featureSurfaces);
+  if (alignment.empty()) {
+    std::cout << "alignment      ok\n";
+  } else {
+    std::cout << "alignment      PROBLEMS (later stages will refuse this map):\n";
+    for (const std::string& p : alignment) std::cout << "                 " << p << '\n';
+  }
+  for (const std::string& w : readReport.warnings) std::cout << "warning        " << w << '\n';
+  std::cout << fmt::format(
+      "time           read {:.3f} s, transitions {:.3f} s, singularities {:.3f} s, features {:.3f} "
+      "s, "
+      "total {:.3f} s\n",
+      readSeconds, analysis.seconds.transitions, analysis.seconds.singularities,
+      analysis.seconds.features, totalSeconds);
+  std::cout << fmt::format("memory         peak {:.1f} MiB\n",
+                           static_cast<double>(core::peakMemoryBytes()) / (1 << 20));
+  if (!o.vtkPrefix.empty()) std::cout << fmt::format("vtk            {}_*.vtk\n", o.vtkPrefix);
+  return ExitCode::kOk;
+}
+
+}  // namespace
+
+void addInfoCommand(CLI::App& app, CommandBody& selected) {
+  auto options = std::make_shared<InfoOptions>();
+  CLI::App* cmd = app.add_subcommand("info", "Read and analyse a .hexex seamless map");
+  cmd->add_option("file", options->input, "input .hexex file")->required();
+  cmd->add_flag("--json", options->json, "print one JSON object");
+  cmd->add_option("--vtk", options->vtkPrefix, "write PREFIX_*.vtk files for ParaView");
+  cmd->add_option("--tolerance", options->tolerance,
+                  "accept face transitions with a residual up to this value (decimal inputs)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->callback([options, &selected] { selected = [options] { return runInfo(*options); }; });
+}
+
+}  // namespace flexhex::cli

@@ -1,0 +1,158 @@
+#include "flexhex/analysis/singularities.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "flexhex/core/error.hpp"
+
+namespace flexhex::analysis {
+namespace {
+
+using core::Direction;
+using core::TetId;
+using core::Vec3d;
+using mesh::TetMesh;
+
+/// Dihedral angle of tet t at its edge (a, b), in t's chart.
+double dihedralAngle(const mesh::SeamlessMap& map, TetId t, VertexId a, VertexId b) {
+  const TetMesh& mesh = map.mesh;
+  const int la = mesh.localCorner(t, a), lb = mesh.localCorner(t, b);
+  int lc = -1, ld = -1;
+  for (int i = 0; i < 4; ++i) {
+    if (i == la || i == lb) continue;
+    (lc < 0 ? lc : ld) = i;
+  }
+  const auto& p = map.paramsD[t];
+  Vec3d e = p[lb] - p[la];
+  const double len = std::sqrt(core::dot(e, e));
+  e *= 1.0 / len;
+  Vec3d c = p[lc] - p[la];
+  Vec3d d = p[ld] - p[la];
+  c -= e * core::dot(c, e);
+  d -= e * core::dot(d, e);
+  const Vec3d x = core::cross(c, d);
+  return std::atan2(std::sqrt(core::dot(x, x)), core::dot(c, d));
+}
+
+}  // namespace
+
+std::optional<Direction> edgeDirection(const mesh::SeamlessMap& map, EdgeId e, TetId t) {
+  const auto& ev = map.mesh.edgeVertices(e);
+  const core::Vec3Q d = map.param(t, ev[1]) - map.param(t, ev[0]);
+  int nonzero = -1;
+  for (int i = 0; i < 3; ++i) {
+    if (sgn(d[i]) != 0) {
+      if (nonzero >= 0) return std::nullopt;
+      nonzero = i;
+    }
+  }
+  if (nonzero < 0) return std::nullopt;
+  return Direction(core::axisFromIndex(nonzero), sgn(d[nonzero]) > 0);
+}
+
+Transition edgeHolonomy(const mesh::SeamlessMap& map, const FaceTransitions& transitions,
+                        EdgeId e) {
+  const TetMesh& mesh = map.mesh;
+  const auto fan = mesh.edgeFan(e);
+  const auto faces = mesh.edgeFaces(e);
+  Transition total;
+  for (std::size_t k = 0; k < fan.size(); ++k) {
+    // Face k+1 (cyclically) lies between fan[k] and fan[k+1].
+    const core::FaceId f = faces[(k + 1) % fan.size()];
+    const int lf = mesh.localFace(fan[k], f);
+    total = total.then(transitions.across(TetMesh::halfFace(fan[k], lf)));
+  }
+  return total;
+}
+
+Singularities computeSingularities(const mesh::SeamlessMap& map,
+                                   const FaceTransitions& transitions) {
+  const TetMesh& mesh = map.mesh;
+  Singularities s;
+  s.index.assign(mesh.numEdges(), 0);
+  s.angleQuarterTurns.assign(mesh.numEdges(), 0.0);
+  s.curveOfEdge.assign(mesh.numEdges(), SingularCurveId::invalid());
+  s.isNode.assign(mesh.numVertices(), 0);
+
+  constexpr double kQuarter = std::numbers::pi / 2;
+  for (EdgeId e : mesh.edges()) {
+    const auto& ev = mesh.edgeVertices(e);
+    double angle = 0;
+    for (TetId t : mesh.edgeFan(e)) angle += dihedralAngle(map, t, ev[0], ev[1]);
+    const double turns = angle / kQuarter;
+    s.angleQuarterTurns[e] = turns;
+    const bool boundary = mesh.isBoundary(e);
+    const long index = std::lround(turns) - (boundary ? 2 : 4);
+    s.index[e] = static_cast<std::int8_t>(std::clamp(index, -100L, 100L));
+    if (index == 0) {
+      // Regular interior edges must have trivial holonomy; singular ones are checked below.
+      if (!boundary && !edgeHolonomy(map, transitions, e).rotation().isIdentity())
+        s.holonomyMismatch.push_back(e);
+      continue;
+    }
+    s.edges.push_back(e);
+    const std::optional<Direction> dir = edgeDirection(map, e, mesh.edgeFan(e).front());
+    if (!dir) {
+      s.unaligned.push_back(e);
+      continue;
+    }
+    if (!boundary) {
+      // The holonomy is a rotation about the edge by the index in quarter turns (mod 4);
+      // the sense depends on the fan orientation, so accept ±index.
+      const Transition h = edgeHolonomy(map, transitions, e);
+      const std::optional<int> q = h.rotation().quarterTurnsAbout(*dir);
+      const int m = static_cast<int>(((index % 4) + 4) % 4);
+      if (!q || (*q != m && *q != (4 - m) % 4)) s.holonomyMismatch.push_back(e);
+    }
+  }
+
+  // Nodes: vertices where singular edges do not continue as a single chain.
+  core::IdVector<VertexId, std::vector<EdgeId>> incident(mesh.numVertices());
+  for (EdgeId e : s.edges)
+    for (VertexId v : mesh.edgeVertices(e)) incident[v].push_back(e);
+  auto kind = [&](EdgeId e) { return std::pair(s.index[e], mesh.isBoundary(e)); };
+  for (VertexId v : mesh.vertices()) {
+    const auto& inc = incident[v];
+    if (inc.empty()) continue;
+    if (inc.size() != 2 || kind(inc[0]) != kind(inc[1])) {
+      s.isNode[v] = 1;
+      s.nodes.push_back(v);
+    }
+  }
+
+  // Curves: walk from nodes, then close the remaining loops.
+  auto otherEnd = [&](EdgeId e, VertexId v) {
+    const auto& ev = mesh.edgeVertices(e);
+    return ev[0] == v ? ev[1] : ev[0];
+  };
+  auto trace = [&](VertexId start, EdgeId first) {
+    SingularCurve c;
+    c.index = s.index[first];
+    c.boundary = mesh.isBoundary(first);
+    c.vertices.push_back(start);
+    const SingularCurveId id = SingularCurveId::fromIndex(s.curves.size());
+    EdgeId e = first;
+    VertexId v = start;
+    while (true) {
+      s.curveOfEdge[e] = id;
+      c.edges.push_back(e);
+      v = otherEnd(e, v);
+      c.vertices.push_back(v);
+      if (s.isNode[v] || v == start) break;
+      const auto& inc = incident[v];
+      const EdgeId next = inc[0] == e ? inc[1] : inc[0];
+      if (s.curveOfEdge[next].isValid()) break;
+      e = next;
+    }
+    c.closed = c.vertices.front() == c.vertices.back() && !s.isNode[start];
+    s.curves.push_back(std::move(c));
+  };
+  for (VertexId v : s.nodes)
+    for (EdgeId e : incident[v])
+      if (!s.curveOfEdge[e].isValid()) trace(v, e);
+  for (EdgeId e : s.edges)
+    if (!s.curveOfEdge[e].isValid()) trace(mesh.edgeVertices(e)[0], e);
+  return s;
+}
+
+}  // namespace flexhex::analysis

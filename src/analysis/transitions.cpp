@@ -1,0 +1,121 @@
+#include "flexhex/analysis/transitions.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "flexhex/core/error.hpp"
+
+namespace flexhex::analysis {
+namespace {
+
+using core::Rotation;
+using core::Vec3d;
+using core::Vec3Q;
+
+double residual(Rotation r, const Vec3d& a1, const Vec3d& a2, const Vec3d& b1, const Vec3d& b2) {
+  const Vec3d d1 = r.apply(a1) - b1;
+  const Vec3d d2 = r.apply(a2) - b2;
+  double m = 0;
+  for (int i = 0; i < 3; ++i) m = std::max({m, std::abs(d1[i]), std::abs(d2[i])});
+  return m;
+}
+
+bool mapsExactly(Rotation r, const Vec3Q& a1, const Vec3Q& a2, const Vec3Q& b1, const Vec3Q& b2) {
+  return r.apply(a1) == b1 && r.apply(a2) == b2;
+}
+
+std::string describeFace(const mesh::TetMesh& mesh, FaceId f) {
+  const auto& v = mesh.faceVertices(f);
+  return "face (" + std::to_string(v[0].index()) + ", " + std::to_string(v[1].index()) + ", " +
+         std::to_string(v[2].index()) + ")";
+}
+
+}  // namespace
+
+FaceTransitions computeTransitions(const mesh::SeamlessMap& map, const TransitionOptions& options) {
+  const mesh::TetMesh& mesh = map.mesh;
+  FaceTransitions out;
+  out.perHalfFace_.assign(4 * mesh.numTets(), Transition::identity());
+  std::vector<SeamProblem> failures;
+
+  for (FaceId f : mesh.faces()) {
+    if (mesh.isBoundary(f)) continue;
+    const auto& hf = mesh.faceHalfFaces(f);
+    const core::TetId ta = mesh::TetMesh::tetOf(hf[0]);
+    const core::TetId tb = mesh::TetMesh::tetOf(hf[1]);
+    const auto& v = mesh.faceVertices(f);
+    const int a0 = mesh.localCorner(ta, v[0]), a1 = mesh.localCorner(ta, v[1]),
+              a2 = mesh.localCorner(ta, v[2]);
+    const int b0 = mesh.localCorner(tb, v[0]), b1 = mesh.localCorner(tb, v[1]),
+              b2 = mesh.localCorner(tb, v[2]);
+    const auto& pa = map.params[ta];
+    const auto& pb = map.params[tb];
+    const auto& da = map.paramsD[ta];
+    const auto& db = map.paramsD[tb];
+
+    // Pick the candidate rotation in double precision, then confirm it exactly.
+    const Vec3d ea1 = da[a1] - da[a0], ea2 = da[a2] - da[a0];
+    const Vec3d eb1 = db[b1] - db[b0], eb2 = db[b2] - db[b0];
+    Rotation best;
+    double bestResidual = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < Rotation::kCount; ++i) {
+      const Rotation r = Rotation::fromIndex(i);
+      const double res = residual(r, ea1, ea2, eb1, eb2);
+      if (res < bestResidual) {
+        bestResidual = res;
+        best = r;
+      }
+    }
+    const Vec3Q qa1 = pa[a1] - pa[a0], qa2 = pa[a2] - pa[a0];
+    const Vec3Q qb1 = pb[b1] - pb[b0], qb2 = pb[b2] - pb[b0];
+    bool exact = mapsExactly(best, qa1, qa2, qb1, qb2);
+    if (!exact) {
+      // Double rounding may have hidden the exact match among near-ties: try all.
+      for (int i = 0; i < Rotation::kCount && !exact; ++i) {
+        if (mapsExactly(Rotation::fromIndex(i), qa1, qa2, qb1, qb2)) {
+          best = Rotation::fromIndex(i);
+          exact = true;
+        }
+      }
+    }
+    if (!exact) {
+      const double res = std::max(bestResidual, 0.0);
+      if (!options.tolerance || res > *options.tolerance) {
+        failures.push_back({f, res});
+        continue;
+      }
+      out.inexactFaces_.push_back({f, res});
+      out.maxResidual_ = std::max(out.maxResidual_, res);
+    }
+    Transition t(best, pb[b0] - best.apply(pa[a0]));
+    if (!t.isIdentity()) ++out.nonIdentity_;
+    out.perHalfFace_[hf[1]] = t.inverse();
+    out.perHalfFace_[hf[0]] = std::move(t);
+  }
+
+  if (!failures.empty()) {
+    double worst = 0;
+    for (const auto& p : failures) worst = std::max(worst, p.residual);
+    std::string msg = std::to_string(failures.size()) +
+                      " interior faces have no exact transition " + "(largest residual " +
+                      std::to_string(worst) + ")";
+    if (options.tolerance) msg += " within the tolerance " + std::to_string(*options.tolerance);
+    msg += ":";
+    for (std::size_t i = 0; i < failures.size() && i < options.maxReported; ++i) {
+      msg += "\n  " + describeFace(mesh, failures[i].face) + ": residual " +
+             std::to_string(failures[i].residual);
+    }
+    if (failures.size() > options.maxReported) msg += "\n  ...";
+    if (!options.tolerance) {
+      msg +=
+          "\n(decimal inputs are usually seamless only up to rounding; a tolerance option "
+          "accepts them approximately)";
+    }
+    throw core::Error(core::ErrorCode::kNotSeamless, msg, {map.source, 0});
+  }
+  return out;
+}
+
+}  // namespace flexhex::analysis

@@ -1,0 +1,133 @@
+// .hexex writer (see hexex_writer.hpp for the round-trip contract).
+#include "flexhex/io/hexex_writer.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <string>
+#include <system_error>
+
+#include "flexhex/core/error.hpp"
+
+namespace flexhex::io {
+namespace {
+
+using core::Error;
+using core::ErrorCode;
+
+void appendDouble(std::string& out, double d) {
+  // Shortest representation that parses back to the same double; at most 24 characters.
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof(buf), d);
+  core::require(ec == std::errc(), "to_chars of a finite double cannot fail");
+  out.append(buf, end);
+}
+
+void appendIndex(std::string& out, std::uint32_t i) {
+  char buf[16];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof(buf), i);
+  core::require(ec == std::errc(), "to_chars of an index cannot fail");
+  out.append(buf, end);
+}
+
+template <std::size_t N>
+void appendIds(std::string& out, const std::array<core::VertexId, N>& ids) {
+  for (std::size_t i = 0; i < N; ++i) {
+    if (i > 0) out += ' ';
+    appendIndex(out, ids[i].index());
+  }
+}
+
+}  // namespace
+
+std::string formatHexex(const mesh::SeamlessMap& map) {
+  const mesh::TetMesh& m = map.mesh;
+  if (map.params.size() != m.numTets()) {
+    throw Error(ErrorCode::kInvalidArgument,
+                "map has " + std::to_string(map.params.size()) + " parameter records for " +
+                    std::to_string(m.numTets()) + " tets");
+  }
+  std::string out;
+  // Rough size guess: ~60 bytes per vertex, ~120 per tet; avoids most reallocations.
+  out.reserve(64 * m.numVertices() + 128 * m.numTets() + 32 * map.walls.size());
+
+  out += std::to_string(m.numVertices());
+  out += '\n';
+  for (core::VertexId v : m.vertices()) {
+    const core::Vec3d& p = m.position(v);
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (!std::isfinite(p[k])) {
+        throw Error(ErrorCode::kInvalidArgument,
+                    "vertex " + std::to_string(v.index()) + " has a non-finite coordinate");
+      }
+      if (k > 0) out += ' ';
+      appendDouble(out, p[k]);
+    }
+    out += '\n';
+  }
+
+  out += std::to_string(m.numTets());
+  out += '\n';
+  for (core::TetId t : m.tets()) {
+    appendIds(out, m.tetVertices(t));
+    for (const core::Vec3Q& q : map.params[t]) {
+      for (std::size_t k = 0; k < 3; ++k) {
+        out += ' ';
+        // Canonical mpq text is "num" or "num/den", exactly the reader's exact syntax.
+        out += q[k].get_str();
+      }
+    }
+    out += '\n';
+  }
+
+  const mesh::ExplicitFeatures& fe = map.features;
+  auto checkIds = [](const auto& ids, std::size_t n, const char* what) {
+    for (const auto id : ids) {
+      if (!id.isValid() || id.index() >= n) {
+        throw Error(ErrorCode::kInvalidArgument,
+                    std::string(what) + " id " + std::to_string(id.index()) +
+                        " is not an element of the mesh");
+      }
+    }
+  };
+  checkIds(map.walls, m.numFaces(), "wall face");
+  checkIds(fe.vertices, m.numVertices(), "feature vertex");
+  checkIds(fe.edges, m.numEdges(), "feature edge");
+  checkIds(fe.faces, m.numFaces(), "feature face");
+  const bool hasFeatures = !fe.vertices.empty() || !fe.edges.empty() || !fe.faces.empty();
+  if (!map.hasWallSection && map.walls.empty() && !hasFeatures) return out;
+
+  out += std::to_string(map.walls.size());
+  out += '\n';
+  for (core::FaceId f : map.walls) {
+    appendIds(out, m.faceVertices(f));
+    out += " 0\n";  // the spawn distance is not kept in SeamlessMap
+  }
+  out += std::to_string(fe.vertices.size()) + ' ' + std::to_string(fe.edges.size()) + ' ' +
+         std::to_string(fe.faces.size()) + '\n';
+  for (core::VertexId v : fe.vertices) {
+    appendIndex(out, v.index());
+    out += '\n';
+  }
+  for (core::EdgeId e : fe.edges) {
+    appendIds(out, m.edgeVertices(e));
+    out += '\n';
+  }
+  for (core::FaceId f : fe.faces) {
+    appendIds(out, m.faceVertices(f));
+    out += '\n';
+  }
+  return out;
+}
+
+void writeHexex(const mesh::SeamlessMap& map, const std::filesystem::path& path) {
+  const std::string text = formatHexex(map);
+  const std::string name = path.string();
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw Error(ErrorCode::kIo, "cannot open file for writing", {name, 0});
+  out.write(text.data(), static_cast<std::streamsize>(text.size()));
+  out.close();
+  if (!out) throw Error(ErrorCode::kIo, "write failed", {name, 0});
+}
+
+}  // namespace flexhex::io
