@@ -36,6 +36,11 @@ double dihedralAngle(const mesh::SeamlessMap& map, TetId t, VertexId a, VertexId
 
 }  // namespace
 
+double dihedralQuarterTurns(const mesh::SeamlessMap& map, TetId t, EdgeId e) {
+  const auto& ev = map.mesh.edgeVertices(e);
+  return dihedralAngle(map, t, ev[0], ev[1]) / (std::numbers::pi / 2);
+}
+
 std::optional<Direction> edgeDirection(const mesh::SeamlessMap& map, EdgeId e, TetId t) {
   const auto& ev = map.mesh.edgeVertices(e);
   const core::Vec3Q d = map.param(t, ev[1]) - map.param(t, ev[0]);

@@ -58,6 +58,9 @@ Singularities computeSingularities(const mesh::SeamlessMap& map,
 /// if it is a principal axis direction.
 std::optional<core::Direction> edgeDirection(const mesh::SeamlessMap& map, EdgeId e, core::TetId t);
 
+/// Parametric dihedral angle of tet t at its edge e, in t's chart, in quarter turns (double).
+double dihedralQuarterTurns(const mesh::SeamlessMap& map, core::TetId t, EdgeId e);
+
 /// Holonomy of the transitions around an interior edge: the transition that maps the chart of
 /// edgeFan(e)[0] to itself after one loop around e.
 Transition edgeHolonomy(const mesh::SeamlessMap& map, const FaceTransitions& transitions, EdgeId e);
