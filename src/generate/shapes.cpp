@@ -50,7 +50,9 @@ long long gridVolume6(const TetGrid& g) {
   return core::tripleProduct(g[1] - g[0], g[2] - g[0], g[3] - g[0]);
 }
 
-Rational toRational(long long x) { return Rational(static_cast<long>(x)); }
+Rational toRational(long long x) {
+  return Rational(static_cast<long>(x));
+}
 
 /// Tets collected with their grid corners before the mesh is built.
 struct Assembly {
@@ -80,8 +82,8 @@ SeamlessMap assemble(Assembly& assembly, GridToParam gridToParam, std::string so
   map.params.reserve(map.mesh.numTets());
   for (TetId t : map.mesh.tets()) {
     const TetGrid& g = assembly.grid[t];
-    map.params.push_back({gridToParam(g[0]), gridToParam(g[1]), gridToParam(g[2]),
-                          gridToParam(g[3])});
+    map.params.push_back(
+        {gridToParam(g[0]), gridToParam(g[1]), gridToParam(g[2]), gridToParam(g[3])});
   }
   mesh::refreshDoubleParams(map);
   map.source = std::move(source);
@@ -102,8 +104,8 @@ void addBoundaryFaces(const mesh::TetMesh& mesh, std::vector<core::FaceId>& out)
 
 /// Faces whose three grid corners (in the chart of a tet containing them) satisfy `pred`.
 template <class Pred>
-void addFacesWhere(const mesh::TetMesh& mesh, const core::IdVector<TetId, TetGrid>& grid,
-                   Pred pred, std::vector<core::FaceId>& out) {
+void addFacesWhere(const mesh::TetMesh& mesh, const core::IdVector<TetId, TetGrid>& grid, Pred pred,
+                   std::vector<core::FaceId>& out) {
   for (TetId t : mesh.tets()) {
     for (int f = 0; f < 4; ++f) {
       const auto& c = mesh::kFaceCorners[static_cast<std::size_t>(f)];
@@ -113,8 +115,8 @@ void addFacesWhere(const mesh::TetMesh& mesh, const core::IdVector<TetId, TetGri
 }
 
 template <class Pred>
-void addEdgesWhere(const mesh::TetMesh& mesh, const core::IdVector<TetId, TetGrid>& grid,
-                   Pred pred, std::vector<core::EdgeId>& out) {
+void addEdgesWhere(const mesh::TetMesh& mesh, const core::IdVector<TetId, TetGrid>& grid, Pred pred,
+                   std::vector<core::EdgeId>& out) {
   for (TetId t : mesh.tets()) {
     for (int e = 0; e < 6; ++e) {
       const auto& c = mesh::kEdgeCorners[static_cast<std::size_t>(e)];
@@ -149,9 +151,8 @@ void requireArgument(bool ok, const std::string& what) {
 std::vector<long long> checkedPlanes(const std::vector<int>& planes, int n, char axis) {
   std::vector<long long> out;
   for (int c : planes) {
-    requireArgument(c > 0 && c < n, std::string("wall plane ") + axis + " = " +
-                                        std::to_string(c) + " is not strictly inside (0, " +
-                                        std::to_string(n) + ")");
+    requireArgument(c > 0 && c < n, std::string("wall plane ") + axis + " = " + std::to_string(c) +
+                                        " is not strictly inside (0, " + std::to_string(n) + ")");
     out.push_back(c);
   }
   sortUnique(out);
@@ -165,9 +166,9 @@ SeamlessMap box(const BoxOptions& o) {
                   "box size " + std::to_string(o.nx) + "x" + std::to_string(o.ny) + "x" +
                       std::to_string(o.nz) + " must be at least 1 in every direction");
   requireArgument(sgn(o.scale) > 0, "box scale " + core::toString(o.scale) + " must be positive");
-  requireArgument(o.withWalls || (o.wallPlanesU.empty() && o.wallPlanesV.empty() &&
-                                  o.wallPlanesW.empty()),
-                  "wall planes given without withWalls");
+  requireArgument(
+      o.withWalls || (o.wallPlanesU.empty() && o.wallPlanesV.empty() && o.wallPlanesW.empty()),
+      "wall planes given without withWalls");
   requireArgument(cellCount(static_cast<std::uint64_t>(o.nx), static_cast<std::uint64_t>(o.ny),
                             static_cast<std::uint64_t>(o.nz))
                       .has_value(),
@@ -225,7 +226,9 @@ SeamlessMap box(const BoxOptions& o) {
     auto isExtreme = [&](std::size_t ax, long long x) { return x == 0 || x == n[ax]; };
     addVerticesWhere(
         map.mesh, assembly.grid,
-        [&](const GridPoint& g) { return isExtreme(0, g[0]) && isExtreme(1, g[1]) && isExtreme(2, g[2]); },
+        [&](const GridPoint& g) {
+          return isExtreme(0, g[0]) && isExtreme(1, g[1]) && isExtreme(2, g[2]);
+        },
         map.features.vertices);
     // On a box edge: two coordinates are shared by both ends and extreme.
     addEdgesWhere(
@@ -337,8 +340,8 @@ std::optional<SeamlessMap> buildPrism(const PrismOptions& o, long long s) {
         map.mesh, assembly.grid,
         [&](const GridPoint& a, const GridPoint& b) {
           const bool corner = a[0] == n && a[1] == n && b[0] == n && b[1] == n;
-          const bool rim = a[2] == b[2] && isCap(a[2]) &&
-                           ((a[0] == n && b[0] == n) || (a[1] == n && b[1] == n));
+          const bool rim =
+              a[2] == b[2] && isCap(a[2]) && ((a[0] == n && b[0] == n) || (a[1] == n && b[1] == n));
           return corner || rim;
         },
         map.features.edges);
@@ -365,10 +368,10 @@ SeamlessMap singularPrism(const PrismOptions& o) {
   for (int attempt = 0; attempt <= kMaxDoublings; ++attempt, s *= 2) {
     const auto sideCells = static_cast<std::uint64_t>(o.side) * static_cast<std::uint64_t>(s);
     const auto heightCells = static_cast<std::uint64_t>(o.height) * static_cast<std::uint64_t>(s);
-    requireArgument(cellCount(static_cast<std::uint64_t>(o.valence) * sideCells, sideCells,
-                              heightCells)
-                        .has_value(),
-                    "prism is too large");
+    requireArgument(
+        cellCount(static_cast<std::uint64_t>(o.valence) * sideCells, sideCells, heightCells)
+            .has_value(),
+        "prism is too large");
     if (std::optional<SeamlessMap> map = buildPrism(o, s)) return std::move(*map);
   }
   throw Error(ErrorCode::kInternal, "singular prism of valence " + std::to_string(o.valence) +

@@ -43,9 +43,9 @@ void appendIds(std::string& out, const std::array<core::VertexId, N>& ids) {
 std::string formatHexex(const mesh::SeamlessMap& map) {
   const mesh::TetMesh& m = map.mesh;
   if (map.params.size() != m.numTets()) {
-    throw Error(ErrorCode::kInvalidArgument,
-                "map has " + std::to_string(map.params.size()) + " parameter records for " +
-                    std::to_string(m.numTets()) + " tets");
+    throw Error(ErrorCode::kInvalidArgument, "map has " + std::to_string(map.params.size()) +
+                                                 " parameter records for " +
+                                                 std::to_string(m.numTets()) + " tets");
   }
   std::string out;
   // Rough size guess: ~60 bytes per vertex, ~120 per tet; avoids most reallocations.
@@ -84,9 +84,9 @@ std::string formatHexex(const mesh::SeamlessMap& map) {
   auto checkIds = [](const auto& ids, std::size_t n, const char* what) {
     for (const auto id : ids) {
       if (!id.isValid() || id.index() >= n) {
-        throw Error(ErrorCode::kInvalidArgument,
-                    std::string(what) + " id " + std::to_string(id.index()) +
-                        " is not an element of the mesh");
+        throw Error(ErrorCode::kInvalidArgument, std::string(what) + " id " +
+                                                     std::to_string(id.index()) +
+                                                     " is not an element of the mesh");
       }
     }
   };

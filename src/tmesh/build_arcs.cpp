@@ -76,15 +76,16 @@ void buildArcsAndNodes(BuildContext& ctx) {
     const auto& inc = arcEdgesAt[v];
     if (inc.empty()) {
       if (feat.isFeature(v)) {
-        ctx.fail(core::ErrorCode::kInvalidInput, "feature vertex " + std::to_string(v.index()) +
-                                                     " does not lie on a T-mesh arc");
+        ctx.fail(core::ErrorCode::kInvalidInput,
+                 "feature vertex " + std::to_string(v.index()) + " does not lie on a T-mesh arc");
       }
       continue;
     }
     bool isNode = inc.size() != 2 || feat.isFeature(v) || feat.isCurveBreak[v] || sing.isNode[v];
     if (!isNode) isNode = edgePatches[inc[0]] != edgePatches[inc[1]];
-    if (!isNode) isNode = sing.index[inc[0]] != sing.index[inc[1]] ||
-                          feat.curveOfEdge[inc[0]] != feat.curveOfEdge[inc[1]];
+    if (!isNode)
+      isNode = sing.index[inc[0]] != sing.index[inc[1]] ||
+               feat.curveOfEdge[inc[0]] != feat.curveOfEdge[inc[1]];
     if (!isNode) {
       // Same patches on both sides: compare directions in the chart of a common patch.
       const FaceId wall = firstWallFace(inc[0]);

@@ -41,7 +41,8 @@ Rational planarArea2(const Vec3Q& a, const Vec3Q& b, const Vec3Q& c, int i, int 
 
 class BlockIncidenceBuilder {
  public:
-  BlockIncidenceBuilder(BuildContext& ctx, BlockId b) : ctx_(ctx), b_(b), block_(ctx.tm.blocks[b]) {}
+  BlockIncidenceBuilder(BuildContext& ctx, BlockId b)
+      : ctx_(ctx), b_(b), block_(ctx.tm.blocks[b]) {}
 
   void run() {
     collectNodes();
@@ -58,7 +59,8 @@ class BlockIncidenceBuilder {
   std::uint32_t nodeAt(const Vec3Q& p, const std::string& what) const {
     const auto it = nodeAtPosition_.find(p);
     if (it == nodeAtPosition_.end()) {
-      ctx_.fail(core::ErrorCode::kInvalidInput, what + " of " + blockName() + " is not at a T-mesh node");
+      ctx_.fail(core::ErrorCode::kInvalidInput,
+                what + " of " + blockName() + " is not at a T-mesh node");
     }
     return it->second;
   }
@@ -70,7 +72,8 @@ class BlockIncidenceBuilder {
         const NodeId n = ctx_.tm.nodeOfVertex[v];
         if (!n.isValid()) continue;
         Vec3Q p = ctx_.positionInBlock(t, v);
-        auto [it, inserted] = nodeAtPosition_.try_emplace(p, static_cast<std::uint32_t>(block_.nodes.size()));
+        auto [it, inserted] =
+            nodeAtPosition_.try_emplace(p, static_cast<std::uint32_t>(block_.nodes.size()));
         if (inserted) {
           block_.nodes.push_back({n, std::move(p)});
           if (++seen[n] > 1) selfAdjacent_ = true;
@@ -90,11 +93,13 @@ class BlockIncidenceBuilder {
         const ArcId a = ctx_.tm.arcOfEdge[e];
         if (!a.isValid()) continue;
         const Arc& arc = ctx_.tm.arcs[a];
-        const auto k = static_cast<std::size_t>(std::find(arc.edges.begin(), arc.edges.end(), e) - arc.edges.begin());
+        const auto k = static_cast<std::size_t>(std::find(arc.edges.begin(), arc.edges.end(), e) -
+                                                arc.edges.begin());
         const Vec3Q p0 = ctx_.positionInBlock(t, arc.vertices[k]);
         const Vec3Q p1 = ctx_.positionInBlock(t, arc.vertices[k + 1]);
         const std::optional<Direction> d = directionOf(p1 - p0);
-        if (!d) ctx_.fail(core::ErrorCode::kInvalidInput, "arc edge not axis aligned in " + blockName());
+        if (!d)
+          ctx_.fail(core::ErrorCode::kInvalidInput, "arc edge not axis aligned in " + blockName());
         const Vec3Q dv = d->vector<Rational>();
         Vec3Q start = p0 - dv * ctx_.arcPrefix[a][k];
         if (seen.contains({a, start})) continue;
@@ -105,9 +110,11 @@ class BlockIncidenceBuilder {
         ba.from = nodeAt(start, "start of arc " + std::to_string(a.index()));
         ba.to = nodeAt(end, "end of arc " + std::to_string(a.index()));
         if (block_.nodes[ba.from].node != arc.from || block_.nodes[ba.to].node != arc.to) {
-          ctx_.fail(core::ErrorCode::kInvalidInput, "arc " + std::to_string(a.index()) + " is not straight in " + blockName());
+          ctx_.fail(core::ErrorCode::kInvalidInput,
+                    "arc " + std::to_string(a.index()) + " is not straight in " + blockName());
         }
-        seen.emplace(std::pair(a, std::move(start)), static_cast<std::uint32_t>(block_.arcs.size()));
+        seen.emplace(std::pair(a, std::move(start)),
+                     static_cast<std::uint32_t>(block_.arcs.size()));
         block_.arcs.push_back(ba);
         if (++count[a] > 1) selfAdjacent_ = true;
       }
@@ -159,8 +166,8 @@ class BlockIncidenceBuilder {
       const int i = (k + 1) % 3, j = (k + 2) % 3;
       if (s.area2 != (s.hi[i] - s.lo[i]) * (s.hi[j] - s.lo[j]) * 2) {
         ctx_.fail(core::ErrorCode::kInvalidInput,
-                  "patch " + std::to_string(s.patch.index()) + " is not a rectangle in " + blockName() +
-                      " (a feature or singular curve ends inside it?)");
+                  "patch " + std::to_string(s.patch.index()) + " is not a rectangle in " +
+                      blockName() + " (a feature or singular curve ends inside it?)");
       }
       BlockPatch bp;
       bp.patch = s.patch;
@@ -202,7 +209,8 @@ class BlockIncidenceBuilder {
       const bool on1 = p[a1] == block_.boxMin[a1] || p[a1] == block_.boxMax[a1];
       const bool on2 = p[a2] == block_.boxMin[a2] || p[a2] == block_.boxMax[a2];
       if (!on1 || !on2) continue;
-      const int k = 4 * a + (p[a1] == block_.boxMax[a1] ? 1 : 0) + (p[a2] == block_.boxMax[a2] ? 2 : 0);
+      const int k =
+          4 * a + (p[a1] == block_.boxMax[a1] ? 1 : 0) + (p[a2] == block_.boxMax[a2] ? 2 : 0);
       block_.boxEdges[k].push_back(ai);
     }
     for (int k = 0; k < kBoxEdges; ++k) {
@@ -210,20 +218,22 @@ class BlockIncidenceBuilder {
       const int a = k / 4;
       auto low = [&](std::uint32_t ai) -> const Rational& {
         const BlockArc& ba = block_.arcs[ai];
-        return ba.direction.isPositive() ? block_.nodes[ba.from].position[a] : block_.nodes[ba.to].position[a];
+        return ba.direction.isPositive() ? block_.nodes[ba.from].position[a]
+                                         : block_.nodes[ba.to].position[a];
       };
-      std::sort(list.begin(), list.end(), [&](std::uint32_t x, std::uint32_t y) { return low(x) < low(y); });
+      std::sort(list.begin(), list.end(),
+                [&](std::uint32_t x, std::uint32_t y) { return low(x) < low(y); });
       Rational at = block_.boxMin[a];
       for (std::uint32_t ai : list) {
         if (low(ai) != at) {
-          ctx_.fail(core::ErrorCode::kInvalidInput,
-                    "box edge " + std::to_string(k) + " of " + blockName() + " is not covered by arcs");
+          ctx_.fail(core::ErrorCode::kInvalidInput, "box edge " + std::to_string(k) + " of " +
+                                                        blockName() + " is not covered by arcs");
         }
         at += ctx_.tm.arcs[block_.arcs[ai].arc].length;
       }
       if (at != block_.boxMax[a]) {
-        ctx_.fail(core::ErrorCode::kInvalidInput,
-                  "box edge " + std::to_string(k) + " of " + blockName() + " is not covered by arcs");
+        ctx_.fail(core::ErrorCode::kInvalidInput, "box edge " + std::to_string(k) + " of " +
+                                                      blockName() + " is not covered by arcs");
       }
     }
   }
@@ -258,8 +268,10 @@ void buildPatchSides(BuildContext& ctx, PatchId p, const Vec3Q& extent) {
   patch.height = extent[t];
   const int k = core::axisIndex(bp.side.axis());
   // side: (running axis, fixed axis, fixed value)
-  const std::array<std::tuple<int, int, Rational>, 4> sides{
-      {{s, t, origin[t]}, {t, s, origin[s] + patch.width}, {s, t, origin[t] + patch.height}, {t, s, origin[s]}}};
+  const std::array<std::tuple<int, int, Rational>, 4> sides{{{s, t, origin[t]},
+                                                             {t, s, origin[s] + patch.width},
+                                                             {s, t, origin[t] + patch.height},
+                                                             {t, s, origin[s]}}};
   for (int side = 0; side < 4; ++side) {
     const auto& [run, fixed, value] = sides[side];
     std::vector<std::pair<Rational, SideArc>> found;
@@ -274,19 +286,22 @@ void buildPatchSides(BuildContext& ctx, PatchId p, const Vec3Q& extent) {
       if (lo < start || hi > end) continue;
       found.push_back({lo, SideArc{ba.arc, ba.direction.isPositive()}});
     }
-    std::sort(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    std::sort(found.begin(), found.end(),
+              [](const auto& x, const auto& y) { return x.first < y.first; });
     Rational at = origin[run];
     for (const auto& [lo, sa] : found) {
       if (lo != at) {
-        ctx.fail(core::ErrorCode::kInvalidInput,
-                 "side " + std::to_string(side) + " of patch " + std::to_string(p.index()) + " is not a chain of arcs");
+        ctx.fail(core::ErrorCode::kInvalidInput, "side " + std::to_string(side) + " of patch " +
+                                                     std::to_string(p.index()) +
+                                                     " is not a chain of arcs");
       }
       at += ctx.tm.arcs[sa.arc].length;
       patch.sides[side].push_back(sa);
     }
     if (at != origin[run] + (run == s ? patch.width : patch.height)) {
-      ctx.fail(core::ErrorCode::kInvalidInput,
-               "side " + std::to_string(side) + " of patch " + std::to_string(p.index()) + " is not covered by arcs");
+      ctx.fail(core::ErrorCode::kInvalidInput, "side " + std::to_string(side) + " of patch " +
+                                                   std::to_string(p.index()) +
+                                                   " is not covered by arcs");
     }
   }
 }
@@ -314,13 +329,17 @@ void buildIncidences(BuildContext& ctx) {
         const HalfFaceId h0 = ctx.side0HalfFace[f];
         const HalfFaceId h1 = ctx.mesh().opposite(h0);
         const TetId t0 = mesh::TetMesh::tetOf(h0), t1 = mesh::TetMesh::tetOf(h1);
-        Transition tr = tm.tetToBlock[t0].inverse().then(ctx.analysis.transitions.across(h0)).then(tm.tetToBlock[t1]);
+        Transition tr = tm.tetToBlock[t0]
+                            .inverse()
+                            .then(ctx.analysis.transitions.across(h0))
+                            .then(tm.tetToBlock[t1]);
         if (first) {
           patch.transition = std::move(tr);
           first = false;
         } else if (tr != patch.transition) {
           ctx.fail(core::ErrorCode::kInvalidInput,
-                   "patch " + std::to_string(p.index()) + " has no single transition between its blocks");
+                   "patch " + std::to_string(p.index()) +
+                       " has no single transition between its blocks");
         }
       }
       // Half 1's frame is half 0's frame mapped through the transition.
@@ -331,10 +350,12 @@ void buildIncidences(BuildContext& ctx) {
       bp1.dirS = patch.transition.apply(bp0.dirS);
       bp1.dirT = patch.transition.apply(bp0.dirT);
       const Vec3Q corner = patch.transition.apply(b0.nodes[bp0.corner].position);
-      auto it = std::find_if(b1.nodes.begin(), b1.nodes.end(), [&](const BlockNode& n) { return n.position == corner; });
+      auto it = std::find_if(b1.nodes.begin(), b1.nodes.end(),
+                             [&](const BlockNode& n) { return n.position == corner; });
       if (it == b1.nodes.end()) {
         ctx.fail(core::ErrorCode::kInvalidInput,
-                 "patch " + std::to_string(p.index()) + ": its transition does not map its corner onto a node");
+                 "patch " + std::to_string(p.index()) +
+                     ": its transition does not map its corner onto a node");
       }
       bp1.corner = static_cast<std::uint32_t>(it - b1.nodes.begin());
     }
@@ -344,7 +365,8 @@ void buildIncidences(BuildContext& ctx) {
     for (FaceId f : patch.faces) {
       if (feat.surfaceOfFace[f] != fs) {
         ctx.fail(core::ErrorCode::kInvalidInput,
-                 "patch " + std::to_string(p.index()) + " crosses the border of a feature surface at " + ctx.faceName(f));
+                 "patch " + std::to_string(p.index()) +
+                     " crosses the border of a feature surface at " + ctx.faceName(f));
       }
     }
     patch.featureSurface = fs;

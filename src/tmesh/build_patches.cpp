@@ -48,7 +48,8 @@ void buildPatches(BuildContext& ctx) {
       // Flat: a half turn on each side (interior) or on the one side (boundary).
       flat = std::abs(gap - 2) < 0.25 && (mesh.isBoundary(e) || std::abs(total - gap - 2) < 0.25);
       if (flat && !sing.isSingular(e) && !feat.isFeature(e)) {
-        const core::HalfFaceId ha = mesh::TetMesh::halfFace(fan[i], mesh.localFace(fan[i], faces[i]));
+        const core::HalfFaceId ha =
+            mesh::TetMesh::halfFace(fan[i], mesh.localFace(fan[i], faces[i]));
         const core::HalfFaceId hb =
             mesh::TetMesh::halfFace(fan[j - 1], mesh.localFace(fan[j - 1], faces[j]));
         joints.push_back({faces[i], faces[j], ha, hb});
@@ -61,14 +62,16 @@ void buildPatches(BuildContext& ctx) {
   // Every singular and feature edge must be an arc edge (on the wall network).
   for (EdgeId e : sing.edges) {
     if (!ctx.isArcEdge[e]) {
-      ctx.fail(core::ErrorCode::kInvalidInput,
-               "singular " + ctx.edgeName(e) + " does not lie on a wall (no T-mesh arc can carry it)");
+      ctx.fail(
+          core::ErrorCode::kInvalidInput,
+          "singular " + ctx.edgeName(e) + " does not lie on a wall (no T-mesh arc can carry it)");
     }
   }
   for (EdgeId e : feat.edges) {
     if (!ctx.isArcEdge[e]) {
-      ctx.fail(core::ErrorCode::kInvalidInput,
-               "feature " + ctx.edgeName(e) + " does not lie on a wall (no T-mesh arc can carry it)");
+      ctx.fail(
+          core::ErrorCode::kInvalidInput,
+          "feature " + ctx.edgeName(e) + " does not lie on a wall (no T-mesh arc can carry it)");
     }
   }
 
@@ -107,9 +110,9 @@ void buildPatches(BuildContext& ctx) {
           ctx.side0HalfFace[g] = side0;
           stack.push_back(g);
         } else if (ctx.side0HalfFace[g] != side0) {
-          ctx.fail(core::ErrorCode::kInvalidInput,
-                   "patch " + std::to_string(p.index()) + " is one-sided (its sides swap at " +
-                       ctx.faceName(g) + ")");
+          ctx.fail(core::ErrorCode::kInvalidInput, "patch " + std::to_string(p.index()) +
+                                                       " is one-sided (its sides swap at " +
+                                                       ctx.faceName(g) + ")");
         }
       }
     }

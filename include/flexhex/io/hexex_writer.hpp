@@ -1,6 +1,6 @@
 #pragma once
-/// Writer for .hexex seamless maps, the inverse of io::parseHexex (format in
-/// /work/shared/data/README.md and hexex_reader.hpp).
+/// Writer for .hexex seamless maps, the inverse of io::parseHexex (the format is described in
+/// hexex_reader.hpp and in the shared data's README).
 ///
 /// The output is exact: object coordinates are written as the shortest decimal that reads back
 /// as the same double, parameters as canonical `num/den` (a plain integer when den = 1). The
@@ -10,10 +10,11 @@
 /// each wall with distance 0.
 ///
 /// Round trip: parseHexex(formatHexex(m)) has the same positions (bit for bit, including the
-/// sign of zero and subnormals), the same tets in the same corner order, the same exact parameters, walls and features (as sorted,
-/// unique id lists, which is how SeamlessMap keeps them). Fields that are not stored in the
-/// file come back as the reader sets them: exactSyntax = true, hasWallSection = true whenever a
-/// wall section was written, source = the name given to the reader.
+/// sign of zero and subnormals), the same tets in the same corner order, the same exact parameters,
+/// walls and features (as sorted, unique id lists, which is how SeamlessMap keeps them). Fields
+/// that are not stored in the file come back as the reader sets them: exactSyntax = true,
+/// hasWallSection = true whenever a wall section was written, source = the name given to the
+/// reader.
 
 #include <filesystem>
 #include <string>

@@ -79,7 +79,7 @@ struct Patch {
   /// side 0 at t = 0 and side 2 at t = H run along +S; side 3 at s = 0 and side 1 at s = W
   /// run along +T. Consistency: Σ side 0 = Σ side 2 and Σ side 1 = Σ side 3.
   std::array<std::vector<SideArc>, 4> sides;
-  Rational width, height;  ///< exact parametric W and H
+  Rational width, height;                 ///< exact parametric W and H
   core::FeatureSurfaceId featureSurface;  ///< invalid if not on a feature surface
   [[nodiscard]] bool isBoundary() const { return !blocks[1].isValid(); }
 };
