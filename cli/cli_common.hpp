@@ -32,6 +32,7 @@ using CommandBody = std::function<ExitCode()>;
 /// Registers subcommands; each returns the body to run if it was selected.
 void addInfoCommand(CLI::App& app, CommandBody& selected);
 void addGenerateCommand(CLI::App& app, CommandBody& selected);
+void addTMeshCommand(CLI::App& app, CommandBody& selected);
 
 /// Prints a JSON value (pretty) to stdout.
 void printJson(const Json& j);

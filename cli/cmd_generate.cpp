@@ -1,6 +1,92 @@
-// flexhex generate KIND -o FILE  (wired to the generate module once it lands)
+// flexhex generate KIND -o FILE: exact seamless maps of simple analytic shapes.
+#include <fmt/format.h>
+
+#include <iostream>
+
 #include "cli_common.hpp"
+#include "flexhex/generate/shapes.hpp"
+#include "flexhex/io/hexex_writer.hpp"
 
 namespace flexhex::cli {
-void addGenerateCommand(CLI::App&, CommandBody&) {}
+namespace {
+
+struct GenerateOptions {
+  std::string kind;
+  std::string output;
+  std::vector<int> size{1, 1, 1};
+  std::string scale = "1";
+  int valence = 3;
+  int side = 2;
+  int height = 2;
+  int subdivision = 1;
+  bool walls = false;
+  bool features = false;
+  std::vector<int> planesU, planesV, planesW;
+};
+
+ExitCode runGenerate(const GenerateOptions& o) {
+  mesh::SeamlessMap map;
+  if (o.kind == "box") {
+    generate::BoxOptions b;
+    b.nx = o.size[0];
+    b.ny = o.size[1];
+    b.nz = o.size[2];
+    const std::optional<core::Rational> scale = core::parseRational(o.scale);
+    if (!scale)
+      throw core::Error(core::ErrorCode::kInvalidArgument, "--scale is not a number: " + o.scale);
+    b.scale = *scale;
+    b.withWalls = o.walls || !o.planesU.empty() || !o.planesV.empty() || !o.planesW.empty();
+    b.wallPlanesU = o.planesU;
+    b.wallPlanesV = o.planesV;
+    b.wallPlanesW = o.planesW;
+    b.withFeatures = o.features;
+    map = generate::box(b);
+  } else {
+    generate::PrismOptions p;
+    p.valence = o.valence;
+    p.side = o.side;
+    p.height = o.height;
+    p.subdivision = o.subdivision;
+    p.withWalls = o.walls;
+    p.withFeatures = o.features;
+    map = generate::singularPrism(p);
+  }
+  io::writeHexex(map, o.output);
+  std::cout << fmt::format("wrote {}: {} vertices, {} tets, {} wall facets ({})\n", o.output,
+                           map.mesh.numVertices(), map.mesh.numTets(), map.walls.size(),
+                           map.source);
+  return ExitCode::kOk;
+}
+
+}  // namespace
+
+void addGenerateCommand(CLI::App& app, CommandBody& selected) {
+  auto options = std::make_shared<GenerateOptions>();
+  CLI::App* cmd =
+      app.add_subcommand("generate", "Write an exact seamless map of a simple shape (box, prism)");
+  cmd->add_option("kind", options->kind,
+                  "box: identity map of an axis-aligned box; prism: k sectors around "
+                  "one interior singular edge (valence k)")
+      ->required()
+      ->check(CLI::IsMember({"box", "prism"}));
+  cmd->add_option("-o,--output", options->output, "output .hexex file")->required();
+  cmd->add_option("--size", options->size, "box: cells along x y z")->expected(3);
+  cmd->add_option("--scale", options->scale,
+                  "box: parameter = scale · position (rational, e.g. 3/2)");
+  cmd->add_option("--wall-planes-u", options->planesU,
+                  "box: interior wall planes u = c (implies --walls)");
+  cmd->add_option("--wall-planes-v", options->planesV,
+                  "box: interior wall planes v = c (implies --walls)");
+  cmd->add_option("--wall-planes-w", options->planesW,
+                  "box: interior wall planes w = c (implies --walls)");
+  cmd->add_option("--valence", options->valence, "prism: valence of the central edge (3..6)");
+  cmd->add_option("--side", options->side, "prism: sector size");
+  cmd->add_option("--height", options->height, "prism: height");
+  cmd->add_option("--subdivision", options->subdivision, "prism: grid cells per unit length");
+  cmd->add_flag("--walls", options->walls,
+                "write motorcycle-complex walls (box faces / sector sides)");
+  cmd->add_flag("--features", options->features, "mark feature vertices, edges and faces");
+  cmd->callback([options, &selected] { selected = [options] { return runGenerate(*options); }; });
+}
+
 }  // namespace flexhex::cli

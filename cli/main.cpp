@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
   CommandBody selected;
   addInfoCommand(app, selected);
   addGenerateCommand(app, selected);
+  addTMeshCommand(app, selected);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

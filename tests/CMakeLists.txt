@@ -16,6 +16,19 @@ if(FLEXHEX_DATA_TESTS)
   gtest_discover_tests(flexhex_data_tests PROPERTIES LABELS data DISCOVERY_TIMEOUT 60)
 endif()
 
+# `flexhex info --json` against the independent Python checker, one test per shared file.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND AND FLEXHEX_BUILD_CLI AND EXISTS ${FLEXHEX_DATA_DIR}/samples)
+  file(GLOB FLEXHEX_REFERENCE_INPUTS ${FLEXHEX_DATA_DIR}/samples/*/*.hexex ${FLEXHEX_DATA_DIR}/plain/*.hexex)
+  foreach(input ${FLEXHEX_REFERENCE_INPUTS})
+    file(RELATIVE_PATH rel ${FLEXHEX_DATA_DIR} ${input})
+    add_test(NAME reference.info.${rel}
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/compare_info.py
+              $<TARGET_FILE:flexhex_cli> ${input})
+    set_tests_properties(reference.info.${rel} PROPERTIES LABELS "data;reference" TIMEOUT 300)
+  endforeach()
+endif()
+
 # Compile-fail test: indexing an id-indexed array with the wrong id kind must not compile.
 try_compile(FLEXHEX_WRONG_ID_COMPILES
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/wrong_id_kind.cpp

@@ -14,6 +14,7 @@ namespace flexhex::io {
 
 /// VTK linear cell types used here.
 enum class VtkCellType : std::uint8_t {
+  kVertex = 1,
   kLine = 3,
   kTriangle = 5,
   kQuad = 9,
