@@ -13,5 +13,11 @@ if(NOT TARGET flexhex::clp)
   target_link_libraries(flexhex::clp INTERFACE PkgConfig::FLEXHEX_CLP)
 endif()
 
+if(NOT TARGET flexhex::cbc)
+  pkg_check_modules(FLEXHEX_CBC REQUIRED IMPORTED_TARGET cbc osi-clp)
+  add_library(flexhex::cbc INTERFACE IMPORTED)
+  target_link_libraries(flexhex::cbc INTERFACE PkgConfig::FLEXHEX_CBC)
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
