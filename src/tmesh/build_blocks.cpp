@@ -28,6 +28,27 @@ void buildBlocks(BuildContext& ctx) {
   for (FaceId f : mesh.faces())
     if (mesh.isBoundary(f)) ctx.isWall[f] = 1;
 
+  // A wall sheet must end on other walls or on the boundary; a free border would leave both
+  // sides of the sheet in one block, which is reported more clearly here than as a bad box.
+  for (EdgeId e : mesh.edges()) {
+    if (mesh.isBoundary(e)) continue;
+    int walls = 0;
+    for (FaceId f : mesh.edgeFaces(e)) walls += ctx.isWall[f];
+    if (walls == 1) {
+      ctx.fail(core::ErrorCode::kInvalidInput,
+               "the wall sheet ends inside the volume at " + ctx.edgeName(e) +
+                   " (walls must end on other walls or on the boundary)");
+    }
+  }
+  // Every feature face must lie on a wall (features are carried by T-mesh elements).
+  for (FaceId f : ctx.map.features.faces) {
+    if (!ctx.isWall[f]) {
+      ctx.fail(
+          core::ErrorCode::kInvalidInput,
+          "feature " + ctx.faceName(f) + " is not a wall facet (no T-mesh patch can carry it)");
+    }
+  }
+
   tm.blockOfTet.assign(mesh.numTets(), BlockId::invalid());
   tm.tetToBlock.assign(mesh.numTets(), Transition::identity());
   std::vector<TetId> stack;

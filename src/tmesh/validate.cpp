@@ -57,20 +57,37 @@ class Validator {
     for (TetId t : mesh().tets())
       if (!tm_.blockOfTet[t].isValid())
         problem("tet " + std::to_string(t.index()) + " is in no block");
-    for (NodeId n : tm_.nodes.ids())
-      if (tm_.nodeOfVertex[tm_.nodes[n].vertex] != n) problem("node/vertex maps disagree");
+    // Both directions of every embedding map.
+    core::IdVector<VertexId, NodeId> nodeAt(mesh().numVertices());
+    for (NodeId n : tm_.nodes.ids()) nodeAt[tm_.nodes[n].vertex] = n;
+    for (VertexId v : mesh().vertices())
+      if (tm_.nodeOfVertex[v] != nodeAt[v])
+        problem("node/vertex maps disagree at vertex " + std::to_string(v.index()));
+    core::IdVector<EdgeId, ArcId> arcAt(mesh().numEdges());
     for (ArcId a : tm_.arcs.ids())
-      for (EdgeId e : tm_.arcs[a].edges)
-        if (tm_.arcOfEdge[e] != a) problem("arc/edge maps disagree");
+      for (EdgeId e : tm_.arcs[a].edges) arcAt[e] = a;
+    for (EdgeId e : mesh().edges())
+      if (tm_.arcOfEdge[e] != arcAt[e])
+        problem("arc/edge maps disagree at edge " + std::to_string(e.index()));
+    core::IdVector<FaceId, PatchId> patchAt(mesh().numFaces());
     for (PatchId p : tm_.patches.ids())
-      for (FaceId f : tm_.patches[p].faces)
-        if (tm_.patchOfFace[f] != p) problem("patch/face maps disagree");
-    // Walls (including the boundary) are exactly the patch faces.
+      for (FaceId f : tm_.patches[p].faces) patchAt[f] = p;
+    for (FaceId f : mesh().faces())
+      if (tm_.patchOfFace[f] != patchAt[f])
+        problem("patch/face maps disagree at face " + std::to_string(f.index()));
+    // Patch faces are exactly the walls and the boundary.
+    core::IdVector<FaceId, std::uint8_t> wall(mesh().numFaces(), 0);
+    for (FaceId f : map_.walls) wall[f] = 1;
     for (FaceId f : mesh().faces()) {
-      if (mesh().isBoundary(f) && !isWall(f)) problem("boundary face outside every patch");
+      const bool expected = wall[f] || mesh().isBoundary(f);
+      if (expected != isWall(f)) {
+        problem(std::string(expected ? "wall or boundary face outside every patch"
+                                     : "non-wall face in a patch") +
+                " (face " + std::to_string(f.index()) + ")");
+      }
     }
-    for (FaceId f : map_.walls)
-      if (!isWall(f)) problem("wall facet outside every patch");
+    for (FaceId f : a_.features.faces)
+      if (!isWall(f)) problem("feature face " + std::to_string(f.index()) + " lies on no patch");
   }
 
   void checkBlocks() {
@@ -146,6 +163,26 @@ class Validator {
           at = next;
         }
       }
+      if (patch.isBoundary() && !patch.transition.isIdentity())
+        problem(name + ": boundary patch with a transition");
+      // Half 1's frame is half 0's mapped through the transition.
+      if (!patch.isBoundary()) {
+        const Block& b1 = tm_.blocks[patch.blocks[1]];
+        const BlockPatch& bp1 = b1.patches[patch.blockPatch[1]];
+        if (bp1.patch != p || bp1.half != 1)
+          problem(name + ": half-1 block incidence does not point back");
+        if (bp1.dirS != patch.transition.apply(bp.dirS) ||
+            bp1.dirT != patch.transition.apply(bp.dirT) ||
+            b1.nodes[bp1.corner].position != patch.transition.apply(origin))
+          problem(name + ": half-1 frame is not the transition of the half-0 frame");
+      }
+      // Arc::patches lists every patch whose sides contain the arc.
+      for (const auto& side : patch.sides)
+        for (const SideArc& sa : side) {
+          const auto& ps = tm_.arcs[sa.arc].patches;
+          if (!std::binary_search(ps.begin(), ps.end(), p))
+            problem(name + ": an arc of its sides does not list it");
+        }
       // One transition between the halves; the other side sees its inverse.
       for (FaceId f : patch.faces) {
         const auto& hf = mesh().faceHalfFaces(f);
@@ -256,13 +293,34 @@ class Validator {
       }
       for (int k = 0; k < kBoxEdges; ++k) {
         Rational total = 0;
-        for (std::uint32_t ai : block.boxEdges[k]) total += tm_.arcs[block.arcs[ai].arc].length;
-        const int axis = k / 4;
+        const int axis = k / 4, a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+        const Rational& c1 = k & 1 ? block.boxMax[a1] : block.boxMin[a1];
+        const Rational& c2 = k & 2 ? block.boxMax[a2] : block.boxMin[a2];
+        for (std::uint32_t ai : block.boxEdges[k]) {
+          const BlockArc& ba = block.arcs[ai];
+          const Vec3Q& p = block.nodes[ba.from].position;
+          if (core::axisIndex(ba.direction.axis()) != axis || p[a1] != c1 || p[a2] != c2)
+            problem(name + ": an arc listed on box edge " + std::to_string(k) + " is not on it");
+          total += tm_.arcs[ba.arc].length;
+        }
         if (total != block.boxMax[axis] - block.boxMin[axis])
           problem(name + ": box edge " + std::to_string(k) + " not covered");
       }
       std::size_t sidePatches = 0;
-      for (const auto& side : block.boxSides) sidePatches += side.size();
+      for (int side = 0; side < 6; ++side) {
+        const Direction d = Direction::fromIndex(side);
+        const int axis = core::axisIndex(d.axis());
+        for (std::uint32_t pi : block.boxSides[side]) {
+          ++sidePatches;
+          const BlockPatch& bp = block.patches[pi];
+          const Rational& plane = d.isPositive() ? block.boxMax[axis] : block.boxMin[axis];
+          if (bp.side != d || block.nodes[bp.corner].position[axis] != plane ||
+              bp.dirS.axis() == d.axis() || bp.dirT.axis() == d.axis() ||
+              bp.dirS.axis() == bp.dirT.axis())
+            problem(name + ": a patch listed on box side " + std::to_string(side) +
+                    " is not on it");
+        }
+      }
       if (sidePatches != block.patches.size()) problem(name + ": patches not all on box sides");
     }
   }

@@ -61,6 +61,6 @@ T tripleProduct(const Vec3<T>& a, const Vec3<T>& b, const Vec3<T>& c) {
 }
 
 using Vec3d = Vec3<double>;
-using Vec3i = Vec3<long long>;
+using Vec3i = Vec3<long>;
 
 }  // namespace flexhex::core

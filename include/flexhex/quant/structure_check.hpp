@@ -1,0 +1,38 @@
+#pragma once
+/// Lazy structure checks on a quantization (paper §4.1, §4.3; DESIGN §3.4): each finds
+/// violations in the integer-grid graph of the current q and turns each into an arc path
+/// whose currently-zero arcs must not all stay zero (Σ ≥ 1, direction agnostic, §4.1.4).
+
+#include <string>
+#include <vector>
+
+#include "flexhex/quant/constraint.hpp"
+#include "flexhex/quant/critical_entities.hpp"
+#include "flexhex/quant/integer_grid_graph.hpp"
+
+namespace flexhex::quant {
+
+struct StructureViolation {
+  ConstraintKind kind = ConstraintKind::kSeparation;
+  std::int32_t entityA = kNoEntity, entityB = kNoEntity;
+  /// Arc path homotopic to the violating link path.
+  std::vector<ArcId> arcPath;
+  /// The arcs of arcPath with q = 0 (the constraint's support); empty if none was found,
+  /// which the lazy loop reports as an internal failure.
+  std::vector<ArcId> zeroArcs;
+  std::string description;
+};
+
+/// Feature separation (§4.1.2): from every critical entity F, first the grid points reachable
+/// without leaving F and its adjacent entities are marked unproblematic; then a Dijkstra
+/// search from F reports every settled bundle — node, arc interior or patch interior — that
+/// lies on a critical element and is not unproblematic, and does not search past it (nearest
+/// violations per sector, §4.1.3).
+std::vector<StructureViolation> findSeparationViolations(const tmesh::TMesh& tm,
+                                                         const CriticalEntities& entities,
+                                                         const IntegerGridGraph& graph);
+
+/// The constraint Σ_{zero arcs of v} q ≥ 1.
+Constraint constraintFor(const StructureViolation& v);
+
+}  // namespace flexhex::quant

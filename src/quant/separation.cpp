@@ -1,0 +1,85 @@
+#include <algorithm>
+#include <string>
+
+#include "flexhex/quant/arc_path.hpp"
+#include "flexhex/quant/structure_check.hpp"
+
+namespace flexhex::quant {
+namespace {
+
+std::int32_t ownerOf(const CriticalEntities& ce, const IntegerGridGraph& g, ElementIndex e) {
+  switch (g.kind(e)) {
+    case ElementKind::kNode:
+      return ce.ownerOfNode[g.node(e)];
+    case ElementKind::kArc:
+      return ce.ownerOfArc[g.arc(e)];
+    case ElementKind::kPatch:
+      return ce.ownerOfPatch[g.patch(e)];
+  }
+  return kNoEntity;
+}
+
+void addEntityStarts(BundleSearch& search, const IntegerGridGraph& g, const CriticalEntity& ent) {
+  for (NodeId n : ent.nodes) search.addStart(g.nodeElement(n), g.interior(g.nodeElement(n)));
+  for (ArcId a : ent.arcs) search.addStart(g.arcElement(a), g.interior(g.arcElement(a)));
+  for (PatchId p : ent.patches) search.addStart(g.patchElement(p), g.interior(g.patchElement(p)));
+}
+
+}  // namespace
+
+Constraint constraintFor(const StructureViolation& v) {
+  return atLeastOne(v.zeroArcs, v.kind);
+}
+
+std::vector<StructureViolation> findSeparationViolations(const tmesh::TMesh& tm,
+                                                         const CriticalEntities& ce,
+                                                         const IntegerGridGraph& g) {
+  std::vector<StructureViolation> out;
+  for (std::size_t fi = 0; fi < ce.entities.size(); ++fi) {
+    const auto f = static_cast<std::int32_t>(fi);
+    const CriticalEntity& F = ce.entities[fi];
+
+    // Unproblematic region: reachable while staying on F and its neighbours.
+    BundleSearch safe(g);
+    addEntityStarts(safe, g, F);
+    safe.run(
+        [&](ElementIndex e) {
+          const std::int32_t o = ownerOf(ce, g, e);
+          return o != kNoEntity && ce.areAdjacent(f, o);
+        },
+        [](std::int32_t) { return true; });
+
+    BundleSearch search(g);
+    addEntityStarts(search, g, F);
+    std::vector<std::int32_t> violating;
+    search.run([](ElementIndex) { return true; },
+               [&](std::int32_t index) {
+                 const SearchState& s = search.state(index);
+                 const std::int32_t o = ownerOf(ce, g, s.element);
+                 if (o == kNoEntity) return true;
+                 if (ce.areAdjacent(f, o) && subtractAll(s.box, safe.reached(s.element)).empty())
+                   return true;
+                 violating.push_back(index);
+                 return false;  // nearest violation in this direction: do not search past it
+               });
+
+    for (std::int32_t index : violating) {
+      StructureViolation v;
+      v.kind = ConstraintKind::kSeparation;
+      v.entityA = f;
+      v.entityB = ownerOf(ce, g, search.state(index).element);
+      v.arcPath = arcPathOfSearchPath(tm, g, search, search.pathTo(index));
+      for (ArcId a : v.arcPath)
+        if (g.q()[a.index()] == 0) v.zeroArcs.push_back(a);
+      std::sort(v.zeroArcs.begin(), v.zeroArcs.end());
+      v.zeroArcs.erase(std::unique(v.zeroArcs.begin(), v.zeroArcs.end()), v.zeroArcs.end());
+      v.description = std::string(toString(F.kind)) + " " + std::to_string(f) + " meets " +
+                      std::string(toString(ce.entities[static_cast<std::size_t>(v.entityB)].kind)) +
+                      " " + std::to_string(v.entityB);
+      out.push_back(std::move(v));
+    }
+  }
+  return out;
+}
+
+}  // namespace flexhex::quant
