@@ -115,13 +115,13 @@ class Parser {
 
   RawHexex run() {
     const std::size_t nVertices = readCount("vertex count", kMaxVertices);
-    raw_.vertexCountLine = in_.line();
     reserveRecords(raw_.vertices, nVertices, 3);
     for (std::size_t i = 0; i < nVertices; ++i) readVertex(i, nVertices);
 
     const std::size_t nTets = readCount("tet count", kMaxTets);
     raw_.tetCountLine = in_.line();
     reserveRecords(raw_.tets, nTets, 16);
+    reserveRecords(raw_.params, nTets, 16);
     for (std::size_t i = 0; i < nTets; ++i) readTet(i, nTets);
 
     // Sections after the tets are optional, but a started section must be complete.
@@ -145,7 +145,7 @@ class Parser {
         counts[2] > left - counts[0] - counts[1]) {
       in_.fail("feature counts " + std::to_string(counts[0]) + " " + std::to_string(counts[1]) +
                " " + std::to_string(counts[2]) + " exceed the " + std::to_string(left) +
-               " non-blank lines left in the file");
+               " non-blank lines left in the file (truncated?)");
     }
     readFeatures(raw_.featureVertices, counts[0], "feature vertex");
     readFeatures(raw_.featureEdges, counts[1], "feature edge");
@@ -171,13 +171,15 @@ class Parser {
                std::to_string(tokens_.size()) + " values");
     }
     const std::size_t n = parseCount(tokens_[0], what);
-    if (n > in_.remainingLines()) {
-      in_.fail(std::string(what) + " " + std::to_string(n) + " exceeds the " +
-               std::to_string(in_.remainingLines()) + " non-blank lines left in the file");
-    }
     if (n > maxCount) {
       in_.fail(std::string(what) + " " + std::to_string(n) + " exceeds the supported maximum " +
                std::to_string(maxCount));
+    }
+    // Checked here, at the count, so that a truncated file is caught before any allocation.
+    if (n > in_.remainingLines()) {
+      in_.fail(std::string(what) + " " + std::to_string(n) + " exceeds the " +
+               std::to_string(in_.remainingLines()) +
+               " non-blank lines left in the file (truncated?)");
     }
     return n;
   }
@@ -185,8 +187,8 @@ class Parser {
   /// Reserves for n records of `tokens` tokens each, but never more than the rest of the text
   /// can hold (a record needs at least 2·tokens bytes, separators and newline included): a count
   /// that lines of junk make plausible must not cost more memory than the junk itself.
-  template <class T>
-  void reserveRecords(std::vector<T>& v, std::size_t n, std::size_t tokens) {
+  template <class Container>
+  void reserveRecords(Container& v, std::size_t n, std::size_t tokens) {
     v.reserve(std::min(n, (in_.remainingBytes() + 1) / (2 * tokens)));
   }
 
@@ -254,9 +256,12 @@ class Parser {
   void readTet(std::size_t i, std::size_t n) {
     nextRecord("tet", i, n);
     expectTokens(16, "tet", i, n);
-    RawTet t;
+    RawTet t{};
     t.line = in_.line();
     for (int k = 0; k < 4; ++k) t.vertices[k] = parseIndex(tokens_[k], "tet vertex index");
+    // Filled in place: moving a gmpxx rational re-initialises (allocates) the source.
+    raw_.params.emplace_back();
+    RawTetParams& params = raw_.params.back();
     for (int c = 0; c < 4; ++c) {
       for (int k = 0; k < 3; ++k) {
         const std::string_view token = tokens_[4 + 3 * c + k];
@@ -272,10 +277,10 @@ class Parser {
                    " parameter is out of the double range: " + quoted(token));
         }
         if (!core::isIntegerOrFractionSyntax(token)) raw_.exactSyntax = false;
-        t.params[c][k] = std::move(*q);
+        params[c][k] = std::move(*q);
       }
     }
-    raw_.tets.push_back(std::move(t));
+    raw_.tets.push_back(t);
   }
 
   void readWall(std::size_t i, std::size_t n) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "flexhex/core/error.hpp"
+#include "flexhex/core/id_vector.hpp"
 #include "flexhex/core/rational.hpp"
 
 namespace flexhex::io::detail {
@@ -20,9 +21,11 @@ struct RawVertex {
 
 struct RawTet {
   std::array<std::uint64_t, 4> vertices;
-  std::array<core::Vec3Q, 4> params;
   std::size_t line;
 };
+
+/// Exact corner parameters of one tet (the same type as mesh::TetParams).
+using RawTetParams = std::array<core::Vec3Q, 4>;
 
 struct RawWall {
   std::array<std::uint64_t, 3> vertices;
@@ -37,11 +40,14 @@ struct RawFeature {
 
 struct RawHexex {
   std::string source;
-  /// Lines of the vertex and tet counts (for problems about the whole section).
-  std::size_t vertexCountLine = 0;
+  /// Line of the tet count (where problems of the mesh as a whole are reported).
   std::size_t tetCountLine = 0;
   std::vector<RawVertex> vertices;
   std::vector<RawTet> tets;
+  /// Parameters of tets[i] at index i, kept apart from the records and in the map's own
+  /// container, so the map takes them over without a copy (a rational costs ~64 bytes; two
+  /// copies would double the reader's peak memory).
+  core::IdVector<core::TetId, RawTetParams> params;
   bool hasWallSection = false;
   bool hasFeatureSection = false;
   bool exactSyntax = true;

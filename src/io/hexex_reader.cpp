@@ -2,11 +2,13 @@
 #include "flexhex/io/hexex_reader.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <fstream>
-#include <map>
+#include <limits>
 #include <sstream>
 #include <string>
-#include <unordered_map>
+#include <utility>
+#include <vector>
 
 #include "flexhex/core/error.hpp"
 #include "hexex_raw.hpp"
@@ -30,11 +32,44 @@ std::string idList(std::initializer_list<std::uint64_t> ids) {
   return s + ")";
 }
 
-/// Index checks and duplicate detection on the raw records; nothing is built yet.
+/// A rational for a message: exact if short, else approximate (the volume of a tet with
+/// 4096-digit parameters has tens of thousands of digits).
+std::string shortNumber(const core::Rational& q) {
+  std::string exact = core::toString(q);
+  if (exact.size() <= 40) return exact;
+  std::ostringstream approx;
+  approx << "approximately " << core::toDouble(q);
+  return approx.str();
+}
+
+/// "tet 3 (line 9)": how tets are named in messages.
+std::string tetAt(const RawHexex& raw, std::size_t t) {
+  return "tet " + std::to_string(t) + " (line " + std::to_string(raw.tets[t].line) + ")";
+}
+
+/// One side of a face, keyed by its sorted vertices. `flipped` is the parity of the permutation
+/// that sorts the outward corner order: the two sides of an interior face of a consistently
+/// oriented mesh have opposite parity.
+struct RawHalfFace {
+  std::array<std::uint32_t, 3> key;
+  std::uint32_t tet;
+  std::uint8_t local;
+  std::uint8_t flipped;
+};
+
+struct RawEdgeEntry {
+  std::array<std::uint32_t, 2> key;
+  std::uint32_t tet;
+};
+
+constexpr std::uint32_t kNoTet = std::numeric_limits<std::uint32_t>::max();
+
+/// Index checks, duplicate and non-manifold detection on the raw records, each problem with
+/// its line; nothing is built yet. After this, TetMesh construction cannot fail.
 void validateIndices(const RawHexex& raw, const HexexReadOptions& options) {
   ProblemList problems(raw.source, ErrorCode::kInvalidInput, options.maxReportedProblems);
   const std::uint64_t n = raw.vertices.size();
-  if (raw.tets.empty()) problems.add(0, "the mesh has no tets");
+  if (raw.tets.empty()) problems.add(raw.tetCountLine, "the mesh has no tets");
   for (std::size_t i = 0; i < raw.tets.size(); ++i) {
     const auto& t = raw.tets[i];
     bool inRange = true;
@@ -54,51 +89,61 @@ void validateIndices(const RawHexex& raw, const HexexReadOptions& options) {
                                    std::to_string(t.vertices[a]));
   }
   problems.throwIfAny();
+  // From here on every vertex index is < n <= 2^31 (the parser's limit) and fits 32 bits.
+  auto vertex = [&](std::size_t t, std::size_t c) {
+    return static_cast<std::uint32_t>(raw.tets[t].vertices[c]);
+  };
+  const auto nTets = static_cast<std::uint32_t>(raw.tets.size());
 
   // Duplicate tets (same vertex set), reported with both lines.
-  std::vector<std::pair<std::array<std::uint64_t, 4>, std::size_t>> keys;
-  keys.reserve(raw.tets.size());
-  for (std::size_t i = 0; i < raw.tets.size(); ++i) {
-    auto k = raw.tets[i].vertices;
-    std::sort(k.begin(), k.end());
-    keys.emplace_back(k, i);
-  }
-  std::sort(keys.begin(), keys.end());
-  for (std::size_t i = 1; i < keys.size(); ++i) {
-    if (keys[i].first == keys[i - 1].first) {
-      problems.add(raw.tets[keys[i].second].line,
-                   "tet " + std::to_string(keys[i].second) + " duplicates tet " +
-                       std::to_string(keys[i - 1].second) + " (line " +
-                       std::to_string(raw.tets[keys[i - 1].second].line) + ")");
+  {
+    std::vector<std::pair<std::array<std::uint32_t, 4>, std::uint32_t>> keys;
+    keys.reserve(raw.tets.size());
+    for (std::uint32_t i = 0; i < nTets; ++i) {
+      std::array<std::uint32_t, 4> k{vertex(i, 0), vertex(i, 1), vertex(i, 2), vertex(i, 3)};
+      std::sort(k.begin(), k.end());
+      keys.emplace_back(k, i);
     }
+    std::sort(keys.begin(), keys.end());
+    for (std::size_t i = 1; i < keys.size(); ++i) {
+      if (keys[i].first == keys[i - 1].first) {
+        problems.add(raw.tets[keys[i].second].line, "tet " + std::to_string(keys[i].second) +
+                                                        " duplicates " +
+                                                        tetAt(raw, keys[i - 1].second));
+      }
+    }
+    problems.throwIfAny();
   }
-  problems.throwIfAny();
 
   // Non-manifold faces: a triangle in more than two tets.
-  std::vector<std::pair<std::array<std::uint64_t, 3>, std::size_t>> faces;
-  faces.reserve(4 * raw.tets.size());
-  for (std::size_t i = 0; i < raw.tets.size(); ++i) {
-    const auto& v = raw.tets[i].vertices;
-    for (int f = 0; f < 4; ++f) {
-      std::array<std::uint64_t, 3> k{};
-      int m = 0;
-      for (int c = 0; c < 4; ++c)
-        if (c != f) k[m++] = v[c];
+  std::vector<RawHalfFace> halfFaces;
+  halfFaces.reserve(4 * raw.tets.size());
+  for (std::uint32_t i = 0; i < nTets; ++i) {
+    for (std::size_t f = 0; f < 4; ++f) {
+      std::array<std::uint32_t, 3> k{};
+      for (std::size_t c = 0; c < 3; ++c)
+        k[c] = vertex(i, static_cast<std::size_t>(mesh::kFaceCorners[f][c]));
+      const int inversions = int{k[0] > k[1]} + int{k[0] > k[2]} + int{k[1] > k[2]};
       std::sort(k.begin(), k.end());
-      faces.emplace_back(k, i);
+      halfFaces.push_back(
+          {k, i, static_cast<std::uint8_t>(f), static_cast<std::uint8_t>(inversions % 2)});
     }
   }
-  std::sort(faces.begin(), faces.end());
-  for (std::size_t i = 0; i < faces.size();) {
+  std::sort(halfFaces.begin(), halfFaces.end(), [](const RawHalfFace& a, const RawHalfFace& b) {
+    return a.key != b.key ? a.key < b.key : a.tet < b.tet;
+  });
+  for (std::size_t i = 0; i < halfFaces.size();) {
     std::size_t j = i;
-    while (j < faces.size() && faces[j].first == faces[i].first) ++j;
+    while (j < halfFaces.size() && halfFaces[j].key == halfFaces[i].key) ++j;
     if (j - i > 2) {
+      // List a few tets only: a face in 10^5 tets must not make a message of megabytes.
+      constexpr std::size_t kListed = 4;
       std::string tets;
-      for (std::size_t k = i; k < j; ++k)
-        tets += (k > i ? ", " : "") + std::to_string(faces[k].second) + " (line " +
-                std::to_string(raw.tets[faces[k].second].line) + ")";
-      const auto& f = faces[i].first;
-      problems.add(raw.tets[faces[j - 1].second].line,
+      for (std::size_t k = i; k < j && k < i + kListed; ++k)
+        tets += (k > i ? ", " : "") + tetAt(raw, halfFaces[k].tet);
+      if (j - i > kListed) tets += ", ...";
+      const auto& f = halfFaces[i].key;
+      problems.add(raw.tets[halfFaces[j - 1].tet].line,
                    "non-manifold face " + idList({f[0], f[1], f[2]}) + " is shared by " +
                        std::to_string(j - i) + " tets: " + tets);
     }
@@ -108,15 +153,95 @@ void validateIndices(const RawHexex& raw, const HexexReadOptions& options) {
 
   // Exact parametric orientation.
   for (std::size_t i = 0; i < raw.tets.size(); ++i) {
-    const auto& p = raw.tets[i].params;
+    const auto& p = raw.params[core::TetId::fromIndex(i)];
     const core::Rational det = core::tripleProduct(p[1] - p[0], p[2] - p[0], p[3] - p[0]);
     if (sgn(det) <= 0) {
       problems.add(raw.tets[i].line, "tet " + std::to_string(i) + " has " +
                                          (sgn(det) == 0 ? "zero" : "negative") +
-                                         " parametric volume (" + core::toString(det / 6) + ")");
+                                         " parametric volume (" + shortNumber(det / 6) + ")");
     }
   }
   problems.throwIfAny();
+
+  // Combinatorial orientation: neighbours must induce opposite orientations on their shared
+  // face. Otherwise they lie on the same side of it (overlap), and walking around edges fails.
+  std::vector<std::uint32_t> neighbour(4 * raw.tets.size(), kNoTet);
+  for (std::size_t i = 0; i < halfFaces.size();) {
+    std::size_t j = i;
+    while (j < halfFaces.size() && halfFaces[j].key == halfFaces[i].key) ++j;
+    if (j - i == 2) {
+      const RawHalfFace& a = halfFaces[i];
+      const RawHalfFace& b = halfFaces[i + 1];
+      if (a.flipped == b.flipped) {
+        problems.add(raw.tets[b.tet].line, "tet " + std::to_string(b.tet) + " and " +
+                                               tetAt(raw, a.tet) +
+                                               " lie on the same side of their shared face " +
+                                               idList({a.key[0], a.key[1], a.key[2]}) +
+                                               " (inconsistent orientation or overlapping tets)");
+      }
+      neighbour[4 * std::size_t{a.tet} + a.local] = b.tet;
+      neighbour[4 * std::size_t{b.tet} + b.local] = a.tet;
+    }
+    i = j;
+  }
+  problems.throwIfAny();
+  std::vector<RawHalfFace>().swap(halfFaces);
+
+  // Non-manifold edges: the tets around an edge must form one fan (connected through faces
+  // containing the edge). Faces are in at most two tets, so each fan is a path or a cycle.
+  {
+    std::vector<RawEdgeEntry> edges;
+    edges.reserve(6 * raw.tets.size());
+    for (std::uint32_t i = 0; i < nTets; ++i) {
+      for (const auto& ec : mesh::kEdgeCorners) {
+        std::uint32_t a = vertex(i, static_cast<std::size_t>(ec[0]));
+        std::uint32_t b = vertex(i, static_cast<std::size_t>(ec[1]));
+        if (a > b) std::swap(a, b);
+        edges.push_back({{a, b}, i});
+      }
+    }
+    std::sort(edges.begin(), edges.end(), [](const RawEdgeEntry& a, const RawEdgeEntry& b) {
+      return a.key != b.key ? a.key < b.key : a.tet < b.tet;
+    });
+    // Per-tet stamps (edge group start + 1) instead of per-edge sets: O(1) to reset.
+    std::vector<std::size_t> inFan(raw.tets.size(), 0);
+    std::vector<std::size_t> reached(raw.tets.size(), 0);
+    std::vector<std::uint32_t> stack;
+    for (std::size_t i = 0; i < edges.size();) {
+      std::size_t j = i;
+      while (j < edges.size() && edges[j].key == edges[i].key) ++j;
+      const std::size_t stamp = i + 1;
+      for (std::size_t k = i; k < j; ++k) inFan[edges[k].tet] = stamp;
+      stack.assign(1, edges[i].tet);
+      reached[edges[i].tet] = stamp;
+      std::size_t count = 1;
+      while (!stack.empty()) {
+        const std::uint32_t t = stack.back();
+        stack.pop_back();
+        for (std::size_t f = 0; f < 4; ++f) {
+          // Faces containing the edge are those opposite a corner off the edge.
+          const std::uint32_t c = vertex(t, f);
+          if (c == edges[i].key[0] || c == edges[i].key[1]) continue;
+          const std::uint32_t u = neighbour[4 * std::size_t{t} + f];
+          if (u == kNoTet || inFan[u] != stamp || reached[u] == stamp) continue;
+          reached[u] = stamp;
+          ++count;
+          stack.push_back(u);
+        }
+      }
+      if (count != j - i) {
+        std::size_t apart = i;
+        while (reached[edges[apart].tet] == stamp) ++apart;
+        problems.add(raw.tets[edges[apart].tet].line,
+                     "non-manifold edge " + idList({edges[i].key[0], edges[i].key[1]}) + ": its " +
+                         std::to_string(j - i) + " tets form more than one fan (" +
+                         tetAt(raw, edges[apart].tet) + " is not connected to " +
+                         tetAt(raw, edges[i].tet) + " around it)");
+      }
+      i = j;
+    }
+    problems.throwIfAny();
+  }
 
   // Walls and features refer to vertices.
   auto checkRange = [&](std::size_t line, std::uint64_t v, const char* what) {
@@ -135,23 +260,28 @@ void validateIndices(const RawHexex& raw, const HexexReadOptions& options) {
   problems.throwIfAny();
 }
 
-/// Every vertex star must be a single fan of tets (a ball or half-ball), so that edges and
-/// faces around it can be walked.
+/// Every vertex star must be a ball or half-ball, so that edges and faces around it can be
+/// walked: its tets form a single fan (connected through faces containing v), and its link
+/// (the triangles opposite v) is a sphere (χ = 2) or, on the boundary, a disk (χ = 1). The link
+/// is a surface because every edge fan was checked, so connectivity plus χ decide.
 void validateVertexManifold(const mesh::TetMesh& mesh, const RawHexex& raw, ProblemList& problems,
                             HexexReadReport& report) {
+  // Per-tet stamps (vertex index + 1): a per-vertex set would be rebuilt for every vertex.
+  std::vector<std::uint32_t> inStar(mesh.numTets(), 0);
+  std::vector<std::uint32_t> reached(mesh.numTets(), 0);
   std::vector<core::TetId> stack;
-  std::unordered_map<std::uint32_t, bool> seen;
   for (core::VertexId v : mesh.vertices()) {
     const auto star = mesh.vertexTets(v);
     if (star.empty()) {
       ++report.unreferencedVertices;
       continue;
     }
-    seen.clear();
-    for (core::TetId t : star) seen[t.index()] = false;
+    const std::uint32_t stamp = v.index() + 1;
+    for (core::TetId t : star) inStar[t.index()] = stamp;
     stack.assign(1, star.front());
-    seen[star.front().index()] = true;
-    std::size_t reached = 1;
+    reached[star.front().index()] = stamp;
+    std::size_t count = 1;
+    std::size_t boundaryFaces = 0;
     while (!stack.empty()) {
       const core::TetId t = stack.back();
       stack.pop_back();
@@ -159,23 +289,84 @@ void validateVertexManifold(const mesh::TetMesh& mesh, const RawHexex& raw, Prob
       for (int f = 0; f < 4; ++f) {
         if (f == c) continue;  // faces containing v are those not opposite v
         const core::HalfFaceId o = mesh.opposite(mesh::TetMesh::halfFace(t, f));
-        if (!o.isValid()) continue;
-        const core::TetId u = mesh::TetMesh::tetOf(o);
-        auto it = seen.find(u.index());
-        if (it != seen.end() && !it->second) {
-          it->second = true;
-          ++reached;
-          stack.push_back(u);
+        if (!o.isValid()) {
+          ++boundaryFaces;
+          continue;
         }
+        const core::TetId u = mesh::TetMesh::tetOf(o);
+        if (inStar[u.index()] != stamp || reached[u.index()] == stamp) continue;
+        reached[u.index()] = stamp;
+        ++count;
+        stack.push_back(u);
       }
     }
-    if (reached != star.size()) {
-      problems.add(raw.vertices[v.index()].line,
-                   "vertex " + std::to_string(v.index()) +
-                       " is non-manifold: its tets form more than one fan");
+    const std::size_t line = raw.vertices[v.index()].line;
+    if (count != star.size()) {
+      problems.add(line, "vertex " + std::to_string(v.index()) +
+                             " is non-manifold: its tets form more than one fan");
+      continue;
+    }
+    // Link: vertices = edges at v, edges = faces at v, triangles = tets at v. Each tet has 3
+    // faces at v; interior ones are shared by two tets, boundary ones are not.
+    const auto tets = static_cast<std::int64_t>(star.size());
+    const auto faces = (3 * tets + static_cast<std::int64_t>(boundaryFaces)) / 2;
+    const auto euler = static_cast<std::int64_t>(mesh.vertexEdges(v).size()) - faces + tets;
+    const std::int64_t expected = boundaryFaces > 0 ? 1 : 2;
+    if (euler != expected) {
+      problems.add(line, "vertex " + std::to_string(v.index()) +
+                             " is non-manifold: the surface around it is not a " +
+                             (boundaryFaces > 0 ? "disk" : "sphere") + " (Euler characteristic " +
+                             std::to_string(euler) + ")");
     }
   }
 }
+
+/// Looks faces and edges up by their sorted vertices in O(log n) (TetMesh::findFace walks a
+/// vertex star, which is quadratic for many walls at a high-degree vertex).
+class ElementIndex {
+ public:
+  explicit ElementIndex(const mesh::TetMesh& mesh) {
+    faces_.reserve(mesh.numFaces());
+    for (core::FaceId f : mesh.faces()) {
+      const auto& v = mesh.faceVertices(f);
+      faces_.push_back({{v[0].index(), v[1].index(), v[2].index()}, f});
+    }
+    std::sort(faces_.begin(), faces_.end());
+    edges_.reserve(mesh.numEdges());
+    for (core::EdgeId e : mesh.edges()) {
+      const auto& v = mesh.edgeVertices(e);
+      edges_.push_back({{v[0].index(), v[1].index()}, e});
+    }
+    std::sort(edges_.begin(), edges_.end());
+  }
+
+  /// Vertex indices must be < numVertices (they were range-checked).
+  [[nodiscard]] core::FaceId face(const std::array<std::uint64_t, 3>& v) const {
+    std::array<std::uint32_t, 3> key{static_cast<std::uint32_t>(v[0]),
+                                     static_cast<std::uint32_t>(v[1]),
+                                     static_cast<std::uint32_t>(v[2])};
+    std::sort(key.begin(), key.end());
+    return find(faces_, key, core::FaceId::invalid());
+  }
+  [[nodiscard]] core::EdgeId edge(const std::array<std::uint64_t, 2>& v) const {
+    std::array<std::uint32_t, 2> key{static_cast<std::uint32_t>(v[0]),
+                                     static_cast<std::uint32_t>(v[1])};
+    std::sort(key.begin(), key.end());
+    return find(edges_, key, core::EdgeId::invalid());
+  }
+
+ private:
+  template <class Key, class IdT>
+  static IdT find(const std::vector<std::pair<Key, IdT>>& list, const Key& key, IdT none) {
+    const auto it =
+        std::lower_bound(list.begin(), list.end(), key,
+                         [](const auto& entry, const Key& k) { return entry.first < k; });
+    return it != list.end() && it->first == key ? it->second : none;
+  }
+
+  std::vector<std::pair<std::array<std::uint32_t, 3>, core::FaceId>> faces_;
+  std::vector<std::pair<std::array<std::uint32_t, 2>, core::EdgeId>> edges_;
+};
 
 }  // namespace
 
@@ -206,8 +397,8 @@ mesh::SeamlessMap parseHexex(std::string_view text, std::string_view sourceName,
   try {
     map.mesh = mesh::TetMesh(std::move(positions), std::move(tetVertices));
   } catch (const Error& e) {
-    // Faces were checked above; what remains are non-manifold edges.
-    throw Error(ErrorCode::kInvalidInput, e.message(), {std::string(sourceName), 0});
+    // validateIndices checks everything TetMesh rejects, with lines; this is a safety net.
+    throw Error(ErrorCode::kInvalidInput, e.message(), {std::string(sourceName), raw.tetCountLine});
   }
   {
     ProblemList problems(map.source, ErrorCode::kInvalidInput, options.maxReportedProblems);
@@ -215,8 +406,7 @@ mesh::SeamlessMap parseHexex(std::string_view text, std::string_view sourceName,
     problems.throwIfAny();
   }
 
-  map.params.reserve(raw.tets.size());
-  for (auto& t : raw.tets) map.params.push_back(std::move(t.params));
+  map.params = std::move(raw.params);
   mesh::refreshDoubleParams(map);
 
   for (core::TetId t : map.mesh.tets())
@@ -233,9 +423,9 @@ mesh::SeamlessMap parseHexex(std::string_view text, std::string_view sourceName,
   // Walls and features must name mesh elements.
   ProblemList problems(map.source, ErrorCode::kInvalidInput, options.maxReportedProblems);
   auto vid = [](std::uint64_t i) { return core::VertexId::fromIndex(i); };
+  const ElementIndex index(map.mesh);
   for (const auto& w : raw.walls) {
-    const core::FaceId f =
-        map.mesh.findFace(vid(w.vertices[0]), vid(w.vertices[1]), vid(w.vertices[2]));
+    const core::FaceId f = index.face(w.vertices);
     if (!f.isValid()) {
       problems.add(w.line, "wall facet " + idList({w.vertices[0], w.vertices[1], w.vertices[2]}) +
                                " is not a face of the mesh");
@@ -252,7 +442,7 @@ mesh::SeamlessMap parseHexex(std::string_view text, std::string_view sourceName,
     }
   }
   for (const auto& fe : raw.featureEdges) {
-    const core::EdgeId e = map.mesh.findEdge(vid(fe.vertices[0]), vid(fe.vertices[1]));
+    const core::EdgeId e = index.edge(fe.vertices);
     if (!e.isValid()) {
       problems.add(fe.line, "feature edge " + idList({fe.vertices[0], fe.vertices[1]}) +
                                 " is not an edge of the mesh");
@@ -261,8 +451,7 @@ mesh::SeamlessMap parseHexex(std::string_view text, std::string_view sourceName,
     }
   }
   for (const auto& ff : raw.featureFaces) {
-    const core::FaceId f =
-        map.mesh.findFace(vid(ff.vertices[0]), vid(ff.vertices[1]), vid(ff.vertices[2]));
+    const core::FaceId f = index.face(ff.vertices);
     if (!f.isValid()) {
       problems.add(ff.line, "feature face " +
                                 idList({ff.vertices[0], ff.vertices[1], ff.vertices[2]}) +

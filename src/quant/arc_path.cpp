@@ -149,27 +149,44 @@ std::vector<ArcId> shortestArcPathInBlock(const tmesh::TMesh& tm, BlockId b, std
   return path;
 }
 
-std::vector<ArcId> arcPathOfSearchPath(const tmesh::TMesh& tm, const IntegerGridGraph& graph,
-                                       const BundleSearch& search,
-                                       const std::vector<std::int32_t>& states) {
-  std::vector<ArcId> arcs;
-  if (states.size() < 2) return arcs;
-  // Anchor node of each state: nearest to the part of its box that the next link carries on.
-  std::vector<NodeId> anchor(states.size());
-  for (std::size_t m = 0; m < states.size(); ++m) {
-    const SearchState& s = search.state(states[m]);
-    const LocalBox& box = m + 1 < states.size() ? search.state(states[m + 1]).fromBox : s.box;
-    anchor[m] = nearestNode(tm, graph, s.element, box);
-  }
+std::vector<LinkStep> linkStepsOf(const BundleSearch& search,
+                                  const std::vector<std::int32_t>& states) {
+  std::vector<LinkStep> steps;
   for (std::size_t m = 1; m < states.size(); ++m) {
+    const SearchState& prev = search.state(states[m - 1]);
     const SearchState& s = search.state(states[m]);
-    const BlockId b = graph.incidence(s.toIncidence).block;
-    const std::uint32_t from = nodeOnIncidence(tm, graph, s.fromIncidence, anchor[m - 1]);
-    const std::uint32_t to = nodeOnIncidence(tm, graph, s.toIncidence, anchor[m]);
+    // The anchor of a state is taken from the part of its box the next link carries on.
+    const LocalBox& prevBox = s.fromBox;
+    const LocalBox& box = m + 1 < states.size() ? search.state(states[m + 1]).fromBox : s.box;
+    steps.push_back({s.fromIncidence, s.toIncidence, prev.element, s.element, prevBox, box});
+  }
+  return steps;
+}
+
+std::vector<ArcId> arcPathOfLinkSteps(const tmesh::TMesh& tm, const IntegerGridGraph& graph,
+                                      const std::vector<LinkStep>& steps) {
+  std::vector<ArcId> arcs;
+  if (steps.empty()) return arcs;
+  // anchors[m] is the node shared by the end of step m−1 and the start of step m.
+  std::vector<NodeId> anchors(steps.size() + 1);
+  anchors[0] = nearestNode(tm, graph, steps[0].fromElement, steps[0].fromBox);
+  for (std::size_t m = 0; m < steps.size(); ++m)
+    anchors[m + 1] = nearestNode(tm, graph, steps[m].toElement, steps[m].toBox);
+  for (std::size_t m = 0; m < steps.size(); ++m) {
+    const LinkStep& step = steps[m];
+    const BlockId b = graph.incidence(step.toIncidence).block;
+    const std::uint32_t from = nodeOnIncidence(tm, graph, step.fromIncidence, anchors[m]);
+    const std::uint32_t to = nodeOnIncidence(tm, graph, step.toIncidence, anchors[m + 1]);
     const std::vector<ArcId> piece = shortestArcPathInBlock(tm, b, from, to);
     arcs.insert(arcs.end(), piece.begin(), piece.end());
   }
   return arcs;
+}
+
+std::vector<ArcId> arcPathOfSearchPath(const tmesh::TMesh& tm, const IntegerGridGraph& graph,
+                                       const BundleSearch& search,
+                                       const std::vector<std::int32_t>& states) {
+  return arcPathOfLinkSteps(tm, graph, linkStepsOf(search, states));
 }
 
 }  // namespace flexhex::quant

@@ -12,6 +12,7 @@ TMesh buildFromWalls(const mesh::SeamlessMap& map, const analysis::MapAnalysis& 
   detail::buildPatches(ctx);
   detail::buildArcsAndNodes(ctx);
   detail::buildIncidences(ctx);
+  tm.side0HalfFace = std::move(ctx.side0HalfFace);
   return tm;
 }
 

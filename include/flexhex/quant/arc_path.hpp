@@ -23,6 +23,24 @@ std::uint32_t nodeOnIncidence(const tmesh::TMesh& tm, const IntegerGridGraph& gr
 std::vector<ArcId> shortestArcPathInBlock(const tmesh::TMesh& tm, BlockId b, std::uint32_t fromNode,
                                           std::uint32_t toNode);
 
+/// One link of a link path: from a box of one element incidence to a box of another
+/// incidence of the same block.
+struct LinkStep {
+  std::uint32_t fromIncidence = 0, toIncidence = 0;
+  ElementIndex fromElement = 0, toElement = 0;
+  LocalBox fromBox, toBox;
+};
+
+/// Arcs of a chain of link steps (step m's toElement is step m+1's fromElement, possibly seen
+/// from another block): per step, the shortest arc path in its block between the anchor nodes
+/// (nearest nodes) of the linked boxes.
+std::vector<ArcId> arcPathOfLinkSteps(const tmesh::TMesh& tm, const IntegerGridGraph& graph,
+                                      const std::vector<LinkStep>& steps);
+
+/// The link steps along a search path (from BundleSearch::pathTo).
+std::vector<LinkStep> linkStepsOf(const BundleSearch& search,
+                                  const std::vector<std::int32_t>& states);
+
 /// The arcs of the search path `states` (from BundleSearch::pathTo).
 std::vector<ArcId> arcPathOfSearchPath(const tmesh::TMesh& tm, const IntegerGridGraph& graph,
                                        const BundleSearch& search,

@@ -146,6 +146,8 @@ struct TMesh {
   core::IdVector<TetId, BlockId> blockOfTet;
   /// chart(t) → chart(blockOfTet[t]).
   core::IdVector<TetId, Transition> tetToBlock;
+  /// For every patch face: its half-face on the side of the patch's half 0.
+  core::IdVector<FaceId, core::HalfFaceId> side0HalfFace;
 
   TMeshDiagnostics diagnostics;
 };
