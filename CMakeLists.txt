@@ -38,8 +38,8 @@ target_include_directories(flexhex PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR
                                           $<INSTALL_INTERFACE:include>)
 target_compile_features(flexhex PUBLIC cxx_std_20)
 target_link_libraries(flexhex
-  PUBLIC flexhex::gmp
-  PRIVATE $<BUILD_INTERFACE:flexhex_warnings> flexhex::clp flexhex::cbc nlohmann_json::nlohmann_json Eigen3::Eigen)
+  PUBLIC flexhex::gmp Eigen3::Eigen
+  PRIVATE $<BUILD_INTERFACE:flexhex_warnings> flexhex::clp flexhex::cbc nlohmann_json::nlohmann_json)
 
 # ---- command line -------------------------------------------------------------
 if(FLEXHEX_BUILD_CLI)

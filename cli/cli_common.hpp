@@ -33,6 +33,12 @@ using CommandBody = std::function<ExitCode()>;
 void addInfoCommand(CLI::App& app, CommandBody& selected);
 void addGenerateCommand(CLI::App& app, CommandBody& selected);
 void addTMeshCommand(CLI::App& app, CommandBody& selected);
+void addQuantizeCommand(CLI::App& app, CommandBody& selected);
+/// `self` is the path of the running flexhex binary (bench runs it as a child process).
+void addBenchCommand(CLI::App& app, CommandBody& selected, const std::string& self);
+
+/// Absolute path of the running executable.
+std::string selfPath(const char* argv0);
 
 /// Prints a JSON value (pretty) to stdout.
 void printJson(const Json& j);

@@ -1,6 +1,7 @@
 // flexhex: command-line front end. Each subcommand lives in its own cmd_*.cpp.
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 
 #include "cli_common.hpp"
@@ -34,6 +35,12 @@ void printJson(const Json& j) {
   std::cout << j.dump(2) << std::endl;
 }
 
+std::string selfPath(const char* argv0) {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string(argv0) : exe.string();
+}
+
 }  // namespace flexhex::cli
 
 int main(int argc, char** argv) {
@@ -45,6 +52,8 @@ int main(int argc, char** argv) {
   addInfoCommand(app, selected);
   addGenerateCommand(app, selected);
   addTMeshCommand(app, selected);
+  addQuantizeCommand(app, selected);
+  addBenchCommand(app, selected, selfPath(argv[0]));
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,225 @@
+// flexhex bench LIST... [--modes ...] [--targets ...] [--solver S] [--time-limit S] --csv OUT
+//
+// Runs `flexhex quantize --json` once per input × mode × target in a child process (so that
+// a crash or timeout costs one row, and the peak memory is per run), and writes one CSV row
+// per run.
+#include <fmt/format.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "cli_common.hpp"
+#include "flexhex/core/stopwatch.hpp"
+
+namespace flexhex::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BenchOptions {
+  std::vector<std::string> lists;
+  std::vector<std::string> modes{"fixed"};
+  std::vector<std::string> targets{"1"};
+  std::string solver = "isp";
+  std::string objective = "arc";
+  double timeLimit = 600;
+  bool verify = true;
+  std::string csv;
+};
+
+/// Inputs from a list argument: a .hexex file, a directory (its .hexex files, recursively),
+/// an index.tsv (first column, relative to its folder) or a text file with one path per line.
+std::vector<fs::path> expandList(const std::string& arg) {
+  const fs::path p(arg);
+  std::vector<fs::path> out;
+  if (fs::is_directory(p)) {
+    for (const auto& e : fs::recursive_directory_iterator(p))
+      if (e.path().extension() == ".hexex") out.push_back(e.path());
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+  if (p.extension() == ".hexex") return {p};
+  std::ifstream in(p);
+  if (!in) throw core::Error(core::ErrorCode::kIo, "cannot open list", {arg, 0});
+  const bool tsv = p.extension() == ".tsv";
+  std::string line;
+  bool first = true;
+  while (std::getline(in, line)) {
+    if (tsv && first) {
+      first = false;
+      continue;  // header
+    }
+    if (line.empty() || line[0] == '#') continue;
+    std::string entry = tsv ? line.substr(0, line.find('\t')) : line;
+    fs::path e(entry);
+    out.push_back(e.is_absolute() ? e : p.parent_path() / e);
+  }
+  return out;
+}
+
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+struct RunOutcome {
+  int exitCode = -1;
+  std::string stdoutText, stderrText;
+  double seconds = 0;
+  long peakKiB = 0;
+  bool timedOut = false;
+};
+
+/// Runs argv as a child process with a wall-clock limit, capturing output.
+RunOutcome runChild(const std::vector<std::string>& argv, double limitSeconds) {
+  RunOutcome r;
+  const fs::path dir = fs::temp_directory_path();
+  const std::string tag = std::to_string(::getpid());
+  const fs::path outPath = dir / ("flexhex-bench-" + tag + ".out"),
+                 errPath = dir / ("flexhex-bench-" + tag + ".err");
+  core::Stopwatch watch;
+  const pid_t pid = ::fork();
+  if (pid < 0) throw core::Error(core::ErrorCode::kInternal, "fork failed");
+  if (pid == 0) {
+    if (!std::freopen(outPath.c_str(), "w", stdout) || !std::freopen(errPath.c_str(), "w", stderr))
+      _exit(127);
+    std::vector<char*> args;
+    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    ::execv(args[0], args.data());
+    _exit(127);
+  }
+  int status = 0;
+  rusage usage{};
+  while (true) {
+    const pid_t done = ::wait4(pid, &status, WNOHANG, &usage);
+    if (done == pid) break;
+    if (watch.seconds() > limitSeconds) {
+      ::kill(pid, SIGKILL);
+      ::wait4(pid, &status, 0, &usage);
+      r.timedOut = true;
+      break;
+    }
+    ::usleep(20000);
+  }
+  r.seconds = watch.seconds();
+  r.peakKiB = usage.ru_maxrss;
+  r.exitCode =
+      WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  auto slurp = [](const fs::path& f) {
+    std::ifstream in(f);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  r.stdoutText = slurp(outPath);
+  r.stderrText = slurp(errPath);
+  fs::remove(outPath);
+  fs::remove(errPath);
+  return r;
+}
+
+ExitCode runBench(const BenchOptions& o, const std::string& self) {
+  std::vector<fs::path> inputs;
+  for (const std::string& l : o.lists) {
+    std::vector<fs::path> more = expandList(l);
+    inputs.insert(inputs.end(), more.begin(), more.end());
+  }
+  if (inputs.empty()) throw core::Error(core::ErrorCode::kInvalidArgument, "no inputs");
+  std::ofstream csv(o.csv);
+  if (!csv) throw core::Error(core::ErrorCode::kIo, "cannot write file", {o.csv, 0});
+  csv << "file,mode,objective,target,hexes,objective_value,seconds,peak_memory_mb,status,solver,"
+         "solver_status,"
+         "lazy_iterations,constraints,zero_arcs,arcs,verified,message\n";
+  std::size_t failures = 0, runs = 0;
+  for (const fs::path& input : inputs) {
+    for (const std::string& mode : o.modes) {
+      for (const std::string& target : o.targets) {
+        std::vector<std::string> argv{self,        "quantize",     input.string(),
+                                      "--json",    "--mode",       mode,
+                                      "--solver",  o.solver,       "--objective",
+                                      o.objective, "--time-limit", fmt::format("{}", o.timeLimit)};
+        if (o.verify) argv.push_back("--verify");
+        if (target == "coarsest" || target == "1") {
+          argv.push_back("--coarsest");
+        } else {
+          argv.push_back("--target");
+          argv.push_back(target);
+        }
+        const RunOutcome r = runChild(argv, 2 * o.timeLimit + 60);
+        ++runs;
+        std::string status = "ok", message;
+        Json j;
+        if (r.timedOut) {
+          status = "timeout";
+        } else if (r.exitCode != 0 && r.exitCode != 5) {
+          status = fmt::format("exit {}", r.exitCode);
+          message = r.stderrText.substr(0, 300);
+        } else {
+          if (r.exitCode == 5) {
+            status = "verification failed";
+            message = r.stderrText.substr(0, 300);
+          }
+          try {
+            j = Json::parse(r.stdoutText);
+          } catch (const std::exception&) {
+            if (status == "ok") status = "bad output";
+          }
+        }
+        if (status != "ok") ++failures;
+        auto field = [&](const char* key) -> std::string {
+          if (!j.is_object() || !j.contains(key) || j[key].is_null()) return "";
+          return j[key].is_string() ? j[key].get<std::string>() : j[key].dump();
+        };
+        for (char& c : message)
+          if (c == '\n') c = ' ';
+        csv << csvField(input.string()) << ',' << mode << ',' << o.objective << ','
+            << (target == "coarsest" ? "1" : target) << ',' << field("hexes") << ','
+            << field("objective_value") << ',' << fmt::format("{:.3f}", r.seconds) << ','
+            << fmt::format("{:.1f}", static_cast<double>(r.peakKiB) / 1024) << ','
+            << csvField(status) << ',' << field("solver") << ',' << field("solver_status") << ','
+            << field("lazy_iterations") << ',' << field("constraints") << ',' << field("zero_arcs")
+            << ',' << field("arcs") << ',' << field("verified") << ',' << csvField(message) << '\n';
+        csv.flush();
+        std::cerr << fmt::format("[{}] {} {} target {}: {} {} ({:.2f} s)\n", runs,
+                                 input.filename().string(), mode, target, status, field("hexes"),
+                                 r.seconds);
+      }
+    }
+  }
+  std::cout << fmt::format("{} runs, {} failed; wrote {}\n", runs, failures, o.csv);
+  return failures == 0 ? ExitCode::kOk : ExitCode::kValidation;
+}
+
+}  // namespace
+
+void addBenchCommand(CLI::App& app, CommandBody& selected, const std::string& self) {
+  auto o = std::make_shared<BenchOptions>();
+  CLI::App* cmd =
+      app.add_subcommand("bench", "Quantize many inputs × modes × targets, one CSV row per run");
+  cmd->add_option("lists", o->lists, ".hexex files, directories, index.tsv or list files")
+      ->required();
+  cmd->add_option("--modes", o->modes, "singularity modes (fixed flexible padded)")
+      ->check(CLI::IsMember({"fixed", "flexible", "padded"}));
+  cmd->add_option("--targets", o->targets,
+                  "target hex counts; 1 or 'coarsest' is the coarsest setting");
+  cmd->add_option("--solver", o->solver, "isp, exact or brute")
+      ->check(CLI::IsMember({"isp", "exact", "brute"}));
+  cmd->add_option("--objective", o->objective, "arc or feature")
+      ->check(CLI::IsMember({"arc", "feature"}));
+  cmd->add_option("--time-limit", o->timeLimit, "seconds per run for the solver")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--csv", o->csv, "output CSV file")->required();
+  cmd->add_flag("!--no-verify", o->verify, "skip the independent hex-connectivity verification");
+  cmd->callback([o, &selected, self] { selected = [o, self] { return runBench(*o, self); }; });
+}
+
+}  // namespace flexhex::cli

@@ -1,0 +1,46 @@
+#pragma once
+/// Hex-mesh connectivity implied by a quantization (DESIGN §3.5 step 1): the explicit,
+/// unbundled integer grid of every block, with grid points identified across blocks when they
+/// are the same point of a T-mesh element (node, arc interior, patch interior). Zero elements
+/// collapse here, exactly. Every block with positive extents contributes its unit cells.
+///
+/// This is built without the search code of the lazy loop, so that it can independently
+/// verify a quantization (hex/verify.hpp) and be the first half of hex-mesh generation.
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "flexhex/tmesh/tmesh.hpp"
+
+namespace flexhex::hex {
+
+using HexVertexId = std::uint32_t;
+using Hex = std::array<HexVertexId, 8>;  ///< VTK order: (0,0,0) (1,0,0) (1,1,0) (0,1,0), then z+1
+
+/// Where a hex vertex comes from: the lowest-dimensional T-mesh element it lies on.
+enum class VertexOrigin : std::uint8_t { kNode, kArc, kPatch, kBlockInterior };
+
+struct HexConnectivity {
+  std::size_t numVertices = 0;
+  std::vector<Hex> hexes;
+  std::vector<core::BlockId> hexBlock;  ///< per hex
+  std::vector<VertexOrigin> vertexOrigin;
+  /// Grid points of T-mesh elements (resolution 1, element-local order) → hex vertex.
+  /// Node n: nodeVertex[n]. Arc a: arcVertices[a] lists t = 1 … q−1. Patch p: patchVertices[p]
+  /// lists (s, t) ∈ [1, W−1] × [1, H−1], s fastest.
+  std::vector<HexVertexId> nodeVertex;
+  std::vector<std::vector<HexVertexId>> arcVertices;
+  std::vector<std::vector<HexVertexId>> patchVertices;
+  /// Hex vertices of arc a from its from-node to its to-node (q + 1 entries).
+  [[nodiscard]] std::vector<HexVertexId> arcChain(const tmesh::TMesh& tm, core::ArcId a) const;
+  /// Vertex at patch-local grid point (s, t) ∈ [0, W] × [0, H] (boundary points included).
+  [[nodiscard]] HexVertexId patchPoint(const tmesh::TMesh& tm, const std::vector<long>& q,
+                                       core::PatchId p, long s, long t) const;
+};
+
+/// Builds the connectivity. Throws core::Error(kInvalidArgument) for an inconsistent or
+/// negative q, kInternal if a block boundary point lies on no element.
+HexConnectivity buildHexConnectivity(const tmesh::TMesh& tm, const std::vector<long>& q);
+
+}  // namespace flexhex::hex

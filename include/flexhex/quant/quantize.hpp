@@ -1,0 +1,58 @@
+#pragma once
+/// Lazy quantization (paper Algorithm 1, DESIGN §3.4): solve the integer program with the
+/// current constraints, look for structure violations in the integer-grid graph of the
+/// solution, add constraints for them, repeat until none is found.
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "flexhex/quant/constraint.hpp"
+#include "flexhex/quant/critical_entities.hpp"
+
+namespace flexhex::quant {
+
+enum class ObjectiveKind : std::uint8_t {
+  kArc,      ///< Σ (q − ℓ)², eq. (3)
+  kFeature,  ///< feature distortion + λ Σ (q − ℓ)², eq. (10) — not implemented yet
+};
+
+struct QuantizeOptions {
+  /// Target hex count V_ℓ: arc targets are ℓ = length · ∛(V_ℓ / parametric volume). The
+  /// paper's coarsest setting is 1.
+  double targetHexes = 1.0;
+  SingularityMode mode = SingularityMode::kFixed;
+  ObjectiveKind objective = ObjectiveKind::kArc;
+  std::string solver = "isp";  ///< "isp", "exact" or "brute"
+  /// Budget for all solver calls together (seconds).
+  double timeLimitSeconds = 600;
+  int maxIterations = 500;
+};
+
+struct QuantizationResult {
+  std::vector<long> q;  ///< per arc
+  double scale = 0, target = 0;
+  long long hexes = 0;  ///< V_q
+  double objective = 0;
+  std::string solver, solverStatus;
+  int lazyIterations = 0;
+  std::size_t constraints = 0;
+  std::map<ConstraintKind, std::size_t> constraintsByKind;
+  std::size_t zeroArcs = 0;
+  double seconds = 0, solveSeconds = 0, checkSeconds = 0;
+  /// Exact solver only: proven lower bound of the last solve (−∞ if unknown).
+  double lowerBound = 0;
+};
+
+/// Runs the lazy loop. Throws core::Error(kInvalidStructure) if the solver fails or the loop
+/// does not converge within maxIterations; the result is always consistent, non-negative
+/// and free of detected violations.
+QuantizationResult quantize(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
+                            const QuantizeOptions& options);
+
+/// Target lengths ℓ (scaled) for a target hex count.
+std::vector<double> targetLengths(const tmesh::TMesh& tm, double targetHexes,
+                                  double* scaleOut = nullptr);
+
+}  // namespace flexhex::quant

@@ -1,0 +1,355 @@
+#include "flexhex/hex/verify.hpp"
+
+#include <algorithm>
+#include <functional>
+#include <numeric>
+#include <string>
+#include <unordered_map>
+
+#include "flexhex/mesh/components.hpp"
+#include "flexhex/quant/integer_grid_graph.hpp"
+
+namespace flexhex::hex {
+namespace {
+
+using Edge = std::array<HexVertexId, 2>;
+using Quad = std::array<HexVertexId, 4>;
+
+constexpr std::array<std::array<int, 4>, 6> kHexQuads{
+    {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}}};
+constexpr std::array<std::array<int, 2>, 12> kHexEdges{{{0, 1},
+                                                        {1, 2},
+                                                        {2, 3},
+                                                        {3, 0},
+                                                        {4, 5},
+                                                        {5, 6},
+                                                        {6, 7},
+                                                        {7, 4},
+                                                        {0, 4},
+                                                        {1, 5},
+                                                        {2, 6},
+                                                        {3, 7}}};
+
+Edge edgeKey(HexVertexId a, HexVertexId b) {
+  return a < b ? Edge{a, b} : Edge{b, a};
+}
+Quad quadKey(Quad q) {
+  std::sort(q.begin(), q.end());
+  return q;
+}
+
+template <class Key>
+std::vector<std::pair<Key, std::size_t>> countRuns(std::vector<Key> keys) {
+  std::sort(keys.begin(), keys.end());
+  std::vector<std::pair<Key, std::size_t>> out;
+  for (std::size_t i = 0; i < keys.size();) {
+    std::size_t j = i;
+    while (j < keys.size() && keys[j] == keys[i]) ++j;
+    out.push_back({keys[i], j - i});
+    i = j;
+  }
+  return out;
+}
+
+template <class Key>
+std::size_t countOf(const std::vector<std::pair<Key, std::size_t>>& runs, const Key& k) {
+  const auto it = std::lower_bound(runs.begin(), runs.end(), std::pair<Key, std::size_t>{k, 0},
+                                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  return it != runs.end() && it->first == k ? it->second : 0;
+}
+
+class Verifier {
+ public:
+  Verifier(const mesh::SeamlessMap& map, const tmesh::TMesh& tm, const std::vector<long>& q,
+           const VerifyOptions& o)
+      : map_(map), tm_(tm), q_(q), o_(o), c_(buildHexConnectivity(tm, q)) {}
+
+  HexVerification run() {
+    r_.hexes = c_.hexes.size();
+    r_.vertices = c_.numVertices;
+    const long long expected = quant::hexCount(tm_, q_);
+    if (static_cast<long long>(c_.hexes.size()) != expected)
+      problem("hex count " + std::to_string(c_.hexes.size()) +
+              " differs from V_q = " + std::to_string(expected));
+    if (c_.hexes.empty()) problem("the quantization has no hexes");
+    checkHexes();
+    checkQuadsAndBoundary();
+    checkEdges();
+    checkFeatures();
+    checkEntitySeparation();
+    return std::move(r_);
+  }
+
+ private:
+  void problem(const std::string& s) {
+    ++r_.count;
+    if (r_.problems.size() < o_.maxProblems) r_.problems.push_back(s);
+  }
+
+  void checkHexes() {
+    std::vector<Hex> sorted;
+    sorted.reserve(c_.hexes.size());
+    for (std::size_t h = 0; h < c_.hexes.size(); ++h) {
+      Hex k = c_.hexes[h];
+      std::sort(k.begin(), k.end());
+      if (std::adjacent_find(k.begin(), k.end()) != k.end())
+        problem("hex " + std::to_string(h) + " (block " + std::to_string(c_.hexBlock[h].index()) +
+                ") is degenerate: two corners are one vertex");
+      sorted.push_back(k);
+    }
+    for (const auto& [k, n] : countRuns(std::move(sorted)))
+      if (n > 1) problem(std::to_string(n) + " hexes have the same 8 vertices");
+    // Every T-mesh node must survive as a vertex of some hex.
+    std::vector<std::uint8_t> used(c_.numVertices, 0);
+    for (const Hex& h : c_.hexes)
+      for (HexVertexId v : h) used[v] = 1;
+    for (std::size_t n = 0; n < c_.nodeVertex.size(); ++n)
+      if (!used[c_.nodeVertex[n]]) problem("T-mesh node " + std::to_string(n) + " is in no hex");
+    usedVertices_ = static_cast<std::size_t>(std::count(used.begin(), used.end(), 1));
+  }
+
+  void checkQuadsAndBoundary() {
+    std::vector<Quad> keys;
+    keys.reserve(6 * c_.hexes.size());
+    for (const Hex& h : c_.hexes)
+      for (const auto& f : kHexQuads) keys.push_back(quadKey({h[f[0]], h[f[1]], h[f[2]], h[f[3]]}));
+    quads_ = countRuns(std::move(keys));
+    r_.quads = quads_.size();
+    for (const auto& [k, n] : quads_)
+      if (n > 2) problem("a quad is shared by " + std::to_string(n) + " hexes");
+    // Boundary quads, with their cyclic corner order (from the hex).
+    for (const Hex& h : c_.hexes)
+      for (const auto& f : kHexQuads) {
+        const Quad cyc{h[f[0]], h[f[1]], h[f[2]], h[f[3]]};
+        if (countOf(quads_, quadKey(cyc)) == 1) boundary_.push_back(cyc);
+      }
+    r_.boundaryQuads = boundary_.size();
+    std::vector<Edge> bEdges;
+    for (const Quad& b : boundary_)
+      for (int i = 0; i < 4; ++i) bEdges.push_back(edgeKey(b[i], b[(i + 1) % 4]));
+    boundaryEdges_ = countRuns(bEdges);
+    for (const auto& [e, n] : boundaryEdges_)
+      if (n != 2)
+        problem("a boundary edge is in " + std::to_string(n) +
+                " boundary quads (not a closed 2-manifold)");
+    // Vertex links: the boundary quads around a vertex form one cycle.
+    std::unordered_map<HexVertexId, std::vector<Edge>> link;
+    for (const Quad& b : boundary_)
+      for (int i = 0; i < 4; ++i) link[b[i]].push_back(edgeKey(b[(i + 1) % 4], b[(i + 3) % 4]));
+    for (const auto& [v, edges] : link) {
+      std::unordered_map<HexVertexId, std::vector<HexVertexId>> adj;
+      for (const Edge& e : edges) {
+        adj[e[0]].push_back(e[1]);
+        adj[e[1]].push_back(e[0]);
+      }
+      bool cycle = true;
+      for (const auto& [u, nb] : adj) cycle = cycle && nb.size() == 2;
+      // Connected?
+      std::vector<HexVertexId> stack{adj.begin()->first};
+      std::unordered_map<HexVertexId, bool> seen{{adj.begin()->first, true}};
+      while (!stack.empty()) {
+        const HexVertexId u = stack.back();
+        stack.pop_back();
+        for (HexVertexId w : adj[u])
+          if (!seen[w]) {
+            seen[w] = true;
+            stack.push_back(w);
+          }
+      }
+      if (!cycle || seen.size() != adj.size())
+        problem("the boundary is not a manifold at hex vertex " + std::to_string(v));
+    }
+    // Components and Euler characteristics, compared with the input boundary.
+    std::unordered_map<HexVertexId, std::uint32_t> parent;
+    std::function<HexVertexId(HexVertexId)> find = [&](HexVertexId x) {
+      auto it = parent.find(x);
+      if (it == parent.end()) return parent[x] = x;
+      while (parent[x] != x) x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    for (const Quad& b : boundary_)
+      for (int i = 1; i < 4; ++i) parent[find(b[i])] = find(b[0]);
+    std::map<HexVertexId, std::array<long, 3>> vef;  // root → V, E, F
+    for (const auto& [v, p] : link) ++vef[find(v)][0];
+    for (const auto& [e, n] : boundaryEdges_) ++vef[find(e[0])][1];
+    for (const Quad& b : boundary_) ++vef[find(b[0])][2];
+    for (const auto& [root, c] : vef) r_.boundaryEuler.push_back(c[0] - c[1] + c[2]);
+    std::sort(r_.boundaryEuler.begin(), r_.boundaryEuler.end());
+    std::vector<long> input = mesh::boundaryComponents(map_.mesh).eulerCharacteristic;
+    std::sort(input.begin(), input.end());
+    if (r_.boundaryEuler != input) {
+      auto list = [](const std::vector<long>& v) {
+        std::string s;
+        for (long x : v) s += (s.empty() ? "" : " ") + std::to_string(x);
+        return s;
+      };
+      problem("boundary components' Euler characteristics (" + list(r_.boundaryEuler) +
+              ") differ from the input's (" + list(input) + ")");
+    }
+  }
+
+  void checkEdges() {
+    std::vector<Edge> keys;
+    keys.reserve(12 * c_.hexes.size());
+    for (const Hex& h : c_.hexes)
+      for (const auto& e : kHexEdges) keys.push_back(edgeKey(h[e[0]], h[e[1]]));
+    edges_ = countRuns(std::move(keys));
+    r_.edges = edges_.size();
+    // Volume Euler characteristic against the tet mesh's.
+    r_.volumeEuler = static_cast<long>(usedVertices_) - static_cast<long>(edges_.size()) +
+                     static_cast<long>(quads_.size()) - static_cast<long>(c_.hexes.size());
+    const auto& m = map_.mesh;
+    const long tetEuler = static_cast<long>(m.numVertices()) - static_cast<long>(m.numEdges()) +
+                          static_cast<long>(m.numFaces()) - static_cast<long>(m.numTets());
+    if (r_.volumeEuler != tetEuler)
+      problem("the hex mesh's Euler characteristic " + std::to_string(r_.volumeEuler) +
+              " differs from the input's " + std::to_string(tetEuler));
+    // Expected valence (fixed mode): a hex edge carries the summed index of the arcs that map
+    // onto it (a singular arc may collapse onto a regular one; two singular arcs merging is a
+    // separation failure and shows up as a wrong sum), every other hex edge none.
+    std::map<Edge, int> arcIndex;
+    if (o_.mode == quant::SingularityMode::kFixed) {
+      for (core::ArcId a : tm_.arcs.ids()) {
+        const std::vector<HexVertexId> chain = c_.arcChain(tm_, a);
+        for (std::size_t k = 0; k + 1 < chain.size(); ++k)
+          if (chain[k] != chain[k + 1])
+            arcIndex[edgeKey(chain[k], chain[k + 1])] += tm_.arcs[a].singularIndex;
+      }
+    }
+    for (const auto& [e, valence] : edges_) {
+      const bool onBoundary = countOf(boundaryEdges_, e) > 0;
+      const int index = static_cast<int>(valence) - (onBoundary ? 2 : 4);
+      ++(onBoundary ? r_.boundaryValence : r_.interiorValence)[static_cast<int>(valence)];
+      if (index < o_.indexLow || index > o_.indexHigh) {
+        problem(std::string(onBoundary ? "boundary" : "interior") + " hex edge of valence " +
+                std::to_string(valence) + " (index " + std::to_string(index) +
+                ") is outside the index bounds");
+      }
+      if (o_.mode == quant::SingularityMode::kFixed) {
+        const auto it = arcIndex.find(e);
+        const int expected = it == arcIndex.end() ? 0 : it->second;
+        if (index != expected)
+          problem("fixed singularities: hex edge (" + std::to_string(e[0]) + ", " +
+                  std::to_string(e[1]) + ") has index " + std::to_string(index) + ", its arcs " +
+                  std::to_string(expected));
+      }
+    }
+  }
+
+  void checkFeatures() {
+    // Curves: the hex edges along the arcs of each feature curve form one chain.
+    std::map<std::uint32_t, std::vector<Edge>> curveEdges;
+    for (core::ArcId a : tm_.arcs.ids()) {
+      if (!tm_.arcs[a].isFeature()) continue;
+      auto& list = curveEdges[tm_.arcs[a].featureCurve.index()];
+      const std::vector<HexVertexId> chain = c_.arcChain(tm_, a);
+      for (std::size_t k = 0; k + 1 < chain.size(); ++k)
+        if (chain[k] != chain[k + 1]) list.push_back(edgeKey(chain[k], chain[k + 1]));
+    }
+    for (const auto& [curve, list] : curveEdges) {
+      const std::string name = "feature curve " + std::to_string(curve);
+      if (list.empty()) {
+        problem(name + " collapsed to a point");
+        continue;
+      }
+      std::map<HexVertexId, int> degree;
+      for (const Edge& e : list) {
+        ++degree[e[0]];
+        ++degree[e[1]];
+      }
+      const auto runs = countRuns(list);
+      bool ok = runs.size() == list.size();  // no hex edge twice
+      int ends = 0;
+      for (const auto& [v, d] : degree) {
+        ok = ok && d <= 2;
+        ends += d == 1;
+      }
+      if (!ok || (ends != 0 && ends != 2)) problem(name + " is not a simple chain of hex edges");
+    }
+    // Surfaces: quads of their patches, all of them faces of hexes.
+    std::map<std::uint32_t, std::size_t> surfaceQuads;
+    for (core::PatchId p : tm_.patches.ids()) {
+      const tmesh::Patch& patch = tm_.patches[p];
+      if (!patch.featureSurface.isValid()) continue;
+      long w = 0, h = 0;
+      for (const tmesh::SideArc& sa : patch.sides[0]) w += q_[sa.arc.index()];
+      for (const tmesh::SideArc& sa : patch.sides[1]) h += q_[sa.arc.index()];
+      std::size_t& count = surfaceQuads[patch.featureSurface.index()];
+      for (long t = 0; t < h; ++t)
+        for (long s = 0; s < w; ++s) {
+          const Quad quad{c_.patchPoint(tm_, q_, p, s, t), c_.patchPoint(tm_, q_, p, s + 1, t),
+                          c_.patchPoint(tm_, q_, p, s + 1, t + 1),
+                          c_.patchPoint(tm_, q_, p, s, t + 1)};
+          const std::size_t n = countOf(quads_, quadKey(quad));
+          if (n == 0)
+            problem("a quad of feature surface " + std::to_string(patch.featureSurface.index()) +
+                    " is no hex face");
+          if (patch.isBoundary() && n != 1)
+            problem("a boundary quad is shared by " + std::to_string(n) + " hexes");
+          ++count;
+        }
+    }
+    for (const tmesh::Patch& p : tm_.patches)
+      if (p.featureSurface.isValid() && !surfaceQuads.contains(p.featureSurface.index()))
+        surfaceQuads[p.featureSurface.index()] = 0;
+    for (const auto& [s, n] : surfaceQuads)
+      if (n == 0) problem("feature surface " + std::to_string(s) + " has no quad");
+  }
+
+  void checkEntitySeparation() {
+    const quant::CriticalEntities ce = quant::findCriticalEntities(tm_, o_.mode);
+    std::vector<std::vector<std::int32_t>> atVertex(c_.numVertices);
+    auto touch = [&](HexVertexId v, std::int32_t e) {
+      auto& list = atVertex[v];
+      if (list.empty() || list.back() != e) list.push_back(e);
+    };
+    for (std::size_t i = 0; i < ce.entities.size(); ++i) {
+      const auto e = static_cast<std::int32_t>(i);
+      const quant::CriticalEntity& ent = ce.entities[i];
+      for (core::NodeId n : ent.nodes) touch(c_.nodeVertex[n.index()], e);
+      for (core::ArcId a : ent.arcs)
+        for (HexVertexId v : c_.arcChain(tm_, a)) touch(v, e);
+      for (core::PatchId p : ent.patches) {
+        for (HexVertexId v : c_.patchVertices[p.index()]) touch(v, e);
+        for (const auto& side : tm_.patches[p].sides)
+          for (const tmesh::SideArc& sa : side)
+            for (HexVertexId v : c_.arcChain(tm_, sa.arc)) touch(v, e);
+      }
+    }
+    for (std::size_t v = 0; v < atVertex.size(); ++v) {
+      auto& list = atVertex[v];
+      std::sort(list.begin(), list.end());
+      list.erase(std::unique(list.begin(), list.end()), list.end());
+      for (std::size_t a = 0; a < list.size(); ++a)
+        for (std::size_t b = a + 1; b < list.size(); ++b)
+          if (!ce.areAdjacent(list[a], list[b])) {
+            problem(
+                std::string(quant::toString(ce.entities[static_cast<std::size_t>(list[a])].kind)) +
+                " " + std::to_string(list[a]) + " and " +
+                std::string(quant::toString(ce.entities[static_cast<std::size_t>(list[b])].kind)) +
+                " " + std::to_string(list[b]) + " share hex vertex " + std::to_string(v) +
+                " but are not adjacent");
+          }
+    }
+  }
+
+  const mesh::SeamlessMap& map_;
+  const tmesh::TMesh& tm_;
+  const std::vector<long>& q_;
+  const VerifyOptions& o_;
+  HexConnectivity c_;
+  HexVerification r_;
+  std::size_t usedVertices_ = 0;
+  std::vector<std::pair<Quad, std::size_t>> quads_;
+  std::vector<std::pair<Edge, std::size_t>> edges_, boundaryEdges_;
+  std::vector<Quad> boundary_;
+};
+
+}  // namespace
+
+HexVerification verifyQuantization(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
+                                   const std::vector<long>& q, const VerifyOptions& options) {
+  return Verifier(map, tm, q, options).run();
+}
+
+}  // namespace flexhex::hex

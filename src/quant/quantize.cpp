@@ -1,0 +1,150 @@
+#include "flexhex/quant/quantize.hpp"
+
+#include <cmath>
+#include <set>
+#include <string>
+
+#include "flexhex/core/error.hpp"
+#include "flexhex/core/stopwatch.hpp"
+#include "flexhex/quant/apriori_constraints.hpp"
+#include "flexhex/quant/integer_grid_graph.hpp"
+#include "flexhex/quant/structure_check.hpp"
+#include "flexhex/quant/topology.hpp"
+#include "flexhex/solve/solver.hpp"
+
+namespace flexhex::quant {
+namespace {
+
+using core::Error;
+using core::ErrorCode;
+
+solve::LinearRow toRow(const Constraint& c) {
+  solve::LinearRow row;
+  for (const ArcTerm& t : c.terms) row.terms.push_back({t.arc.index(), t.coeff});
+  row.sense =
+      c.sense == ConstraintSense::kEqual ? solve::RowSense::kEqual : solve::RowSense::kGreaterEqual;
+  row.rhs = c.rhs;
+  return row;
+}
+
+std::unique_ptr<solve::Solver> makeSolver(const std::string& name) {
+  if (name == "isp") return solve::makeIspSolver();
+  if (name == "exact") return solve::makeExactSolver();
+  if (name == "brute") return solve::makeBruteForceSolver();
+  throw Error(ErrorCode::kInvalidArgument, "unknown solver '" + name + "' (isp, exact, brute)");
+}
+
+}  // namespace
+
+std::vector<double> targetLengths(const tmesh::TMesh& tm, double targetHexes, double* scaleOut) {
+  if (!(targetHexes > 0))
+    throw Error(ErrorCode::kInvalidArgument, "the target hex count must be positive");
+  core::Rational volume = 0;
+  for (const tmesh::Block& b : tm.blocks) {
+    const core::Vec3Q e = b.boxMax - b.boxMin;
+    volume += e[0] * e[1] * e[2];
+  }
+  const double scale = std::cbrt(targetHexes / volume.get_d());
+  if (scaleOut != nullptr) *scaleOut = scale;
+  std::vector<double> ell;
+  ell.reserve(tm.arcs.size());
+  for (const tmesh::Arc& a : tm.arcs) ell.push_back(a.length.get_d() * scale);
+  return ell;
+}
+
+QuantizationResult quantize(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
+                            const QuantizeOptions& options) {
+  core::Stopwatch total;
+  if (options.objective != ObjectiveKind::kArc) {
+    throw Error(ErrorCode::kUnsupported,
+                "the feature objective is not implemented yet; use the arc objective");
+  }
+  if (options.mode != SingularityMode::kFixed) {
+    throw Error(ErrorCode::kUnsupported, "only fixed-singularity mode is implemented so far");
+  }
+  QuantizationResult r;
+  r.target = options.targetHexes;
+  r.solver = options.solver;
+  const std::vector<double> ell = targetLengths(tm, options.targetHexes, &r.scale);
+  const CriticalEntities entities = findCriticalEntities(tm, options.mode);
+
+  solve::IntegerProgram program;
+  program.numVars = tm.arcs.size();
+  program.varTarget = ell;
+  for (std::uint32_t a = 0; a < tm.arcs.size(); ++a)
+    program.objective.push_back({{{a, 1}}, ell[a], 1.0});
+
+  std::vector<Constraint> constraints = consistencyConstraints(tm);
+  for (Constraint& c : curveLengthConstraints(entities)) constraints.push_back(std::move(c));
+  std::set<std::vector<std::uint32_t>> lazySupports;  // supports of lazy Σ ≥ 1 rows, to dedupe
+
+  std::unique_ptr<solve::Solver> solver = makeSolver(options.solver);
+  std::vector<long> q(tm.arcs.size(), 0);
+  for (int iteration = 1;; ++iteration) {
+    if (iteration > options.maxIterations) {
+      throw Error(ErrorCode::kInvalidStructure, "lazy quantization did not converge in " +
+                                                    std::to_string(options.maxIterations) +
+                                                    " iterations");
+    }
+    r.lazyIterations = iteration;
+    program.rows.clear();
+    for (const Constraint& c : constraints) program.rows.push_back(toRow(c));
+
+    core::Stopwatch watch;
+    solve::SolveOptions so;
+    so.timeLimitSeconds = std::max(1.0, options.timeLimitSeconds - r.solveSeconds);
+    so.warmStart = q;
+    const solve::SolveResult sr = solver->solve(program, so);
+    r.solveSeconds += watch.seconds();
+    if (sr.status == solve::SolveStatus::kInfeasible || sr.status == solve::SolveStatus::kFailed) {
+      throw Error(ErrorCode::kInvalidStructure, "solver '" + solver->name() + "' returned " +
+                                                    std::string(solve::toString(sr.status)) + ": " +
+                                                    sr.message);
+    }
+    q = sr.x;
+    r.objective = sr.objective;
+    r.lowerBound = sr.lowerBound;
+    r.solverStatus = std::string(solve::toString(sr.status));
+    const std::string violation = solve::firstViolation(program, q);
+    if (!violation.empty())
+      throw Error(ErrorCode::kInternal, "solver returned an infeasible point: " + violation);
+
+    watch.restart();
+    const IntegerGridGraph graph(tm, q, 2);
+    std::vector<StructureViolation> found = findSeparationViolations(tm, entities, graph);
+    for (StructureViolation& v : findTopologyViolations(map, tm, graph))
+      found.push_back(std::move(v));
+    r.checkSeconds += watch.seconds();
+    std::size_t added = 0;
+    for (const StructureViolation& v : found) {
+      if (v.zeroArcs.empty()) {
+        throw Error(
+            ErrorCode::kInternal,
+            "structure violation without a zero arc on its arc path (" + v.description + ")");
+      }
+      std::vector<std::uint32_t> support;
+      for (ArcId a : v.zeroArcs) support.push_back(a.index());
+      if (!lazySupports.insert(support).second) continue;
+      constraints.push_back(constraintFor(v));
+      ++added;
+    }
+    if (added == 0) {
+      if (!found.empty()) {
+        throw Error(ErrorCode::kInternal,
+                    "structure violations persist although their constraints hold (" +
+                        found.front().description + ")");
+      }
+      break;
+    }
+  }
+
+  r.q = q;
+  r.hexes = hexCount(tm, q);
+  r.constraints = constraints.size();
+  for (const Constraint& c : constraints) ++r.constraintsByKind[c.kind];
+  for (long v : q) r.zeroArcs += v == 0;
+  r.seconds = total.seconds();
+  return r;
+}
+
+}  // namespace flexhex::quant
