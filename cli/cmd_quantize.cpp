@@ -26,6 +26,7 @@ struct QuantizeCliOptions {
   double timeLimit = 600;
   bool json = false;
   bool verify = false;
+  std::vector<int> indexBounds{-1, 2};
   std::string out;
 };
 
@@ -55,6 +56,8 @@ ExitCode runQuantize(const QuantizeCliOptions& o) {
       o.objective == "feature" ? quant::ObjectiveKind::kFeature : quant::ObjectiveKind::kArc;
   qo.solver = o.solver;
   qo.timeLimitSeconds = o.timeLimit;
+  qo.indexLow = o.indexBounds[0];
+  qo.indexHigh = o.indexBounds[1];
   const quant::QuantizationResult r = quant::quantize(map, tm, qo);
   hex::HexVerification verification;
   double verifySeconds = 0;
@@ -62,6 +65,8 @@ ExitCode runQuantize(const QuantizeCliOptions& o) {
     core::Stopwatch vw;
     hex::VerifyOptions vo;
     vo.mode = qo.mode;
+    vo.indexLow = qo.indexLow;
+    vo.indexHigh = qo.indexHigh;
     verification = hex::verifyQuantization(map, tm, r.q, vo);
     verifySeconds = vw.seconds();
   }
@@ -83,6 +88,7 @@ ExitCode runQuantize(const QuantizeCliOptions& o) {
     Json j;
     j["file"] = o.input;
     j["mode"] = o.mode;
+    j["index_bounds"] = o.indexBounds;
     j["objective"] = o.objective;
     j["solver"] = r.solver;
     j["solver_status"] = r.solverStatus;
@@ -164,6 +170,10 @@ void addQuantizeCommand(CLI::App& app, CommandBody& selected) {
       ->check(CLI::IsMember({"isp", "exact", "brute"}));
   cmd->add_option("--time-limit", o->timeLimit, "seconds for all solver calls")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--index-bounds", o->indexBounds,
+                  "flexible/padded: allowed singularity index range LOW HIGH in quarter turns "
+                  "(default -1 2)")
+      ->expected(2);
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->add_flag("--verify", o->verify,
                 "check the implied hex connectivity independently (exit code 5 if it fails)");

@@ -13,7 +13,11 @@ if(FLEXHEX_DATA_TESTS)
   target_link_libraries(flexhex_data_tests PRIVATE flexhex::flexhex flexhex_warnings GTest::gtest_main)
   target_include_directories(flexhex_data_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(flexhex_data_tests PRIVATE FLEXHEX_DATA_DIR="${FLEXHEX_DATA_DIR}")
-  gtest_discover_tests(flexhex_data_tests PROPERTIES LABELS data DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(flexhex_data_tests PROPERTIES LABELS data DISCOVERY_TIMEOUT 60
+    TEST_FILTER "-*Fine*")
+  # The finest quantization targets: dataset-wide and slower, run with ctest -L slow.
+  gtest_discover_tests(flexhex_data_tests TEST_PREFIX "slow." PROPERTIES LABELS slow
+    DISCOVERY_TIMEOUT 60 TEST_FILTER "*Fine*")
 endif()
 
 # `flexhex info --json` against the independent Python checker, one test per shared file.

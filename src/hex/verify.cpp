@@ -199,7 +199,9 @@ class Verifier {
     r_.volumeEuler = static_cast<long>(usedVertices_) - static_cast<long>(edges_.size()) +
                      static_cast<long>(quads_.size()) - static_cast<long>(c_.hexes.size());
     const auto& m = map_.mesh;
-    const long tetEuler = static_cast<long>(m.numVertices()) - static_cast<long>(m.numEdges()) +
+    long usedTetVertices = 0;  // inputs may list vertices that belong to no tet
+    for (core::VertexId v : m.vertices()) usedTetVertices += !m.vertexTets(v).empty();
+    const long tetEuler = usedTetVertices - static_cast<long>(m.numEdges()) +
                           static_cast<long>(m.numFaces()) - static_cast<long>(m.numTets());
     if (r_.volumeEuler != tetEuler)
       problem("the hex mesh's Euler characteristic " + std::to_string(r_.volumeEuler) +

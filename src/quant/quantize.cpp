@@ -7,6 +7,7 @@
 #include "flexhex/core/error.hpp"
 #include "flexhex/core/stopwatch.hpp"
 #include "flexhex/quant/apriori_constraints.hpp"
+#include "flexhex/quant/flexible_checks.hpp"
 #include "flexhex/quant/integer_grid_graph.hpp"
 #include "flexhex/quant/structure_check.hpp"
 #include "flexhex/quant/topology.hpp"
@@ -59,8 +60,8 @@ QuantizationResult quantize(const mesh::SeamlessMap& map, const tmesh::TMesh& tm
     throw Error(ErrorCode::kUnsupported,
                 "the feature objective is not implemented yet; use the arc objective");
   }
-  if (options.mode != SingularityMode::kFixed) {
-    throw Error(ErrorCode::kUnsupported, "only fixed-singularity mode is implemented so far");
+  if (options.indexLow > options.indexHigh) {
+    throw Error(ErrorCode::kInvalidArgument, "the lower index bound exceeds the upper one");
   }
   QuantizationResult r;
   r.target = options.targetHexes;
@@ -114,6 +115,14 @@ QuantizationResult quantize(const mesh::SeamlessMap& map, const tmesh::TMesh& tm
     std::vector<StructureViolation> found = findSeparationViolations(tm, entities, graph);
     for (StructureViolation& v : findTopologyViolations(map, tm, graph))
       found.push_back(std::move(v));
+    if (options.mode != SingularityMode::kFixed) {
+      for (StructureViolation& v :
+           findIndexViolations(tm, graph, options.indexLow, options.indexHigh))
+        found.push_back(std::move(v));
+    }
+    if (options.mode == SingularityMode::kPadded) {
+      for (StructureViolation& v : findPaddingViolations(tm, graph)) found.push_back(std::move(v));
+    }
     r.checkSeconds += watch.seconds();
     std::size_t added = 0;
     for (const StructureViolation& v : found) {

@@ -28,6 +28,8 @@ struct QuantizeOptions {
   /// Budget for all solver calls together (seconds).
   double timeLimitSeconds = 600;
   int maxIterations = 500;
+  /// Singularity index bounds in quarter turns (flexible and padded modes, §4.3.2).
+  int indexLow = -1, indexHigh = 2;
 };
 
 struct QuantizationResult {

@@ -1,0 +1,86 @@
+// Every sample quantized at the coarsest setting and at 10^2, 10^4, 10^6 target hexes: the
+// result must be consistent, non-negative, free of structure violations, and pass the
+// independent hex-connectivity verification.
+#include <gtest/gtest.h>
+
+#include <tuple>
+
+#include "flexhex/analysis/map_analysis.hpp"
+#include "flexhex/hex/verify.hpp"
+#include "flexhex/io/hexex_reader.hpp"
+#include "flexhex/quant/apriori_constraints.hpp"
+#include "flexhex/quant/integer_grid_graph.hpp"
+#include "flexhex/quant/quantize.hpp"
+#include "flexhex/quant/structure_check.hpp"
+#include "flexhex/quant/topology.hpp"
+#include "flexhex/tmesh/build_from_walls.hpp"
+#include "sample_files.hpp"
+
+namespace {
+
+using namespace flexhex;
+
+using Param = std::tuple<std::string, double, quant::SingularityMode>;
+
+class QuantizeSample : public ::testing::TestWithParam<Param> {
+ protected:
+  void SetUp() override {
+    if (!testdata::haveSamples()) GTEST_SKIP() << "no shared data at " << testdata::dataDir();
+  }
+};
+
+TEST_P(QuantizeSample, ValidAndVerified) {
+  const auto& [file, target, mode] = GetParam();
+  const mesh::SeamlessMap map = io::readHexex(testdata::dataDir() / "samples" / file);
+  const analysis::MapAnalysis a = analysis::analyzeMap(map);
+  const tmesh::TMesh tm = tmesh::buildFromWalls(map, a);
+  quant::QuantizeOptions o;
+  o.targetHexes = target;
+  o.mode = mode;
+  o.timeLimitSeconds = 300;
+  const quant::QuantizationResult r = quant::quantize(map, tm, o);
+
+  ASSERT_EQ(r.q.size(), tm.arcs.size());
+  for (long v : r.q) ASSERT_GE(v, 0);
+  for (const quant::Constraint& c : quant::consistencyConstraints(tm))
+    ASSERT_TRUE(c.isSatisfied(r.q));
+  const quant::CriticalEntities ce = quant::findCriticalEntities(tm, mode);
+  for (const quant::Constraint& c : quant::curveLengthConstraints(ce))
+    ASSERT_TRUE(c.isSatisfied(r.q));
+  const quant::IntegerGridGraph graph(tm, r.q, 2);
+  EXPECT_TRUE(quant::findSeparationViolations(tm, ce, graph).empty());
+  EXPECT_TRUE(quant::findTopologyViolations(map, tm, graph).empty());
+  EXPECT_EQ(r.hexes, quant::hexCount(tm, r.q));
+  EXPECT_GT(r.hexes, 0);
+
+  hex::VerifyOptions vo;
+  vo.mode = mode;
+  const hex::HexVerification v = hex::verifyQuantization(map, tm, r.q, vo);
+  EXPECT_TRUE(v.ok()) << v.count
+                      << " problem(s), first: " << (v.problems.empty() ? "" : v.problems.front());
+  EXPECT_EQ(v.hexes, static_cast<std::size_t>(r.hexes));
+}
+
+std::vector<Param> params(const std::vector<double>& targets, quant::SingularityMode mode) {
+  std::vector<Param> out;
+  for (const std::string& f : testdata::sampleNames())
+    for (double t : targets) out.emplace_back(f, t, mode);
+  return out;
+}
+
+std::string name(const ::testing::TestParamInfo<Param>& info) {
+  const auto& [file, target, mode] = info.param;
+  return testdata::testName(file) + "_t" + std::to_string(static_cast<long long>(target));
+}
+
+INSTANTIATE_TEST_SUITE_P(Fixed, QuantizeSample,
+                         ::testing::ValuesIn(params({1, 100, 10000},
+                                                    quant::SingularityMode::kFixed)),
+                         name);
+// The finest target is the slowest part of the suite; ctest labels it `slow`
+// (tests/CMakeLists.txt).
+INSTANTIATE_TEST_SUITE_P(FixedFine, QuantizeSample,
+                         ::testing::ValuesIn(params({1000000}, quant::SingularityMode::kFixed)),
+                         name);
+
+}  // namespace
