@@ -27,6 +27,7 @@ struct QuantizeCliOptions {
   bool json = false;
   bool verify = false;
   std::vector<int> indexBounds{-1, 2};
+  bool vertexRule = true;
   std::string out;
 };
 
@@ -58,6 +59,7 @@ ExitCode runQuantize(const QuantizeCliOptions& o) {
   qo.timeLimitSeconds = o.timeLimit;
   qo.indexLow = o.indexBounds[0];
   qo.indexHigh = o.indexBounds[1];
+  qo.vertexRule = o.vertexRule;
   const quant::QuantizationResult r = quant::quantize(map, tm, qo);
   hex::HexVerification verification;
   double verifySeconds = 0;
@@ -89,6 +91,7 @@ ExitCode runQuantize(const QuantizeCliOptions& o) {
     j["file"] = o.input;
     j["mode"] = o.mode;
     j["index_bounds"] = o.indexBounds;
+    j["vertex_rule"] = o.vertexRule;
     j["objective"] = o.objective;
     j["solver"] = r.solver;
     j["solver_status"] = r.solverStatus;
@@ -174,6 +177,9 @@ void addQuantizeCommand(CLI::App& app, CommandBody& selected) {
                   "flexible/padded: allowed singularity index range LOW HIGH in quarter turns "
                   "(default -1 2)")
       ->expected(2);
+  cmd->add_flag("!--no-vertex-rule", o->vertexRule,
+                "do not enforce enough hex corners per vertex (the paper's rules alone; may give "
+                "degenerate hexes)");
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->add_flag("--verify", o->verify,
                 "check the implied hex connectivity independently (exit code 5 if it fails)");

@@ -8,6 +8,7 @@
 
 #include "flexhex/mesh/components.hpp"
 #include "flexhex/quant/integer_grid_graph.hpp"
+#include "flexhex/quant/object_angles.hpp"
 
 namespace flexhex::hex {
 namespace {
@@ -77,6 +78,8 @@ class Verifier {
     checkEdges();
     checkFeatures();
     checkEntitySeparation();
+    checkVertexCorners();
+    if (o_.mode == quant::SingularityMode::kPadded) checkPadding();
     return std::move(r_);
   }
 
@@ -332,6 +335,63 @@ class Verifier {
                 " " + std::to_string(list[b]) + " share hex vertex " + std::to_string(v) +
                 " but are not adjacent");
           }
+    }
+  }
+
+  /// Padding preservation: interior singularities stay off the boundary — no vertex of an
+  /// interior singular arc's hex chain (other than an end the input already has on the
+  /// boundary) and no interior singular node is a boundary vertex.
+  void checkPadding() {
+    std::vector<std::uint8_t> onBoundary(c_.numVertices, 0);
+    for (const Quad& b : boundary_)
+      for (HexVertexId v : b) onBoundary[v] = 1;
+    for (core::ArcId a : tm_.arcs.ids()) {
+      const tmesh::Arc& arc = tm_.arcs[a];
+      if (!arc.isSingular() || arc.onBoundary || arc.isFeature()) continue;
+      const std::vector<HexVertexId> chain = c_.arcChain(tm_, a);
+      for (std::size_t k = 0; k < chain.size(); ++k) {
+        const bool end = k == 0 || k + 1 == chain.size();
+        const core::NodeId n = k == 0 ? arc.from : arc.to;
+        if (end && (tm_.nodes[n].flags & tmesh::kNodeBoundary)) continue;
+        if (onBoundary[chain[k]]) {
+          problem("padding: interior singular arc " + std::to_string(a.index()) +
+                  " reaches the boundary at hex vertex " + std::to_string(chain[k]));
+          break;
+        }
+      }
+    }
+    for (core::NodeId n : tm_.nodes.ids()) {
+      const std::uint8_t f = tm_.nodes[n].flags;
+      if ((f & tmesh::kNodeSingular) && !(f & tmesh::kNodeBoundary) &&
+          onBoundary[c_.nodeVertex[n.index()]])
+        problem("padding: interior singular node " + std::to_string(n.index()) +
+                " is on the boundary");
+    }
+  }
+
+  void checkVertexCorners() {
+    // A hex vertex shares the object's solid angle Ω among its hex corners; a non-degenerate
+    // corner covers less than 2π, so it needs more than Ω / 2π corners. Ω is the smallest over
+    // the T-mesh points merged into the vertex (where the vertex can at best be placed).
+    const quant::ObjectAngles angles = quant::computeObjectAngles(map_, tm_);
+    std::vector<double> omega(c_.numVertices, 4 * 3.14159265358979323846);
+    auto lower = [&](HexVertexId v, double w) { omega[v] = std::min(omega[v], w); };
+    for (std::size_t n = 0; n < c_.nodeVertex.size(); ++n) lower(c_.nodeVertex[n], angles.node[n]);
+    for (std::size_t a = 0; a < c_.arcVertices.size(); ++a)
+      for (HexVertexId v : c_.arcVertices[a]) lower(v, angles.arc[a]);
+    for (std::size_t p = 0; p < c_.patchVertices.size(); ++p)
+      for (HexVertexId v : c_.patchVertices[p]) lower(v, angles.patch[p]);
+    std::vector<int> corners(c_.numVertices, 0);
+    for (const Hex& h : c_.hexes)
+      for (HexVertexId v : h) ++corners[v];
+    for (std::size_t v = 0; v < c_.numVertices; ++v) {
+      if (corners[v] == 0) continue;
+      const int needed = quant::minimumHexCorners(omega[v]);
+      if (corners[v] < needed) {
+        problem("hex vertex " + std::to_string(v) + " has " + std::to_string(corners[v]) +
+                " hex corner(s) for a solid angle of " + std::to_string(omega[v]) + " (needs " +
+                std::to_string(needed) + "): its hexes would be degenerate there");
+      }
     }
   }
 

@@ -168,4 +168,163 @@ std::vector<StructureViolation> findPaddingViolations(const tmesh::TMesh& tm,
   return out;
 }
 
+namespace {
+
+double elementAngle(const IntegerGridGraph& g, const ObjectAngles& angles, ElementIndex e) {
+  switch (g.kind(e)) {
+    case ElementKind::kNode:
+      return angles.node[g.node(e).index()];
+    case ElementKind::kArc:
+      return angles.arc[g.arc(e).index()];
+    case ElementKind::kPatch:
+      return angles.patch[g.patch(e).index()];
+  }
+  return 0;
+}
+
+/// Hex corners at a vertex point: octants of positive-volume blocks around its distinct block
+/// positions.
+int hexCornersAt(const tmesh::TMesh& tm, const IntegerGridGraph& g, const BundleSearch& search) {
+  std::set<std::pair<std::uint32_t, std::array<long, 3>>> positions;
+  for (std::size_t k = 0; k < search.numStates(); ++k) {
+    const SearchState& s = search.state(static_cast<std::int32_t>(k));
+    for (std::uint32_t i : g.incidencesOf(s.element)) {
+      const Box3 p = g.incidence(i).placement.toBlock(s.box);
+      positions.insert({g.incidence(i).block.index(), {p.lo[0], p.lo[1], p.lo[2]}});
+    }
+  }
+  int corners = 0;
+  for (const auto& [b, p] : positions) {
+    const Vec3i e = blockExtent(tm, BlockId(b), g.q()) * g.resolution();
+    int octants = 1;
+    for (int axis = 0; axis < 3; ++axis) {
+      if (e[axis] == 0)
+        octants = 0;
+      else if (p[axis] != 0 && p[axis] != e[axis])
+        octants *= 2;
+    }
+    corners += octants;
+  }
+  return corners;
+}
+
+}  // namespace
+
+std::vector<StructureViolation> findVertexViolations(const tmesh::TMesh& tm,
+                                                     const IntegerGridGraph& g,
+                                                     const ObjectAngles& angles) {
+  std::vector<StructureViolation> out;
+  std::set<std::pair<ElementIndex, std::array<long, 2>>> done;
+  auto linked = [&](ElementIndex e, const LocalBox& point) {
+    for (std::uint32_t i : g.incidencesOf(e)) {
+      const Box3 p = g.incidence(i).placement.toBlock(point);
+      for (const Link& l : g.links(i))
+        if (!intersect(p, l.overlap).isEmpty()) return true;
+    }
+    return false;
+  };
+  auto analyse = [&](ElementIndex e, const LocalBox& point) {
+    if (done.contains({e, point.lo}) || !linked(e, point)) return;
+    BundleSearch search(g);
+    search.addStart(e, point);
+    search.run([](ElementIndex) { return true; }, [](std::int32_t) { return true; });
+    double omegaMin = 1e300;
+    std::int32_t tightest = 0;
+    for (std::size_t k = 0; k < search.numStates(); ++k) {
+      const SearchState& s = search.state(static_cast<std::int32_t>(k));
+      done.insert({s.element, s.box.lo});
+      const double w = elementAngle(g, angles, s.element);
+      if (w < omegaMin) {
+        omegaMin = w;
+        tightest = static_cast<std::int32_t>(k);
+      }
+    }
+    const int corners = hexCornersAt(tm, g, search);
+    const int needed = minimumHexCorners(omegaMin);
+    if (corners == 0 || corners >= needed) return;
+    // Re-root at the most constrained point and separate it from the points of larger
+    // solid angle (or, if all are equal, from every other element).
+    const SearchState& root = search.state(tightest);
+    BundleSearch rooted(g);
+    rooted.addStart(root.element, root.box);
+    rooted.run([](ElementIndex) { return true; }, [](std::int32_t) { return true; });
+    bool anyLarger = false;
+    for (std::size_t k = 1; k < rooted.numStates(); ++k)
+      anyLarger =
+          anyLarger || elementAngle(g, angles, rooted.state(static_cast<std::int32_t>(k)).element) >
+                           omegaMin + 1e-6;
+    for (std::size_t k = 1; k < rooted.numStates(); ++k) {
+      const SearchState& s = rooted.state(static_cast<std::int32_t>(k));
+      if (s.element == root.element) continue;
+      if (anyLarger && elementAngle(g, angles, s.element) <= omegaMin + 1e-6) continue;
+      StructureViolation v;
+      v.kind = ConstraintKind::kSingularIndex;
+      v.description = "a hex vertex keeps " + std::to_string(corners) +
+                      " hex corner(s) for solid angle " + std::to_string(omegaMin) + " (needs " +
+                      std::to_string(needed) + ")";
+      finish(v, tm, g, rooted, rooted.pathTo(static_cast<std::int32_t>(k)));
+      if (!v.zeroArcs.empty()) out.push_back(std::move(v));
+    }
+  };
+  // Only grid points that some link touches can merge: enumerate the vertex points (all
+  // block coordinates even) of the link overlaps.
+  const long R = g.resolution();
+  for (std::uint32_t i = 0; i < g.numIncidences(); ++i) {
+    const Incidence& inc = g.incidence(i);
+    for (const Link& l : g.links(i)) {
+      const LocalBox box = inc.placement.toLocal(l.overlap);
+      if (box.dim == 0) {
+        analyse(inc.element, box);
+        continue;
+      }
+      auto roundUp = [R](long x) { return x + (R - x % R) % R; };  // local coordinates are ≥ 0
+      const long s0 = roundUp(box.lo[0]), t0 = box.dim == 2 ? roundUp(box.lo[1]) : 0;
+      for (long t = t0; t <= (box.dim == 2 ? box.hi[1] : 0); t += (box.dim == 2 ? R : 1))
+        for (long s = s0; s <= box.hi[0]; s += R)
+          analyse(inc.element, LocalBox{box.dim, {s, t}, {s, t}});
+    }
+  }
+  return out;
+}
+
+std::vector<StructureViolation> findCollapsedSurfaces(const tmesh::TMesh& tm,
+                                                      const CriticalEntities& ce,
+                                                      const std::vector<long>& q) {
+  std::vector<StructureViolation> out;
+  auto sideLength = [&](const tmesh::Patch& p, int side) {
+    long total = 0;
+    for (const tmesh::SideArc& sa : p.sides[side]) total += q[sa.arc.index()];
+    return total;
+  };
+  for (std::size_t i = 0; i < ce.entities.size(); ++i) {
+    const CriticalEntity& e = ce.entities[i];
+    if (e.kind != EntityKind::kFeatureSurface || e.patches.empty()) continue;
+    bool hasArea = false;
+    PatchId largest = e.patches.front();
+    for (PatchId p : e.patches) {
+      const tmesh::Patch& patch = tm.patches[p];
+      hasArea = hasArea || (sideLength(patch, 0) > 0 && sideLength(patch, 1) > 0);
+      const tmesh::Patch& best = tm.patches[largest];
+      if (patch.width * patch.height > best.width * best.height) largest = p;
+    }
+    if (hasArea) continue;
+    const tmesh::Patch& patch = tm.patches[largest];
+    for (int side : {0, 1}) {
+      if (sideLength(patch, side) > 0) continue;
+      StructureViolation v;
+      v.kind = ConstraintKind::kCurveLength;
+      v.entityA = v.entityB = static_cast<std::int32_t>(i);
+      v.description = "feature surface " + std::to_string(i) + " collapsed (no patch with area)";
+      for (const tmesh::SideArc& sa : patch.sides[side]) {
+        v.arcPath.push_back(sa.arc);
+        v.zeroArcs.push_back(sa.arc);
+      }
+      std::sort(v.zeroArcs.begin(), v.zeroArcs.end());
+      v.zeroArcs.erase(std::unique(v.zeroArcs.begin(), v.zeroArcs.end()), v.zeroArcs.end());
+      out.push_back(std::move(v));
+    }
+  }
+  return out;
+}
+
 }  // namespace flexhex::quant

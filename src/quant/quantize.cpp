@@ -68,6 +68,7 @@ QuantizationResult quantize(const mesh::SeamlessMap& map, const tmesh::TMesh& tm
   r.solver = options.solver;
   const std::vector<double> ell = targetLengths(tm, options.targetHexes, &r.scale);
   const CriticalEntities entities = findCriticalEntities(tm, options.mode);
+  const ObjectAngles angles = computeObjectAngles(map, tm);
 
   solve::IntegerProgram program;
   program.numVars = tm.arcs.size();
@@ -113,11 +114,19 @@ QuantizationResult quantize(const mesh::SeamlessMap& map, const tmesh::TMesh& tm
     watch.restart();
     const IntegerGridGraph graph(tm, q, 2);
     std::vector<StructureViolation> found = findSeparationViolations(tm, entities, graph);
+    for (StructureViolation& v : findCollapsedSurfaces(tm, entities, q))
+      found.push_back(std::move(v));
     for (StructureViolation& v : findTopologyViolations(map, tm, graph))
       found.push_back(std::move(v));
     if (options.mode != SingularityMode::kFixed) {
       for (StructureViolation& v :
            findIndexViolations(tm, graph, options.indexLow, options.indexHigh))
+        found.push_back(std::move(v));
+    }
+    // The vertex rule runs last, only on solutions the paper's checks accept: its violations
+    // often vanish once those are resolved, and a constraint once added is never removed.
+    if (options.vertexRule && found.empty()) {
+      for (StructureViolation& v : findVertexViolations(tm, graph, angles))
         found.push_back(std::move(v));
     }
     if (options.mode == SingularityMode::kPadded) {

@@ -3,6 +3,7 @@
 
 #include <vector>
 
+#include "flexhex/quant/object_angles.hpp"
 #include "flexhex/quant/structure_check.hpp"
 
 namespace flexhex::quant {
@@ -23,5 +24,24 @@ std::vector<StructureViolation> findIndexViolations(const tmesh::TMesh& tm,
 /// nearest boundary point reached from every interior singularity.
 std::vector<StructureViolation> findPaddingViolations(const tmesh::TMesh& tm,
                                                       const IntegerGridGraph& graph);
+
+/// Vertex rule (our extension of §4.3.2 to vertices, docs/design.md): the grid points that
+/// become one hex vertex must keep more hex corners around it than Ω / 2π, Ω the smallest
+/// object solid angle among them — otherwise its hexes are degenerate there (e.g. an interior
+/// singular node dragged onto a flat boundary point with a single hex corner). A violating
+/// vertex is split by constraining the link paths from its most constrained point to the
+/// points of larger solid angle merged into it.
+std::vector<StructureViolation> findVertexViolations(const tmesh::TMesh& tm,
+                                                     const IntegerGridGraph& graph,
+                                                     const ObjectAngles& angles);
+
+/// Feature-surface collapse (§4.2): a feature surface all of whose patches have zero area
+/// under q. The paper relies on the topology and index constraints to prevent this; they do
+/// not when a closed surface shrinks to a point (no singular curves meet along an edge then),
+/// so it is checked directly: the surface's largest patch (in the seamless map) gets its
+/// zero sides constrained to length ≥ 1.
+std::vector<StructureViolation> findCollapsedSurfaces(const tmesh::TMesh& tm,
+                                                      const CriticalEntities& entities,
+                                                      const std::vector<long>& q);
 
 }  // namespace flexhex::quant

@@ -30,6 +30,10 @@ struct QuantizeOptions {
   int maxIterations = 500;
   /// Singularity index bounds in quarter turns (flexible and padded modes, §4.3.2).
   int indexLow = -1, indexHigh = 2;
+  /// Enforce the vertex rule (flexible_checks.hpp): no hex vertex with fewer hex corners than
+  /// its solid angle needs. Off reproduces the paper's rule set alone, which admits degenerate
+  /// layouts such as a one-hex tetrahedron.
+  bool vertexRule = true;
 };
 
 struct QuantizationResult {

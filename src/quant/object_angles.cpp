@@ -1,0 +1,76 @@
+#include "flexhex/quant/object_angles.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace flexhex::quant {
+namespace {
+
+using core::Vec3d;
+
+double norm(const Vec3d& v) {
+  return std::sqrt(core::dot(v, v));
+}
+
+/// Solid angle of tet t at its corner vertex v (van Oosterom–Strackee).
+double cornerSolidAngle(const mesh::TetMesh& mesh, core::TetId t, core::VertexId v) {
+  const auto& tv = mesh.tetVertices(t);
+  Vec3d e[3];
+  int k = 0;
+  for (core::VertexId w : tv)
+    if (w != v) e[k++] = mesh.position(w) - mesh.position(v);
+  const double la = norm(e[0]), lb = norm(e[1]), lc = norm(e[2]);
+  const double num = std::abs(core::tripleProduct(e[0], e[1], e[2]));
+  const double den = la * lb * lc + core::dot(e[0], e[1]) * lc + core::dot(e[0], e[2]) * lb +
+                     core::dot(e[1], e[2]) * la;
+  double omega = 2 * std::atan2(num, den);
+  if (omega < 0) omega += 2 * std::numbers::pi;
+  return omega;
+}
+
+/// Object-space dihedral angle of tet t at its edge (a, b).
+double objectDihedral(const mesh::TetMesh& mesh, core::TetId t, core::VertexId a,
+                      core::VertexId b) {
+  int c = -1, d = -1;
+  for (core::VertexId w : mesh.tetVertices(t)) {
+    if (w == a || w == b) continue;
+    (c < 0 ? c : d) = static_cast<int>(w.index());
+  }
+  Vec3d e = mesh.position(b) - mesh.position(a);
+  e *= 1.0 / norm(e);
+  Vec3d u = mesh.position(core::VertexId(static_cast<std::uint32_t>(c))) - mesh.position(a);
+  Vec3d w = mesh.position(core::VertexId(static_cast<std::uint32_t>(d))) - mesh.position(a);
+  u -= e * core::dot(u, e);
+  w -= e * core::dot(w, e);
+  return std::atan2(norm(core::cross(u, w)), core::dot(u, w));
+}
+
+}  // namespace
+
+ObjectAngles computeObjectAngles(const mesh::SeamlessMap& map, const tmesh::TMesh& tm) {
+  const mesh::TetMesh& mesh = map.mesh;
+  ObjectAngles out;
+  for (const tmesh::Node& n : tm.nodes) {
+    double omega = 0;
+    for (core::TetId t : mesh.vertexTets(n.vertex)) omega += cornerSolidAngle(mesh, t, n.vertex);
+    out.node.push_back(omega);
+  }
+  for (const tmesh::Arc& a : tm.arcs) {
+    const core::EdgeId e = a.edges.front();
+    const auto& ev = mesh.edgeVertices(e);
+    double angle = 0;
+    for (core::TetId t : mesh.edgeFan(e)) angle += objectDihedral(mesh, t, ev[0], ev[1]);
+    out.arc.push_back(2 * angle);
+  }
+  for (const tmesh::Patch& p : tm.patches)
+    out.patch.push_back(p.isBoundary() ? 2 * std::numbers::pi : 4 * std::numbers::pi);
+  return out;
+}
+
+int minimumHexCorners(double solidAngle) {
+  // A corner spanning (numerically) the full 2π is degenerate, so Ω = 2π needs two corners.
+  constexpr double kTolerance = 1e-6;
+  return static_cast<int>(std::floor((solidAngle + kTolerance) / (2 * std::numbers::pi))) + 1;
+}
+
+}  // namespace flexhex::quant
