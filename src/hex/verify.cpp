@@ -349,7 +349,16 @@ class Verifier {
       const tmesh::Arc& arc = tm_.arcs[a];
       if (!arc.isSingular() || arc.onBoundary || arc.isFeature()) continue;
       const std::vector<HexVertexId> chain = c_.arcChain(tm_, a);
-      for (std::size_t k = 0; k < chain.size(); ++k) {
+      bool reported = false;
+      for (std::size_t k = 0; k + 1 < chain.size() && !reported; ++k) {
+        if (chain[k] != chain[k + 1] &&
+            countOf(boundaryEdges_, edgeKey(chain[k], chain[k + 1])) > 0) {
+          problem("padding: interior singular arc " + std::to_string(a.index()) +
+                  " lies on a boundary hex edge");
+          reported = true;
+        }
+      }
+      for (std::size_t k = 0; k < chain.size() && !reported; ++k) {
         const bool end = k == 0 || k + 1 == chain.size();
         const core::NodeId n = k == 0 ? arc.from : arc.to;
         if (end && (tm_.nodes[n].flags & tmesh::kNodeBoundary)) continue;

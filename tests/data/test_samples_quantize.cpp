@@ -73,14 +73,51 @@ std::string name(const ::testing::TestParamInfo<Param>& info) {
   return testdata::testName(file) + "_t" + std::to_string(static_cast<long long>(target));
 }
 
+// The tetrahedron of issue #5: four valence-3 curves meet at an interior node. Coarse targets
+// make a single hex attractive; the paper's rules (index clusters along hex edges) do not
+// forbid it — one curve collapses to nothing and the node lands on a flat face with a single
+// hex corner, a degenerate hex. The vertex rule keeps 4 hexes.
+TEST(QuantizeTetrahedron, VertexRuleKeepsTheNodeInside) {
+  if (!testdata::haveSamples()) GTEST_SKIP() << "no shared data";
+  const mesh::SeamlessMap map =
+      io::readHexex(testdata::dataDir() / "samples" / "hexme/s04c_tetrahedron.hexex");
+  const analysis::MapAnalysis a = analysis::analyzeMap(map);
+  const tmesh::TMesh tm = tmesh::buildFromWalls(map, a);
+  quant::QuantizeOptions o;
+  o.mode = quant::SingularityMode::kFlexible;
+  o.targetHexes = 0.01;
+  hex::VerifyOptions vo;
+  vo.mode = o.mode;
+  o.vertexRule = false;
+  const quant::QuantizationResult paperRules = quant::quantize(map, tm, o);
+  EXPECT_EQ(paperRules.hexes, 1);
+  const hex::HexVerification bad = hex::verifyQuantization(map, tm, paperRules.q, vo);
+  EXPECT_FALSE(bad.ok());
+  o.vertexRule = true;
+  const quant::QuantizationResult ours = quant::quantize(map, tm, o);
+  EXPECT_EQ(ours.hexes, 4);
+  EXPECT_TRUE(hex::verifyQuantization(map, tm, ours.q, vo).ok());
+}
+
 INSTANTIATE_TEST_SUITE_P(Fixed, QuantizeSample,
                          ::testing::ValuesIn(params({1, 100, 10000},
                                                     quant::SingularityMode::kFixed)),
                          name);
-// The finest target is the slowest part of the suite; ctest labels it `slow`
+INSTANTIATE_TEST_SUITE_P(Flexible, QuantizeSample,
+                         ::testing::ValuesIn(params({1, 10, 100, 1000, 10000},
+                                                    quant::SingularityMode::kFlexible)),
+                         name);
+INSTANTIATE_TEST_SUITE_P(Padded, QuantizeSample,
+                         ::testing::ValuesIn(params({1, 100}, quant::SingularityMode::kPadded)),
+                         name);
+// The finest targets are the slowest part of the suite; ctest labels them `slow`
 // (tests/CMakeLists.txt).
 INSTANTIATE_TEST_SUITE_P(FixedFine, QuantizeSample,
                          ::testing::ValuesIn(params({1000000}, quant::SingularityMode::kFixed)),
+                         name);
+INSTANTIATE_TEST_SUITE_P(FlexibleFine, QuantizeSample,
+                         ::testing::ValuesIn(params({100000, 1000000},
+                                                    quant::SingularityMode::kFlexible)),
                          name);
 
 }  // namespace

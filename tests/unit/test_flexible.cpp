@@ -1,0 +1,206 @@
+// Structure checks for flexible singularities (issue #5), each with a case that must fire and
+// one that must not, on small synthetic inputs with hand-made quantizations.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "flexhex/analysis/map_analysis.hpp"
+#include "flexhex/generate/shapes.hpp"
+#include "flexhex/hex/verify.hpp"
+#include "flexhex/quant/flexible_checks.hpp"
+#include "flexhex/quant/integer_grid_graph.hpp"
+#include "flexhex/quant/quantize.hpp"
+#include "flexhex/quant/structure_check.hpp"
+#include "flexhex/tmesh/build_from_walls.hpp"
+#include "synthetic_maps.hpp"
+
+namespace {
+
+using namespace flexhex;
+using core::ArcId;
+namespace syn = flexhex::synthetic;
+
+struct Built {
+  mesh::SeamlessMap map;
+  analysis::MapAnalysis analysis;
+  tmesh::TMesh tm;
+};
+
+Built build(mesh::SeamlessMap map) {
+  Built b{std::move(map), {}, {}};
+  b.analysis = analysis::analyzeMap(b.map);
+  b.tm = tmesh::buildFromWalls(b.map, b.analysis);
+  return b;
+}
+
+/// The block-chart direction axis of an arc and its start point (first incidence).
+struct ArcPlace {
+  int axis = -1;
+  core::Vec3Q start;
+};
+
+ArcPlace placeOf(const tmesh::TMesh& tm, ArcId a) {
+  for (const tmesh::Block& b : tm.blocks)
+    for (const tmesh::BlockArc& ba : b.arcs)
+      if (ba.arc == a) {
+        const core::Vec3Q& p = b.nodes[ba.direction.isPositive() ? ba.from : ba.to].position;
+        return {core::axisIndex(ba.direction.axis()), p};
+      }
+  return {};
+}
+
+std::vector<long> seamless(const tmesh::TMesh& tm) {
+  std::vector<long> q;
+  for (const tmesh::Arc& a : tm.arcs) q.push_back(a.length.get_num().get_si());
+  return q;
+}
+
+/// q = seamless lengths with the arcs along `axis` whose start satisfies `pick` set to 0.
+std::vector<long> collapse(const tmesh::TMesh& tm, int axis,
+                           const std::function<bool(const core::Vec3Q&)>& pick) {
+  std::vector<long> q = seamless(tm);
+  for (ArcId a : tm.arcs.ids()) {
+    const ArcPlace p = placeOf(tm, a);
+    if (p.axis == axis && pick(p.start)) q[a.index()] = 0;
+  }
+  return q;
+}
+
+/// An L-shaped slab (cells (0,0), (1,0), (0,1), one layer) with walls x = 1 and y = 1: a
+/// concave boundary edge of index +1 at (1,1) and convex edges of index −1.
+Built lShape() {
+  mesh::SeamlessMap map = syn::cellUnion({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+  std::vector<core::FaceId> walls;
+  for (int axis : {0, 1})
+    for (core::FaceId f : syn::planeFaces(map.mesh, axis, 1.0))
+      if (!map.mesh.isBoundary(f)) walls.push_back(f);
+  syn::setWalls(map, walls);
+  return build(std::move(map));
+}
+
+TEST(FlexibleIndex, ConcaveAndConvexEdgesMayMerge) {
+  const Built b = lShape();
+  // Collapse the x-width of cell (1,0): the concave edge at (1,1) lands on the convex edge at
+  // (2,1): index +1 − 1 = 0, inside the bounds.
+  const std::vector<long> q = collapse(b.tm, 0, [](const core::Vec3Q& p) { return p[0] == 1; });
+  EXPECT_TRUE(quant::findIndexViolations(b.tm, quant::IntegerGridGraph(b.tm, q, 2), -1, 2).empty());
+}
+
+TEST(FlexibleIndex, TwoConvexEdgesMustNotMerge) {
+  const Built b = lShape();
+  // Collapse the y-height of the bottom row: the convex edges at (2,0) and (2,1) coincide,
+  // index −2 < −1.
+  const std::vector<long> q = collapse(b.tm, 1, [](const core::Vec3Q& p) { return p[1] == 0; });
+  const auto found = quant::findIndexViolations(b.tm, quant::IntegerGridGraph(b.tm, q, 2), -1, 2);
+  ASSERT_FALSE(found.empty());
+  for (const auto& v : found) {
+    EXPECT_EQ(v.kind, quant::ConstraintKind::kSingularIndex);
+    EXPECT_FALSE(v.zeroArcs.empty());
+    for (ArcId a : v.zeroArcs) EXPECT_EQ(placeOf(b.tm, a).axis, 1);  // only the collapsed height
+    EXPECT_FALSE(quant::constraintFor(v).isSatisfied(q));
+  }
+  // With wider bounds the same merge is allowed.
+  EXPECT_TRUE(quant::findIndexViolations(b.tm, quant::IntegerGridGraph(b.tm, q, 2), -2, 2).empty());
+}
+
+Built featureBox(int nx, int ny, int nz) {
+  generate::BoxOptions o;
+  o.nx = nx;
+  o.ny = ny;
+  o.nz = nz;
+  o.withWalls = true;
+  o.withFeatures = true;
+  return build(generate::box(o));
+}
+
+TEST(FlexibleSeparation, ParallelFeatureCurvesOnAThinSlabMustStayApart) {
+  // Slab 3×3×1: the box edges along x at y = 0, z = 0 and y = 0, z = 1 are parallel feature
+  // curves one unit apart. A zero height makes them overlap away from any common node.
+  const Built b = featureBox(3, 3, 1);
+  const quant::CriticalEntities ce =
+      quant::findCriticalEntities(b.tm, quant::SingularityMode::kFlexible);
+  const std::vector<long> ok = seamless(b.tm);
+  EXPECT_TRUE(
+      quant::findSeparationViolations(b.tm, ce, quant::IntegerGridGraph(b.tm, ok, 2)).empty());
+  const std::vector<long> flat = collapse(b.tm, 2, [](const core::Vec3Q&) { return true; });
+  const auto found =
+      quant::findSeparationViolations(b.tm, ce, quant::IntegerGridGraph(b.tm, flat, 2));
+  bool curvesMerge = false;
+  for (const auto& v : found) {
+    const auto& A = ce.entities[static_cast<std::size_t>(v.entityA)];
+    const auto& B = ce.entities[static_cast<std::size_t>(v.entityB)];
+    if (A.kind == quant::EntityKind::kFeatureCurve && B.kind == quant::EntityKind::kFeatureCurve)
+      curvesMerge = true;
+    EXPECT_FALSE(quant::constraintFor(v).isSatisfied(flat));
+  }
+  EXPECT_TRUE(curvesMerge);
+}
+
+TEST(FlexibleSurfaces, CollapsedFeatureSurfaceIsFound) {
+  const Built b = featureBox(2, 2, 2);
+  const quant::CriticalEntities ce =
+      quant::findCriticalEntities(b.tm, quant::SingularityMode::kFlexible);
+  EXPECT_TRUE(quant::findCollapsedSurfaces(b.tm, ce, seamless(b.tm)).empty());
+  // Zero extent along x: the faces y = 0, y = 2, z = 0, z = 2 lose their area.
+  const std::vector<long> q = collapse(b.tm, 0, [](const core::Vec3Q&) { return true; });
+  const auto found = quant::findCollapsedSurfaces(b.tm, ce, q);
+  EXPECT_EQ(found.size(), 4u);  // one side of the largest patch of each of the four faces
+  for (const auto& v : found) {
+    for (ArcId a : v.zeroArcs) EXPECT_EQ(placeOf(b.tm, a).axis, 0);
+    EXPECT_FALSE(quant::constraintFor(v).isSatisfied(q));
+  }
+}
+
+Built prism(int valence) {
+  generate::PrismOptions p;
+  p.valence = valence;
+  p.withWalls = true;
+  p.withFeatures = true;
+  return build(generate::singularPrism(p));
+}
+
+TEST(FlexiblePadding, PaddedKeepsTheSingularityInsideFlexibleMayMergeIt) {
+  const Built b = prism(3);
+  quant::QuantizeOptions o;
+  o.targetHexes = 0.01;  // coarse enough that collapsing the sectors pays off
+  o.mode = quant::SingularityMode::kFlexible;
+  const quant::QuantizationResult flex = quant::quantize(b.map, b.tm, o);
+  o.mode = quant::SingularityMode::kPadded;
+  const quant::QuantizationResult pad = quant::quantize(b.map, b.tm, o);
+  // Flexible: the valence-3 curve may go to the boundary; a triangular prism then fits in one
+  // hex (the paper's s02c_prism). Padded keeps it inside: every sector keeps its block.
+  EXPECT_EQ(flex.hexes, 1);
+  EXPECT_EQ(pad.hexes, 3);
+  EXPECT_FALSE(
+      quant::findPaddingViolations(b.tm, quant::IntegerGridGraph(b.tm, flex.q, 2)).empty());
+  EXPECT_TRUE(quant::findPaddingViolations(b.tm, quant::IntegerGridGraph(b.tm, pad.q, 2)).empty());
+  for (quant::SingularityMode mode :
+       {quant::SingularityMode::kFlexible, quant::SingularityMode::kPadded}) {
+    hex::VerifyOptions vo;
+    vo.mode = mode;
+    const auto& q = mode == quant::SingularityMode::kFlexible ? flex.q : pad.q;
+    const hex::HexVerification v = hex::verifyQuantization(b.map, b.tm, q, vo);
+    EXPECT_TRUE(v.ok()) << (v.problems.empty() ? "" : v.problems.front());
+  }
+  // The flexible result, checked as if padded, is rejected by the verifier too.
+  hex::VerifyOptions padded;
+  padded.mode = quant::SingularityMode::kPadded;
+  EXPECT_FALSE(hex::verifyQuantization(b.map, b.tm, flex.q, padded).ok());
+}
+
+TEST(FlexibleVertexRule, CornerCountsFollowTheSolidAngle) {
+  // (The firing case — an interior singular node dragged onto a flat face, the one-hex
+  // tetrahedron — is a data test: tests/data/test_samples_flexible.cpp.)
+  const Built b = prism(5);
+  const quant::ObjectAngles angles = quant::computeObjectAngles(b.map, b.tm);
+  EXPECT_TRUE(
+      quant::findVertexViolations(b.tm, quant::IntegerGridGraph(b.tm, seamless(b.tm), 2), angles)
+          .empty());
+  // Interior vertices need at least 3 corners, flat boundary points 2, 90° edges 1.
+  EXPECT_EQ(quant::minimumHexCorners(4 * std::numbers::pi), 3);
+  EXPECT_EQ(quant::minimumHexCorners(2 * std::numbers::pi), 2);
+  EXPECT_EQ(quant::minimumHexCorners(2 * std::numbers::pi - 1e-3), 1);
+  EXPECT_EQ(quant::minimumHexCorners(std::numbers::pi), 1);
+}
+
+}  // namespace
