@@ -27,7 +27,7 @@ struct BenchOptions {
   std::vector<std::string> modes{"fixed"};
   std::vector<std::string> targets{"1"};
   std::string solver = "isp";
-  std::string objective = "arc";
+  std::vector<std::string> objectives{"arc"};
   double timeLimit = 600;
   bool verify = true;
   std::string csv;
@@ -138,60 +138,63 @@ ExitCode runBench(const BenchOptions& o, const std::string& self) {
   if (!csv) throw core::Error(core::ErrorCode::kIo, "cannot write file", {o.csv, 0});
   csv << "file,mode,objective,target,hexes,objective_value,seconds,peak_memory_mb,status,solver,"
          "solver_status,"
-         "lazy_iterations,constraints,zero_arcs,arcs,verified,message\n";
+         "lazy_iterations,constraints,zero_arcs,arcs,verified,d_feature,d_arc,message\n";
   std::size_t failures = 0, runs = 0;
   for (const fs::path& input : inputs) {
     for (const std::string& mode : o.modes) {
-      for (const std::string& target : o.targets) {
-        std::vector<std::string> argv{self,        "quantize",     input.string(),
-                                      "--json",    "--mode",       mode,
-                                      "--solver",  o.solver,       "--objective",
-                                      o.objective, "--time-limit", fmt::format("{}", o.timeLimit)};
-        if (o.verify) argv.push_back("--verify");
-        if (target == "coarsest" || target == "1") {
-          argv.push_back("--coarsest");
-        } else {
-          argv.push_back("--target");
-          argv.push_back(target);
-        }
-        const RunOutcome r = runChild(argv, 2 * o.timeLimit + 60);
-        ++runs;
-        std::string status = "ok", message;
-        Json j;
-        if (r.timedOut) {
-          status = "timeout";
-        } else if (r.exitCode != 0 && r.exitCode != 5) {
-          status = fmt::format("exit {}", r.exitCode);
-          message = r.stderrText.substr(0, 300);
-        } else {
-          if (r.exitCode == 5) {
-            status = "verification failed";
+      for (const std::string& objective : o.objectives) {
+        for (const std::string& target : o.targets) {
+          std::vector<std::string> argv{self,       "quantize",     input.string(),
+                                        "--json",   "--mode",       mode,
+                                        "--solver", o.solver,       "--objective",
+                                        objective,  "--time-limit", fmt::format("{}", o.timeLimit)};
+          if (o.verify) argv.push_back("--verify");
+          if (target == "coarsest" || target == "1") {
+            argv.push_back("--coarsest");
+          } else {
+            argv.push_back("--target");
+            argv.push_back(target);
+          }
+          const RunOutcome r = runChild(argv, 2 * o.timeLimit + 60);
+          ++runs;
+          std::string status = "ok", message;
+          Json j;
+          if (r.timedOut) {
+            status = "timeout";
+          } else if (r.exitCode != 0 && r.exitCode != 5) {
+            status = fmt::format("exit {}", r.exitCode);
             message = r.stderrText.substr(0, 300);
+          } else {
+            if (r.exitCode == 5) {
+              status = "verification failed";
+              message = r.stderrText.substr(0, 300);
+            }
+            try {
+              j = Json::parse(r.stdoutText);
+            } catch (const std::exception&) {
+              if (status == "ok") status = "bad output";
+            }
           }
-          try {
-            j = Json::parse(r.stdoutText);
-          } catch (const std::exception&) {
-            if (status == "ok") status = "bad output";
-          }
+          if (status != "ok") ++failures;
+          auto field = [&](const char* key) -> std::string {
+            if (!j.is_object() || !j.contains(key) || j[key].is_null()) return "";
+            return j[key].is_string() ? j[key].get<std::string>() : j[key].dump();
+          };
+          for (char& c : message)
+            if (c == '\n') c = ' ';
+          csv << csvField(input.string()) << ',' << mode << ',' << objective << ','
+              << (target == "coarsest" ? "1" : target) << ',' << field("hexes") << ','
+              << field("objective_value") << ',' << fmt::format("{:.3f}", r.seconds) << ','
+              << fmt::format("{:.1f}", static_cast<double>(r.peakKiB) / 1024) << ','
+              << csvField(status) << ',' << field("solver") << ',' << field("solver_status") << ','
+              << field("lazy_iterations") << ',' << field("constraints") << ','
+              << field("zero_arcs") << ',' << field("arcs") << ',' << field("verified") << ','
+              << field("d_feature") << ',' << field("d_arc") << ',' << csvField(message) << '\n';
+          csv.flush();
+          std::cerr << fmt::format("[{}] {} {} {} target {}: {} {} ({:.2f} s)\n", runs,
+                                   input.filename().string(), mode, objective, target, status,
+                                   field("hexes"), r.seconds);
         }
-        if (status != "ok") ++failures;
-        auto field = [&](const char* key) -> std::string {
-          if (!j.is_object() || !j.contains(key) || j[key].is_null()) return "";
-          return j[key].is_string() ? j[key].get<std::string>() : j[key].dump();
-        };
-        for (char& c : message)
-          if (c == '\n') c = ' ';
-        csv << csvField(input.string()) << ',' << mode << ',' << o.objective << ','
-            << (target == "coarsest" ? "1" : target) << ',' << field("hexes") << ','
-            << field("objective_value") << ',' << fmt::format("{:.3f}", r.seconds) << ','
-            << fmt::format("{:.1f}", static_cast<double>(r.peakKiB) / 1024) << ','
-            << csvField(status) << ',' << field("solver") << ',' << field("solver_status") << ','
-            << field("lazy_iterations") << ',' << field("constraints") << ',' << field("zero_arcs")
-            << ',' << field("arcs") << ',' << field("verified") << ',' << csvField(message) << '\n';
-        csv.flush();
-        std::cerr << fmt::format("[{}] {} {} target {}: {} {} ({:.2f} s)\n", runs,
-                                 input.filename().string(), mode, target, status, field("hexes"),
-                                 r.seconds);
       }
     }
   }
@@ -213,7 +216,7 @@ void addBenchCommand(CLI::App& app, CommandBody& selected, const std::string& se
                   "target hex counts; 1 or 'coarsest' is the coarsest setting");
   cmd->add_option("--solver", o->solver, "isp, exact or brute")
       ->check(CLI::IsMember({"isp", "exact", "brute"}));
-  cmd->add_option("--objective", o->objective, "arc or feature")
+  cmd->add_option("--objectives", o->objectives, "objectives: arc and/or feature")
       ->check(CLI::IsMember({"arc", "feature"}));
   cmd->add_option("--time-limit", o->timeLimit, "seconds per run for the solver")
       ->check(CLI::PositiveNumber);

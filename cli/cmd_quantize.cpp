@@ -99,6 +99,9 @@ ExitCode runQuantize(const QuantizeCliOptions& o) {
     j["scale"] = r.scale;
     j["hexes"] = r.hexes;
     j["objective_value"] = r.objective;
+    j["d_feature"] = r.featureDistortion;
+    j["d_arc"] = r.arcDistortion;
+    j["feature_paths"] = r.featurePaths;
     j["lower_bound"] = std::isfinite(r.lowerBound) ? Json(r.lowerBound) : Json(nullptr);
     j["lazy_iterations"] = r.lazyIterations;
     j["constraints"] = r.constraints;

@@ -7,6 +7,7 @@
 #include "flexhex/core/error.hpp"
 #include "flexhex/core/stopwatch.hpp"
 #include "flexhex/quant/apriori_constraints.hpp"
+#include "flexhex/quant/feature_objective.hpp"
 #include "flexhex/quant/flexible_checks.hpp"
 #include "flexhex/quant/integer_grid_graph.hpp"
 #include "flexhex/quant/structure_check.hpp"
@@ -56,10 +57,6 @@ std::vector<double> targetLengths(const tmesh::TMesh& tm, double targetHexes, do
 QuantizationResult quantize(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
                             const QuantizeOptions& options) {
   core::Stopwatch total;
-  if (options.objective != ObjectiveKind::kArc) {
-    throw Error(ErrorCode::kUnsupported,
-                "the feature objective is not implemented yet; use the arc objective");
-  }
   if (options.indexLow > options.indexHigh) {
     throw Error(ErrorCode::kInvalidArgument, "the lower index bound exceeds the upper one");
   }
@@ -73,8 +70,14 @@ QuantizationResult quantize(const mesh::SeamlessMap& map, const tmesh::TMesh& tm
   solve::IntegerProgram program;
   program.numVars = tm.arcs.size();
   program.varTarget = ell;
-  for (std::uint32_t a = 0; a < tm.arcs.size(); ++a)
-    program.objective.push_back({{{a, 1}}, ell[a], 1.0});
+  // Both objectives are built: the chosen one drives the solver, both are reported.
+  const FeatureObjective featureObjective = buildFeatureObjective(tm, ell, options.targetHexes);
+  if (options.objective == ObjectiveKind::kFeature) {
+    program.objective = featureForms(featureObjective, ell);
+  } else {
+    for (std::uint32_t a = 0; a < tm.arcs.size(); ++a)
+      program.objective.push_back({{{a, 1}}, ell[a], 1.0});
+  }
 
   std::vector<Constraint> constraints = consistencyConstraints(tm);
   for (Constraint& c : curveLengthConstraints(entities)) constraints.push_back(std::move(c));
@@ -158,6 +161,9 @@ QuantizationResult quantize(const mesh::SeamlessMap& map, const tmesh::TMesh& tm
 
   r.q = q;
   r.hexes = hexCount(tm, q);
+  r.featureDistortion = featureDistortion(featureObjective, ell, q);
+  r.arcDistortion = arcDistortion(ell, q);
+  r.featurePaths = featureObjective.paths.size();
   r.constraints = constraints.size();
   for (const Constraint& c : constraints) ++r.constraintsByKind[c.kind];
   for (long v : q) r.zeroArcs += v == 0;

@@ -9,10 +9,12 @@
 #include "flexhex/core/error.hpp"
 #include "flexhex/generate/shapes.hpp"
 #include "flexhex/quant/apriori_constraints.hpp"
+#include "flexhex/quant/feature_objective.hpp"
 #include "flexhex/quant/integer_grid_graph.hpp"
 #include "flexhex/quant/quantize.hpp"
 #include "flexhex/quant/structure_check.hpp"
 #include "flexhex/quant/topology.hpp"
+#include "flexhex/solve/integer_program.hpp"
 #include "flexhex/tmesh/build_from_walls.hpp"
 #include "synthetic_maps.hpp"
 
@@ -297,6 +299,64 @@ TEST(QuantLazyLoop, FixedModeCoarsestOnGeneratedShapes) {
     o.targetHexes = 1;
     EXPECT_EQ(quant::quantize(b.map, b.tm, o).hexes, 3);
   }
+}
+
+}  // namespace
+
+namespace {
+
+TEST(QuantFeatureObjective, BoxPathsJoinNeighbouringCorners) {
+  generate::BoxOptions o;
+  o.nx = 2;
+  o.ny = 1;
+  o.nz = 1;
+  o.withWalls = true;
+  o.withFeatures = true;
+  o.wallPlanesU = {1};
+  const Built b = build(generate::box(o));
+  const std::vector<double> ell = quant::targetLengths(b.tm, 2.0);  // scale 1: ℓ = seamless lengths
+  const quant::FeatureObjective fo = quant::buildFeatureObjective(b.tm, ell, 2.0);
+  EXPECT_GE(fo.seeds, 8u);  // the 8 box corners are feature nodes
+  ASSERT_FALSE(fo.paths.empty());
+  for (const quant::FeaturePath& p : fo.paths) {
+    EXPECT_GT(p.weight, 0);
+    EXPECT_NE(p.from, p.to);
+    for (const auto& [a, s] : p.arcs) {
+      int nonzero = 0;
+      for (std::int8_t v : s) nonzero += v != 0;
+      EXPECT_EQ(nonzero, 1);  // every arc runs along exactly one axis of the path frame
+    }
+  }
+  // At q = ℓ (integral here) the distortion vanishes; stretching an arc increases it.
+  std::vector<long> q;
+  for (double l : ell) q.push_back(std::lround(l));
+  EXPECT_NEAR(quant::featureDistortion(fo, ell, q), 0.0, 1e-12);
+  EXPECT_NEAR(quant::arcDistortion(ell, q), 0.0, 1e-12);
+  q[0] += 1;
+  EXPECT_GT(quant::arcDistortion(ell, q), 0.0);
+  bool used = false;
+  for (const quant::FeaturePath& p : fo.paths)
+    for (const auto& [a, s] : p.arcs) used = used || a == ArcId(0);
+  if (used) {
+    EXPECT_GT(quant::featureDistortion(fo, ell, q), 0.0);
+  }
+  // The forms reproduce d_feature + λ d_arc.
+  solve::IntegerProgram prog;
+  prog.numVars = ell.size();
+  prog.objective = quant::featureForms(fo, ell);
+  EXPECT_NEAR(solve::evaluate(prog, q),
+              quant::featureDistortion(fo, ell, q) + fo.lambda * quant::arcDistortion(ell, q),
+              1e-9);
+}
+
+TEST(QuantFeatureObjective, DrivesTheLazyLoop) {
+  const Built b = slicedBox(3, 1, 1);
+  quant::QuantizeOptions o;
+  o.targetHexes = 3;
+  o.objective = quant::ObjectiveKind::kFeature;
+  const quant::QuantizationResult r = quant::quantize(b.map, b.tm, o);
+  EXPECT_EQ(r.hexes, 3);  // the seamless lengths are integral: the optimum is q = ℓ
+  EXPECT_NEAR(r.featureDistortion, 0.0, 1e-9);
 }
 
 }  // namespace

@@ -15,7 +15,7 @@ namespace flexhex::quant {
 
 enum class ObjectiveKind : std::uint8_t {
   kArc,      ///< Σ (q − ℓ)², eq. (3)
-  kFeature,  ///< feature distortion + λ Σ (q − ℓ)², eq. (10) — not implemented yet
+  kFeature,  ///< feature distortion + λ Σ (q − ℓ)², eq. (10) (feature_objective.hpp)
 };
 
 struct QuantizeOptions {
@@ -41,6 +41,10 @@ struct QuantizationResult {
   double scale = 0, target = 0;
   long long hexes = 0;  ///< V_q
   double objective = 0;
+  /// Quality measures of the result (paper §6.3), whatever the objective: d_feature (eq. 7)
+  /// and d_arc (eq. 3), and the number of feature paths d_feature is measured on.
+  double featureDistortion = 0, arcDistortion = 0;
+  std::size_t featurePaths = 0;
   std::string solver, solverStatus;
   int lazyIterations = 0;
   std::size_t constraints = 0;
