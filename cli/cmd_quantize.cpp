@@ -130,6 +130,9 @@ ExitCode runQuantize(const QuantizeCliOptions& o) {
                              r.target, r.scale);
     std::cout << fmt::format("objective      {:.6g} ({} objective, solver {} → {})\n", r.objective,
                              o.objective, r.solver, r.solverStatus);
+    std::cout << fmt::format(
+        "distortion     d_feature {:.6g} over {} feature paths, d_arc {:.6g} ({} singularities)\n",
+        r.featureDistortion, r.featurePaths, r.arcDistortion, o.mode);
     std::cout << fmt::format("arcs           {} arcs, {} of them zero\n", r.q.size(), r.zeroArcs);
     std::cout << fmt::format("constraints    {} after {} lazy iteration(s): {}\n", r.constraints,
                              r.lazyIterations, byKind.dump());
