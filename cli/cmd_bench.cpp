@@ -26,7 +26,7 @@ struct BenchOptions {
   std::vector<std::string> lists;
   std::vector<std::string> modes{"fixed"};
   std::vector<std::string> targets{"1"};
-  std::string solver = "isp";
+  std::string solver = "auto";
   std::vector<std::string> objectives{"arc"};
   double timeLimit = 600;
   bool verify = true;
@@ -214,8 +214,8 @@ void addBenchCommand(CLI::App& app, CommandBody& selected, const std::string& se
       ->check(CLI::IsMember({"fixed", "flexible", "padded"}));
   cmd->add_option("--targets", o->targets,
                   "target hex counts; 1 or 'coarsest' is the coarsest setting");
-  cmd->add_option("--solver", o->solver, "isp, exact or brute")
-      ->check(CLI::IsMember({"isp", "exact", "brute"}));
+  cmd->add_option("--solver", o->solver, "auto (default), isp, exact or brute")
+      ->check(CLI::IsMember({"auto", "isp", "exact", "brute"}));
   cmd->add_option("--objectives", o->objectives, "objectives: arc and/or feature")
       ->check(CLI::IsMember({"arc", "feature"}));
   cmd->add_option("--time-limit", o->timeLimit, "seconds per run for the solver")

@@ -22,7 +22,7 @@ struct QuantizeCliOptions {
   bool coarsest = false;
   std::string mode = "fixed";
   std::string objective = "arc";
-  std::string solver = "isp";
+  std::string solver = "auto";
   double timeLimit = 600;
   bool json = false;
   bool verify = false;
@@ -175,8 +175,9 @@ void addQuantizeCommand(CLI::App& app, CommandBody& selected) {
   cmd->add_option("--objective", o->objective, "arc (sum of (q-l)^2) or feature")
       ->check(CLI::IsMember({"arc", "feature"}));
   cmd->add_option("--solver", o->solver,
-                  "isp (integer-sheet pump), exact (MILP, Cbc) or brute (toys)")
-      ->check(CLI::IsMember({"isp", "exact", "brute"}));
+                  "auto (exact, then isp if no proof in 30 s; default), isp (integer-sheet pump), "
+                  "exact (MILP, Cbc) or brute (toys)")
+      ->check(CLI::IsMember({"auto", "isp", "exact", "brute"}));
   cmd->add_option("--time-limit", o->timeLimit, "seconds for all solver calls")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--index-bounds", o->indexBounds,

@@ -12,6 +12,7 @@
 #include "flexhex/quant/integer_grid_graph.hpp"
 #include "flexhex/quant/structure_check.hpp"
 #include "flexhex/quant/topology.hpp"
+#include "flexhex/solve/auto_solver.hpp"
 #include "flexhex/solve/solver.hpp"
 
 namespace flexhex::quant {
@@ -30,10 +31,12 @@ solve::LinearRow toRow(const Constraint& c) {
 }
 
 std::unique_ptr<solve::Solver> makeSolver(const std::string& name) {
+  if (name == "auto") return solve::makeAutoSolver();
   if (name == "isp") return solve::makeIspSolver();
   if (name == "exact") return solve::makeExactSolver();
   if (name == "brute") return solve::makeBruteForceSolver();
-  throw Error(ErrorCode::kInvalidArgument, "unknown solver '" + name + "' (isp, exact, brute)");
+  throw Error(ErrorCode::kInvalidArgument,
+              "unknown solver '" + name + "' (auto, isp, exact, brute)");
 }
 
 }  // namespace

@@ -24,7 +24,7 @@ struct QuantizeOptions {
   double targetHexes = 1.0;
   SingularityMode mode = SingularityMode::kFixed;
   ObjectiveKind objective = ObjectiveKind::kArc;
-  std::string solver = "isp";  ///< "isp", "exact" or "brute"
+  std::string solver = "auto";  ///< "auto" (exact, then isp), "isp", "exact" or "brute"
   /// Budget for all solver calls together (seconds).
   double timeLimitSeconds = 600;
   int maxIterations = 500;
