@@ -148,7 +148,7 @@ ExitCode runBench(const BenchOptions& o, const std::string& self) {
                                         "--json",   "--mode",       mode,
                                         "--solver", o.solver,       "--objective",
                                         objective,  "--time-limit", fmt::format("{}", o.timeLimit)};
-          if (o.verify) argv.push_back("--verify");
+          argv.push_back(o.verify ? "--verify" : "--no-verify");
           if (target == "coarsest" || target == "1") {
             argv.push_back("--coarsest");
           } else {
@@ -184,7 +184,7 @@ ExitCode runBench(const BenchOptions& o, const std::string& self) {
             if (c == '\n') c = ' ';
           csv << csvField(input.string()) << ',' << mode << ',' << objective << ','
               << (target == "coarsest" ? "1" : target) << ',' << field("hexes") << ','
-              << field("objective_value") << ',' << fmt::format("{:.3f}", r.seconds) << ','
+              << field("objective") << ',' << fmt::format("{:.3f}", r.seconds) << ','
               << fmt::format("{:.1f}", static_cast<double>(r.peakKiB) / 1024) << ','
               << csvField(status) << ',' << field("solver") << ',' << field("solver_status") << ','
               << field("lazy_iterations") << ',' << field("constraints") << ','

@@ -25,7 +25,7 @@ struct QuantizeCliOptions {
   std::string solver = "auto";
   double timeLimit = 600;
   bool json = false;
-  bool verify = false;
+  bool verify = true;
   std::vector<int> indexBounds{-1, 2};
   bool vertexRule = true;
   std::string out;
@@ -92,13 +92,13 @@ ExitCode runQuantize(const QuantizeCliOptions& o) {
     j["mode"] = o.mode;
     j["index_bounds"] = o.indexBounds;
     j["vertex_rule"] = o.vertexRule;
-    j["objective"] = o.objective;
+    j["objective_kind"] = o.objective;
     j["solver"] = r.solver;
     j["solver_status"] = r.solverStatus;
     j["target"] = r.target;
     j["scale"] = r.scale;
     j["hexes"] = r.hexes;
-    j["objective_value"] = r.objective;
+    j["objective"] = r.objective;
     j["d_feature"] = r.featureDistortion;
     j["d_arc"] = r.arcDistortion;
     j["feature_paths"] = r.featurePaths;
@@ -188,8 +188,9 @@ void addQuantizeCommand(CLI::App& app, CommandBody& selected) {
                 "do not enforce enough hex corners per vertex (the paper's rules alone; may give "
                 "degenerate hexes)");
   cmd->add_flag("--json", o->json, "print one JSON object");
-  cmd->add_flag("--verify", o->verify,
-                "check the implied hex connectivity independently (exit code 5 if it fails)");
+  cmd->add_flag(
+      "--verify,!--no-verify", o->verify,
+      "check the implied hex connectivity independently (default; exit code 5 if it fails)");
   cmd->add_option("--out", o->out, "write q per arc to this file");
   cmd->callback([o, &selected] { selected = [o] { return runQuantize(*o); }; });
 }

@@ -25,4 +25,18 @@ std::vector<Constraint> curveLengthConstraints(const CriticalEntities& entities)
   return out;
 }
 
+std::vector<Constraint> selfAdjacencyConstraints(const tmesh::TMesh& tm) {
+  std::vector<Constraint> out;
+  for (const tmesh::Patch& p : tm.patches) {
+    if (p.isBoundary() || p.blocks[0] != p.blocks[1]) continue;
+    const tmesh::Block& block = tm.blocks[p.blocks[0]];
+    const int axis = core::axisIndex(block.patches[p.blockPatch[0]].side.axis());
+    std::vector<ArcTerm> terms;
+    for (std::uint32_t k : block.boxEdges[4 * axis]) terms.push_back({block.arcs[k].arc, 1});
+    out.push_back(makeConstraint(std::move(terms), ConstraintSense::kGreaterEqual, 3,
+                                 ConstraintKind::kSelfAdjacency));
+  }
+  return out;
+}
+
 }  // namespace flexhex::quant

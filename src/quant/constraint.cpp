@@ -18,6 +18,8 @@ std::string_view toString(ConstraintKind kind) {
       return "topology";
     case ConstraintKind::kSingularIndex:
       return "singularity index";
+    case ConstraintKind::kSelfAdjacency:
+      return "self-adjacency";
   }
   return "?";
 }

@@ -84,6 +84,7 @@ QuantizationResult quantize(const mesh::SeamlessMap& map, const tmesh::TMesh& tm
 
   std::vector<Constraint> constraints = consistencyConstraints(tm);
   for (Constraint& c : curveLengthConstraints(entities)) constraints.push_back(std::move(c));
+  for (Constraint& c : selfAdjacencyConstraints(tm)) constraints.push_back(std::move(c));
   std::set<std::vector<std::uint32_t>> lazySupports;  // supports of lazy Σ ≥ 1 rows, to dedupe
 
   std::unique_ptr<solve::Solver> solver = makeSolver(options.solver);

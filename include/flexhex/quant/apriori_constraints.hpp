@@ -20,4 +20,9 @@ std::vector<Constraint> consistencyConstraints(const tmesh::TMesh& tm);
 /// Σ_{arcs of c} q ≥ 1 for every critical curve c.
 std::vector<Constraint> curveLengthConstraints(const CriticalEntities& entities);
 
+/// For every patch with the same block on both sides (a block glued to itself, which the
+/// T-mesh keeps instead of splitting): the block's extent across the patch ≥ 3. With 1 the
+/// hexes there would have coincident corners, with 2 two hexes would share all 8 vertices.
+std::vector<Constraint> selfAdjacencyConstraints(const tmesh::TMesh& tm);
+
 }  // namespace flexhex::quant

@@ -22,6 +22,7 @@ enum class ConstraintKind : std::uint8_t {
   kSeparation,     ///< lazy: two critical entities must not merge (§4.1)
   kTopology,       ///< lazy: an incontractible loop must not collapse (§4.3.1)
   kSingularIndex,  ///< lazy: a singularity cluster out of the index bounds must split (§4.3.2)
+  kSelfAdjacency,  ///< a priori: a block glued to itself keeps ≥ 3 hexes between its two sides
 };
 
 std::string_view toString(ConstraintKind kind);
