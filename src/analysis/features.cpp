@@ -1,5 +1,7 @@
 #include "flexhex/analysis/features.hpp"
 
+#include "flexhex/analysis/edge_chains.hpp"
+
 #include <algorithm>
 #include <numeric>
 #include <queue>
@@ -180,35 +182,13 @@ Features computeFeatures(const mesh::SeamlessMap& map, const FaceTransitions& tr
   }
 
   // Curves.
-  auto otherEnd = [&](EdgeId e, VertexId v) {
-    const auto& ev = mesh.edgeVertices(e);
-    return ev[0] == v ? ev[1] : ev[0];
-  };
-  auto trace = [&](VertexId start, EdgeId first) {
-    FeatureCurve c;
-    c.vertices.push_back(start);
-    const FeatureCurveId id = FeatureCurveId::fromIndex(out.curves.size());
-    EdgeId e = first;
-    VertexId v = start;
-    while (true) {
-      out.curveOfEdge[e] = id;
-      c.edges.push_back(e);
-      v = otherEnd(e, v);
-      c.vertices.push_back(v);
-      if (out.isCurveBreak[v] || v == start) break;
-      const auto& fe = featureEdgesAt[v];
-      const EdgeId next = fe[0] == e ? fe[1] : fe[0];
-      if (out.curveOfEdge[next].isValid()) break;
-      e = next;
-    }
-    c.closed = c.vertices.front() == c.vertices.back() && !out.isCurveBreak[start];
-    out.curves.push_back(std::move(c));
-  };
-  for (VertexId v : out.curveBreaks)
-    for (EdgeId e : featureEdgesAt[v])
-      if (!out.curveOfEdge[e].isValid()) trace(v, e);
-  for (EdgeId e : out.edges)
-    if (!out.curveOfEdge[e].isValid()) trace(mesh.edgeVertices(e)[0], e);
+  core::IdVector<EdgeId, std::uint32_t> chainOf;
+  for (EdgeChain& chain :
+       traceEdgeChains(mesh, out.edges, featureEdgesAt, out.isCurveBreak, chainOf)) {
+    const FeatureCurveId id =
+        out.curves.push_back({std::move(chain.edges), std::move(chain.vertices), chain.closed});
+    for (EdgeId e : out.curves[id].edges) out.curveOfEdge[e] = id;
+  }
 
   // Surfaces.
   DisjointSets sets(mesh.numFaces());

@@ -1,5 +1,7 @@
 #include "flexhex/analysis/singularities.hpp"
 
+#include "flexhex/analysis/edge_chains.hpp"
+
 #include <cmath>
 #include <numbers>
 
@@ -126,37 +128,17 @@ Singularities computeSingularities(const mesh::SeamlessMap& map,
   }
 
   // Curves: walk from nodes, then close the remaining loops.
-  auto otherEnd = [&](EdgeId e, VertexId v) {
-    const auto& ev = mesh.edgeVertices(e);
-    return ev[0] == v ? ev[1] : ev[0];
-  };
-  auto trace = [&](VertexId start, EdgeId first) {
+  core::IdVector<EdgeId, std::uint32_t> chainOf;
+  for (EdgeChain& chain : traceEdgeChains(mesh, s.edges, incident, s.isNode, chainOf)) {
     SingularCurve c;
-    c.index = s.index[first];
-    c.boundary = mesh.isBoundary(first);
-    c.vertices.push_back(start);
-    const SingularCurveId id = SingularCurveId::fromIndex(s.curves.size());
-    EdgeId e = first;
-    VertexId v = start;
-    while (true) {
-      s.curveOfEdge[e] = id;
-      c.edges.push_back(e);
-      v = otherEnd(e, v);
-      c.vertices.push_back(v);
-      if (s.isNode[v] || v == start) break;
-      const auto& inc = incident[v];
-      const EdgeId next = inc[0] == e ? inc[1] : inc[0];
-      if (s.curveOfEdge[next].isValid()) break;
-      e = next;
-    }
-    c.closed = c.vertices.front() == c.vertices.back() && !s.isNode[start];
-    s.curves.push_back(std::move(c));
-  };
-  for (VertexId v : s.nodes)
-    for (EdgeId e : incident[v])
-      if (!s.curveOfEdge[e].isValid()) trace(v, e);
-  for (EdgeId e : s.edges)
-    if (!s.curveOfEdge[e].isValid()) trace(mesh.edgeVertices(e)[0], e);
+    c.index = s.index[chain.edges.front()];
+    c.boundary = mesh.isBoundary(chain.edges.front());
+    c.closed = chain.closed;
+    c.edges = std::move(chain.edges);
+    c.vertices = std::move(chain.vertices);
+    const SingularCurveId id = s.curves.push_back(std::move(c));
+    for (EdgeId e : s.curves[id].edges) s.curveOfEdge[e] = id;
+  }
   return s;
 }
 
