@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "built_tmesh.hpp"
 #include "flexhex/analysis/map_analysis.hpp"
 #include "flexhex/generate/shapes.hpp"
 #include "flexhex/hex/verify.hpp"
@@ -20,18 +21,8 @@ using namespace flexhex;
 using core::ArcId;
 namespace syn = flexhex::synthetic;
 
-struct Built {
-  mesh::SeamlessMap map;
-  analysis::MapAnalysis analysis;
-  tmesh::TMesh tm;
-};
-
-Built build(mesh::SeamlessMap map) {
-  Built b{std::move(map), {}, {}};
-  b.analysis = analysis::analyzeMap(b.map);
-  b.tm = tmesh::buildFromWalls(b.map, b.analysis);
-  return b;
-}
+using flexhex::testing::build;
+using flexhex::testing::Built;
 
 /// The block-chart direction axis of an arc and its start point (first incidence).
 struct ArcPlace {
@@ -50,9 +41,7 @@ ArcPlace placeOf(const tmesh::TMesh& tm, ArcId a) {
 }
 
 std::vector<long> seamless(const tmesh::TMesh& tm) {
-  std::vector<long> q;
-  for (const tmesh::Arc& a : tm.arcs) q.push_back(a.length.get_num().get_si());
-  return q;
+  return flexhex::testing::seamlessLengths(tm);
 }
 
 /// q = seamless lengths with the arcs along `axis` whose start satisfies `pick` set to 0.

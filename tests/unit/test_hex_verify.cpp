@@ -1,6 +1,7 @@
 // Hex connectivity from a quantization and its independent verification.
 #include <gtest/gtest.h>
 
+#include "built_tmesh.hpp"
 #include "flexhex/analysis/map_analysis.hpp"
 #include "flexhex/generate/shapes.hpp"
 #include "flexhex/hex/verify.hpp"
@@ -16,18 +17,8 @@ using namespace flexhex;
 using core::ArcId;
 namespace syn = flexhex::synthetic;
 
-struct Built {
-  mesh::SeamlessMap map;
-  analysis::MapAnalysis analysis;
-  tmesh::TMesh tm;
-};
-
-Built build(mesh::SeamlessMap map) {
-  Built b{std::move(map), {}, {}};
-  b.analysis = analysis::analyzeMap(b.map);
-  b.tm = tmesh::buildFromWalls(b.map, b.analysis);
-  return b;
-}
+using flexhex::testing::build;
+using flexhex::testing::Built;
 
 Built box(int nx, int ny, int nz, std::vector<int> planesU, std::vector<int> planesV = {},
           std::vector<int> planesW = {}) {
@@ -44,9 +35,7 @@ Built box(int nx, int ny, int nz, std::vector<int> planesU, std::vector<int> pla
 
 /// Seamless lengths as q (exact integers for these maps).
 std::vector<long> seamless(const tmesh::TMesh& tm) {
-  std::vector<long> q;
-  for (const tmesh::Arc& a : tm.arcs) q.push_back(a.length.get_num().get_si());
-  return q;
+  return flexhex::testing::seamlessLengths(tm);
 }
 
 /// For an arc along u: its u-start in the chart of its first block incidence; −1 otherwise.

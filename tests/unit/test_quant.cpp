@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <set>
 
+#include "built_tmesh.hpp"
 #include "flexhex/analysis/map_analysis.hpp"
 #include "flexhex/core/error.hpp"
 #include "flexhex/generate/shapes.hpp"
@@ -25,18 +26,8 @@ using core::ArcId;
 using core::Direction;
 namespace syn = flexhex::synthetic;
 
-struct Built {
-  mesh::SeamlessMap map;
-  analysis::MapAnalysis analysis;
-  tmesh::TMesh tm;
-};
-
-Built build(mesh::SeamlessMap map) {
-  Built b{std::move(map), {}, {}};
-  b.analysis = analysis::analyzeMap(b.map);
-  b.tm = tmesh::buildFromWalls(b.map, b.analysis);
-  return b;
-}
+using flexhex::testing::build;
+using flexhex::testing::Built;
 
 /// A box of nx×ny×nz unit cells with wall planes through every interior cell layer along u.
 Built slicedBox(int nx, int ny, int nz) {

@@ -1,0 +1,31 @@
+#pragma once
+// A map with its analysis and T-mesh, for tests that quantize synthetic inputs.
+
+#include <vector>
+
+#include "flexhex/analysis/map_analysis.hpp"
+#include "flexhex/tmesh/build_from_walls.hpp"
+
+namespace flexhex::testing {
+
+struct Built {
+  mesh::SeamlessMap map;
+  analysis::MapAnalysis analysis;
+  tmesh::TMesh tm;
+};
+
+inline Built build(mesh::SeamlessMap map) {
+  Built b{std::move(map), {}, {}};
+  b.analysis = analysis::analyzeMap(b.map);
+  b.tm = tmesh::buildFromWalls(b.map, b.analysis);
+  return b;
+}
+
+/// The exact seamless arc lengths as a quantization (for maps whose lengths are integers).
+inline std::vector<long> seamlessLengths(const tmesh::TMesh& tm) {
+  std::vector<long> q;
+  for (const tmesh::Arc& a : tm.arcs) q.push_back(a.length.get_num().get_si());
+  return q;
+}
+
+}  // namespace flexhex::testing
