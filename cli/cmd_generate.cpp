@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "cli_common.hpp"
+#include "flexhex/generate/quad_layout.hpp"
 #include "flexhex/generate/shapes.hpp"
 #include "flexhex/io/hexex_writer.hpp"
 
@@ -16,6 +17,7 @@ struct GenerateOptions {
   std::vector<int> size{1, 1, 1};
   std::string scale = "1";
   int valence = 3;
+  std::vector<int> pair{3, 5};
   int side = 2;
   int height = 2;
   int subdivision = 1;
@@ -41,6 +43,14 @@ ExitCode runGenerate(const GenerateOptions& o) {
     b.wallPlanesW = o.planesW;
     b.withFeatures = o.features;
     map = generate::box(b);
+  } else if (o.kind == "pair") {
+    generate::ExtrusionOptions e;
+    e.side = o.side;
+    e.height = o.height;
+    e.subdivision = o.subdivision;
+    e.withWalls = o.walls;
+    e.withFeatures = o.features;
+    map = generate::extrudeQuadLayout(generate::singularPairLayout(o.pair[0], o.pair[1]), e);
   } else {
     generate::PrismOptions p;
     p.valence = o.valence;
@@ -62,13 +72,14 @@ ExitCode runGenerate(const GenerateOptions& o) {
 
 void addGenerateCommand(CLI::App& app, CommandBody& selected) {
   auto options = std::make_shared<GenerateOptions>();
-  CLI::App* cmd =
-      app.add_subcommand("generate", "Write an exact seamless map of a simple shape (box, prism)");
+  CLI::App* cmd = app.add_subcommand(
+      "generate", "Write an exact seamless map of a simple shape (box, prism, pair)");
   cmd->add_option("kind", options->kind,
                   "box: identity map of an axis-aligned box; prism: k sectors around "
-                  "one interior singular edge (valence k)")
+                  "one interior singular edge (valence k); pair: two interior singular edges of "
+                  "valences A and B (--pair A B), two polygons glued along an edge and extruded")
       ->required()
-      ->check(CLI::IsMember({"box", "prism"}));
+      ->check(CLI::IsMember({"box", "prism", "pair"}));
   cmd->add_option("-o,--output", options->output, "output .hexex file")->required();
   cmd->add_option("--size", options->size, "box: cells along x y z")->expected(3);
   cmd->add_option("--scale", options->scale,
@@ -80,11 +91,14 @@ void addGenerateCommand(CLI::App& app, CommandBody& selected) {
   cmd->add_option("--wall-planes-w", options->planesW,
                   "box: interior wall planes w = c (implies --walls)");
   cmd->add_option("--valence", options->valence, "prism: valence of the central edge (3..6)");
-  cmd->add_option("--side", options->side, "prism: sector size");
-  cmd->add_option("--height", options->height, "prism: height");
-  cmd->add_option("--subdivision", options->subdivision, "prism: grid cells per unit length");
+  cmd->add_option("--pair", options->pair, "pair: the two valences (3..6 each)")
+      ->expected(2)
+      ->check(CLI::Range(3, 6));
+  cmd->add_option("--side", options->side, "prism: sector size; pair: quad size");
+  cmd->add_option("--height", options->height, "prism, pair: height");
+  cmd->add_option("--subdivision", options->subdivision, "prism, pair: grid cells per unit length");
   cmd->add_flag("--walls", options->walls,
-                "write motorcycle-complex walls (box faces / sector sides)");
+                "write motorcycle-complex walls (box faces / sector sides / quad sides)");
   cmd->add_flag("--features", options->features, "mark feature vertices, edges and faces");
   cmd->callback([options, &selected] { selected = [options] { return runGenerate(*options); }; });
 }

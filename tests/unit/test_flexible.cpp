@@ -3,9 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <deque>
+#include <set>
+#include <utility>
 
 #include "built_tmesh.hpp"
 #include "flexhex/analysis/map_analysis.hpp"
+#include "flexhex/generate/quad_layout.hpp"
 #include "flexhex/generate/shapes.hpp"
 #include "flexhex/hex/verify.hpp"
 #include "flexhex/quant/flexible_checks.hpp"
@@ -90,6 +94,177 @@ TEST(FlexibleIndex, TwoConvexEdgesMustNotMerge) {
   }
   // With wider bounds the same merge is allowed.
   EXPECT_TRUE(quant::findIndexViolations(b.tm, quant::IntegerGridGraph(b.tm, q, 2), -2, 2).empty());
+}
+
+// ---- interior singularity pairs -------------------------------------------------------
+
+using LayoutEdge = std::pair<int, int>;  // (lo, hi) layout point indices
+
+LayoutEdge layoutEdge(int a, int b) {
+  return {std::min(a, b), std::max(a, b)};
+}
+
+/// Two polygons of valences A and B glued along an edge (generate::singularPairLayout),
+/// quads 2×2, one layer: the polygon centres are interior singular curves two units apart,
+/// through the shared edge's midpoint M.
+struct Pair {
+  generate::QuadLayout layout;
+  Built b;
+  int midpoint = -1;               // M, the layout point at (0, 0)
+  int centreA = -1, centreB = -1;  // the centres left and right of the shared edge
+};
+
+Pair singularPair(int valenceA, int valenceB) {
+  Pair p;
+  p.layout = generate::singularPairLayout(valenceA, valenceB);
+  generate::ExtrusionOptions o;
+  o.side = 2;
+  o.height = 1;
+  o.withWalls = true;
+  p.b = build(generate::extrudeQuadLayout(p.layout, o));
+  for (std::size_t i = 0; i < p.layout.points.size(); ++i)
+    if (p.layout.points[i] == std::array<double, 2>{0.0, 0.0}) p.midpoint = static_cast<int>(i);
+  // Quads are (corner, midpoint, centre, midpoint): corner 2 of a quad at M is a centre.
+  for (const auto& quad : p.layout.quads) {
+    if (quad[1] != p.midpoint && quad[3] != p.midpoint) continue;
+    (p.layout.points[static_cast<std::size_t>(quad[2])][0] < 0 ? p.centreA : p.centreB) = quad[2];
+  }
+  return p;
+}
+
+/// The layout edges of the chord through `start`: the edge and, in every quad it reaches, the
+/// opposite side, until the boundary. Collapsing them all is a consistent quantization.
+std::set<LayoutEdge> chord(const generate::QuadLayout& layout, LayoutEdge start) {
+  std::set<LayoutEdge> found{start};
+  std::deque<LayoutEdge> todo{start};
+  while (!todo.empty()) {
+    const LayoutEdge e = todo.front();
+    todo.pop_front();
+    for (const auto& quad : layout.quads) {
+      for (std::size_t i = 0; i < 4; ++i) {
+        if (layoutEdge(quad[i], quad[(i + 1) % 4]) != e) continue;
+        const LayoutEdge opposite = layoutEdge(quad[(i + 2) % 4], quad[(i + 3) % 4]);
+        if (found.insert(opposite).second) todo.push_back(opposite);
+      }
+    }
+  }
+  return found;
+}
+
+/// q = seamless lengths with the horizontal arcs over `edges` set to 0; `zeroed` gets them.
+std::vector<long> collapseLayoutEdges(const Pair& p, const std::set<LayoutEdge>& edges,
+                                      std::set<ArcId>* zeroed = nullptr) {
+  std::vector<long> q = seamless(p.b.tm);
+  auto layoutPoint = [&](core::NodeId n) {
+    const core::Vec3d x = p.b.map.mesh.position(p.b.tm.nodes[n].vertex);
+    for (std::size_t i = 0; i < p.layout.points.size(); ++i)
+      if (p.layout.points[i] == std::array<double, 2>{x[0], x[1]}) return static_cast<int>(i);
+    return -1;
+  };
+  for (ArcId a : p.b.tm.arcs.ids()) {
+    const tmesh::Arc& arc = p.b.tm.arcs[a];
+    const core::Vec3d from = p.b.map.mesh.position(p.b.tm.nodes[arc.from].vertex);
+    const core::Vec3d to = p.b.map.mesh.position(p.b.tm.nodes[arc.to].vertex);
+    if (from[2] != to[2]) continue;  // vertical
+    if (!edges.contains(layoutEdge(layoutPoint(arc.from), layoutPoint(arc.to)))) continue;
+    q[a.index()] = 0;
+    if (zeroed) zeroed->insert(a);
+  }
+  return q;
+}
+
+std::set<LayoutEdge> bothInnerChords(const Pair& p) {
+  std::set<LayoutEdge> edges = chord(p.layout, layoutEdge(p.midpoint, p.centreA));
+  edges.merge(chord(p.layout, layoutEdge(p.midpoint, p.centreB)));
+  return edges;
+}
+
+hex::HexVerification verifyAs(const Built& b, const std::vector<long>& q,
+                              quant::SingularityMode mode) {
+  hex::VerifyOptions vo;
+  vo.mode = mode;
+  return hex::verifyQuantization(b.map, b.tm, q, vo);
+}
+
+TEST(FlexibleIndex, InteriorValenceThreeAndFiveMayMerge) {
+  const Pair p = singularPair(3, 5);
+  ASSERT_GE(p.midpoint, 0);
+  ASSERT_GE(p.centreA, 0);
+  ASSERT_GE(p.centreB, 0);
+  // Collapsing the two chords through M moves both centres onto M: index −1 + 1 = 0 there.
+  std::set<ArcId> zeroed;
+  const std::vector<long> q = collapseLayoutEdges(p, bothInnerChords(p), &zeroed);
+  EXPECT_EQ(zeroed.size(), 2u * 6u);  // 3 layout edges per chord, top and bottom
+  EXPECT_TRUE(
+      quant::findIndexViolations(p.b.tm, quant::IntegerGridGraph(p.b.tm, q, 2), -1, 2).empty());
+  // They really cancel: the hex connectivity is valid in flexible mode and has no interior
+  // singular edge left, which fixed mode (singular curves kept as they are) rejects.
+  const hex::HexVerification flex = verifyAs(p.b, q, quant::SingularityMode::kFlexible);
+  EXPECT_TRUE(flex.ok()) << (flex.problems.empty() ? "" : flex.problems.front());
+  EXPECT_EQ(flex.interiorValence, (std::map<int, std::size_t>{{4, flex.interiorValence.at(4)}}));
+  EXPECT_FALSE(verifyAs(p.b, q, quant::SingularityMode::kFixed).ok());
+}
+
+TEST(FlexibleIndex, TwoInteriorValenceThreeMustNotMerge) {
+  const Pair p = singularPair(3, 3);
+  // One chord: the left centre moves onto M, a regular point; nothing merges.
+  const std::vector<long> one =
+      collapseLayoutEdges(p, chord(p.layout, layoutEdge(p.midpoint, p.centreA)));
+  EXPECT_TRUE(
+      quant::findIndexViolations(p.b.tm, quant::IntegerGridGraph(p.b.tm, one, 2), -1, 2).empty());
+  EXPECT_TRUE(verifyAs(p.b, one, quant::SingularityMode::kFlexible).ok());
+  // Both chords: the two valence-3 curves coincide on M, a valence-2 edge of index −2.
+  std::set<ArcId> zeroed;
+  const std::vector<long> q = collapseLayoutEdges(p, bothInnerChords(p), &zeroed);
+  const auto found =
+      quant::findIndexViolations(p.b.tm, quant::IntegerGridGraph(p.b.tm, q, 2), -1, 2);
+  ASSERT_FALSE(found.empty());
+  // The arcs over the two edges from M to the centres: the chain between the pair.
+  std::set<ArcId> between;
+  (void)collapseLayoutEdges(
+      p, {layoutEdge(p.midpoint, p.centreA), layoutEdge(p.midpoint, p.centreB)}, &between);
+  bool splitsThePair = false;  // some constraint asks exactly for that chain to reopen
+  for (const auto& v : found) {
+    EXPECT_EQ(v.kind, quant::ConstraintKind::kSingularIndex);
+    EXPECT_FALSE(v.zeroArcs.empty());
+    bool onChain = true;
+    for (ArcId a : v.zeroArcs) {
+      EXPECT_TRUE(zeroed.contains(a));
+      onChain = onChain && between.contains(a);
+    }
+    splitsThePair = splitsThePair || onChain;
+    EXPECT_FALSE(quant::constraintFor(v).isSatisfied(q));
+  }
+  EXPECT_TRUE(splitsThePair) << found.front().description;
+  EXPECT_TRUE(
+      quant::findIndexViolations(p.b.tm, quant::IntegerGridGraph(p.b.tm, q, 2), -2, 2).empty());
+  // The independent verifier sees the valence-2 hex edge too.
+  const hex::HexVerification v = verifyAs(p.b, q, quant::SingularityMode::kFlexible);
+  EXPECT_FALSE(v.ok());
+  EXPECT_GT(v.interiorValence.count(2), 0u);
+}
+
+TEST(FlexibleModes, PairOfValenceThreeAndFiveCancelsOnlyWhenFlexible) {
+  const Pair p = singularPair(3, 5);
+  quant::QuantizeOptions o;
+  o.targetHexes = 0.01;  // coarse: every collapse that is allowed pays off
+  std::map<quant::SingularityMode, long long> hexes;
+  for (quant::SingularityMode mode :
+       {quant::SingularityMode::kFixed, quant::SingularityMode::kFlexible,
+        quant::SingularityMode::kPadded}) {
+    o.mode = mode;
+    const quant::QuantizationResult r = quant::quantize(p.b.map, p.b.tm, o);
+    const hex::HexVerification v = verifyAs(p.b, r.q, mode);
+    EXPECT_TRUE(v.ok()) << (v.problems.empty() ? "" : v.problems.front());
+    hexes[mode] = r.hexes;
+  }
+  // Flexible: the pair cancels and the 4-corner domain is one box.
+  EXPECT_EQ(hexes[quant::SingularityMode::kFlexible], 1);
+  // Padded: the cancelled pair must stay off the boundary, on an interior hex edge of one
+  // layer, which takes 2×2 hexes at least — and 2×2 is enough.
+  EXPECT_EQ(hexes[quant::SingularityMode::kPadded], 4);
+  // Fixed: the valence-5 curve stays, with its 5 hexes around it.
+  EXPECT_GE(hexes[quant::SingularityMode::kFixed], 5);
 }
 
 Built featureBox(int nx, int ny, int nz) {
