@@ -9,6 +9,7 @@
 #include "flexhex/mesh/components.hpp"
 #include "flexhex/quant/integer_grid_graph.hpp"
 #include "flexhex/quant/object_angles.hpp"
+#include "flexhex/tmesh/singular_curves.hpp"
 
 namespace flexhex::hex {
 namespace {
@@ -338,34 +339,47 @@ class Verifier {
     }
   }
 
-  /// Padding preservation: interior singularities stay off the boundary — no vertex of an
-  /// interior singular arc's hex chain (other than an end the input already has on the
-  /// boundary) and no interior singular node is a boundary vertex.
+  /// Padding preservation: interior singular curves stay inside. Along each curve's hex edge
+  /// chain no edge is a boundary edge and no vertex a boundary vertex, except the chain's ends
+  /// where the input curve already meets the boundary; a curve with a boundary end must keep at
+  /// least one hex edge (otherwise it vanished into the boundary); no interior singular node is
+  /// a boundary vertex.
   void checkPadding() {
     std::vector<std::uint8_t> onBoundary(c_.numVertices, 0);
     for (const Quad& b : boundary_)
       for (HexVertexId v : b) onBoundary[v] = 1;
-    for (core::ArcId a : tm_.arcs.ids()) {
-      const tmesh::Arc& arc = tm_.arcs[a];
-      if (!arc.isSingular() || arc.onBoundary || arc.isFeature()) continue;
-      const std::vector<HexVertexId> chain = c_.arcChain(tm_, a);
+    auto boundaryNode = [&](core::NodeId n) {
+      return (tm_.nodes[n].flags & tmesh::kNodeBoundary) != 0;
+    };
+    std::size_t curveIndex = 0;
+    for (const tmesh::ArcCurve& curve : tmesh::interiorSingularCurves(tm_)) {
+      const std::string name = "padding: interior singular curve " + std::to_string(curveIndex++) +
+                               " (arcs " + std::to_string(curve.arcs.front().index()) + "…)";
+      std::vector<HexVertexId> chain;
+      for (std::size_t i = 0; i < curve.arcs.size(); ++i) {
+        std::vector<HexVertexId> part = c_.arcChain(tm_, curve.arcs[i]);
+        if (tm_.arcs[curve.arcs[i]].from != curve.nodes[i]) std::reverse(part.begin(), part.end());
+        for (HexVertexId v : part)
+          if (chain.empty() || chain.back() != v) chain.push_back(v);
+      }
+      const bool frontFree = !curve.closed && boundaryNode(curve.nodes.front());
+      const bool backFree = !curve.closed && boundaryNode(curve.nodes.back());
+      if (chain.size() == 1 && (frontFree || backFree)) {
+        problem(name + " collapses onto the boundary at hex vertex " + std::to_string(chain[0]));
+        continue;
+      }
       bool reported = false;
       for (std::size_t k = 0; k + 1 < chain.size() && !reported; ++k) {
-        if (chain[k] != chain[k + 1] &&
-            countOf(boundaryEdges_, edgeKey(chain[k], chain[k + 1])) > 0) {
-          problem("padding: interior singular arc " + std::to_string(a.index()) +
-                  " lies on a boundary hex edge");
+        if (countOf(boundaryEdges_, edgeKey(chain[k], chain[k + 1])) > 0) {
+          problem(name + " lies on a boundary hex edge");
           reported = true;
         }
       }
       for (std::size_t k = 0; k < chain.size() && !reported; ++k) {
-        const bool end = k == 0 || k + 1 == chain.size();
-        const core::NodeId n = k == 0 ? arc.from : arc.to;
-        if (end && (tm_.nodes[n].flags & tmesh::kNodeBoundary)) continue;
+        if ((k == 0 && frontFree) || (k + 1 == chain.size() && backFree)) continue;
         if (onBoundary[chain[k]]) {
-          problem("padding: interior singular arc " + std::to_string(a.index()) +
-                  " reaches the boundary at hex vertex " + std::to_string(chain[k]));
-          break;
+          problem(name + " reaches the boundary at hex vertex " + std::to_string(chain[k]));
+          reported = true;
         }
       }
     }

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "flexhex/quant/arc_path.hpp"
+#include "flexhex/tmesh/singular_curves.hpp"
 
 namespace flexhex::quant {
 namespace {
@@ -136,16 +137,49 @@ std::vector<StructureViolation> findIndexViolations(const tmesh::TMesh& tm,
 std::vector<StructureViolation> findPaddingViolations(const tmesh::TMesh& tm,
                                                       const IntegerGridGraph& g) {
   std::vector<StructureViolation> out;
+  const std::vector<long>& q = g.q();
   std::vector<ElementIndex> starts;
-  for (ArcId a : tm.arcs.ids()) {
-    const tmesh::Arc& arc = tm.arcs[a];
-    if (arc.isSingular() && !arc.onBoundary && !arc.isFeature()) starts.push_back(g.arcElement(a));
-  }
+  for (ArcId a : tm.arcs.ids())
+    if (tmesh::isInteriorSingularArc(tm.arcs[a])) starts.push_back(g.arcElement(a));
   for (NodeId n : tm.nodes.ids()) {
     const std::uint8_t f = tm.nodes[n].flags;
     if ((f & tmesh::kNodeSingular) && !(f & tmesh::kNodeBoundary) && !(f & tmesh::kNodeFeature))
       starts.push_back(g.nodeElement(n));
   }
+  // Whole curves: the nodes a curve passes through must stay inside too, except those its
+  // zero arcs pull onto its own boundary end (the curve just gets shorter there); a curve
+  // whose arcs all collapse onto a boundary end vanishes into the boundary.
+  for (const tmesh::ArcCurve& c : tmesh::interiorSingularCurves(tm)) {
+    const std::size_t m = c.arcs.size();
+    std::vector<std::uint8_t> pulled(m + 1, 0);
+    auto boundaryNode = [&](NodeId n) { return (tm.nodes[n].flags & tmesh::kNodeBoundary) != 0; };
+    if (!c.closed) {
+      if (boundaryNode(c.nodes.front()))
+        for (std::size_t i = 0; i <= m && (i == 0 || q[c.arcs[i - 1].index()] == 0); ++i)
+          pulled[i] = 1;
+      if (boundaryNode(c.nodes.back()))
+        for (std::size_t i = m + 1; i-- > 0 && (i == m || q[c.arcs[i].index()] == 0);)
+          pulled[i] = 1;
+    }
+    bool allZero = true;
+    for (ArcId a : c.arcs) allZero = allZero && q[a.index()] == 0;
+    if (allZero && !c.closed && (boundaryNode(c.nodes.front()) || boundaryNode(c.nodes.back()))) {
+      StructureViolation v;
+      v.kind = ConstraintKind::kSeparation;
+      v.description = "an interior singular curve collapses onto the boundary (padding)";
+      v.arcPath = c.arcs;
+      v.zeroArcs = c.arcs;
+      std::sort(v.zeroArcs.begin(), v.zeroArcs.end());
+      v.zeroArcs.erase(std::unique(v.zeroArcs.begin(), v.zeroArcs.end()), v.zeroArcs.end());
+      out.push_back(std::move(v));
+      continue;
+    }
+    for (std::size_t i = 1; i < m; ++i)
+      if (!pulled[i] && !(tm.nodes[c.nodes[i]].flags & tmesh::kNodeBoundary))
+        starts.push_back(g.nodeElement(c.nodes[i]));
+  }
+  std::sort(starts.begin(), starts.end());
+  starts.erase(std::unique(starts.begin(), starts.end()), starts.end());
   for (ElementIndex start : starts) {
     if (g.interior(start).isEmpty()) continue;
     BundleSearch search(g);

@@ -17,6 +17,7 @@
 #include "flexhex/quant/quantize.hpp"
 #include "flexhex/quant/structure_check.hpp"
 #include "flexhex/tmesh/build_from_walls.hpp"
+#include "flexhex/tmesh/singular_curves.hpp"
 #include "synthetic_maps.hpp"
 
 namespace {
@@ -350,6 +351,32 @@ TEST(FlexiblePadding, PaddedKeepsTheSingularityInsideFlexibleMayMergeIt) {
   hex::VerifyOptions padded;
   padded.mode = quant::SingularityMode::kPadded;
   EXPECT_FALSE(hex::verifyQuantization(b.map, b.tm, flex.q, padded).ok());
+}
+
+TEST(FlexiblePadding, AnInteriorCurveMayNotVanishIntoTheBoundary) {
+  // The valence-3 prism's central curve runs from the bottom face to the top face: one chain
+  // of interior singular arcs with both ends on the boundary.
+  const Built b = prism(3);
+  const std::vector<tmesh::ArcCurve> curves = tmesh::interiorSingularCurves(b.tm);
+  ASSERT_EQ(curves.size(), 1u);
+  const tmesh::ArcCurve& axis = curves.front();
+  EXPECT_FALSE(axis.closed);
+  for (core::NodeId n : {axis.nodes.front(), axis.nodes.back()})
+    EXPECT_TRUE(b.tm.nodes[n].flags & tmesh::kNodeBoundary);
+  EXPECT_TRUE(
+      quant::findPaddingViolations(b.tm, quant::IntegerGridGraph(b.tm, seamless(b.tm), 2)).empty());
+  // Zero height: the curve has no grid point left inside any arc, so only the whole-curve
+  // rule sees that it has collapsed onto a boundary point.
+  const std::vector<long> flat = collapse(b.tm, 2, [](const core::Vec3Q&) { return true; });
+  const auto found = quant::findPaddingViolations(b.tm, quant::IntegerGridGraph(b.tm, flat, 2));
+  std::vector<ArcId> axisArcs = axis.arcs;
+  std::sort(axisArcs.begin(), axisArcs.end());
+  bool collapsed = false;
+  for (const auto& v : found) {
+    EXPECT_FALSE(quant::constraintFor(v).isSatisfied(flat));
+    if (v.zeroArcs == axisArcs) collapsed = true;
+  }
+  EXPECT_TRUE(collapsed);
 }
 
 TEST(FlexibleVertexRule, CornerCountsFollowTheSolidAngle) {

@@ -19,9 +19,13 @@ std::vector<StructureViolation> findIndexViolations(const tmesh::TMesh& tm,
                                                     const IntegerGridGraph& graph, int low,
                                                     int high);
 
-/// Padding preservation (§6.1, Fig. 10): no grid point inside an interior singular arc (or on
-/// an interior singular node) may coincide with a point of the domain boundary. Reports the
-/// nearest boundary point reached from every interior singularity.
+/// Padding preservation (§6.1, Fig. 10): interior singular curves stay inside. No grid point
+/// inside an interior singular arc, on an interior singular node or on a node an interior
+/// curve passes through may coincide with a point of the domain boundary — except nodes that
+/// the curve's own zero arcs pull onto its boundary end (the curve only gets shorter there) —
+/// and no curve with a boundary end may collapse entirely (it would vanish into the boundary;
+/// constrained as Σ q ≥ 1 over its arcs). Reports the nearest boundary point reached from
+/// every interior singularity.
 std::vector<StructureViolation> findPaddingViolations(const tmesh::TMesh& tm,
                                                       const IntegerGridGraph& graph);
 
