@@ -145,4 +145,17 @@ inline void requireArgument(bool ok, const std::string& what) {
   if (!ok) throw Error(ErrorCode::kInvalidArgument, what);
 }
 
+/// Completes the markers of a generated map: features get all boundary faces, walls and
+/// features are sorted and unique, and the wall section is written iff either was requested.
+inline void finishMarkers(SeamlessMap& map, bool withWalls, bool withFeatures) {
+  if (withWalls) sortUnique(map.walls);
+  if (withFeatures) {
+    addBoundaryFaces(map.mesh, map.features.faces);
+    sortUnique(map.features.vertices);
+    sortUnique(map.features.edges);
+    sortUnique(map.features.faces);
+  }
+  map.hasWallSection = withWalls || withFeatures;
+}
+
 }  // namespace flexhex::generate::detail

@@ -243,7 +243,6 @@ SeamlessMap extrudeQuadLayout(const QuadLayout& layout, const ExtrusionOptions& 
           return false;
         },
         map.walls);
-    sortUnique(map.walls);
   }
   if (o.withFeatures) {
     // A parametric corner: a boundary layout point not met by exactly two quads.
@@ -287,12 +286,8 @@ SeamlessMap extrudeQuadLayout(const QuadLayout& layout, const ExtrusionOptions& 
         if (vertical || rim) map.features.edges.push_back(edge);
       }
     }
-    addBoundaryFaces(map.mesh, map.features.faces);
-    sortUnique(map.features.vertices);
-    sortUnique(map.features.edges);
-    sortUnique(map.features.faces);
   }
-  map.hasWallSection = o.withWalls || o.withFeatures;
+  finishMarkers(map, o.withWalls, o.withFeatures);
   return map;
 }
 

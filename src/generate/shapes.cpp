@@ -101,7 +101,6 @@ SeamlessMap box(const BoxOptions& o) {
           return false;
         },
         map.walls);
-    sortUnique(map.walls);
   }
   if (o.withFeatures) {
     auto isExtreme = [&](std::size_t ax, long long x) { return x == 0 || x == n[ax]; };
@@ -121,12 +120,8 @@ SeamlessMap box(const BoxOptions& o) {
           return fixedExtreme >= 2;
         },
         map.features.edges);
-    addBoundaryFaces(map.mesh, map.features.faces);
-    sortUnique(map.features.vertices);
-    sortUnique(map.features.edges);
-    sortUnique(map.features.faces);
   }
-  map.hasWallSection = o.withWalls || o.withFeatures;
+  finishMarkers(map, o.withWalls, o.withFeatures);
   return map;
 }
 
@@ -209,7 +204,6 @@ std::optional<SeamlessMap> buildPrism(const PrismOptions& o, long long s) {
           return (a[0] == 0 && b[0] == 0 && c[0] == 0) || (a[1] == 0 && b[1] == 0 && c[1] == 0);
         },
         map.walls);
-    sortUnique(map.walls);
   }
   if (o.withFeatures) {
     auto isCap = [m](long long w) { return w == 0 || w == m; };
@@ -226,12 +220,8 @@ std::optional<SeamlessMap> buildPrism(const PrismOptions& o, long long s) {
           return corner || rim;
         },
         map.features.edges);
-    addBoundaryFaces(map.mesh, map.features.faces);
-    sortUnique(map.features.vertices);
-    sortUnique(map.features.edges);
-    sortUnique(map.features.faces);
   }
-  map.hasWallSection = o.withWalls || o.withFeatures;
+  finishMarkers(map, o.withWalls, o.withFeatures);
   return map;
 }
 
