@@ -12,64 +12,30 @@
 #include "flexhex/io/hexex_reader.hpp"
 #include "flexhex/quant/quantize.hpp"
 #include "flexhex/tmesh/build_from_walls.hpp"
+#include "quantize_options.hpp"
 
 namespace flexhex::cli {
 namespace {
 
-struct QuantizeCliOptions {
-  std::string input;
-  double target = 0;
-  bool coarsest = false;
-  std::string mode = "fixed";
-  std::string objective = "arc";
-  std::string solver = "auto";
-  double timeLimit = 600;
+struct QuantizeCommandOptions : QuantizeCliOptions {
   bool json = false;
   bool verify = true;
-  std::vector<int> indexBounds{-1, 2};
-  bool vertexRule = true;
   std::string out;
 };
 
-quant::SingularityMode parseMode(const std::string& m) {
-  if (m == "fixed") return quant::SingularityMode::kFixed;
-  if (m == "flexible") return quant::SingularityMode::kFlexible;
-  return quant::SingularityMode::kPadded;
-}
-
-ExitCode runQuantize(const QuantizeCliOptions& o) {
+ExitCode runQuantize(const QuantizeCommandOptions& o) {
   core::Stopwatch total, watch;
-  const mesh::SeamlessMap map = io::readHexex(o.input);
-  const analysis::MapAnalysis analysis = analysis::analyzeMap(map);
-  if (!map.hasWallSection) {
-    throw core::Error(core::ErrorCode::kUnsupported,
-                      "the file has no wall facets; tracing the motorcycle complex from scratch is "
-                      "not implemented yet",
-                      {o.input, 0});
-  }
-  const tmesh::TMesh tm = tmesh::buildFromWalls(map, analysis);
+  const Prepared prepared = prepare(o.input);
+  const mesh::SeamlessMap& map = prepared.map;
+  const tmesh::TMesh& tm = prepared.tm;
   const double prepareSeconds = watch.seconds();
-
-  quant::QuantizeOptions qo;
-  qo.targetHexes = o.coarsest || o.target <= 0 ? 1.0 : o.target;
-  qo.mode = parseMode(o.mode);
-  qo.objective =
-      o.objective == "feature" ? quant::ObjectiveKind::kFeature : quant::ObjectiveKind::kArc;
-  qo.solver = o.solver;
-  qo.timeLimitSeconds = o.timeLimit;
-  qo.indexLow = o.indexBounds[0];
-  qo.indexHigh = o.indexBounds[1];
-  qo.vertexRule = o.vertexRule;
+  const quant::QuantizeOptions qo = toQuantizeOptions(o);
   const quant::QuantizationResult r = quant::quantize(map, tm, qo);
   hex::HexVerification verification;
   double verifySeconds = 0;
   if (o.verify) {
     core::Stopwatch vw;
-    hex::VerifyOptions vo;
-    vo.mode = qo.mode;
-    vo.indexLow = qo.indexLow;
-    vo.indexHigh = qo.indexHigh;
-    verification = hex::verifyQuantization(map, tm, r.q, vo);
+    verification = hex::verifyQuantization(map, tm, r.q, toVerifyOptions(qo));
     verifySeconds = vw.seconds();
   }
 
@@ -161,32 +127,10 @@ ExitCode runQuantize(const QuantizeCliOptions& o) {
 }  // namespace
 
 void addQuantizeCommand(CLI::App& app, CommandBody& selected) {
-  auto o = std::make_shared<QuantizeCliOptions>();
+  auto o = std::make_shared<QuantizeCommandOptions>();
   CLI::App* cmd = app.add_subcommand(
       "quantize", "Quantize the T-mesh: integer arc lengths for a target hex count");
-  cmd->add_option("file", o->input, "input .hexex file with wall facets")->required();
-  auto* target = cmd->add_option("--target", o->target, "target number of hexes (V_l)")
-                     ->check(CLI::PositiveNumber);
-  cmd->add_flag("--coarsest", o->coarsest,
-                "target 1 hex: the coarsest layout (the paper's lowest setting)")
-      ->excludes(target);
-  cmd->add_option("--mode", o->mode, "singularities: fixed, flexible or padded")
-      ->check(CLI::IsMember({"fixed", "flexible", "padded"}));
-  cmd->add_option("--objective", o->objective, "arc (sum of (q-l)^2) or feature")
-      ->check(CLI::IsMember({"arc", "feature"}));
-  cmd->add_option("--solver", o->solver,
-                  "auto (exact, then isp if no proof in 30 s; default), isp (integer-sheet pump), "
-                  "exact (MILP, Cbc) or brute (toys)")
-      ->check(CLI::IsMember({"auto", "isp", "exact", "brute"}));
-  cmd->add_option("--time-limit", o->timeLimit, "seconds for all solver calls")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--index-bounds", o->indexBounds,
-                  "flexible/padded: allowed singularity index range LOW HIGH in quarter turns "
-                  "(default -1 2)")
-      ->expected(2);
-  cmd->add_flag("!--no-vertex-rule", o->vertexRule,
-                "do not enforce enough hex corners per vertex (the paper's rules alone; may give "
-                "degenerate hexes)");
+  addQuantizeOptions(cmd, *o);
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->add_flag(
       "--verify,!--no-verify", o->verify,

@@ -150,6 +150,7 @@ HexConnectivity buildHexConnectivity(const tmesh::TMesh& tm, const std::vector<l
                                at(x, y, z + 1), at(x + 1, y, z + 1), at(x + 1, y + 1, z + 1),
                                at(x, y + 1, z + 1)});
           out.hexBlock.push_back(b);
+          out.hexCell.emplace_back(x, y, z);
         }
   }
   out.numVertices = out.vertexOrigin.size();

@@ -25,6 +25,7 @@ struct HexConnectivity {
   std::size_t numVertices = 0;
   std::vector<Hex> hexes;
   std::vector<core::BlockId> hexBlock;  ///< per hex
+  std::vector<core::Vec3i> hexCell;     ///< per hex: its min corner in its block's grid
   std::vector<VertexOrigin> vertexOrigin;
   /// Grid points of T-mesh elements (resolution 1, element-local order) → hex vertex.
   /// Node n: nodeVertex[n]. Arc a: arcVertices[a] lists t = 1 … q−1. Patch p: patchVertices[p]

@@ -1,0 +1,74 @@
+// Quantization options shared by `quantize` and `hexmesh`.
+#include "quantize_options.hpp"
+
+#include "flexhex/core/error.hpp"
+#include "flexhex/io/hexex_reader.hpp"
+#include "flexhex/tmesh/build_from_walls.hpp"
+
+namespace flexhex::cli {
+
+void addQuantizeOptions(CLI::App* cmd, QuantizeCliOptions& o) {
+  cmd->add_option("file", o.input, "input .hexex file with wall facets")->required();
+  auto* target = cmd->add_option("--target", o.target, "target number of hexes (V_l)")
+                     ->check(CLI::PositiveNumber);
+  cmd->add_flag("--coarsest", o.coarsest,
+                "target 1 hex: the coarsest layout (the paper's lowest setting)")
+      ->excludes(target);
+  cmd->add_option("--mode", o.mode, "singularities: fixed, flexible or padded")
+      ->check(CLI::IsMember({"fixed", "flexible", "padded"}));
+  cmd->add_option("--objective", o.objective, "arc (sum of (q-l)^2) or feature")
+      ->check(CLI::IsMember({"arc", "feature"}));
+  cmd->add_option("--solver", o.solver,
+                  "auto (exact, then isp if no proof in 30 s; default), isp (integer-sheet pump), "
+                  "exact (MILP, Cbc) or brute (toys)")
+      ->check(CLI::IsMember({"auto", "isp", "exact", "brute"}));
+  cmd->add_option("--time-limit", o.timeLimit, "seconds for all solver calls")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--index-bounds", o.indexBounds,
+                  "flexible/padded: allowed singularity index range LOW HIGH in quarter turns "
+                  "(default -1 2)")
+      ->expected(2);
+  cmd->add_flag("!--no-vertex-rule", o.vertexRule,
+                "do not enforce enough hex corners per vertex (the paper's rules alone; may give "
+                "degenerate hexes)");
+}
+
+quant::QuantizeOptions toQuantizeOptions(const QuantizeCliOptions& o) {
+  quant::QuantizeOptions qo;
+  qo.targetHexes = o.coarsest || o.target <= 0 ? 1.0 : o.target;
+  qo.mode = o.mode == "fixed"      ? quant::SingularityMode::kFixed
+            : o.mode == "flexible" ? quant::SingularityMode::kFlexible
+                                   : quant::SingularityMode::kPadded;
+  qo.objective =
+      o.objective == "feature" ? quant::ObjectiveKind::kFeature : quant::ObjectiveKind::kArc;
+  qo.solver = o.solver;
+  qo.timeLimitSeconds = o.timeLimit;
+  qo.indexLow = o.indexBounds[0];
+  qo.indexHigh = o.indexBounds[1];
+  qo.vertexRule = o.vertexRule;
+  return qo;
+}
+
+hex::VerifyOptions toVerifyOptions(const quant::QuantizeOptions& qo) {
+  hex::VerifyOptions vo;
+  vo.mode = qo.mode;
+  vo.indexLow = qo.indexLow;
+  vo.indexHigh = qo.indexHigh;
+  return vo;
+}
+
+Prepared prepare(const std::string& input) {
+  Prepared p;
+  p.map = io::readHexex(input);
+  p.analysis = analysis::analyzeMap(p.map);
+  if (!p.map.hasWallSection) {
+    throw core::Error(core::ErrorCode::kUnsupported,
+                      "the file has no wall facets; tracing the motorcycle complex from scratch is "
+                      "not implemented yet",
+                      {input, 0});
+  }
+  p.tm = tmesh::buildFromWalls(p.map, p.analysis);
+  return p;
+}
+
+}  // namespace flexhex::cli

@@ -1,0 +1,49 @@
+#pragma once
+/// Nearest-point projection onto the object-space features a hex vertex is bound to while the
+/// mesh is untangled and smoothed: a feature curve (polyline of mesh edges) or a surface
+/// (triangles of mesh faces). Exact features of the input stay where they are; hex vertices
+/// only slide along them.
+
+#include <array>
+#include <vector>
+
+#include "flexhex/core/vec3.hpp"
+
+namespace flexhex::hex {
+
+using Segment = std::array<core::Vec3d, 2>;
+using Triangle = std::array<core::Vec3d, 3>;
+
+/// Closest point to p on a segment / a triangle (degenerate ones included).
+core::Vec3d closestOnSegment(const Segment& s, const core::Vec3d& p);
+core::Vec3d closestOnTriangle(const Triangle& t, const core::Vec3d& p);
+
+class PolylineProjector {
+ public:
+  explicit PolylineProjector(std::vector<Segment> segments = {});
+  [[nodiscard]] core::Vec3d project(const core::Vec3d& p) const;
+  [[nodiscard]] bool empty() const { return segments_.empty(); }
+
+ private:
+  std::vector<Segment> segments_;
+};
+
+/// Triangles bucketed in a uniform grid; project() searches rings of buckets around p until
+/// no closer triangle can exist.
+class SurfaceProjector {
+ public:
+  explicit SurfaceProjector(std::vector<Triangle> triangles = {});
+  [[nodiscard]] core::Vec3d project(const core::Vec3d& p) const;
+  [[nodiscard]] bool empty() const { return triangles_.empty(); }
+
+ private:
+  [[nodiscard]] std::array<long, 3> cellOf(const core::Vec3d& p) const;
+
+  std::vector<Triangle> triangles_;
+  core::Vec3d lo_, hi_;
+  double cell_ = 1;
+  std::array<long, 3> cells_{1, 1, 1};
+  std::vector<std::uint32_t> offsets_, items_;
+};
+
+}  // namespace flexhex::hex

@@ -1,0 +1,162 @@
+// Nearest points on feature curves and surfaces.
+#include "flexhex/hex/feature_projection.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+namespace flexhex::hex {
+
+using core::Vec3d;
+
+namespace {
+
+double norm2(const Vec3d& v) {
+  return core::dot(v, v);
+}
+
+}  // namespace
+
+Vec3d closestOnSegment(const Segment& s, const Vec3d& p) {
+  const Vec3d d = s[1] - s[0];
+  const double l2 = norm2(d);
+  if (l2 == 0) return s[0];
+  const double t = std::clamp(core::dot(p - s[0], d) / l2, 0.0, 1.0);
+  return s[0] + d * t;
+}
+
+Vec3d closestOnTriangle(const Triangle& t, const Vec3d& p) {
+  // Region test on the barycentric coordinates of p's projection onto the triangle's plane;
+  // outside the triangle the nearest point is on the nearest edge.
+  const Vec3d ab = t[1] - t[0], ac = t[2] - t[0], ap = p - t[0];
+  const Vec3d n = core::cross(ab, ac);
+  const double n2 = norm2(n);
+  if (n2 > 0) {
+    const Vec3d q = p - n * (core::dot(ap, n) / n2);
+    const Vec3d aq = q - t[0];
+    const double v = core::dot(core::cross(aq, ac), n) / n2;
+    const double w = core::dot(core::cross(ab, aq), n) / n2;
+    if (v >= 0 && w >= 0 && v + w <= 1) return q;
+  }
+  Vec3d best = closestOnSegment({t[0], t[1]}, p);
+  for (const Segment& e : {Segment{t[1], t[2]}, Segment{t[2], t[0]}}) {
+    const Vec3d c = closestOnSegment(e, p);
+    if (norm2(c - p) < norm2(best - p)) best = c;
+  }
+  return best;
+}
+
+PolylineProjector::PolylineProjector(std::vector<Segment> segments)
+    : segments_(std::move(segments)) {}
+
+Vec3d PolylineProjector::project(const Vec3d& p) const {
+  Vec3d best = p;
+  double bestD = std::numeric_limits<double>::infinity();
+  for (const Segment& s : segments_) {
+    const Vec3d c = closestOnSegment(s, p);
+    const double d = norm2(c - p);
+    if (d < bestD) {
+      bestD = d;
+      best = c;
+    }
+  }
+  return best;
+}
+
+SurfaceProjector::SurfaceProjector(std::vector<Triangle> triangles)
+    : triangles_(std::move(triangles)) {
+  if (triangles_.empty()) return;
+  const double inf = std::numeric_limits<double>::infinity();
+  lo_ = Vec3d(inf, inf, inf);
+  hi_ = Vec3d(-inf, -inf, -inf);
+  double edges = 0;
+  for (const Triangle& t : triangles_) {
+    for (const Vec3d& x : t)
+      for (std::size_t a = 0; a < 3; ++a) {
+        lo_[a] = std::min(lo_[a], x[a]);
+        hi_[a] = std::max(hi_[a], x[a]);
+      }
+    edges += std::sqrt(norm2(t[1] - t[0])) + std::sqrt(norm2(t[2] - t[1])) +
+             std::sqrt(norm2(t[0] - t[2]));
+  }
+  // Buckets about two triangle edges wide, at most 64 per axis.
+  const double mean = edges / (3.0 * static_cast<double>(triangles_.size()));
+  double extent = 0;
+  for (std::size_t a = 0; a < 3; ++a) extent = std::max(extent, hi_[a] - lo_[a]);
+  cell_ = std::max({2 * mean, extent / 64, 1e-300});
+  long total = 1;
+  for (std::size_t a = 0; a < 3; ++a) {
+    cells_[a] = std::max(1L, static_cast<long>(std::ceil((hi_[a] - lo_[a]) / cell_)));
+    total *= cells_[a];
+  }
+  std::vector<std::vector<std::uint32_t>> buckets(static_cast<std::size_t>(total));
+  for (std::size_t k = 0; k < triangles_.size(); ++k) {
+    Vec3d tlo = triangles_[k][0], thi = triangles_[k][0];
+    for (const Vec3d& x : triangles_[k])
+      for (std::size_t a = 0; a < 3; ++a) {
+        tlo[a] = std::min(tlo[a], x[a]);
+        thi[a] = std::max(thi[a], x[a]);
+      }
+    const auto c0 = cellOf(tlo), c1 = cellOf(thi);
+    for (long z = c0[2]; z <= c1[2]; ++z)
+      for (long y = c0[1]; y <= c1[1]; ++y)
+        for (long x = c0[0]; x <= c1[0]; ++x)
+          buckets[static_cast<std::size_t>(x + cells_[0] * (y + cells_[1] * z))].push_back(
+              static_cast<std::uint32_t>(k));
+  }
+  offsets_.push_back(0);
+  for (const auto& b : buckets) {
+    items_.insert(items_.end(), b.begin(), b.end());
+    offsets_.push_back(static_cast<std::uint32_t>(items_.size()));
+  }
+}
+
+std::array<long, 3> SurfaceProjector::cellOf(const Vec3d& p) const {
+  std::array<long, 3> c{};
+  for (std::size_t a = 0; a < 3; ++a)
+    c[a] = std::clamp(static_cast<long>(std::floor((p[a] - lo_[a]) / cell_)), 0L, cells_[a] - 1);
+  return c;
+}
+
+Vec3d SurfaceProjector::project(const Vec3d& p) const {
+  if (triangles_.empty()) return p;
+  const std::array<long, 3> center = cellOf(p);
+  // Distance from p to the grid box, so that ring r's buckets are at least (r − 1)·cell away.
+  double outside = 0;
+  for (std::size_t a = 0; a < 3; ++a) {
+    const double d = std::max({lo_[a] - p[a], p[a] - hi_[a], 0.0});
+    outside += d * d;
+  }
+  outside = std::sqrt(outside);
+  Vec3d best = p;
+  double bestD = std::numeric_limits<double>::infinity();
+  const long maxRing = std::max({cells_[0], cells_[1], cells_[2]});
+  for (long r = 0; r <= maxRing; ++r) {
+    for (long z = center[2] - r; z <= center[2] + r; ++z)
+      for (long y = center[1] - r; y <= center[1] + r; ++y)
+        for (long x = center[0] - r; x <= center[0] + r; ++x) {
+          if (std::max(
+                  {std::abs(x - center[0]), std::abs(y - center[1]), std::abs(z - center[2])}) != r)
+            continue;  // only the ring's shell
+          if (x < 0 || y < 0 || z < 0 || x >= cells_[0] || y >= cells_[1] || z >= cells_[2])
+            continue;
+          const auto b = static_cast<std::size_t>(x + cells_[0] * (y + cells_[1] * z));
+          for (std::uint32_t k = offsets_[b]; k < offsets_[b + 1]; ++k) {
+            const Vec3d c = closestOnTriangle(triangles_[items_[k]], p);
+            const double d = norm2(c - p);
+            if (d < bestD) {
+              bestD = d;
+              best = c;
+            }
+          }
+        }
+    // Anything in ring r + 1 or beyond is at least √(outside² + (r·cell)²) away.
+    const double ring = static_cast<double>(r) * cell_;
+    if (bestD < std::numeric_limits<double>::infinity() && outside * outside + ring * ring >= bestD)
+      break;
+  }
+  return best;
+}
+
+}  // namespace flexhex::hex

@@ -1,0 +1,184 @@
+// Bucket-grid point location among tets or triangles.
+#include "flexhex/hex/simplex_locator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "flexhex/core/error.hpp"
+
+namespace flexhex::hex {
+namespace {
+
+/// Solves the D×D system M x = b by Gaussian elimination with partial pivoting; false if M is
+/// (numerically) singular.
+template <int D>
+bool solve(std::array<std::array<double, D>, D> m, std::array<double, D>& b) {
+  for (int c = 0; c < D; ++c) {
+    int pivot = c;
+    for (int r = c + 1; r < D; ++r)
+      if (std::abs(m[r][c]) > std::abs(m[pivot][c])) pivot = r;
+    if (m[pivot][c] == 0) return false;
+    std::swap(m[c], m[pivot]);
+    std::swap(b[c], b[pivot]);
+    for (int r = c + 1; r < D; ++r) {
+      const double f = m[r][c] / m[c][c];
+      for (int k = c; k < D; ++k) m[r][k] -= f * m[c][k];
+      b[r] -= f * b[c];
+    }
+  }
+  for (int c = D - 1; c >= 0; --c) {
+    for (int k = c + 1; k < D; ++k) b[c] -= m[c][k] * b[k];
+    b[c] /= m[c][c];
+  }
+  return true;
+}
+
+}  // namespace
+
+template <int D>
+SimplexLocator<D>::SimplexLocator(std::vector<Simplex> simplices)
+    : simplices_(std::move(simplices)) {
+  if (simplices_.empty()) return;
+  lo_.fill(std::numeric_limits<double>::infinity());
+  hi_.fill(-std::numeric_limits<double>::infinity());
+  for (const Simplex& s : simplices_)
+    for (const Point& p : s)
+      for (int a = 0; a < D; ++a) {
+        lo_[a] = std::min(lo_[a], p[a]);
+        hi_[a] = std::max(hi_[a], p[a]);
+      }
+  // About two simplices per bucket.
+  const double perAxis =
+      std::max(1.0, std::pow(static_cast<double>(simplices_.size()) / 2.0, 1.0 / D));
+  for (int a = 0; a < D; ++a) cells_[a] = static_cast<long>(std::ceil(perAxis));
+  long total = 1;
+  for (int a = 0; a < D; ++a) total *= cells_[a];
+  std::vector<std::uint32_t> counts(static_cast<std::size_t>(total) + 1, 0);
+  auto forCells = [&](const Simplex& s, auto&& visit) {
+    Point slo = s[0], shi = s[0];
+    for (const Point& p : s)
+      for (int a = 0; a < D; ++a) {
+        slo[a] = std::min(slo[a], p[a]);
+        shi[a] = std::max(shi[a], p[a]);
+      }
+    const std::array<long, D> c0 = cellOf(slo), c1 = cellOf(shi);
+    std::array<long, D> c = c0;
+    while (true) {
+      long index = 0;
+      for (int a = D - 1; a >= 0; --a) index = index * cells_[a] + c[a];
+      visit(static_cast<std::size_t>(index));
+      int a = 0;
+      while (a < D && ++c[a] > c1[a]) {
+        c[a] = c0[a];
+        ++a;
+      }
+      if (a == D) break;
+    }
+  };
+  for (const Simplex& s : simplices_) forCells(s, [&](std::size_t i) { ++counts[i + 1]; });
+  for (std::size_t i = 1; i < counts.size(); ++i) counts[i] += counts[i - 1];
+  offsets_ = counts;
+  items_.resize(offsets_.back());
+  std::vector<std::uint32_t> fill(offsets_.begin(), offsets_.end() - 1);
+  for (std::size_t k = 0; k < simplices_.size(); ++k)
+    forCells(simplices_[k],
+             [&](std::size_t i) { items_[fill[i]++] = static_cast<std::uint32_t>(k); });
+}
+
+template <int D>
+std::array<long, D> SimplexLocator<D>::cellOf(const Point& p) const {
+  std::array<long, D> c{};
+  for (int a = 0; a < D; ++a) {
+    const double extent = hi_[a] - lo_[a];
+    const double f = extent > 0 ? (p[a] - lo_[a]) / extent : 0.0;
+    c[a] = std::clamp(static_cast<long>(std::floor(f * static_cast<double>(cells_[a]))), 0L,
+                      cells_[a] - 1);
+  }
+  return c;
+}
+
+template <int D>
+std::array<double, D + 1> SimplexLocator<D>::barycentric(std::size_t s, const Point& p) const {
+  const Simplex& x = simplices_[s];
+  std::array<std::array<double, D>, D> m{};
+  std::array<double, D> b{};
+  for (int r = 0; r < D; ++r) {
+    for (int c = 0; c < D; ++c) m[r][c] = x[c + 1][r] - x[0][r];
+    b[r] = p[r] - x[0][r];
+  }
+  std::array<double, D + 1> w{};
+  if (!solve<D>(m, b)) {
+    w.fill(-std::numeric_limits<double>::infinity());
+    return w;
+  }
+  w[0] = 1;
+  for (int c = 0; c < D; ++c) {
+    w[c + 1] = b[c];
+    w[0] -= b[c];
+  }
+  return w;
+}
+
+template <int D>
+typename SimplexLocator<D>::Hit SimplexLocator<D>::locate(const Point& p) const {
+  Hit best;
+  if (simplices_.empty()) return best;
+  best.outside = std::numeric_limits<double>::infinity();
+  const std::array<long, D> center = cellOf(p);
+  // Own bucket first; widen to the neighbours only if p is in none of its simplices.
+  for (long radius = 0; radius <= 1; ++radius) {
+    std::array<long, D> c0{}, c1{};
+    for (int a = 0; a < D; ++a) {
+      c0[a] = std::max(0L, center[a] - radius);
+      c1[a] = std::min(cells_[a] - 1, center[a] + radius);
+    }
+    std::array<long, D> c = c0;
+    while (true) {
+      long index = 0;
+      for (int a = D - 1; a >= 0; --a) index = index * cells_[a] + c[a];
+      for (std::uint32_t k = offsets_[static_cast<std::size_t>(index)];
+           k < offsets_[static_cast<std::size_t>(index) + 1]; ++k) {
+        const std::uint32_t s = items_[k];
+        const std::array<double, D + 1> w = barycentric(s, p);
+        const double out = -*std::min_element(w.begin(), w.end());
+        if (out < best.outside) {
+          best.outside = out;
+          best.simplex = s;
+          best.weights = w;
+        }
+      }
+      int a = 0;
+      while (a < D && ++c[a] > c1[a]) {
+        c[a] = c0[a];
+        ++a;
+      }
+      if (a == D) break;
+    }
+    if (best.outside <= 1e-12) break;
+  }
+  // Far from every simplex of the neighbourhood (a hole in the domain's bounding box, or a
+  // point well off the domain): the nearest simplex is searched among all of them.
+  if (best.outside > 1e-6) {
+    for (std::size_t s = 0; s < simplices_.size(); ++s) {
+      const std::array<double, D + 1> w = barycentric(s, p);
+      const double out = -*std::min_element(w.begin(), w.end());
+      if (out < best.outside) {
+        best.outside = out;
+        best.simplex = static_cast<std::int64_t>(s);
+        best.weights = w;
+      }
+    }
+  }
+  if (best.simplex < 0) return best;
+  double sum = 0;
+  for (double& w : best.weights) sum += (w = std::max(w, 0.0));
+  for (double& w : best.weights) w /= sum;
+  best.outside = std::max(best.outside, 0.0);
+  return best;
+}
+
+template class SimplexLocator<2>;
+template class SimplexLocator<3>;
+
+}  // namespace flexhex::hex
