@@ -1,6 +1,6 @@
 #pragma once
 /// An all-hexahedral mesh with geometry: what hex-mesh generation (hex/) produces and the
-/// writers (io/hex_mesh_writers.hpp) and quality measures (hex/quality.hpp) consume.
+/// writers (io/hex_mesh_writer.hpp) and quality measures (hex/quality.hpp) consume.
 ///
 /// Corner order is VTK's (VTK_HEXAHEDRON = 12): corners 0–3 are the bottom face (z = 0 of the
 /// hex's local frame) counter-clockwise seen from above, corners 4–7 the top face above them:
@@ -29,22 +29,12 @@ struct HexMesh {
 };
 
 /// Local corner positions of the 8 hex corners (VTK order), as 0/1 offsets.
-inline constexpr std::array<std::array<int, 3>, 8> kHexCornerOffsets{{{0, 0, 0},
-                                                                      {1, 0, 0},
-                                                                      {1, 1, 0},
-                                                                      {0, 1, 0},
-                                                                      {0, 0, 1},
-                                                                      {1, 0, 1},
-                                                                      {1, 1, 1},
-                                                                      {0, 1, 1}}};
+inline constexpr std::array<std::array<int, 3>, 8> kHexCornerOffsets{
+    {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}};
 
 /// The 6 faces of a hex as corner indices, each counter-clockwise seen from outside:
 /// −z, +z, −y, +x, +y, −x.
-inline constexpr std::array<std::array<int, 4>, 6> kHexFaces{{{0, 3, 2, 1},
-                                                              {4, 5, 6, 7},
-                                                              {0, 1, 5, 4},
-                                                              {1, 2, 6, 5},
-                                                              {2, 3, 7, 6},
-                                                              {3, 0, 4, 7}}};
+inline constexpr std::array<std::array<int, 4>, 6> kHexFaces{
+    {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}}};
 
 }  // namespace flexhex::mesh
