@@ -53,6 +53,7 @@ int main(int argc, char** argv) {
   addGenerateCommand(app, selected);
   addTMeshCommand(app, selected);
   addQuantizeCommand(app, selected);
+  addHexMeshCommand(app, selected);
   addBenchCommand(app, selected, selfPath(argv[0]));
   try {
     app.parse(argc, argv);

@@ -1,0 +1,162 @@
+// flexhex hexmesh FILE -o OUT.{vtk,mesh,msh} [quantization options] [--no-improve]
+//                [--max-sweeps N] [--allow-invalid] [--json]
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "cli_common.hpp"
+#include "flexhex/core/stopwatch.hpp"
+#include "flexhex/hex/hex_connectivity.hpp"
+#include "flexhex/hex/placement.hpp"
+#include "flexhex/hex/quality.hpp"
+#include "flexhex/hex/untangle.hpp"
+#include "flexhex/io/hex_mesh_writer.hpp"
+#include "quantize_options.hpp"
+
+namespace flexhex::cli {
+namespace {
+
+struct HexMeshCliOptions : QuantizeCliOptions {
+  std::string output;
+  bool improve = true;
+  int maxSweeps = 200;
+  bool allowInvalid = false;
+  bool json = false;
+  /// Every hex needs a scaled Jacobian at least this large; the default only excludes
+  /// inverted and (numerically) degenerate hexes.
+  double minQuality = 1e-6;
+};
+
+Json qualityJson(const hex::HexQuality& q) {
+  return {{"min_scaled_jacobian", q.minScaledJacobian},
+          {"mean_scaled_jacobian", q.meanScaledJacobian},
+          {"non_positive", q.nonPositive},
+          {"below_0.3", q.below(0.3)}};
+}
+
+ExitCode runHexMesh(const HexMeshCliOptions& o) {
+  core::Stopwatch total, watch;
+  const std::optional<io::HexMeshFormat> format = io::hexMeshFormatFromPath(o.output);
+  if (!format)
+    throw core::Error(core::ErrorCode::kInvalidArgument,
+                      "unknown output format for '" + o.output + "' (use .vtk, .mesh or .msh)");
+  const Prepared p = prepare(o.input);
+  const double prepareSeconds = watch.seconds();
+
+  watch = core::Stopwatch();
+  const quant::QuantizeOptions qo = toQuantizeOptions(o);
+  const quant::QuantizationResult r = quant::quantize(p.map, p.tm, qo);
+  const hex::HexVerification verification =
+      hex::verifyQuantization(p.map, p.tm, r.q, toVerifyOptions(qo));
+  if (!verification.ok()) {
+    std::cerr << "flexhex: the quantization failed independent verification ("
+              << verification.problems.front() << "); no mesh written" << std::endl;
+    return ExitCode::kValidation;
+  }
+  const double quantizeSeconds = watch.seconds();
+
+  watch = core::Stopwatch();
+  const hex::HexConnectivity connectivity = hex::buildHexConnectivity(p.tm, r.q);
+  hex::PlacedHexMesh placed = hex::placeHexMesh(p.map, p.tm, r.q, connectivity);
+  const hex::HexQuality placedQuality = hex::measureQuality(placed.mesh);
+  const double placeSeconds = watch.seconds();
+
+  hex::ImproveReport improve;
+  if (o.improve) {
+    hex::ImproveOptions io;
+    io.maxSweeps = o.maxSweeps;
+    improve = hex::improveHexMesh(placed, p.map, p.tm, io);
+  }
+  const hex::HexQuality quality = hex::measureQuality(placed.mesh);
+  const std::size_t bad = quality.below(o.minQuality);
+  const bool valid = bad == 0;
+
+  bool written = false;
+  double writeSeconds = 0;
+  if (valid || o.allowInvalid) {
+    watch = core::Stopwatch();
+    io::writeHexMesh(placed.mesh, o.output, *format, {{"scaled_jacobian", quality.scaledJacobian}});
+    writeSeconds = watch.seconds();
+    written = true;
+  }
+
+  if (o.json) {
+    Json j;
+    j["file"] = o.input;
+    j["output"] = written ? Json(o.output) : Json(nullptr);
+    j["mode"] = o.mode;
+    j["objective_kind"] = o.objective;
+    j["target"] = r.target;
+    j["hexes"] = placed.mesh.numHexes();
+    j["vertices"] = placed.mesh.numVertices();
+    j["verified"] = verification.ok();
+    j["placed"] = qualityJson(placedQuality);
+    j["quality"] = qualityJson(quality);
+    j["improve_sweeps"] = improve.sweeps;
+    j["min_quality"] = o.minQuality;
+    j["below_min_quality"] = bad;
+    j["valid"] = valid;
+    j["seconds"] = {{"prepare", prepareSeconds}, {"quantize", quantizeSeconds},
+                    {"place", placeSeconds},     {"improve", improve.seconds},
+                    {"write", writeSeconds},     {"total", total.seconds()}};
+    j["peak_memory_bytes"] = core::peakMemoryBytes();
+    printJson(j);
+  } else {
+    std::cout << fmt::format("hex mesh       {} hexes, {} vertices ({} mode, target {})\n",
+                             placed.mesh.numHexes(), placed.mesh.numVertices(), o.mode, r.target);
+    std::cout << fmt::format(
+        "placed         scaled Jacobian min {:.3f}, mean {:.3f}, {} hex(es) ≤ 0\n",
+        placedQuality.minScaledJacobian, placedQuality.meanScaledJacobian,
+        placedQuality.nonPositive);
+    if (o.improve)
+      std::cout << fmt::format(
+          "improved       scaled Jacobian min {:.3f}, mean {:.3f}, {} hex(es) ≤ 0 after {} "
+          "sweep(s)\n",
+          quality.minScaledJacobian, quality.meanScaledJacobian, quality.nonPositive,
+          improve.sweeps);
+    std::cout << fmt::format(
+        "time           prepare {:.3f} s, quantize {:.3f} s, place {:.3f} s, improve {:.3f} s, "
+        "write {:.3f} s\n",
+        prepareSeconds, quantizeSeconds, placeSeconds, improve.seconds, writeSeconds);
+    if (written)
+      std::cout << fmt::format("written        {}{}\n", o.output,
+                               valid ? "" : " (INVALID: --allow-invalid)");
+  }
+  if (!valid) {
+    std::cerr << fmt::format(
+                     "flexhex: {} hex(es) have a scaled Jacobian below {:g} (min {:.3g}) after "
+                     "{}; {}",
+                     bad, o.minQuality, quality.minScaledJacobian,
+                     o.improve ? "untangling" : "placement",
+                     written ? "written anyway (--allow-invalid)"
+                             : "no mesh written (--allow-invalid writes it anyway)")
+              << std::endl;
+    return ExitCode::kValidation;
+  }
+  return ExitCode::kOk;
+}
+
+}  // namespace
+
+void addHexMeshCommand(CLI::App& app, CommandBody& selected) {
+  auto o = std::make_shared<HexMeshCliOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "hexmesh", "Quantize, then build, untangle and write the hex mesh (.vtk, .mesh, .msh)");
+  addQuantizeOptions(cmd, *o);
+  cmd->add_option("-o,--output", o->output,
+                  "output hex mesh: .vtk (ParaView), .mesh (HexaLab), "
+                  ".msh (Gmsh 4.1)")
+      ->required();
+  cmd->add_flag("!--no-improve", o->improve, "write the initial placement, not untangled");
+  cmd->add_option("--max-sweeps", o->maxSweeps, "untangling/smoothing sweeps at most")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--allow-invalid", o->allowInvalid,
+                "write the mesh even if hexes are inverted (exit code 5 all the same)");
+  cmd->add_option("--min-quality", o->minQuality,
+                  "smallest acceptable scaled Jacobian of a hex (default 1e-6: not inverted, not "
+                  "degenerate)");
+  cmd->add_flag("--json", o->json, "print one JSON object");
+  cmd->callback([o, &selected] { selected = [o] { return runHexMesh(*o); }; });
+}
+
+}  // namespace flexhex::cli

@@ -1,0 +1,184 @@
+// Hex-mesh geometry: placement through the seamless map, feature projection, untangling.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "built_tmesh.hpp"
+#include "flexhex/generate/shapes.hpp"
+#include "flexhex/hex/feature_projection.hpp"
+#include "flexhex/hex/hex_connectivity.hpp"
+#include "flexhex/hex/placement.hpp"
+#include "flexhex/hex/quality.hpp"
+#include "flexhex/hex/untangle.hpp"
+#include "flexhex/quant/quantize.hpp"
+
+namespace {
+
+using namespace flexhex;
+using core::Vec3d;
+using flexhex::testing::build;
+using flexhex::testing::Built;
+
+Built featureBox(int nx, int ny, int nz, std::vector<int> planesU = {}) {
+  generate::BoxOptions o;
+  o.nx = nx;
+  o.ny = ny;
+  o.nz = nz;
+  o.withWalls = true;
+  o.withFeatures = true;
+  o.wallPlanesU = std::move(planesU);
+  return build(generate::box(o));
+}
+
+hex::PlacedHexMesh place(const Built& b, const std::vector<long>& q) {
+  return hex::placeHexMesh(b.map, b.tm, q, hex::buildHexConnectivity(b.tm, q));
+}
+
+/// q = the seamless lengths times k (the box's identity map has integer lengths).
+std::vector<long> scaledLengths(const Built& b, long k) {
+  std::vector<long> q = flexhex::testing::seamlessLengths(b.tm);
+  for (long& x : q) x *= k;
+  return q;
+}
+
+double distance(const Vec3d& a, const Vec3d& b) {
+  const Vec3d d = a - b;
+  return std::sqrt(core::dot(d, d));
+}
+
+TEST(HexPlacement, IdentityBoxGivesTheIntegerGridScaled) {
+  // Box 3×2×1 cut at u = 1 into two blocks; q = 2 × lengths: hexes are cubes of side 1/2,
+  // vertices at the half-integer grid, whichever element (node, arc, patch, block) they are on.
+  const Built b = featureBox(3, 2, 1, {1});
+  const hex::PlacedHexMesh p = place(b, scaledLengths(b, 2));
+  EXPECT_EQ(p.mesh.numHexes(), 6u * 4u * 2u);
+  EXPECT_EQ(p.mesh.numVertices(), 7u * 5u * 3u);
+  EXPECT_EQ(p.offElement, 0u);
+  for (const Vec3d& x : p.mesh.positions)
+    for (std::size_t a = 0; a < 3; ++a) EXPECT_NEAR(x[a] * 2, std::round(x[a] * 2), 1e-12) << x[a];
+  const hex::HexQuality q = hex::measureQuality(p.mesh);
+  EXPECT_NEAR(q.minScaledJacobian, 1.0, 1e-12);
+  // Classification: the 8 box corners are fixed, box-edge points slide on curves, face points
+  // on surfaces, the rest is free.
+  std::map<hex::VertexConstraint, int> kinds;
+  for (hex::VertexConstraint c : p.constraint) ++kinds[c];
+  EXPECT_EQ(kinds[hex::VertexConstraint::kFeatureNode], 8);
+  EXPECT_EQ(kinds[hex::VertexConstraint::kFeatureCurve], 4 * (5 + 3 + 1));
+  EXPECT_EQ(kinds[hex::VertexConstraint::kFree], 5 * 3 * 1);
+  EXPECT_EQ(kinds[hex::VertexConstraint::kSurface], 7 * 5 * 3 - 8 - 36 - 15);
+}
+
+TEST(HexPlacement, PrismFeatureNodesAreExactAndHexesPositive) {
+  generate::PrismOptions po;
+  po.valence = 5;
+  po.withWalls = true;
+  po.withFeatures = true;
+  const Built b = build(generate::singularPrism(po));
+  const hex::PlacedHexMesh p = place(b, flexhex::testing::seamlessLengths(b.tm));
+  const hex::HexQuality q = hex::measureQuality(p.mesh);
+  EXPECT_GT(q.minScaledJacobian, 0.5);
+  // Every feature node vertex sits on its mesh vertex.
+  const hex::HexConnectivity c =
+      hex::buildHexConnectivity(b.tm, flexhex::testing::seamlessLengths(b.tm));
+  std::size_t fixed = 0;
+  for (core::NodeId n : b.tm.nodes.ids()) {
+    if (!(b.tm.nodes[n].flags & tmesh::kNodeFeature)) continue;
+    const auto v = c.nodeVertex[n.index()];
+    EXPECT_EQ(p.constraint[v], hex::VertexConstraint::kFeatureNode);
+    EXPECT_EQ(p.mesh.positions[v], b.map.mesh.position(b.tm.nodes[n].vertex));
+    ++fixed;
+  }
+  EXPECT_EQ(fixed, 10u);  // 2k corners
+}
+
+TEST(HexProjection, ClosestPointsAgreeWithBruteForce) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-2, 2);
+  auto random = [&] { return Vec3d(u(rng), u(rng), u(rng)); };
+  std::vector<hex::Triangle> tris;
+  for (int i = 0; i < 200; ++i) {
+    const Vec3d a = random();
+    tris.push_back({a, a + random() * 0.2, a + random() * 0.2});
+  }
+  const hex::SurfaceProjector surface(tris);
+  for (int k = 0; k < 300; ++k) {
+    const Vec3d p = random() * 1.5;  // some points outside the triangles' bounding box
+    double best = 1e300;
+    for (const hex::Triangle& t : tris)
+      best = std::min(best, distance(hex::closestOnTriangle(t, p), p));
+    EXPECT_NEAR(distance(surface.project(p), p), best, 1e-12);
+  }
+  // The closest point of a triangle: inside, on an edge, at a vertex.
+  const hex::Triangle t{Vec3d(0, 0, 0), Vec3d(1, 0, 0), Vec3d(0, 1, 0)};
+  EXPECT_EQ(hex::closestOnTriangle(t, Vec3d(0.25, 0.25, 3)), Vec3d(0.25, 0.25, 0));
+  EXPECT_EQ(hex::closestOnTriangle(t, Vec3d(0.5, -1, 0)), Vec3d(0.5, 0, 0));
+  EXPECT_EQ(hex::closestOnTriangle(t, Vec3d(-1, -1, 1)), Vec3d(0, 0, 0));
+  const hex::PolylineProjector line(
+      {{Vec3d(0, 0, 0), Vec3d(1, 0, 0)}, {Vec3d(1, 0, 0), Vec3d(1, 1, 0)}});
+  EXPECT_EQ(line.project(Vec3d(2, 0.5, 0)), Vec3d(1, 0.5, 0));
+  EXPECT_EQ(line.project(Vec3d(0.3, -4, 0)), Vec3d(0.3, 0, 0));
+}
+
+TEST(HexUntangle, RepairsInvertedHexesAndKeepsFeatures) {
+  const Built b = featureBox(2, 2, 2);
+  hex::PlacedHexMesh p = place(b, scaledLengths(b, 2));  // 4×4×4 cubes of side 1/2
+  const std::vector<Vec3d> original = p.mesh.positions;
+  // Push an interior vertex far through its neighbours, and a face vertex along its face.
+  std::size_t interior = 0, onFace = 0;
+  for (std::size_t v = 0; v < original.size(); ++v) {
+    if (original[v] == Vec3d(0.5, 0.5, 0.5)) interior = v;
+    if (original[v] == Vec3d(1.0, 1.0, 0.0)) onFace = v;
+  }
+  ASSERT_EQ(p.constraint[interior], hex::VertexConstraint::kFree);
+  ASSERT_EQ(p.constraint[onFace], hex::VertexConstraint::kSurface);
+  p.mesh.positions[interior] = Vec3d(1.4, 1.3, 1.2);
+  p.mesh.positions[onFace] = Vec3d(1.45, 0.4, 0.0);
+  ASSERT_GT(hex::measureQuality(p.mesh).nonPositive, 0u);
+
+  const hex::ImproveReport r = hex::improveHexMesh(p, b.map, b.tm);
+  EXPECT_GT(r.invertedBefore, 0u);
+  EXPECT_EQ(r.invertedAfter, 0u);
+  const hex::HexQuality q = hex::measureQuality(p.mesh);
+  EXPECT_EQ(q.nonPositive, 0u);
+  EXPECT_GE(q.minScaledJacobian, r.minScaledJacobianAfter - 1e-12);
+  for (std::size_t v = 0; v < original.size(); ++v) {
+    const Vec3d& x = p.mesh.positions[v];
+    switch (p.constraint[v]) {
+      case hex::VertexConstraint::kFeatureNode:
+        EXPECT_EQ(x, original[v]);
+        break;
+      case hex::VertexConstraint::kFeatureCurve: {
+        // A box edge: two coordinates stay at 0 or 2.
+        int onBounds = 0;
+        for (std::size_t a = 0; a < 3; ++a)
+          if (std::abs(x[a]) < 1e-12 || std::abs(x[a] - 2) < 1e-12) ++onBounds;
+        EXPECT_GE(onBounds, 2);
+        break;
+      }
+      case hex::VertexConstraint::kSurface: {
+        int onBounds = 0;
+        for (std::size_t a = 0; a < 3; ++a)
+          if (std::abs(x[a]) < 1e-12 || std::abs(x[a] - 2) < 1e-12) ++onBounds;
+        EXPECT_GE(onBounds, 1);
+        break;
+      }
+      case hex::VertexConstraint::kFree:
+        for (std::size_t a = 0; a < 3; ++a) EXPECT_TRUE(x[a] > 0 && x[a] < 2);
+        break;
+    }
+  }
+  // The face vertex stayed on its face (z = 0).
+  EXPECT_NEAR(p.mesh.positions[onFace][2], 0.0, 1e-12);
+}
+
+TEST(HexUntangle, NeverReturnsAWorseMesh) {
+  const Built b = featureBox(2, 1, 1);
+  hex::PlacedHexMesh p = place(b, scaledLengths(b, 3));
+  const double before = hex::measureQuality(p.mesh).minScaledJacobian;
+  const hex::ImproveReport r = hex::improveHexMesh(p, b.map, b.tm);
+  EXPECT_EQ(r.sweeps, 0);  // nothing below the threshold: untouched
+  EXPECT_DOUBLE_EQ(hex::measureQuality(p.mesh).minScaledJacobian, before);
+}
+
+}  // namespace
