@@ -159,4 +159,44 @@ Vec3d SurfaceProjector::project(const Vec3d& p) const {
   return best;
 }
 
+FeatureProjectors::FeatureProjectors(const mesh::SeamlessMap& map, const tmesh::TMesh& tm) {
+  std::map<std::uint32_t, std::vector<Segment>> curves;
+  for (const tmesh::Arc& arc : tm.arcs) {
+    if (!arc.isFeature()) continue;
+    auto& segs = curves[static_cast<std::uint32_t>(arc.featureCurve.index())];
+    for (std::size_t i = 0; i + 1 < arc.vertices.size(); ++i)
+      segs.push_back({map.mesh.position(arc.vertices[i]), map.mesh.position(arc.vertices[i + 1])});
+  }
+  for (auto& [id, segs] : curves) curves_.emplace(id, PolylineProjector(std::move(segs)));
+  std::map<std::uint32_t, std::vector<Triangle>> surfaces;
+  std::vector<Triangle> boundary;
+  auto triangle = [&](core::FaceId f) {
+    const auto& v = map.mesh.faceVertices(f);
+    return Triangle{map.mesh.position(v[0]), map.mesh.position(v[1]), map.mesh.position(v[2])};
+  };
+  for (const tmesh::Patch& patch : tm.patches) {
+    for (core::FaceId f : patch.faces) {
+      if (patch.featureSurface.isValid())
+        surfaces[static_cast<std::uint32_t>(patch.featureSurface.index())].push_back(triangle(f));
+      if (patch.isBoundary()) boundary.push_back(triangle(f));
+    }
+  }
+  for (auto& [id, tris] : surfaces) surfaces_.emplace(id, SurfaceProjector(std::move(tris)));
+  boundary_ = SurfaceProjector(std::move(boundary));
+}
+
+Vec3d FeatureProjectors::onCurve(core::FeatureCurveId c, const Vec3d& p) const {
+  if (!c.isValid()) return p;
+  const auto it = curves_.find(static_cast<std::uint32_t>(c.index()));
+  return it == curves_.end() ? p : it->second.project(p);
+}
+
+Vec3d FeatureProjectors::onSurface(core::FeatureSurfaceId s, const Vec3d& p) const {
+  if (s.isValid()) {
+    const auto it = surfaces_.find(static_cast<std::uint32_t>(s.index()));
+    if (it != surfaces_.end()) return it->second.project(p);
+  }
+  return boundary_.project(p);
+}
+
 }  // namespace flexhex::hex

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "flexhex/core/error.hpp"
+#include "flexhex/hex/feature_projection.hpp"
 #include "flexhex/hex/simplex_locator.hpp"
 
 namespace flexhex::hex {
@@ -54,9 +55,17 @@ class Placer {
       if (r == rank_[v] && !(r == kBlockRank && count_[v] > 0)) add(v, position());
     });
     out_.mesh.positions.resize(c_.numVertices);
+    std::optional<FeatureProjectors> features;
     for (HexVertexId v = 0; v < c_.numVertices; ++v) {
       core::require(count_[v] > 0, "hex vertex " + std::to_string(v) + " was not placed");
-      out_.mesh.positions[v] = sum_[v] * (1.0 / count_[v]);
+      Vec3d x = sum_[v] * (1.0 / count_[v]);
+      // An average of several points of a curved feature lies off it: project it back.
+      if (count_[v] > 1 && (rank_[v] == kFeatureCurveRank || rank_[v] == kSurfaceRank)) {
+        if (!features) features.emplace(map_, tm_);
+        x = rank_[v] == kFeatureCurveRank ? features->onCurve(out_.curve[v], x)
+                                          : features->onSurface(out_.surface[v], x);
+      }
+      out_.mesh.positions[v] = x;
     }
     out_.mesh.hexes.reserve(c_.hexes.size());
     for (std::size_t h = 0; h < c_.hexes.size(); ++h) {

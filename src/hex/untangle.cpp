@@ -29,10 +29,9 @@ class Improver {
  public:
   Improver(PlacedHexMesh& placed, const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
            const ImproveOptions& o)
-      : p_(placed), x_(placed.mesh.positions), o_(o) {
+      : p_(placed), x_(placed.mesh.positions), o_(o), features_(map, tm) {
     buildAdjacency();
     buildReferenceSizes(map, tm);
-    buildProjectors(map, tm);
   }
 
   ImproveReport run() {
@@ -115,35 +114,6 @@ class Improver {
     }
   }
 
-  void buildProjectors(const mesh::SeamlessMap& map, const tmesh::TMesh& tm) {
-    std::map<std::uint32_t, std::vector<Segment>> curves;
-    for (const tmesh::Arc& arc : tm.arcs) {
-      if (!arc.isFeature()) continue;
-      auto& segs = curves[static_cast<std::uint32_t>(arc.featureCurve.index())];
-      for (std::size_t i = 0; i + 1 < arc.vertices.size(); ++i)
-        segs.push_back(
-            {map.mesh.position(arc.vertices[i]), map.mesh.position(arc.vertices[i + 1])});
-    }
-    for (auto& [id, segs] : curves)
-      curveProjectors_.emplace(id, PolylineProjector(std::move(segs)));
-    std::map<std::uint32_t, std::vector<Triangle>> surfaces;
-    std::vector<Triangle> boundary;
-    auto triangle = [&](core::FaceId f) {
-      const auto& v = map.mesh.faceVertices(f);
-      return Triangle{map.mesh.position(v[0]), map.mesh.position(v[1]), map.mesh.position(v[2])};
-    };
-    for (const tmesh::Patch& patch : tm.patches) {
-      for (core::FaceId f : patch.faces) {
-        if (patch.featureSurface.isValid())
-          surfaces[static_cast<std::uint32_t>(patch.featureSurface.index())].push_back(triangle(f));
-        if (patch.isBoundary()) boundary.push_back(triangle(f));
-      }
-    }
-    for (auto& [id, tris] : surfaces)
-      surfaceProjectors_.emplace(id, SurfaceProjector(std::move(tris)));
-    boundaryProjector_ = SurfaceProjector(std::move(boundary));
-  }
-
   [[nodiscard]] std::array<Vec3d, 8> cornersOf(std::size_t h) const {
     std::array<Vec3d, 8> c;
     for (std::size_t k = 0; k < 8; ++k) c[k] = x_[p_.mesh.hexes[h][k]];
@@ -200,18 +170,10 @@ class Improver {
     switch (p_.constraint[v]) {
       case VertexConstraint::kFeatureNode:
         return x_[v];
-      case VertexConstraint::kFeatureCurve: {
-        const auto it = curveProjectors_.find(static_cast<std::uint32_t>(p_.curve[v].index()));
-        return it == curveProjectors_.end() ? x_[v] : it->second.project(p);
-      }
-      case VertexConstraint::kSurface: {
-        if (p_.surface[v].isValid()) {
-          const auto it =
-              surfaceProjectors_.find(static_cast<std::uint32_t>(p_.surface[v].index()));
-          if (it != surfaceProjectors_.end()) return it->second.project(p);
-        }
-        return boundaryProjector_.project(p);
-      }
+      case VertexConstraint::kFeatureCurve:
+        return features_.onCurve(p_.curve[v], p);
+      case VertexConstraint::kSurface:
+        return features_.onSurface(p_.surface[v], p);
       case VertexConstraint::kFree:
         break;
     }
@@ -283,9 +245,7 @@ class Improver {
   ImproveOptions o_;
   std::vector<std::uint32_t> offsets_, incident_, count_;
   std::vector<double> size_;
-  std::map<std::uint32_t, PolylineProjector> curveProjectors_;
-  std::map<std::uint32_t, SurfaceProjector> surfaceProjectors_;
-  SurfaceProjector boundaryProjector_;
+  FeatureProjectors features_;
 };
 
 }  // namespace

@@ -5,9 +5,13 @@
 /// only slide along them.
 
 #include <array>
+#include <cstdint>
+#include <map>
 #include <vector>
 
 #include "flexhex/core/vec3.hpp"
+#include "flexhex/mesh/seamless_map.hpp"
+#include "flexhex/tmesh/tmesh.hpp"
 
 namespace flexhex::hex {
 
@@ -44,6 +48,21 @@ class SurfaceProjector {
   double cell_ = 1;
   std::array<long, 3> cells_{1, 1, 1};
   std::vector<std::uint32_t> offsets_, items_;
+};
+
+/// Projectors for every feature curve and feature surface of a T-mesh (from its arcs and
+/// patches), and one for the whole boundary (surface vertices without a feature surface).
+class FeatureProjectors {
+ public:
+  FeatureProjectors(const mesh::SeamlessMap& map, const tmesh::TMesh& tm);
+  /// Nearest point on the curve / surface; p itself if the id has no projector.
+  [[nodiscard]] core::Vec3d onCurve(core::FeatureCurveId c, const core::Vec3d& p) const;
+  [[nodiscard]] core::Vec3d onSurface(core::FeatureSurfaceId s, const core::Vec3d& p) const;
+
+ private:
+  std::map<std::uint32_t, PolylineProjector> curves_;
+  std::map<std::uint32_t, SurfaceProjector> surfaces_;
+  SurfaceProjector boundary_;
 };
 
 }  // namespace flexhex::hex
