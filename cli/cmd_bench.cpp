@@ -1,8 +1,9 @@
-// flexhex bench LIST... [--modes ...] [--targets ...] [--solver S] [--time-limit S] --csv OUT
+// flexhex bench LIST... [--modes ...] [--targets ...] [--solver S] [--time-limit S] [--hexmesh]
+//               --csv OUT
 //
-// Runs `flexhex quantize --json` once per input × mode × target in a child process (so that
-// a crash or timeout costs one row, and the peak memory is per run), and writes one CSV row
-// per run.
+// Runs `flexhex quantize --json` (or `hexmesh --json`) once per input × mode × target in a child
+// process (so that a crash or timeout costs one row, and the peak memory is per run), and writes
+// one CSV row per run.
 #include <fmt/format.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -30,6 +31,7 @@ struct BenchOptions {
   std::vector<std::string> objectives{"arc"};
   double timeLimit = 600;
   bool verify = true;
+  bool hexmesh = false;  ///< run `hexmesh` (the whole job) instead of `quantize`
   std::string csv;
 };
 
@@ -138,17 +140,27 @@ ExitCode runBench(const BenchOptions& o, const std::string& self) {
   if (!csv) throw core::Error(core::ErrorCode::kIo, "cannot write file", {o.csv, 0});
   csv << "file,mode,objective,target,hexes,objective_value,seconds,peak_memory_mb,status,solver,"
          "solver_status,"
-         "lazy_iterations,constraints,zero_arcs,arcs,verified,d_feature,d_arc,message\n";
+         "lazy_iterations,constraints,zero_arcs,arcs,verified,d_feature,d_arc,placed_min_sj,"
+         "placed_non_positive,min_sj,mean_sj,below_min_quality,valid_mesh,improve_seconds,"
+         "message\n";
+  const std::string meshPath =
+      (fs::temp_directory_path() / fmt::format("flexhex-bench-{}.vtk", ::getpid())).string();
   std::size_t failures = 0, runs = 0;
   for (const fs::path& input : inputs) {
     for (const std::string& mode : o.modes) {
       for (const std::string& objective : o.objectives) {
         for (const std::string& target : o.targets) {
-          std::vector<std::string> argv{self,       "quantize",     input.string(),
-                                        "--json",   "--mode",       mode,
-                                        "--solver", o.solver,       "--objective",
-                                        objective,  "--time-limit", fmt::format("{}", o.timeLimit)};
-          argv.push_back(o.verify ? "--verify" : "--no-verify");
+          std::vector<std::string> argv{self,           o.hexmesh ? "hexmesh" : "quantize",
+                                        input.string(), "--json",
+                                        "--mode",       mode,
+                                        "--solver",     o.solver,
+                                        "--objective",  objective,
+                                        "--time-limit", fmt::format("{}", o.timeLimit)};
+          if (o.hexmesh) {
+            argv.insert(argv.end(), {"-o", meshPath});  // hexmesh always verifies
+          } else {
+            argv.push_back(o.verify ? "--verify" : "--no-verify");
+          }
           if (target == "coarsest" || target == "1") {
             argv.push_back("--coarsest");
           } else {
@@ -171,6 +183,8 @@ ExitCode runBench(const BenchOptions& o, const std::string& self) {
             }
             try {
               j = Json::parse(r.stdoutText);
+              if (r.exitCode == 5 && j.contains("valid") && !j["valid"].get<bool>())
+                status = "invalid mesh";
             } catch (const std::exception&) {
               if (status == "ok") status = "bad output";
             }
@@ -179,6 +193,10 @@ ExitCode runBench(const BenchOptions& o, const std::string& self) {
           auto field = [&](const char* key) -> std::string {
             if (!j.is_object() || !j.contains(key) || j[key].is_null()) return "";
             return j[key].is_string() ? j[key].get<std::string>() : j[key].dump();
+          };
+          auto nested = [&](const char* outer, const char* key) -> std::string {
+            if (!j.is_object() || !j.contains(outer) || !j[outer].contains(key)) return "";
+            return j[outer][key].dump();
           };
           for (char& c : message)
             if (c == '\n') c = ' ';
@@ -189,7 +207,12 @@ ExitCode runBench(const BenchOptions& o, const std::string& self) {
               << csvField(status) << ',' << field("solver") << ',' << field("solver_status") << ','
               << field("lazy_iterations") << ',' << field("constraints") << ','
               << field("zero_arcs") << ',' << field("arcs") << ',' << field("verified") << ','
-              << field("d_feature") << ',' << field("d_arc") << ',' << csvField(message) << '\n';
+              << field("d_feature") << ',' << field("d_arc") << ','
+              << nested("placed", "min_scaled_jacobian") << ',' << nested("placed", "non_positive")
+              << ',' << nested("quality", "min_scaled_jacobian") << ','
+              << nested("quality", "mean_scaled_jacobian") << ',' << field("below_min_quality")
+              << ',' << field("valid") << ',' << nested("seconds", "improve") << ','
+              << csvField(message) << '\n';
           csv.flush();
           std::cerr << fmt::format("[{}] {} {} {} target {}: {} {} ({:.2f} s)\n", runs,
                                    input.filename().string(), mode, objective, target, status,
@@ -198,6 +221,7 @@ ExitCode runBench(const BenchOptions& o, const std::string& self) {
       }
     }
   }
+  if (o.hexmesh) fs::remove(meshPath);
   std::cout << fmt::format("{} runs, {} failed; wrote {}\n", runs, failures, o.csv);
   return failures == 0 ? ExitCode::kOk : ExitCode::kValidation;
 }
@@ -222,6 +246,8 @@ void addBenchCommand(CLI::App& app, CommandBody& selected, const std::string& se
       ->check(CLI::PositiveNumber);
   cmd->add_option("--csv", o->csv, "output CSV file")->required();
   cmd->add_flag("!--no-verify", o->verify, "skip the independent hex-connectivity verification");
+  cmd->add_flag("--hexmesh", o->hexmesh,
+                "run the whole job (`hexmesh`: quantize, place, untangle) and record mesh quality");
   cmd->callback([o, &selected, self] { selected = [o, self] { return runBench(*o, self); }; });
 }
 

@@ -87,6 +87,15 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
     j["mode"] = o.mode;
     j["objective_kind"] = o.objective;
     j["target"] = r.target;
+    j["solver"] = r.solver;
+    j["solver_status"] = r.solverStatus;
+    j["objective"] = r.objective;
+    j["d_feature"] = r.featureDistortion;
+    j["d_arc"] = r.arcDistortion;
+    j["lazy_iterations"] = r.lazyIterations;
+    j["constraints"] = r.constraints;
+    j["arcs"] = r.q.size();
+    j["zero_arcs"] = r.zeroArcs;
     j["hexes"] = placed.mesh.numHexes();
     j["vertices"] = placed.mesh.numVertices();
     j["verified"] = verification.ok();
