@@ -4,6 +4,7 @@
 Usage: make_tables.py fixed   FIXED.csv EXACT.csv INDEX.tsv > quantize-fixed.md
        make_tables.py coarsest COARSEST.csv INDEX.tsv      > quantize-coarsest.md
        make_tables.py targets TARGETS.csv                   > quantize-flexible-targets.md
+       make_tables.py hexmesh HEXMESH.csv                   > hexmesh.md (table only)
 """
 import csv
 import sys
@@ -126,5 +127,41 @@ def targets(targets_csv):
     print(f"Failures: {failures}; slowest run: {worst:.2f} s.")
 
 
+def hexmesh(hexmesh_csv):
+    runs = defaultdict(dict)
+    for r in csv.DictReader(open(hexmesh_csv)):
+        runs[rel(r["file"])][(r["mode"], r["target"])] = r
+    keys = sorted({k for d in runs.values() for k in d}, key=lambda k: (["fixed", "flexible", "padded"].index(k[0]), float(k[1])))
+    print("Per run: hexes, final min scaled Jacobian (placed min in brackets); ✗ = not written "
+          "(a hex below 1e-6 after untangling).")
+    print()
+    print("| model | " + " | ".join(f"{m} @ {t}" for m, t in keys) + " |")
+    print("|---|" + "---|" * len(keys))
+    tally = defaultdict(lambda: [0, 0, 0, 0.0])  # runs, valid, placed invalid, worst seconds
+    for f in sorted(runs):
+        cells = []
+        for k in keys:
+            r = runs[f].get(k)
+            if not r:
+                cells.append("")
+                continue
+            t = tally[k]
+            t[0] += 1
+            t[3] = max(t[3], float(r["seconds"]))
+            if not r["min_sj"]:
+                cells.append(r["status"])
+                continue
+            valid = r["valid_mesh"] == "true"
+            t[1] += valid
+            t[2] += r["placed_non_positive"] not in ("", "0")
+            cells.append(f"{r['hexes']}: {float(r['min_sj']):.2f} ({float(r['placed_min_sj']):.2f})" + ("" if valid else " ✗"))
+        print(f"| {f} | " + " | ".join(cells) + " |")
+    print()
+    for k in keys:
+        runs_, valid, placed_bad, worst = tally[k]
+        print(f"- {k[0]} @ {k[1]}: {valid}/{runs_} valid meshes written; {placed_bad} placements "
+              f"had inverted hexes; slowest run {worst:.1f} s")
+
+
 if __name__ == "__main__":
-    {"fixed": fixed, "coarsest": coarsest, "targets": targets}[sys.argv[1]](*sys.argv[2:])
+    {"fixed": fixed, "coarsest": coarsest, "targets": targets, "hexmesh": hexmesh}[sys.argv[1]](*sys.argv[2:])
