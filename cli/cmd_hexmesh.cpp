@@ -2,15 +2,13 @@
 //                [--max-sweeps N] [--allow-invalid] [--json]
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <iostream>
 
 #include "cli_common.hpp"
 #include "flexhex/core/stopwatch.hpp"
-#include "flexhex/hex/hex_connectivity.hpp"
-#include "flexhex/hex/placement.hpp"
-#include "flexhex/hex/quality.hpp"
-#include "flexhex/hex/untangle.hpp"
 #include "flexhex/io/hex_mesh_writer.hpp"
+#include "flexhex/pipeline/hex_mesh_job.hpp"
 #include "quantize_options.hpp"
 
 namespace flexhex::cli {
@@ -40,36 +38,24 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
   if (!format)
     throw core::Error(core::ErrorCode::kInvalidArgument,
                       "unknown output format for '" + o.output + "' (use .vtk, .mesh or .msh)");
-  const Prepared p = prepare(o.input);
+  const pipeline::Prepared p = pipeline::prepare(std::filesystem::path(o.input));
   const double prepareSeconds = watch.seconds();
 
-  watch = core::Stopwatch();
-  const quant::QuantizeOptions qo = toQuantizeOptions(o);
-  const quant::QuantizationResult r = quant::quantize(p.map, p.tm, qo);
-  const hex::HexVerification verification =
-      hex::verifyQuantization(p.map, p.tm, r.q, toVerifyOptions(qo));
-  if (!verification.ok()) {
-    std::cerr << "flexhex: the quantization failed independent verification ("
-              << verification.problems.front() << "); no mesh written" << std::endl;
-    return ExitCode::kValidation;
-  }
-  const double quantizeSeconds = watch.seconds();
-
-  watch = core::Stopwatch();
-  const hex::HexConnectivity connectivity = hex::buildHexConnectivity(p.tm, r.q);
-  hex::PlacedHexMesh placed = hex::placeHexMesh(p.map, p.tm, r.q, connectivity);
-  const hex::HexQuality placedQuality = hex::measureQuality(placed.mesh);
-  const double placeSeconds = watch.seconds();
-
-  hex::ImproveReport improve;
-  if (o.improve) {
-    hex::ImproveOptions io;
-    io.maxSweeps = o.maxSweeps;
-    improve = hex::improveHexMesh(placed, p.map, p.tm, io);
-  }
-  const hex::HexQuality quality = hex::measureQuality(placed.mesh);
-  const std::size_t bad = quality.below(o.minQuality);
-  const bool valid = bad == 0;
+  pipeline::HexMeshOptions options;
+  options.quantize = toQuantizeOptions(o);
+  options.improve = o.improve;
+  options.improveOptions.maxSweeps = o.maxSweeps;
+  options.minQuality = o.minQuality;
+  const pipeline::HexMeshResult job = pipeline::makeHexMesh(p, options);
+  const quant::QuantizationResult& r = job.quantization;
+  const hex::PlacedHexMesh& placed = job.mesh;
+  const hex::HexQuality& placedQuality = job.placedQuality;
+  const hex::HexQuality& quality = job.quality;
+  const hex::ImproveReport& improve = job.improve;
+  const std::size_t bad = job.belowMinQuality;
+  const bool valid = job.valid();
+  const double quantizeSeconds = job.seconds.quantize + job.seconds.verify;
+  const double placeSeconds = job.seconds.place;
 
   bool written = false;
   double writeSeconds = 0;
@@ -98,7 +84,7 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
     j["zero_arcs"] = r.zeroArcs;
     j["hexes"] = placed.mesh.numHexes();
     j["vertices"] = placed.mesh.numVertices();
-    j["verified"] = verification.ok();
+    j["verified"] = job.verification.ok();
     j["placed"] = qualityJson(placedQuality);
     j["quality"] = qualityJson(quality);
     j["improve_sweeps"] = improve.sweeps;

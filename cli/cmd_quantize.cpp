@@ -10,6 +10,7 @@
 #include "flexhex/core/stopwatch.hpp"
 #include "flexhex/hex/verify.hpp"
 #include "flexhex/io/hexex_reader.hpp"
+#include "flexhex/pipeline/hex_mesh_job.hpp"
 #include "flexhex/quant/quantize.hpp"
 #include "flexhex/tmesh/build_from_walls.hpp"
 #include "quantize_options.hpp"
@@ -25,7 +26,7 @@ struct QuantizeCommandOptions : QuantizeCliOptions {
 
 ExitCode runQuantize(const QuantizeCommandOptions& o) {
   core::Stopwatch total, watch;
-  const Prepared prepared = prepare(o.input);
+  const pipeline::Prepared prepared = pipeline::prepare(std::filesystem::path(o.input));
   const mesh::SeamlessMap& map = prepared.map;
   const tmesh::TMesh& tm = prepared.tm;
   const double prepareSeconds = watch.seconds();
@@ -35,7 +36,7 @@ ExitCode runQuantize(const QuantizeCommandOptions& o) {
   double verifySeconds = 0;
   if (o.verify) {
     core::Stopwatch vw;
-    verification = hex::verifyQuantization(map, tm, r.q, toVerifyOptions(qo));
+    verification = hex::verifyQuantization(map, tm, r.q, pipeline::verifyOptionsFor(qo));
     verifySeconds = vw.seconds();
   }
 

@@ -1,10 +1,6 @@
 // Quantization options shared by `quantize` and `hexmesh`.
 #include "quantize_options.hpp"
 
-#include "flexhex/core/error.hpp"
-#include "flexhex/io/hexex_reader.hpp"
-#include "flexhex/tmesh/build_from_walls.hpp"
-
 namespace flexhex::cli {
 
 void addQuantizeOptions(CLI::App* cmd, QuantizeCliOptions& o) {
@@ -47,28 +43,6 @@ quant::QuantizeOptions toQuantizeOptions(const QuantizeCliOptions& o) {
   qo.indexHigh = o.indexBounds[1];
   qo.vertexRule = o.vertexRule;
   return qo;
-}
-
-hex::VerifyOptions toVerifyOptions(const quant::QuantizeOptions& qo) {
-  hex::VerifyOptions vo;
-  vo.mode = qo.mode;
-  vo.indexLow = qo.indexLow;
-  vo.indexHigh = qo.indexHigh;
-  return vo;
-}
-
-Prepared prepare(const std::string& input) {
-  Prepared p;
-  p.map = io::readHexex(input);
-  p.analysis = analysis::analyzeMap(p.map);
-  if (!p.map.hasWallSection) {
-    throw core::Error(core::ErrorCode::kUnsupported,
-                      "the file has no wall facets; tracing the motorcycle complex from scratch is "
-                      "not implemented yet",
-                      {input, 0});
-  }
-  p.tm = tmesh::buildFromWalls(p.map, p.analysis);
-  return p;
 }
 
 }  // namespace flexhex::cli

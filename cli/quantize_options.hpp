@@ -1,16 +1,11 @@
 #pragma once
-// Quantization options shared by `quantize` and `hexmesh`, and the read → analyse → T-mesh
-// steps both start with.
+// Quantization options shared by `quantize` and `hexmesh`.
 
 #include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
 
-#include "flexhex/analysis/map_analysis.hpp"
-#include "flexhex/hex/verify.hpp"
-#include "flexhex/mesh/seamless_map.hpp"
 #include "flexhex/quant/quantize.hpp"
-#include "flexhex/tmesh/tmesh.hpp"
 
 namespace flexhex::cli {
 
@@ -31,14 +26,5 @@ struct QuantizeCliOptions {
 void addQuantizeOptions(CLI::App* cmd, QuantizeCliOptions& o);
 
 quant::QuantizeOptions toQuantizeOptions(const QuantizeCliOptions& o);
-hex::VerifyOptions toVerifyOptions(const quant::QuantizeOptions& qo);
-
-/// The input with its analysis and T-mesh (from its walls; kUnsupported if it has none).
-struct Prepared {
-  mesh::SeamlessMap map;
-  analysis::MapAnalysis analysis;
-  tmesh::TMesh tm;
-};
-Prepared prepare(const std::string& input);
 
 }  // namespace flexhex::cli

@@ -1,0 +1,73 @@
+// The whole job on generated inputs (pipeline/hex_mesh_job.hpp).
+#include <gtest/gtest.h>
+
+#include "flexhex/core/error.hpp"
+#include "flexhex/generate/quad_layout.hpp"
+#include "flexhex/generate/shapes.hpp"
+#include "flexhex/pipeline/hex_mesh_job.hpp"
+
+namespace {
+
+using namespace flexhex;
+
+mesh::SeamlessMap prism(int valence) {
+  generate::PrismOptions o;
+  o.valence = valence;
+  o.withWalls = true;
+  o.withFeatures = true;
+  return generate::singularPrism(o);
+}
+
+TEST(Pipeline, FineFlexibleMeshOfAPairIsValid) {
+  generate::ExtrusionOptions e;
+  e.withWalls = true;
+  const pipeline::Prepared p =
+      pipeline::prepare(generate::extrudeQuadLayout(generate::singularPairLayout(3, 5), e));
+  pipeline::HexMeshOptions o;
+  o.quantize.mode = quant::SingularityMode::kFlexible;
+  o.quantize.targetHexes = 1000;
+  const pipeline::HexMeshResult r = pipeline::makeHexMesh(p, o);
+  EXPECT_TRUE(r.verification.ok());
+  EXPECT_EQ(r.mesh.mesh.numHexes(), static_cast<std::size_t>(r.quantization.hexes));
+  EXPECT_TRUE(r.valid());
+  EXPECT_GT(r.quality.minScaledJacobian, 0.1);
+  EXPECT_GE(r.quality.minScaledJacobian, r.placedQuality.minScaledJacobian);
+}
+
+TEST(Pipeline, OneHexPrismAndTheQualityThreshold) {
+  // Flexible mode lets the valence-3 curve go to the boundary: one hex for the prism (the
+  // paper's s02c_prism count). Unlike s02c, whose cross-section is a true triangle (a flat hex
+  // corner, refused: docs/results/hexmesh.md), the generated prism's outer sector points are
+  // real corners in object space, so this hex is fine — but not above any threshold.
+  const pipeline::Prepared p = pipeline::prepare(prism(3));
+  pipeline::HexMeshOptions o;
+  o.quantize.mode = quant::SingularityMode::kFlexible;
+  o.quantize.targetHexes = 0.01;
+  const pipeline::HexMeshResult r = pipeline::makeHexMesh(p, o);
+  ASSERT_EQ(r.quantization.hexes, 1);
+  EXPECT_TRUE(r.valid());
+  EXPECT_GT(r.quality.minScaledJacobian, 0.3);
+  o.minQuality = 0.9;
+  const pipeline::HexMeshResult strict = pipeline::makeHexMesh(p, o);
+  EXPECT_FALSE(strict.valid());
+  EXPECT_EQ(strict.belowMinQuality, 1u);
+  // Fixed mode keeps the three sectors: three hexes, each a sector.
+  o.quantize.mode = quant::SingularityMode::kFixed;
+  o.minQuality = 1e-6;
+  const pipeline::HexMeshResult fixed = pipeline::makeHexMesh(p, o);
+  EXPECT_EQ(fixed.quantization.hexes, 3);
+  EXPECT_TRUE(fixed.valid());
+}
+
+TEST(Pipeline, MapWithoutWallsIsUnsupported) {
+  generate::BoxOptions b;
+  b.nx = b.ny = b.nz = 2;
+  try {
+    (void)pipeline::prepare(generate::box(b));
+    FAIL() << "accepted a map without walls";
+  } catch (const core::Error& e) {
+    EXPECT_EQ(e.code(), core::ErrorCode::kUnsupported);
+  }
+}
+
+}  // namespace
