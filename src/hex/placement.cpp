@@ -125,21 +125,22 @@ class Placer {
     if (node.flags & tmesh::kNodeFeature) return bind(v, kFeatureNodeRank);
     for (core::ArcId a : node.arcs)
       if (tm_.arcs[a].isFeature()) return bindCurve(v, tm_.arcs[a].featureCurve);
-    if (node.flags & tmesh::kNodeBoundary) {
-      for (core::ArcId a : node.arcs)
-        for (core::PatchId p : tm_.arcs[a].patches)
-          if (tm_.patches[p].isBoundary()) return bindSurface(v, tm_.patches[p].featureSurface);
-    }
+    // On a feature surface (boundary or interior) or at least on the boundary.
+    for (core::ArcId a : node.arcs)
+      for (core::PatchId p : tm_.arcs[a].patches)
+        if (tm_.patches[p].featureSurface.isValid())
+          return bindSurface(v, tm_.patches[p].featureSurface);
+    if (node.flags & tmesh::kNodeBoundary) return bindSurface(v, core::FeatureSurfaceId());
     return kNodeRank;
   }
 
   Rank arcRank(core::ArcId a, HexVertexId v) {
     const tmesh::Arc& arc = tm_.arcs[a];
     if (arc.isFeature()) return bindCurve(v, arc.featureCurve);
-    if (arc.onBoundary) {
-      for (core::PatchId p : arc.patches)
-        if (tm_.patches[p].isBoundary()) return bindSurface(v, tm_.patches[p].featureSurface);
-    }
+    for (core::PatchId p : arc.patches)
+      if (tm_.patches[p].featureSurface.isValid())
+        return bindSurface(v, tm_.patches[p].featureSurface);
+    if (arc.onBoundary) return bindSurface(v, core::FeatureSurfaceId());
     return kArcRank;
   }
 
