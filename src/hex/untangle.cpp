@@ -120,15 +120,28 @@ class Improver {
     return c;
   }
 
-  [[nodiscard]] double hexEnergy(std::size_t h, double eps) const {
+  /// The 9 Jacobians of hex h divided by its reference size: one per corner (its three edges
+  /// in local +x, +y, +z order) and the centre's (the principal axes / 4), the points at
+  /// which the scaled Jacobian (quality.hpp) is measured.
+  [[nodiscard]] std::array<std::array<Vec3d, 3>, 9> jacobians(std::size_t h) const {
     const std::array<Vec3d, 8> c = cornersOf(h);
     const double inv = 1.0 / size_[h];
+    std::array<std::array<Vec3d, 3>, 9> j;
+    for (std::size_t k = 0; k < 8; ++k)
+      for (std::size_t i = 0; i < 3; ++i)
+        j[k][i] = (c[static_cast<std::size_t>(kCornerFrames[k][i])] - c[k]) * inv;
+    for (std::size_t a = 0; a < 3; ++a) {
+      Vec3d axis(0, 0, 0);
+      for (std::size_t k = 0; k < 8; ++k)
+        axis += mesh::kHexCornerOffsets[k][a] ? c[k] : c[k] * -1.0;
+      j[8][a] = axis * (0.25 * inv);
+    }
+    return j;
+  }
+
+  [[nodiscard]] double hexEnergy(std::size_t h, double eps) const {
     double e = 0;
-    for (std::size_t k = 0; k < 8; ++k) {
-      const auto& f = kCornerFrames[k];
-      const Vec3d a = (c[static_cast<std::size_t>(f[0])] - c[k]) * inv;
-      const Vec3d b = (c[static_cast<std::size_t>(f[1])] - c[k]) * inv;
-      const Vec3d d = (c[static_cast<std::size_t>(f[2])] - c[k]) * inv;
+    for (const auto& [a, b, d] : jacobians(h)) {
       const double det = core::tripleProduct(a, b, d);
       const double frob = core::dot(a, a) + core::dot(b, b) + core::dot(d, d);
       const double x = chi(det, eps);
@@ -137,19 +150,11 @@ class Improver {
     return e;
   }
 
-  /// Smallest corner determinant of J / s over the mesh.
+  /// Smallest determinant of the normalised Jacobians over the mesh.
   [[nodiscard]] double minNormalizedDet() const {
     double m = std::numeric_limits<double>::infinity();
-    for (std::size_t h = 0; h < p_.mesh.hexes.size(); ++h) {
-      const std::array<Vec3d, 8> c = cornersOf(h);
-      const double inv = 1.0 / size_[h];
-      for (std::size_t k = 0; k < 8; ++k) {
-        const auto& f = kCornerFrames[k];
-        m = std::min(m, core::tripleProduct((c[static_cast<std::size_t>(f[0])] - c[k]) * inv,
-                                            (c[static_cast<std::size_t>(f[1])] - c[k]) * inv,
-                                            (c[static_cast<std::size_t>(f[2])] - c[k]) * inv));
-      }
-    }
+    for (std::size_t h = 0; h < p_.mesh.hexes.size(); ++h)
+      for (const auto& [a, b, d] : jacobians(h)) m = std::min(m, core::tripleProduct(a, b, d));
     return m;
   }
 
