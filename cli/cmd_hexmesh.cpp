@@ -85,6 +85,15 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
     j["hexes"] = placed.mesh.numHexes();
     j["vertices"] = placed.mesh.numVertices();
     j["verified"] = job.verification.ok();
+    // The singularity structure of the result: hex edges by valence (interior 4 and boundary
+    // 2 are regular).
+    Json interior = Json::object(), boundary = Json::object();
+    for (const auto& [valence, n] : job.verification.interiorValence)
+      interior[std::to_string(valence)] = n;
+    for (const auto& [valence, n] : job.verification.boundaryValence)
+      boundary[std::to_string(valence)] = n;
+    j["interior_edge_valence"] = interior;
+    j["boundary_edge_valence"] = boundary;
     j["placed"] = qualityJson(placedQuality);
     j["quality"] = qualityJson(quality);
     j["improve_sweeps"] = improve.sweeps;
@@ -99,6 +108,12 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
   } else {
     std::cout << fmt::format("hex mesh       {} hexes, {} vertices ({} mode, target {})\n",
                              placed.mesh.numHexes(), placed.mesh.numVertices(), o.mode, r.target);
+    std::string singular;
+    for (const auto& [valence, n] : job.verification.interiorValence)
+      if (valence != 4)
+        singular += fmt::format("{}{} of valence {}", singular.empty() ? "" : ", ", n, valence);
+    std::cout << fmt::format("singular edges {} (interior hex edges)\n",
+                             singular.empty() ? std::string("none") : singular);
     std::cout << fmt::format(
         "placed         scaled Jacobian min {:.3f}, mean {:.3f}, {} hex(es) ≤ 0\n",
         placedQuality.minScaledJacobian, placedQuality.meanScaledJacobian,
