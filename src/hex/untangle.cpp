@@ -9,21 +9,13 @@
 
 #include "flexhex/core/stopwatch.hpp"
 #include "flexhex/hex/feature_projection.hpp"
+#include "flexhex/hex/hex_energy.hpp"
 #include "flexhex/hex/quality.hpp"
 
 namespace flexhex::hex {
 namespace {
 
 using core::Vec3d;
-
-/// For each corner: its neighbours along local +x, +y, +z, ordered so that a right-handed
-/// hex has positive determinant at every corner.
-constexpr std::array<std::array<int, 3>, 8> kCornerFrames{
-    {{1, 3, 4}, {2, 0, 5}, {3, 1, 6}, {0, 2, 7}, {7, 5, 0}, {4, 6, 1}, {5, 7, 2}, {6, 4, 3}}};
-
-double chi(double d, double eps) {
-  return 0.5 * (d + std::sqrt(d * d + 4 * eps * eps));
-}
 
 class Improver {
  public:
@@ -120,41 +112,16 @@ class Improver {
     return c;
   }
 
-  /// The 9 Jacobians of hex h divided by its reference size: one per corner (its three edges
-  /// in local +x, +y, +z order) and the centre's (the principal axes / 4), the points at
-  /// which the scaled Jacobian (quality.hpp) is measured.
-  [[nodiscard]] std::array<std::array<Vec3d, 3>, 9> jacobians(std::size_t h) const {
-    const std::array<Vec3d, 8> c = cornersOf(h);
-    const double inv = 1.0 / size_[h];
-    std::array<std::array<Vec3d, 3>, 9> j;
-    for (std::size_t k = 0; k < 8; ++k)
-      for (std::size_t i = 0; i < 3; ++i)
-        j[k][i] = (c[static_cast<std::size_t>(kCornerFrames[k][i])] - c[k]) * inv;
-    for (std::size_t a = 0; a < 3; ++a) {
-      Vec3d axis(0, 0, 0);
-      for (std::size_t k = 0; k < 8; ++k)
-        axis += mesh::kHexCornerOffsets[k][a] ? c[k] : c[k] * -1.0;
-      j[8][a] = axis * (0.25 * inv);
-    }
-    return j;
-  }
-
-  [[nodiscard]] double hexEnergy(std::size_t h, double eps) const {
-    double e = 0;
-    for (const auto& [a, b, d] : jacobians(h)) {
-      const double det = core::tripleProduct(a, b, d);
-      const double frob = core::dot(a, a) + core::dot(b, b) + core::dot(d, d);
-      const double x = chi(det, eps);
-      e += 0.5 * frob / (3.0 * std::cbrt(x * x)) + 0.5 * (det * det + 1.0) / (2.0 * x);
-    }
-    return e;
+  [[nodiscard]] double energyOf(std::size_t h, double eps,
+                                std::array<Vec3d, 8>* gradient = nullptr) const {
+    return hexEnergy(cornersOf(h), size_[h], eps, gradient);
   }
 
   /// Smallest determinant of the normalised Jacobians over the mesh.
   [[nodiscard]] double minNormalizedDet() const {
     double m = std::numeric_limits<double>::infinity();
     for (std::size_t h = 0; h < p_.mesh.hexes.size(); ++h)
-      for (const auto& [a, b, d] : jacobians(h)) m = std::min(m, core::tripleProduct(a, b, d));
+      m = std::min(m, hexMinNormalizedDet(cornersOf(h), size_[h]));
     return m;
   }
 
@@ -167,7 +134,7 @@ class Improver {
   [[nodiscard]] double vertexEnergy(std::uint32_t v, double eps) const {
     double e = 0;
     for (std::uint32_t i = offsets_[v]; i < offsets_[v] + count_[v]; ++i)
-      e += hexEnergy(incident_[i], eps);
+      e += energyOf(incident_[i], eps);
     return e;
   }
 
@@ -192,18 +159,15 @@ class Improver {
     for (std::uint32_t i = offsets_[v]; i < offsets_[v] + count_[v]; ++i) h += size_[incident_[i]];
     h /= count_[v];
     const Vec3d start = x_[v];
-    const double e0 = vertexEnergy(v, eps);
+    double e0 = 0;
     Vec3d g(0, 0, 0);
-    const double delta = 1e-5 * h;
-    for (std::size_t a = 0; a < 3; ++a) {
-      x_[v] = start;
-      x_[v][a] += delta;
-      const double ep = vertexEnergy(v, eps);
-      x_[v][a] -= 2 * delta;
-      const double em = vertexEnergy(v, eps);
-      g[a] = (ep - em) / (2 * delta);
+    std::array<Vec3d, 8> hexGradient;
+    for (std::uint32_t i = offsets_[v]; i < offsets_[v] + count_[v]; ++i) {
+      const std::uint32_t hex = incident_[i];
+      e0 += energyOf(hex, eps, &hexGradient);
+      for (std::size_t k = 0; k < 8; ++k)
+        if (p_.mesh.hexes[hex][k] == v) g += hexGradient[k];
     }
-    x_[v] = start;
     const double gn = std::sqrt(core::dot(g, g));
     if (!(gn > 0) || !std::isfinite(gn)) return;
     double step = 0.2 * h;

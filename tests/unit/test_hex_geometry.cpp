@@ -8,6 +8,7 @@
 #include "flexhex/generate/shapes.hpp"
 #include "flexhex/hex/feature_projection.hpp"
 #include "flexhex/hex/hex_connectivity.hpp"
+#include "flexhex/hex/hex_energy.hpp"
 #include "flexhex/hex/placement.hpp"
 #include "flexhex/hex/quality.hpp"
 #include "flexhex/hex/untangle.hpp"
@@ -118,6 +119,39 @@ TEST(HexProjection, ClosestPointsAgreeWithBruteForce) {
       {{Vec3d(0, 0, 0), Vec3d(1, 0, 0)}, {Vec3d(1, 0, 0), Vec3d(1, 1, 0)}});
   EXPECT_EQ(line.project(Vec3d(2, 0.5, 0)), Vec3d(1, 0.5, 0));
   EXPECT_EQ(line.project(Vec3d(0.3, -4, 0)), Vec3d(0.3, 0, 0));
+}
+
+TEST(HexEnergy, GradientMatchesFiniteDifferences) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> jitter(-0.45, 0.45);
+  for (int trial = 0; trial < 20; ++trial) {
+    // A unit cube with its corners moved: some trials invert corners.
+    std::array<Vec3d, 8> x;
+    for (std::size_t k = 0; k < 8; ++k)
+      x[k] = Vec3d(mesh::kHexCornerOffsets[k][0] + jitter(rng),
+                   mesh::kHexCornerOffsets[k][1] + jitter(rng),
+                   mesh::kHexCornerOffsets[k][2] + jitter(rng));
+    const double size = 0.8, eps = trial % 2 ? 1e-2 : 0.3;
+    std::array<Vec3d, 8> g;
+    const double e = hex::hexEnergy(x, size, eps, &g);
+    EXPECT_DOUBLE_EQ(e, hex::hexEnergy(x, size, eps));
+    for (std::size_t k = 0; k < 8; ++k)
+      for (std::size_t a = 0; a < 3; ++a) {
+        const double h = 1e-6;
+        std::array<Vec3d, 8> p = x, m = x;
+        p[k][a] += h;
+        m[k][a] -= h;
+        const double fd = (hex::hexEnergy(p, size, eps) - hex::hexEnergy(m, size, eps)) / (2 * h);
+        EXPECT_NEAR(g[k][a], fd, 1e-5 * std::max(1.0, std::abs(fd)))
+            << trial << " " << k << " " << a;
+      }
+  }
+  // A unit cube of reference size 1: every normalised Jacobian is the identity.
+  std::array<Vec3d, 8> cube;
+  for (std::size_t k = 0; k < 8; ++k)
+    cube[k] = Vec3d(mesh::kHexCornerOffsets[k][0], mesh::kHexCornerOffsets[k][1],
+                    mesh::kHexCornerOffsets[k][2]);
+  EXPECT_NEAR(hex::hexMinNormalizedDet(cube, 1.0), 1.0, 1e-15);
 }
 
 TEST(HexUntangle, RepairsInvertedHexesAndKeepsFeatures) {

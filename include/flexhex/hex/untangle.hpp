@@ -12,7 +12,7 @@
 /// finite for inverted corners, so an inverted start can be optimised; ε shrinks as the mesh
 /// untangles, and f grows without bound as a corner approaches inversion once ε is small.
 /// Minimisation is Gauss–Seidel over the vertices of poor hexes and their neighbours: a
-/// gradient step (central differences) with backtracking, projected onto the vertex's feature.
+/// gradient step (exact gradient, hex_energy.hpp) with backtracking, projected onto the vertex's feature.
 ///
 /// No guarantee: a mesh whose bad hexes have only fixed corners (e.g. a one-hex triangular
 /// prism, whose layout forces a flat corner) cannot be repaired; the report says so.

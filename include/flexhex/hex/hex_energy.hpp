@@ -1,0 +1,22 @@
+#pragma once
+/// The untangling energy of one hex (see untangle.hpp) and its exact gradient: a sum over the
+/// nine points where the scaled Jacobian is measured — the 8 corners (edge matrices) and the
+/// centre (principal axes / 4) — of
+///     f(J) = |J|²_F / (6 χ^{2/3}) + (det² J + 1) / (4 χ),   χ = (det J + √(det² J + 4ε²)) / 2,
+/// with J divided by the hex's reference size.
+
+#include <array>
+
+#include "flexhex/core/vec3.hpp"
+
+namespace flexhex::hex {
+
+/// Energy of a hex with the given corners (VTK order), reference size and ε; if `gradient` is
+/// given, it receives ∂E/∂corner for each of the 8 corners.
+double hexEnergy(const std::array<core::Vec3d, 8>& corners, double size, double eps,
+                 std::array<core::Vec3d, 8>* gradient = nullptr);
+
+/// The smallest determinant among the nine normalised Jacobians.
+double hexMinNormalizedDet(const std::array<core::Vec3d, 8>& corners, double size);
+
+}  // namespace flexhex::hex
