@@ -4,7 +4,7 @@
 /// on their feature (or boundary) surface, interior vertices move freely.
 ///
 /// Energy (after Garanzha et al., "Foldover-free maps in 50 lines of code", 2021): for every
-/// corner of every hex, with J the corner's edge matrix divided by the hex's reference size s
+/// corner (and the centre) of every hex, with J the corner's edge matrix divided by the hex's reference size s
 /// (the cube root of its block's object volume per hex),
 ///     f(J) = ½ · |J|²_F / (3 χ(det J, ε)^{2/3}) + ½ · (det² J + 1) / (2 χ(det J, ε)),
 ///     χ(D, ε) = (D + √(D² + 4ε²)) / 2,
@@ -12,7 +12,8 @@
 /// finite for inverted corners, so an inverted start can be optimised; ε shrinks as the mesh
 /// untangles, and f grows without bound as a corner approaches inversion once ε is small.
 /// Minimisation is Gauss–Seidel over the vertices of poor hexes and their neighbours: a
-/// gradient step (exact gradient, hex_energy.hpp) with backtracking, projected onto the vertex's feature.
+/// gradient step (exact gradient, hex_energy.hpp) with backtracking, projected onto the
+/// vertex's feature. The energy is evaluated at the 8 corners and the centre of each hex.
 ///
 /// No guarantee: a mesh whose bad hexes have only fixed corners (e.g. a one-hex triangular
 /// prism, whose layout forces a flat corner) cannot be repaired; the report says so.
