@@ -4,8 +4,8 @@
 /// on their feature (or boundary) surface, interior vertices move freely.
 ///
 /// Energy (after Garanzha et al., "Foldover-free maps in 50 lines of code", 2021): for every
-/// corner (and the centre) of every hex, with J the corner's edge matrix divided by the hex's reference size s
-/// (the cube root of its block's object volume per hex),
+/// corner (and the centre) of every hex, with J the corner's edge matrix divided by the hex's
+/// reference size s (the cube root of its block's object volume per hex),
 ///     f(J) = ½ · |J|²_F / (3 χ(det J, ε)^{2/3}) + ½ · (det² J + 1) / (2 χ(det J, ε)),
 ///     χ(D, ε) = (D + √(D² + 4ε²)) / 2,
 /// a shape term (1 for a cube corner) and a volume term (1 at the reference volume). χ keeps f
