@@ -1,6 +1,7 @@
 // flexhex hexmesh FILE -o OUT.{vtk,mesh,msh} [quantization options] [--no-improve]
 //                [--max-sweeps N] [--allow-invalid] [--json]
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <iostream>
@@ -38,6 +39,12 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
   if (!format)
     throw core::Error(core::ErrorCode::kInvalidArgument,
                       "unknown output format for '" + o.output + "' (use .vtk, .mesh or .msh)");
+  // Fail before the work, not after it, if the output cannot be written.
+  const std::filesystem::path outDir =
+      std::filesystem::absolute(std::filesystem::path(o.output)).parent_path();
+  if (!std::filesystem::is_directory(outDir) || ::access(outDir.c_str(), W_OK) != 0)
+    throw core::Error(core::ErrorCode::kIo, "cannot write into directory " + outDir.string(),
+                      {o.output, 0});
   const pipeline::Prepared p = pipeline::prepare(std::filesystem::path(o.input));
   const double prepareSeconds = watch.seconds();
 
