@@ -6,13 +6,10 @@
 #include <iostream>
 
 #include "cli_common.hpp"
-#include "flexhex/analysis/map_analysis.hpp"
 #include "flexhex/core/stopwatch.hpp"
 #include "flexhex/hex/verify.hpp"
-#include "flexhex/io/hexex_reader.hpp"
 #include "flexhex/pipeline/hex_mesh_job.hpp"
 #include "flexhex/quant/quantize.hpp"
-#include "flexhex/tmesh/build_from_walls.hpp"
 #include "quantize_options.hpp"
 
 namespace flexhex::cli {

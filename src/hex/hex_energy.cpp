@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "flexhex/hex/quality.hpp"
 #include "flexhex/mesh/hex_mesh.hpp"
 
 namespace flexhex::hex {
@@ -12,29 +13,11 @@ namespace {
 
 using core::Vec3d;
 
-/// For each corner: its neighbours along local +x, +y, +z, ordered so that a right-handed
-/// hex has positive determinant at every corner.
-constexpr std::array<std::array<int, 3>, 8> kCornerFrames{
-    {{1, 3, 4}, {2, 0, 5}, {3, 1, 6}, {0, 2, 7}, {7, 5, 0}, {4, 6, 1}, {5, 7, 2}, {6, 4, 3}}};
-
-/// ±1: the sign of corner k in the centre's principal axis a.
-double axisSign(std::size_t k, std::size_t a) {
-  return mesh::kHexCornerOffsets[k][a] ? 1.0 : -1.0;
-}
-
 using Columns = std::array<Vec3d, 3>;
 
-std::array<Columns, 9> jacobians(const std::array<Vec3d, 8>& c, double inv) {
-  std::array<Columns, 9> j;
-  for (std::size_t k = 0; k < 8; ++k)
-    for (std::size_t i = 0; i < 3; ++i)
-      j[k][i] = (c[static_cast<std::size_t>(kCornerFrames[k][i])] - c[k]) * inv;
-  for (std::size_t a = 0; a < 3; ++a) {
-    Vec3d axis(0, 0, 0);
-    for (std::size_t k = 0; k < 8; ++k) axis += c[k] * axisSign(k, a);
-    j[8][a] = axis * (0.25 * inv);
-  }
-  return j;
+/// ±1: the sign of corner k in the centre's principal axis a (and of corner k's own edge a).
+double axisSign(std::size_t k, std::size_t a) {
+  return mesh::kHexCornerOffsets[k][a] ? 1.0 : -1.0;
 }
 
 /// f(J) and, if wanted, ∂f/∂(columns of J).
@@ -68,21 +51,24 @@ double pointEnergy(const Columns& j, double eps, Columns* g) {
 double hexEnergy(const std::array<Vec3d, 8>& corners, double size, double eps,
                  std::array<Vec3d, 8>* gradient) {
   const double inv = 1.0 / size;
-  const std::array<Columns, 9> j = jacobians(corners, inv);
+  HexJacobians j = hexJacobians(corners);
+  for (std::size_t i = 0; i < 3; ++i) j[8][i] *= 0.25;  // principal axes → derivatives
   if (gradient) gradient->fill(Vec3d(0, 0, 0));
   double e = 0;
   Columns g;
   for (std::size_t p = 0; p < 9; ++p) {
+    for (Vec3d& col : j[p]) col *= inv;
     e += pointEnergy(j[p], eps, gradient ? &g : nullptr);
     if (!gradient) continue;
     if (p < 8) {
-      // Column i = (x_{n_i} − x_p) / size.
-      for (std::size_t i = 0; i < 3; ++i) {
-        (*gradient)[static_cast<std::size_t>(kCornerFrames[p][i])] += g[i] * inv;
-        (*gradient)[p] -= g[i] * inv;
+      // Column a = −sign(p, a) · (x_{n_a} − x_p) / size, pointing along local +a.
+      for (std::size_t a = 0; a < 3; ++a) {
+        const Vec3d d = g[a] * (-axisSign(p, a) * inv);
+        (*gradient)[static_cast<std::size_t>(mesh::kHexCornerNeighbour[p][a])] += d;
+        (*gradient)[p] -= d;
       }
     } else {
-      // Column a = Σ_k ±x_k / (4 size).
+      // Column a = Σ_k sign(k, a) · x_k / (4 size).
       for (std::size_t a = 0; a < 3; ++a)
         for (std::size_t k = 0; k < 8; ++k) (*gradient)[k] += g[a] * (axisSign(k, a) * 0.25 * inv);
     }
@@ -91,9 +77,13 @@ double hexEnergy(const std::array<Vec3d, 8>& corners, double size, double eps,
 }
 
 double hexMinNormalizedDet(const std::array<Vec3d, 8>& corners, double size) {
+  HexJacobians j = hexJacobians(corners);
+  const double inv = 1.0 / size;
   double m = std::numeric_limits<double>::infinity();
-  for (const Columns& j : jacobians(corners, 1.0 / size))
-    m = std::min(m, core::tripleProduct(j[0], j[1], j[2]));
+  for (std::size_t p = 0; p < 9; ++p) {
+    const double scale = (p < 8 ? inv : 0.25 * inv);
+    m = std::min(m, core::tripleProduct(j[p][0], j[p][1], j[p][2]) * (scale * scale * scale));
+  }
   return m;
 }
 

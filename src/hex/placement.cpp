@@ -10,6 +10,7 @@
 #include "flexhex/core/error.hpp"
 #include "flexhex/hex/feature_projection.hpp"
 #include "flexhex/hex/simplex_locator.hpp"
+#include "flexhex/quant/integer_grid_graph.hpp"
 
 namespace flexhex::hex {
 namespace {
@@ -207,12 +208,16 @@ class Placer {
     return lerp(map_.mesh.position(arc.vertices[k]), map_.mesh.position(arc.vertices[k + 1]), f);
   }
 
-  /// Corners of tet t in the chart of its block.
-  std::array<Vec3d, 4> blockChartCorners(core::TetId t) const {
-    std::array<Vec3d, 4> out;
-    for (int c = 0; c < 4; ++c)
-      out[static_cast<std::size_t>(c)] = core::toDouble(tm_.tetToBlock[t].apply(map_.param(t, c)));
-    return out;
+  /// Corners of tet t in the chart of its block, converted (exactly, then to double) once:
+  /// a tet can serve a block locator and several patch locators.
+  const std::array<Vec3d, 4>& blockChartCorners(core::TetId t) {
+    if (!chartCornersDone_[t.index()]) {
+      for (int c = 0; c < 4; ++c)
+        chartCorners_[t.index()][static_cast<std::size_t>(c)] =
+            core::toDouble(tm_.tetToBlock[t].apply(map_.param(t, c)));
+      chartCornersDone_[t.index()] = 1;
+    }
+    return chartCorners_[t.index()];
   }
 
   Vec3d patchPoint(core::PatchId p, long s, long t) {
@@ -228,7 +233,7 @@ class Placer {
       for (core::FaceId f : patch.faces) {
         const core::HalfFaceId hf = tm_.side0HalfFace[f];
         const core::TetId tet = mesh::TetMesh::tetOf(hf);
-        const std::array<Vec3d, 4> x = blockChartCorners(tet);
+        const std::array<Vec3d, 4>& x = blockChartCorners(tet);
         const auto& fc =
             mesh::kFaceCorners[static_cast<std::size_t>(mesh::TetMesh::localFaceOf(hf))];
         SimplexLocator<2>::Simplex tri{};
@@ -241,11 +246,12 @@ class Placer {
         triangles.push_back(tri);
         vertices.push_back(vs);
       }
-      loc.emplace(PatchLocation{SimplexLocator<2>(std::move(triangles)), std::move(vertices)});
+      loc.emplace(PatchLocation{SimplexLocator<2>(std::move(triangles)), std::move(vertices),
+                                sideLength(p, 0), sideLength(p, 1)});
     }
     const Vec3d corner = core::toDouble(block.nodes[bp.corner].position);
-    const double fs = static_cast<double>(s) / static_cast<double>(sideLength(p, 0));
-    const double ft = static_cast<double>(t) / static_cast<double>(sideLength(p, 1));
+    const double fs = static_cast<double>(s) / static_cast<double>(loc->width);
+    const double ft = static_cast<double>(t) / static_cast<double>(loc->height);
     const Vec3d x = corner + bp.dirS.vector<double>() * (fs * core::toDouble(patch.width)) +
                     bp.dirT.vector<double>() * (ft * core::toDouble(patch.height));
     const auto hit = loc->locator.locate({x[axisS], x[axisT]});
@@ -264,17 +270,18 @@ class Placer {
     if (!loc) {
       std::vector<SimplexLocator<3>::Simplex> tets;
       for (core::TetId t : block.tets) {
-        const std::array<Vec3d, 4> x = blockChartCorners(t);
+        const std::array<Vec3d, 4>& x = blockChartCorners(t);
         SimplexLocator<3>::Simplex s{};
         for (std::size_t i = 0; i < 4; ++i) s[i] = {x[i][0], x[i][1], x[i][2]};
         tets.push_back(s);
       }
-      loc.emplace(BlockLocation{SimplexLocator<3>(std::move(tets))});
+      loc.emplace(
+          BlockLocation{SimplexLocator<3>(std::move(tets)), quant::blockExtent(tm_, b, q_)});
     }
     const Vec3d lo = core::toDouble(block.boxMin), hi = core::toDouble(block.boxMax);
     std::array<double, 3> x{};
     for (std::size_t a = 0; a < 3; ++a) {
-      const double extent = static_cast<double>(blockExtent(b)[a]);
+      const double extent = static_cast<double>(loc->extent[a]);
       x[a] = lo[a] + (hi[a] - lo[a]) * static_cast<double>(g[a]) / extent;
     }
     const auto hit = loc->locator.locate(x);
@@ -287,20 +294,14 @@ class Placer {
     return pos;
   }
 
-  core::Vec3i blockExtent(core::BlockId b) const {
-    core::Vec3i e(0, 0, 0);
-    const tmesh::Block& block = tm_.blocks[b];
-    for (std::size_t axis = 0; axis < 3; ++axis)
-      for (std::uint32_t i : block.boxEdges[axis * 4]) e[axis] += q_[block.arcs[i].arc.index()];
-    return e;
-  }
-
   struct PatchLocation {
     SimplexLocator<2> locator;
     std::vector<std::array<core::VertexId, 3>> vertices;  ///< per triangle
+    long width = 0, height = 0;                           ///< quantized W × H
   };
   struct BlockLocation {
     SimplexLocator<3> locator;
+    core::Vec3i extent;  ///< quantized extents
   };
 
   const mesh::SeamlessMap& map_;
@@ -316,6 +317,9 @@ class Placer {
       std::vector<std::optional<PatchLocation>>(tm_.patches.size());
   std::vector<std::optional<BlockLocation>> blockLocators_ =
       std::vector<std::optional<BlockLocation>>(tm_.blocks.size());
+  std::vector<std::array<Vec3d, 4>> chartCorners_ =
+      std::vector<std::array<Vec3d, 4>>(map_.mesh.numTets());
+  std::vector<std::uint8_t> chartCornersDone_ = std::vector<std::uint8_t>(map_.mesh.numTets(), 0);
   PlacedHexMesh out_;
 };
 

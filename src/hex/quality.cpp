@@ -17,22 +17,23 @@ using Corners = std::array<Vec3d, 8>;
 /// that noise would give an arbitrary value instead of "degenerate".
 constexpr double kZeroRelative = 1e-12;
 
-/// kNeighbour[c][a]: the corner reached from corner c along local axis a, derived from the
-/// corner offsets so it cannot disagree with them.
-constexpr auto kNeighbour = [] {
-  std::array<std::array<int, 3>, 8> t{};
-  for (int c = 0; c < 8; ++c)
-    for (int a = 0; a < 3; ++a) {
-      std::array<int, 3> o = mesh::kHexCornerOffsets[c];
-      o[a] = 1 - o[a];
-      for (int j = 0; j < 8; ++j)
-        if (mesh::kHexCornerOffsets[j] == o) t[c][a] = j;
-    }
-  return t;
-}();
+constexpr const auto& kNeighbour = mesh::kHexCornerNeighbour;
 
 double length(const Vec3d& v) {
   return std::sqrt(dot(v, v));
+}
+
+/// det[c1 c2 c3] / (|c1||c2||c3|), or 0 if a column is no longer than `zero`. Normalising the
+/// columns first keeps the product of lengths from under- or overflowing.
+double normalisedDeterminant(const std::array<Vec3d, 3>& cols, double zero) {
+  std::array<Vec3d, 3> unit;
+  for (int a = 0; a < 3; ++a) {
+    const double len = length(cols[a]);
+    if (!(len > zero)) return 0;
+    unit[a] = cols[a] * (1 / len);
+  }
+  // Rounding can leave a rotated cube a few ulps above 1.
+  return std::clamp(tripleProduct(unit[0], unit[1], unit[2]), -1.0, 1.0);
 }
 
 /// The trilinear map's partial derivatives at corner c: its three edges, each signed to point
@@ -56,20 +57,14 @@ std::array<Vec3d, 3> centreColumns(const Corners& p) {
   return cols;
 }
 
-/// det[c1 c2 c3] / (|c1||c2||c3|), or 0 if a column is no longer than `zero`. Normalising the
-/// columns first keeps the product of lengths from under- or overflowing.
-double normalisedDeterminant(const std::array<Vec3d, 3>& cols, double zero) {
-  std::array<Vec3d, 3> unit;
-  for (int a = 0; a < 3; ++a) {
-    const double len = length(cols[a]);
-    if (!(len > zero)) return 0;
-    unit[a] = cols[a] * (1 / len);
-  }
-  // Rounding can leave a rotated cube a few ulps above 1.
-  return std::clamp(tripleProduct(unit[0], unit[1], unit[2]), -1.0, 1.0);
-}
-
 }  // namespace
+
+HexJacobians hexJacobians(const Corners& corners) {
+  HexJacobians j;
+  for (int c = 0; c < 8; ++c) j[static_cast<std::size_t>(c)] = cornerColumns(corners, c);
+  j[8] = centreColumns(corners);
+  return j;
+}
 
 double scaledJacobian(const Corners& corners) {
   double longestEdge = 0;

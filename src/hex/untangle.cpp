@@ -5,7 +5,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <map>
 
 #include "flexhex/core/stopwatch.hpp"
 #include "flexhex/hex/feature_projection.hpp"

@@ -26,6 +26,13 @@
 
 namespace flexhex::hex {
 
+/// The trilinear map's Jacobians at the 9 points where the scaled Jacobian is measured, as
+/// column triples: [0..7] at the corners (the corner's three edges, each signed to point along
+/// local +x, +y, +z) and [8] at the centre (Verdict's principal axes: 4 × the derivatives
+/// there). Untangling (hex_energy.hpp) works on the same nine.
+using HexJacobians = std::array<std::array<core::Vec3d, 3>, 9>;
+[[nodiscard]] HexJacobians hexJacobians(const std::array<core::Vec3d, 8>& corners);
+
 /// Scaled Jacobian of one hex given its corners in VTK order (mesh/hex_mesh.hpp): the minimum
 /// over its 8 corners and its centre (see above). 1 for a positively oriented box, ≤ 0 for an
 /// inverted or degenerate hex. A vector shorter than 1e-12 × the longest hex edge counts as

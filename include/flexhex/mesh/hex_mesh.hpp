@@ -32,6 +32,20 @@ struct HexMesh {
 inline constexpr std::array<std::array<int, 3>, 8> kHexCornerOffsets{
     {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}};
 
+/// kHexCornerNeighbour[c][a]: the corner reached from corner c along local axis a, derived
+/// from the offsets so it cannot disagree with them.
+inline constexpr std::array<std::array<int, 3>, 8> kHexCornerNeighbour = [] {
+  std::array<std::array<int, 3>, 8> t{};
+  for (std::size_t c = 0; c < 8; ++c)
+    for (std::size_t a = 0; a < 3; ++a) {
+      std::array<int, 3> o = kHexCornerOffsets[c];
+      o[a] = 1 - o[a];
+      for (std::size_t j = 0; j < 8; ++j)
+        if (kHexCornerOffsets[j] == o) t[c][a] = static_cast<int>(j);
+    }
+  return t;
+}();
+
 /// The 6 faces of a hex as corner indices, each counter-clockwise seen from outside:
 /// −z, +z, −y, +x, +y, −x.
 inline constexpr std::array<std::array<int, 4>, 6> kHexFaces{
