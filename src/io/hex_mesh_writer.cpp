@@ -20,12 +20,12 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <string>
 #include <system_error>
 
 #include "flexhex/core/error.hpp"
+#include "flexhex/io/text_file.hpp"
 
 namespace flexhex::io {
 namespace {
@@ -322,12 +322,7 @@ std::string formatHexMesh(const HexMesh& mesh, HexMeshFormat format,
 
 void writeHexMesh(const HexMesh& mesh, const std::string& path, HexMeshFormat format,
                   const std::vector<HexCellField>& cellFields) {
-  const std::string text = formatHexMesh(mesh, format, cellFields);
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw Error(ErrorCode::kIo, "cannot open file for writing", {path, 0});
-  out.write(text.data(), static_cast<std::streamsize>(text.size()));
-  out.close();
-  if (!out) throw Error(ErrorCode::kIo, "write failed", {path, 0});
+  writeTextFile(path, formatHexMesh(mesh, format, cellFields));
 }
 
 }  // namespace flexhex::io

@@ -3,11 +3,11 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <string>
 #include <system_error>
 
 #include "flexhex/core/error.hpp"
+#include "flexhex/io/text_file.hpp"
 
 namespace flexhex::io {
 namespace {
@@ -121,13 +121,7 @@ std::string formatHexex(const mesh::SeamlessMap& map) {
 }
 
 void writeHexex(const mesh::SeamlessMap& map, const std::filesystem::path& path) {
-  const std::string text = formatHexex(map);
-  const std::string name = path.string();
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw Error(ErrorCode::kIo, "cannot open file for writing", {name, 0});
-  out.write(text.data(), static_cast<std::streamsize>(text.size()));
-  out.close();
-  if (!out) throw Error(ErrorCode::kIo, "write failed", {name, 0});
+  writeTextFile(path, formatHexex(map));
 }
 
 }  // namespace flexhex::io
