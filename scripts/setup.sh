@@ -9,7 +9,7 @@ packages=(
   libgmp-dev libeigen3-dev coinor-libclp-dev coinor-libcbc-dev
   libcli11-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  clang clang-format libclang-rt-14-dev
+  clang clang-format libclang-rt-14-dev ccache
 )
 missing=()
 for p in "${packages[@]}"; do
