@@ -33,6 +33,7 @@ using CommandBody = std::function<ExitCode()>;
 void addInfoCommand(CLI::App& app, CommandBody& selected);
 void addGenerateCommand(CLI::App& app, CommandBody& selected);
 void addTMeshCommand(CLI::App& app, CommandBody& selected);
+void addTraceCommand(CLI::App& app, CommandBody& selected);
 void addQuantizeCommand(CLI::App& app, CommandBody& selected);
 void addHexMeshCommand(CLI::App& app, CommandBody& selected);
 /// `self` is the path of the running flexhex binary (bench runs it as a child process).

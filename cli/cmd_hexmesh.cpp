@@ -45,7 +45,8 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
   if (!std::filesystem::is_directory(outDir) || ::access(outDir.c_str(), W_OK) != 0)
     throw core::Error(core::ErrorCode::kIo, "cannot write into directory " + outDir.string(),
                       {o.output, 0});
-  const pipeline::Prepared p = pipeline::prepare(std::filesystem::path(o.input));
+  const pipeline::Prepared p =
+      pipeline::prepare(std::filesystem::path(o.input), toPrepareOptions(o));
   const double prepareSeconds = watch.seconds();
 
   pipeline::HexMeshOptions options;
@@ -76,6 +77,7 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
   if (o.json) {
     Json j;
     j["file"] = o.input;
+    addPrepareJson(j, p.report);
     j["output"] = written ? Json(o.output) : Json(nullptr);
     j["mode"] = o.mode;
     j["objective_kind"] = o.objective;

@@ -23,7 +23,8 @@ struct QuantizeCommandOptions : QuantizeCliOptions {
 
 ExitCode runQuantize(const QuantizeCommandOptions& o) {
   core::Stopwatch total, watch;
-  const pipeline::Prepared prepared = pipeline::prepare(std::filesystem::path(o.input));
+  const pipeline::Prepared prepared =
+      pipeline::prepare(std::filesystem::path(o.input), toPrepareOptions(o));
   const mesh::SeamlessMap& map = prepared.map;
   const tmesh::TMesh& tm = prepared.tm;
   const double prepareSeconds = watch.seconds();
@@ -53,6 +54,7 @@ ExitCode runQuantize(const QuantizeCommandOptions& o) {
   if (o.json) {
     Json j;
     j["file"] = o.input;
+    addPrepareJson(j, prepared.report);
     j["mode"] = o.mode;
     j["index_bounds"] = o.indexBounds;
     j["vertex_rule"] = o.vertexRule;

@@ -1,6 +1,7 @@
-// flexhex tmesh FILE [--json] [--validate] [--vtk PREFIX] [--scale S]
+// flexhex tmesh FILE [--json] [--validate] [--retrace] [--vtk PREFIX] [--scale S]
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <iostream>
 
 #include "cli_common.hpp"
@@ -8,9 +9,11 @@
 #include "flexhex/core/stopwatch.hpp"
 #include "flexhex/io/hexex_reader.hpp"
 #include "flexhex/io/tmesh_vtk.hpp"
+#include "flexhex/pipeline/hex_mesh_job.hpp"
 #include "flexhex/tmesh/build_from_walls.hpp"
 #include "flexhex/tmesh/tmesh_summary.hpp"
 #include "flexhex/tmesh/validate.hpp"
+#include "quantize_options.hpp"
 
 namespace flexhex::cli {
 namespace {
@@ -19,26 +22,36 @@ struct TMeshOptions {
   std::string input;
   bool json = false;
   bool validate = false;
+  bool retrace = false;
   std::string vtkPrefix;
   double scale = 1.0;
 };
 
+/// Blocks implied by the file's own walls, for comparison with traced ones (-1 if none or
+/// if they do not form a T-mesh).
+long fileBlocks(const std::string& input) {
+  const mesh::SeamlessMap map = io::readHexex(input);
+  if (!pipeline::hasWalls(map)) return -1;
+  try {
+    return static_cast<long>(tmesh::buildFromWalls(map, analysis::analyzeMap(map)).blocks.size());
+  } catch (const core::Error&) {
+    return -1;
+  }
+}
+
 ExitCode runTMesh(const TMeshOptions& o) {
   core::Stopwatch total, watch;
-  const mesh::SeamlessMap map = io::readHexex(o.input);
-  const double readSeconds = watch.seconds();
-  watch.restart();
-  const analysis::MapAnalysis analysis = analysis::analyzeMap(map);
-  const double analysisSeconds = watch.seconds();
-  if (!map.hasWallSection) {
-    throw core::Error(core::ErrorCode::kUnsupported,
-                      "the file has no wall facets; tracing the motorcycle complex from scratch is "
-                      "not implemented yet",
-                      {o.input, 0});
-  }
-  watch.restart();
-  const tmesh::TMesh tm = tmesh::buildFromWalls(map, analysis);
-  const double buildSeconds = watch.seconds();
+  pipeline::PrepareOptions prepareOptions;
+  prepareOptions.retrace = o.retrace;
+  const pipeline::Prepared prepared =
+      pipeline::prepare(std::filesystem::path(o.input), prepareOptions);
+  const mesh::SeamlessMap& map = prepared.map;
+  const analysis::MapAnalysis& analysis = prepared.analysis;
+  const tmesh::TMesh& tm = prepared.tm;
+  const pipeline::PrepareReport& pr = prepared.report;
+  const long blocksFromFile = o.retrace ? fileBlocks(o.input) : -1;
+  const double readSeconds = pr.seconds.read, analysisSeconds = pr.seconds.analysis,
+               buildSeconds = pr.seconds.tmesh;
   double validateSeconds = 0;
   tmesh::ValidationReport report;
   if (o.validate) {
@@ -55,6 +68,8 @@ ExitCode runTMesh(const TMeshOptions& o) {
   if (o.json) {
     Json j;
     j["file"] = o.input;
+    addPrepareJson(j, pr);
+    if (blocksFromFile >= 0) j["file_blocks"] = blocksFromFile;
     j["nodes"] = s.nodes;
     j["arcs"] = s.arcs;
     j["patches"] = s.patches;
@@ -78,17 +93,21 @@ ExitCode runTMesh(const TMeshOptions& o) {
     } else {
       j["valid"] = nullptr;
     }
-    j["seconds"] = {{"read", readSeconds},
-                    {"analysis", analysisSeconds},
-                    {"tmesh", buildSeconds},
-                    {"validate", validateSeconds},
-                    {"total", total.seconds()}};
+    j["seconds"] = {{"read", readSeconds},         {"analysis", analysisSeconds},
+                    {"trace", pr.seconds.trace},   {"tmesh", buildSeconds},
+                    {"validate", validateSeconds}, {"total", total.seconds()}};
     j["peak_memory_bytes"] = core::peakMemoryBytes();
     printJson(j);
   } else {
     std::string sing;
     for (const auto& [index, n] : s.singularArcs)
       sing += fmt::format("{}{} index {:+d}", sing.empty() ? "" : ", ", n, index);
+    if (pr.traced) {
+      std::cout << fmt::format(
+          "traced         walls traced from scratch: {} → {} tets, {} toroidal cuts, {:.3f} s\n",
+          pr.inputTets, pr.refinedTets, pr.trace.toroidalCuts, pr.seconds.trace);
+    }
+    if (blocksFromFile >= 0) std::cout << fmt::format("file walls     {} blocks\n", blocksFromFile);
     std::cout << fmt::format("T-mesh         {} nodes, {} arcs, {} patches, {} blocks\n", s.nodes,
                              s.arcs, s.patches, s.blocks);
     std::cout << fmt::format("arcs           singular: {}; feature: {}\n",
@@ -121,12 +140,16 @@ ExitCode runTMesh(const TMeshOptions& o) {
 
 void addTMeshCommand(CLI::App& app, CommandBody& selected) {
   auto options = std::make_shared<TMeshOptions>();
-  CLI::App* cmd =
-      app.add_subcommand("tmesh", "Build the T-mesh (motorcycle complex) from the file's walls");
-  cmd->add_option("file", options->input, "input .hexex file with wall facets")->required();
+  CLI::App* cmd = app.add_subcommand(
+      "tmesh", "Build the T-mesh (motorcycle complex) from the file's walls, or traced");
+  cmd->add_option("file", options->input, "input .hexex file (walls are traced if it has none)")
+      ->required();
   cmd->add_flag("--json", options->json, "print one JSON object");
   cmd->add_flag("--validate", options->validate,
                 "check every T-mesh invariant (exit code 5 if one fails)");
+  cmd->add_flag("--retrace", options->retrace,
+                "ignore the file's walls and trace the motorcycle complex anew (files without "
+                "walls are always traced)");
   cmd->add_option("--vtk", options->vtkPrefix, "write PREFIX_*.vtk files for ParaView");
   cmd->add_option("--scale", options->scale,
                   "multiply arc lengths by this factor for the length statistics")

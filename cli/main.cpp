@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
   CommandBody selected;
   addInfoCommand(app, selected);
   addGenerateCommand(app, selected);
+  addTraceCommand(app, selected);
   addTMeshCommand(app, selected);
   addQuantizeCommand(app, selected);
   addHexMeshCommand(app, selected);

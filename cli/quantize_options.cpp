@@ -4,7 +4,8 @@
 namespace flexhex::cli {
 
 void addQuantizeOptions(CLI::App* cmd, QuantizeCliOptions& o) {
-  cmd->add_option("file", o.input, "input .hexex file with wall facets")->required();
+  cmd->add_option("file", o.input, "input .hexex file (walls are traced if it has none)")
+      ->required();
   auto* target = cmd->add_option("--target", o.target, "target number of hexes (V_l)")
                      ->check(CLI::PositiveNumber);
   cmd->add_flag("--coarsest", o.coarsest,
@@ -27,6 +28,23 @@ void addQuantizeOptions(CLI::App* cmd, QuantizeCliOptions& o) {
   cmd->add_flag("!--no-vertex-rule", o.vertexRule,
                 "do not enforce enough hex corners per vertex (the paper's rules alone; may give "
                 "degenerate hexes)");
+  cmd->add_flag("--retrace", o.retrace,
+                "ignore the file's walls and trace the motorcycle complex anew (files without "
+                "walls are always traced)");
+}
+
+void addPrepareJson(nlohmann::ordered_json& j, const pipeline::PrepareReport& report) {
+  j["traced"] = report.traced;
+  j["trace_seconds"] = report.seconds.trace;
+  j["input_tets"] = report.inputTets;
+  j["refined_tets"] = report.refinedTets;
+  if (report.traced) j["toroidal_cuts"] = report.trace.toroidalCuts;
+}
+
+pipeline::PrepareOptions toPrepareOptions(const QuantizeCliOptions& o) {
+  pipeline::PrepareOptions po;
+  po.retrace = o.retrace;
+  return po;
 }
 
 quant::QuantizeOptions toQuantizeOptions(const QuantizeCliOptions& o) {

@@ -2,9 +2,11 @@
 // Quantization options shared by `quantize` and `hexmesh`.
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "flexhex/pipeline/hex_mesh_job.hpp"
 #include "flexhex/quant/quantize.hpp"
 
 namespace flexhex::cli {
@@ -19,12 +21,20 @@ struct QuantizeCliOptions {
   double timeLimit = 600;
   std::vector<int> indexBounds{-1, 2};
   bool vertexRule = true;
+  bool retrace = false;
 };
 
 /// Registers FILE, --target/--coarsest, --mode, --objective, --solver, --time-limit,
-/// --index-bounds and --no-vertex-rule on `cmd`.
+/// --index-bounds, --no-vertex-rule and --retrace on `cmd`.
 void addQuantizeOptions(CLI::App* cmd, QuantizeCliOptions& o);
 
 quant::QuantizeOptions toQuantizeOptions(const QuantizeCliOptions& o);
+
+/// Adds what preparing the input did: traced, trace_seconds, input_tets, refined_tets,
+/// toroidal_cuts.
+void addPrepareJson(nlohmann::ordered_json& j, const pipeline::PrepareReport& report);
+
+/// How the input is prepared (tracing).
+pipeline::PrepareOptions toPrepareOptions(const QuantizeCliOptions& o);
 
 }  // namespace flexhex::cli

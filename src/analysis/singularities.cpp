@@ -24,14 +24,13 @@ double dihedralAngle(const mesh::SeamlessMap& map, TetId t, VertexId a, VertexId
     if (i == la || i == lb) continue;
     (lc < 0 ? lc : ld) = i;
   }
-  const auto& p = map.paramsD[t];
-  Vec3d e = p[lb] - p[la];
-  const double len = std::sqrt(core::dot(e, e));
-  e *= 1.0 / len;
-  Vec3d c = p[lc] - p[la];
-  Vec3d d = p[ld] - p[la];
-  c -= e * core::dot(c, e);
-  d -= e * core::dot(d, e);
+  // The face normals e×c and e×d are computed exactly and only then rounded: refined meshes
+  // (traced walls) have sliver tets for which rounding the corners first, or projecting in
+  // doubles, loses the angle entirely. Their angle is the dihedral angle at e.
+  const auto& p = map.params[t];
+  const core::Vec3Q e = p[lb] - p[la];
+  const Vec3d c = core::toDouble(core::cross(e, core::Vec3Q(p[lc] - p[la])));
+  const Vec3d d = core::toDouble(core::cross(e, core::Vec3Q(p[ld] - p[la])));
   const Vec3d x = core::cross(c, d);
   return std::atan2(std::sqrt(core::dot(x, x)), core::dot(c, d));
 }

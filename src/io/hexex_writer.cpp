@@ -99,9 +99,16 @@ std::string formatHexex(const mesh::SeamlessMap& map) {
 
   out += std::to_string(map.walls.size());
   out += '\n';
-  for (core::FaceId f : map.walls) {
-    appendIds(out, m.faceVertices(f));
-    out += " 0\n";  // the spawn distance is not kept in SeamlessMap
+  const bool distances = map.wallDistances.size() == map.walls.size();
+  for (std::size_t i = 0; i < map.walls.size(); ++i) {
+    appendIds(out, m.faceVertices(map.walls[i]));
+    out += ' ';
+    if (distances && std::isfinite(map.wallDistances[i])) {
+      appendDouble(out, map.wallDistances[i]);
+    } else {
+      out += '0';  // unknown
+    }
+    out += '\n';
   }
   out += std::to_string(fe.vertices.size()) + ' ' + std::to_string(fe.edges.size()) + ' ' +
          std::to_string(fe.faces.size()) + '\n';

@@ -9,26 +9,42 @@
 
 namespace flexhex::pipeline {
 
-Prepared prepare(const std::filesystem::path& input) {
+bool hasWalls(const mesh::SeamlessMap& map) {
+  return map.hasWallSection && !map.walls.empty();
+}
+
+Prepared prepare(const std::filesystem::path& input, const PrepareOptions& options) {
   core::Stopwatch watch;
-  Prepared p = prepare(io::readHexex(input));
+  mesh::SeamlessMap map = io::readHexex(input);
+  const double readSeconds = watch.seconds();
+  Prepared p = prepare(std::move(map), options);
+  p.report.seconds.read = readSeconds;
   p.seconds = watch.seconds();
   return p;
 }
 
-Prepared prepare(mesh::SeamlessMap map) {
-  core::Stopwatch watch;
+Prepared prepare(mesh::SeamlessMap map, const PrepareOptions& options) {
+  core::Stopwatch total, watch;
   Prepared p;
   p.map = std::move(map);
+  p.report.inputTets = p.map.mesh.numTets();
   p.analysis = analysis::analyzeMap(p.map);
-  if (!p.map.hasWallSection) {
-    throw core::Error(core::ErrorCode::kUnsupported,
-                      "the file has no wall facets; tracing the motorcycle complex from scratch is "
-                      "not implemented yet",
-                      {p.map.source, 0});
+  p.report.seconds.analysis = watch.seconds();
+  if (!hasWalls(p.map) || options.retrace) {
+    watch.restart();
+    trace::TraceResult traced = trace::traceMotorcycleComplex(p.map, p.analysis, options.trace);
+    p.map = std::move(traced.map);
+    p.report.traced = true;
+    p.report.trace = traced.report;
+    // The refined map is the input map, cut: its analysis is redone on the new elements.
+    p.analysis = analysis::analyzeMap(p.map);
+    p.report.seconds.trace = watch.seconds();
   }
+  p.report.refinedTets = p.map.mesh.numTets();
+  watch.restart();
   p.tm = tmesh::buildFromWalls(p.map, p.analysis);
-  p.seconds = watch.seconds();
+  p.report.seconds.tmesh = watch.seconds();
+  p.seconds = total.seconds();
   return p;
 }
 

@@ -59,15 +59,25 @@ TEST(Pipeline, OneHexPrismAndTheQualityThreshold) {
   EXPECT_TRUE(fixed.valid());
 }
 
-TEST(Pipeline, MapWithoutWallsIsUnsupported) {
-  generate::BoxOptions b;
-  b.nx = b.ny = b.nz = 2;
-  try {
-    (void)pipeline::prepare(generate::box(b));
-    FAIL() << "accepted a map without walls";
-  } catch (const core::Error& e) {
-    EXPECT_EQ(e.code(), core::ErrorCode::kUnsupported);
-  }
+TEST(Pipeline, MapWithoutWallsIsTracedAndMeshed) {
+  // No walls: prepare traces them (three sector blocks around the valence-3 edge), and the
+  // whole job meshes the result.
+  const pipeline::Prepared p = pipeline::prepare(generate::singularPrism({}));
+  EXPECT_TRUE(p.report.traced);
+  EXPECT_EQ(p.tm.blocks.size(), 3u);
+  pipeline::HexMeshOptions o;
+  o.quantize.targetHexes = 200;
+  const pipeline::HexMeshResult r = pipeline::makeHexMesh(p, o);
+  EXPECT_TRUE(r.verification.ok());
+  EXPECT_TRUE(r.valid());
+  // A file with walls is not traced unless asked to.
+  const pipeline::Prepared walled = pipeline::prepare(prism(3));
+  EXPECT_FALSE(walled.report.traced);
+  pipeline::PrepareOptions retrace;
+  retrace.retrace = true;
+  const pipeline::Prepared again = pipeline::prepare(prism(3), retrace);
+  EXPECT_TRUE(again.report.traced);
+  EXPECT_EQ(again.tm.blocks.size(), walled.tm.blocks.size());
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 /// wall and feature sections are written if map.hasWallSection is set or any wall or feature
 /// is present; then both are written (a feature section cannot exist without a wall section
 /// before it). Wall facets and features are written by their vertex ids in ascending order,
-/// each wall with distance 0.
+/// each wall with its distance from map.wallDistances (0 where unknown).
 ///
 /// Round trip: parseHexex(formatHexex(m)) has the same positions (bit for bit, including the
 /// sign of zero and subnormals), the same tets in the same corner order, the same exact parameters,

@@ -34,6 +34,9 @@ struct SeamlessMap {
   IdVector<TetId, TetParamsD> paramsD;
   /// Motorcycle-complex wall facets (sorted, unique). Empty for plain files.
   std::vector<FaceId> walls;
+  /// Spawn distance of each wall facet (parallel to `walls`), or empty if unknown. Written to
+  /// .hexex files; the reader does not keep the column (no stage uses it).
+  std::vector<double> wallDistances;
   ExplicitFeatures features;
   /// True if every parameter was written as an integer or num/den (exact input); false if any
   /// used decimal notation (usually only approximately seamless).

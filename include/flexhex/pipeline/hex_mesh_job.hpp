@@ -13,23 +13,49 @@
 #include "flexhex/mesh/seamless_map.hpp"
 #include "flexhex/quant/quantize.hpp"
 #include "flexhex/tmesh/tmesh.hpp"
+#include "flexhex/trace/trace.hpp"
 
 namespace flexhex::pipeline {
 
-/// An input with its analysis and T-mesh.
+/// How an input is prepared.
+struct PrepareOptions {
+  /// Ignore the walls a file carries and trace the motorcycle complex anew.
+  bool retrace = false;
+  trace::TraceOptions trace;
+};
+
+/// What preparing an input did, with times per stage (seconds).
+struct PrepareReport {
+  bool traced = false;          ///< the walls were traced (the input had none, or retrace)
+  std::size_t inputTets = 0;    ///< tets of the map as given
+  std::size_t refinedTets = 0;  ///< tets after tracing split them (= inputTets if not traced)
+  trace::TraceReport trace;     ///< filled if traced
+  struct Seconds {
+    double read = 0, analysis = 0, trace = 0, tmesh = 0;
+  } seconds;
+};
+
+/// An input with its analysis and T-mesh. If the walls were traced, `map` is the refined map
+/// that carries them (and `analysis` its analysis).
 struct Prepared {
   mesh::SeamlessMap map;
   analysis::MapAnalysis analysis;
   tmesh::TMesh tm;
+  PrepareReport report;
   double seconds = 0;
 };
 
-/// Analyses a map and builds its T-mesh from its walls. Throws core::Error: kNotSeamless /
-/// kNotAligned from the analysis, kUnsupported if the map has no walls (tracing the T-mesh
-/// from scratch is not implemented), kInvalidInput/kUnsupported from the T-mesh construction.
-Prepared prepare(mesh::SeamlessMap map);
+/// Whether a map carries walls to build the T-mesh from. A wall section that lists no facet
+/// counts as none (the samples' format allows `0` followed by features).
+bool hasWalls(const mesh::SeamlessMap& map);
+
+/// Analyses a map and builds its T-mesh: from its walls, or — if it has none, or
+/// options.retrace — from walls traced from scratch (trace::traceMotorcycleComplex). Throws
+/// core::Error: kNotSeamless / kNotAligned from the analysis, the tracer's errors,
+/// kInvalidInput/kUnsupported from the T-mesh construction.
+Prepared prepare(mesh::SeamlessMap map, const PrepareOptions& options = {});
 /// The same for a .hexex file (reader errors first).
-Prepared prepare(const std::filesystem::path& input);
+Prepared prepare(const std::filesystem::path& input, const PrepareOptions& options = {});
 
 /// The verifier's options matching a quantization's mode and index bounds.
 hex::VerifyOptions verifyOptionsFor(const quant::QuantizeOptions& options);

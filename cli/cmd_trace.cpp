@@ -1,0 +1,79 @@
+// flexhex trace FILE -o OUT.hexex [--json]
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "cli_common.hpp"
+#include "flexhex/analysis/map_analysis.hpp"
+#include "flexhex/core/stopwatch.hpp"
+#include "flexhex/io/hexex_reader.hpp"
+#include "flexhex/io/hexex_writer.hpp"
+#include "flexhex/trace/trace.hpp"
+
+namespace flexhex::cli {
+namespace {
+
+struct TraceCliOptions {
+  std::string input;
+  std::string output;
+  bool json = false;
+};
+
+ExitCode runTrace(const TraceCliOptions& o) {
+  core::Stopwatch total, watch;
+  const mesh::SeamlessMap map = io::readHexex(o.input);
+  const double readSeconds = watch.seconds();
+  watch.restart();
+  const analysis::MapAnalysis analysis = analysis::analyzeMap(map);
+  const double analysisSeconds = watch.seconds();
+  const trace::TraceResult traced = trace::traceMotorcycleComplex(map, analysis);
+  watch.restart();
+  io::writeHexex(traced.map, o.output);
+  const double writeSeconds = watch.seconds();
+  const trace::TraceReport& r = traced.report;
+  if (o.json) {
+    Json j;
+    j["file"] = o.input;
+    j["output"] = o.output;
+    j["input_tets"] = r.inputTets;
+    j["refined_tets"] = r.refinedTets;
+    j["edge_splits"] = r.edgeSplits;
+    j["wall_facets"] = r.wallFaces;
+    j["seed_facets"] = r.seedFaces;
+    j["fronts"] = r.frontsPopped;
+    j["fronts_stopped"] = r.frontsStopped;
+    j["toroidal_cuts"] = r.toroidalCuts;
+    j["blocks"] = r.blocks;
+    j["seconds"] = {{"read", readSeconds},
+                    {"analysis", analysisSeconds},
+                    {"trace", r.seconds},
+                    {"write", writeSeconds},
+                    {"total", total.seconds()}};
+    j["peak_memory_bytes"] = core::peakMemoryBytes();
+    printJson(j);
+  } else {
+    std::cout << fmt::format("traced         {} blocks, {} wall facets ({} toroidal cuts)\n",
+                             r.blocks, r.wallFaces, r.toroidalCuts);
+    std::cout << fmt::format("refined        {} → {} tets ({} edge splits)\n", r.inputTets,
+                             r.refinedTets, r.edgeSplits);
+    std::cout << fmt::format("time           read {:.3f} s, analysis {:.3f} s, trace {:.3f} s\n",
+                             readSeconds, analysisSeconds, r.seconds);
+    std::cout << fmt::format("written        {}\n", o.output);
+  }
+  return ExitCode::kOk;
+}
+
+}  // namespace
+
+void addTraceCommand(CLI::App& app, CommandBody& selected) {
+  auto options = std::make_shared<TraceCliOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "trace", "Trace the motorcycle complex from scratch and write the refined map with walls");
+  cmd->add_option("file", options->input, "input .hexex file (its walls are ignored)")->required();
+  cmd->add_option("-o,--output", options->output, "output .hexex file with walls and features")
+      ->required();
+  cmd->add_flag("--json", options->json, "print one JSON object");
+  cmd->callback([options, &selected] { selected = [options] { return runTrace(*options); }; });
+}
+
+}  // namespace flexhex::cli
