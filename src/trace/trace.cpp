@@ -8,6 +8,7 @@
 
 #include "flexhex/core/error.hpp"
 #include "flexhex/core/stopwatch.hpp"
+#include "reduce.hpp"
 #include "refinable_mesh.hpp"
 #include "wall_tracer.hpp"
 
@@ -19,27 +20,21 @@ using core::Rational;
 using detail::Index;
 using detail::kNone;
 using detail::RefinableMesh;
-
-/// A tet of a block whose charts disagree, and the axis (in that tet's chart) along which the
-/// block wraps around.
-struct ToroidalWitness {
-  Index tet = kNone;
-  int axis = 0;
-};
+using detail::ToroidalWitness;
 
 /// Blocks = live tets connected across non-wall faces, each charted by composing transitions.
-/// Returns the number of blocks; `witnesses` gets one entry per block whose charts disagree.
-std::size_t findBlocks(const RefinableMesh& mesh, std::vector<ToroidalWitness>& witnesses) {
+/// `witnesses` gets one entry per block whose charts disagree (toroidal).
+detail::BlockCharting findBlocks(const RefinableMesh& mesh,
+                                 std::vector<detail::ToroidalWitness>& witnesses) {
   witnesses.clear();
-  std::vector<Index> blockOf(mesh.numTets(), kNone);
-  std::vector<core::Transition> toBlock(mesh.numTets());
+  detail::BlockCharting ch;
+  ch.blockOf.assign(mesh.numTets(), kNone);
+  ch.toBlock.assign(mesh.numTets(), core::Transition::identity());
   std::vector<Index> stack;
-  std::size_t blocks = 0;
   for (Index seed = 0; seed < mesh.numTets(); ++seed) {
-    if (!mesh.alive(seed) || blockOf[seed] != kNone) continue;
-    const Index b = static_cast<Index>(blocks++);
-    blockOf[seed] = b;
-    toBlock[seed] = core::Transition::identity();
+    if (!mesh.alive(seed) || ch.blockOf[seed] != kNone) continue;
+    const Index b = static_cast<Index>(ch.blocks++);
+    ch.blockOf[seed] = b;
     stack.assign(1, seed);
     bool reported = false;
     while (!stack.empty()) {
@@ -52,14 +47,15 @@ std::size_t findBlocks(const RefinableMesh& mesh, std::vector<ToroidalWitness>& 
         if (mesh.isWall(a, bb, c)) continue;
         const Index u = mesh.tetAcross(a, bb, c, t);
         if (u == kNone) continue;
-        core::Transition candidate = mesh.transition(mesh.chart(u), mesh.chart(t)).then(toBlock[t]);
-        if (blockOf[u] == kNone) {
-          blockOf[u] = b;
-          toBlock[u] = std::move(candidate);
+        core::Transition candidate =
+            mesh.transition(mesh.chart(u), mesh.chart(t)).then(ch.toBlock[t]);
+        if (ch.blockOf[u] == kNone) {
+          ch.blockOf[u] = b;
+          ch.toBlock[u] = std::move(candidate);
           stack.push_back(u);
-        } else if (!reported && toBlock[u] != candidate) {
+        } else if (!reported && ch.toBlock[u] != candidate) {
           // Going around the loop maps the block chart by this; cut across its translation.
-          const core::Transition loop = toBlock[u].inverse().then(candidate);
+          const core::Transition loop = ch.toBlock[u].inverse().then(candidate);
           int axis = 0;
           Rational best = 0;
           for (int i = 0; i < 3; ++i) {
@@ -69,7 +65,7 @@ std::size_t findBlocks(const RefinableMesh& mesh, std::vector<ToroidalWitness>& 
               axis = i;
             }
           }
-          const core::Direction inU = toBlock[u].rotation().inverse().apply(
+          const core::Direction inU = ch.toBlock[u].rotation().inverse().apply(
               core::Direction(core::axisFromIndex(axis), true));
           witnesses.push_back({u, core::axisIndex(inU.axis())});
           reported = true;
@@ -77,7 +73,7 @@ std::size_t findBlocks(const RefinableMesh& mesh, std::vector<ToroidalWitness>& 
       }
     }
   }
-  return blocks;
+  return ch;
 }
 
 void markInitialWalls(const mesh::SeamlessMap& map, const analysis::MapAnalysis& analysis,
@@ -208,7 +204,7 @@ TraceResult traceMotorcycleComplex(const mesh::SeamlessMap& map,
 
   TraceReport report;
   std::vector<ToroidalWitness> witnesses;
-  report.blocks = findBlocks(rm, witnesses);
+  report.blocks = findBlocks(rm, witnesses).blocks;
   while (!witnesses.empty()) {
     if (report.toroidalCuts + witnesses.size() > options.maxToroidalCuts) {
       throw core::Error(core::ErrorCode::kUnsupported,
@@ -226,7 +222,15 @@ TraceResult traceMotorcycleComplex(const mesh::SeamlessMap& map,
       ++report.toroidalCuts;
       guard(tracer.propagate(maxTets));
     }
-    report.blocks = findBlocks(rm, witnesses);
+    report.blocks = findBlocks(rm, witnesses).blocks;
+  }
+  if (options.reduce) {
+    for (std::size_t merged = 1; merged > 0;) {
+      merged = detail::mergeBoxPairs(rm, findBlocks(rm, witnesses));
+      report.mergedBlocks += merged;
+    }
+    report.blocks = findBlocks(rm, witnesses).blocks;
+    core::require(witnesses.empty(), "trace: merging blocks made one toroidal");
   }
 
   TraceResult result;

@@ -7,8 +7,9 @@
 /// edge (the motorcycle rule), merges where its plane is already a wall, and never crosses
 /// singular or feature edges or the boundary. Tets are split exactly (edge splits at rational
 /// points) where a wall cuts them, so the refined map is exactly the input map. Blocks that
-/// come out toroidal get an extra traced wall across them. The result carries the walls and
-/// the refined explicit features and feeds tmesh::buildFromWalls.
+/// come out toroidal get an extra traced wall across them; then walls between two blocks whose
+/// union is a box are removed (a greedy reduction, not a minimal complex). The result carries the
+/// walls and the refined explicit features and feeds tmesh::buildFromWalls.
 ///
 /// Exact: every parameter and split point is rational; only the front order uses doubles.
 
@@ -25,6 +26,8 @@ struct TraceOptions {
   /// Refuse (kUnsupported) if refinement would grow the mesh beyond this many tets per input
   /// tet (a guard against runaway spirals of walls; never reached on the samples).
   double maxRefinementFactor = 200;
+  /// Remove traced walls between two blocks whose union is a box (greedy, repeated).
+  bool reduce = true;
 };
 
 struct TraceReport {
@@ -36,7 +39,8 @@ struct TraceReport {
   std::size_t frontsPopped = 0;   ///< front steps processed
   std::size_t frontsStopped = 0;  ///< fronts stopped by a wall through their edge
   std::size_t toroidalCuts = 0;   ///< extra walls that split toroidal blocks
-  std::size_t blocks = 0;         ///< blocks of the traced walls
+  std::size_t mergedBlocks = 0;   ///< block pairs merged by the reduction
+  std::size_t blocks = 0;         ///< blocks of the traced walls (after the reduction)
   double seconds = 0;
 };
 
