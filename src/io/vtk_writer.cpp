@@ -1,10 +1,10 @@
 #include "flexhex/io/vtk_writer.hpp"
 
 #include <cstdio>
-#include <fstream>
 #include <string>
 
 #include "flexhex/core/error.hpp"
+#include "flexhex/io/text_file.hpp"
 
 namespace flexhex::io {
 
@@ -35,8 +35,9 @@ void writeVtk(const VtkGrid& grid, const std::filesystem::path& path, const std:
     }
   }
 
-  std::ofstream out(path);
-  if (!out) throw Error(ErrorCode::kIo, "cannot write file", {path.string(), 0});
+  // Through a temporary file: a failed write keeps the previous file (text_file.hpp).
+  AtomicFile file(path);
+  std::ostream& out = file.stream();
   char buf[96];
   out << "# vtk DataFile Version 3.0\n" << title << "\nASCII\nDATASET UNSTRUCTURED_GRID\n";
   out << "POINTS " << grid.points.size() << " double\n";
@@ -63,8 +64,7 @@ void writeVtk(const VtkGrid& grid, const std::filesystem::path& path, const std:
       }
     }
   }
-  out.flush();
-  if (!out) throw Error(ErrorCode::kIo, "write failed", {path.string(), 0});
+  file.commit();
 }
 
 }  // namespace flexhex::io
