@@ -70,10 +70,19 @@ Vec3i blockExtent(const tmesh::TMesh& tm, BlockId b, const std::vector<long>& q)
 }
 
 long long hexCount(const tmesh::TMesh& tm, const std::vector<long>& q) {
+  // Checked arithmetic: huge targets once wrapped around silently (1e20 gave 7.77e18 hexes,
+  // 1e40 gave 3). quantize_limits.hpp refuses such targets up front; this is the backstop.
   long long total = 0;
   for (BlockId b : tm.blocks.ids()) {
     const Vec3i e = blockExtent(tm, b, q);
-    total += static_cast<long long>(e[0]) * e[1] * e[2];
+    long long xy = 0, xyz = 0;
+    if (__builtin_mul_overflow(static_cast<long long>(e[0]), static_cast<long long>(e[1]), &xy) ||
+        __builtin_mul_overflow(xy, static_cast<long long>(e[2]), &xyz) ||
+        __builtin_add_overflow(total, xyz, &total)) {
+      throw core::Error(core::ErrorCode::kInvalidArgument,
+                        "the hex count of the quantization overflows 64 bits (block " +
+                            std::to_string(b.index()) + ")");
+    }
   }
   return total;
 }

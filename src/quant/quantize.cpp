@@ -10,6 +10,7 @@
 #include "flexhex/quant/feature_objective.hpp"
 #include "flexhex/quant/flexible_checks.hpp"
 #include "flexhex/quant/integer_grid_graph.hpp"
+#include "flexhex/quant/quantize_limits.hpp"
 #include "flexhex/quant/structure_check.hpp"
 #include "flexhex/quant/topology.hpp"
 #include "flexhex/solve/auto_solver.hpp"
@@ -42,8 +43,8 @@ std::unique_ptr<solve::Solver> makeSolver(const std::string& name) {
 }  // namespace
 
 std::vector<double> targetLengths(const tmesh::TMesh& tm, double targetHexes, double* scaleOut) {
-  if (!(targetHexes > 0))
-    throw Error(ErrorCode::kInvalidArgument, "the target hex count must be positive");
+  if (!std::isfinite(targetHexes) || !(targetHexes > 0))
+    throw Error(ErrorCode::kInvalidArgument, "the target hex count must be finite and positive");
   core::Rational volume = 0;
   for (const tmesh::Block& b : tm.blocks) {
     const core::Vec3Q e = b.boxMax - b.boxMin;
@@ -60,9 +61,7 @@ std::vector<double> targetLengths(const tmesh::TMesh& tm, double targetHexes, do
 QuantizationResult quantize(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
                             const QuantizeOptions& options) {
   core::Stopwatch total;
-  if (options.indexLow > options.indexHigh) {
-    throw Error(ErrorCode::kInvalidArgument, "the lower index bound exceeds the upper one");
-  }
+  checkQuantizeOptions(options);  // before any allocation (quantize_limits.hpp)
   QuantizationResult r;
   r.target = options.targetHexes;
   r.solver = options.solver;

@@ -22,6 +22,9 @@ struct QuantizeOptions {
   /// Target hex count V_ℓ: arc targets are ℓ = length · ∛(V_ℓ / parametric volume). The
   /// paper's coarsest setting is 1.
   double targetHexes = 1.0;
+  /// Largest accepted target hex count (quantize_limits.hpp): a larger, non-finite or
+  /// non-positive target is refused before any work with the memory it would need.
+  double maxHexes = 5e7;
   SingularityMode mode = SingularityMode::kFixed;
   ObjectiveKind objective = ObjectiveKind::kArc;
   std::string solver = "auto";  ///< "auto" (exact, then isp), "isp", "exact" or "brute"

@@ -1,0 +1,22 @@
+#pragma once
+/// How much memory this process may use, for refusing work that cannot fit before it starts.
+
+#include <cstddef>
+#include <string>
+
+namespace flexhex::core {
+
+/// The smallest of: physical memory, the address-space and data-segment limits (ulimit -v,
+/// ulimit -d) and the cgroup v2 memory limit (containers, Slurm). 0 if none is known.
+std::size_t availableMemoryBytes();
+
+/// Makes GMP report a failed allocation by throwing std::bad_alloc instead of printing
+/// "GNU MP: Cannot allocate memory" and aborting (its default), so that running out of memory
+/// in exact arithmetic is reported like any other. Process-wide; call once at startup (the CLI
+/// does). GMP objects being built when it throws may leak: meant for ending the job cleanly.
+void useThrowingGmpAllocator();
+
+/// "1.5 GiB", "340 MiB", "12 KiB", "800 B": a byte count for messages (binary units, 3 digits).
+std::string formatBytes(double bytes);
+
+}  // namespace flexhex::core
