@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -98,14 +99,20 @@ FaceTransitions computeTransitions(const mesh::SeamlessMap& map, const Transitio
   if (!failures.empty()) {
     double worst = 0;
     for (const auto& p : failures) worst = std::max(worst, p.residual);
+    // %g, not std::to_string's %f: a residual of 1e-30 must not print as 0.000000.
+    auto g = [](double v) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.6g", v);
+      return std::string(buf);
+    };
     std::string msg = std::to_string(failures.size()) +
                       " interior faces have no exact transition " + "(largest residual " +
-                      std::to_string(worst) + ")";
-    if (options.tolerance) msg += " within the tolerance " + std::to_string(*options.tolerance);
+                      g(worst) + ")";
+    if (options.tolerance) msg += " within the tolerance " + g(*options.tolerance);
     msg += ":";
     for (std::size_t i = 0; i < failures.size() && i < options.maxReported; ++i) {
-      msg += "\n  " + describeFace(mesh, failures[i].face) + ": residual " +
-             std::to_string(failures[i].residual);
+      msg +=
+          "\n  " + describeFace(mesh, failures[i].face) + ": residual " + g(failures[i].residual);
     }
     if (failures.size() > options.maxReported) msg += "\n  ...";
     if (!options.tolerance) {

@@ -50,7 +50,8 @@ class LineReader {
       const std::string_view line = text_.substr(pos_, end - pos_);
       pos_ = end + 1;
       ++line_;
-      if (line.find('\0') != std::string_view::npos) fail("NUL byte in text");
+      if (line.find('\0') != std::string_view::npos)
+        fail("contains a NUL byte: not a text .hexex file (binary data?)");
       split(line, tokens);
       if (!tokens.empty()) {
         ++recordLinesRead_;
@@ -299,12 +300,13 @@ class Parser {
   template <std::size_t N>
   void readFeatures(std::vector<RawFeature<N>>& out, std::size_t n, const char* what) {
     reserveRecords(out, n, N);
+    // "feature vertex index", "feature edge vertex index", "feature face vertex index".
+    const std::string indexName = std::string(what) + (N == 1 ? " index" : " vertex index");
     for (std::size_t i = 0; i < n; ++i) {
       nextRecord(what, i, n);
       expectTokens(N, what, i, n);
       RawFeature<N> f{{}, in_.line()};
-      for (std::size_t k = 0; k < N; ++k)
-        f.vertices[k] = parseIndex(tokens_[k], "feature vertex index");
+      for (std::size_t k = 0; k < N; ++k) f.vertices[k] = parseIndex(tokens_[k], indexName.c_str());
       out.push_back(f);
     }
   }

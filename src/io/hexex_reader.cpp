@@ -2,6 +2,8 @@
 #include "flexhex/io/hexex_reader.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <limits>
@@ -63,6 +65,54 @@ struct RawEdgeEntry {
 };
 
 constexpr std::uint32_t kNoTet = std::numeric_limits<std::uint32_t>::max();
+
+/// Object-space geometry (volumes, solid angles, Jacobians, untangling energies) multiplies up
+/// to six coordinates in double precision: coordinates of 10¹⁵⁰ overflow to infinity and NaN
+/// there, those of a 10⁻¹⁵⁰ box underflow to zero, and the stages fail with misleading
+/// messages (a solid angle that is not a multiple of 90°). Such input is refused here, with
+/// the fix. The bounds leave a wide margin (10⁵⁰⁻⁶ = 10³⁰⁰ < DBL_MAX); boxes scaled by 10±⁵⁰
+/// run through `hexmesh` (tested).
+constexpr double kMaxCoordinate = 1e50, kMinExtent = 1e-50;
+
+void validateCoordinateScale(const RawHexex& raw) {
+  if (raw.vertices.empty()) return;
+  core::Vec3d lo = raw.vertices.front().position, hi = lo;
+  std::size_t largest = 0;
+  double largestValue = 0;
+  for (std::size_t i = 0; i < raw.vertices.size(); ++i) {
+    const core::Vec3d& p = raw.vertices[i].position;
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], p[k]);
+      hi[k] = std::max(hi[k], p[k]);
+      if (std::abs(p[k]) > largestValue) {
+        largestValue = std::abs(p[k]);
+        largest = i;
+      }
+    }
+  }
+  auto g = [](double v) {
+    std::ostringstream s;
+    s << v;  // %g-style, 6 digits
+    return s.str();
+  };
+  if (largestValue > kMaxCoordinate) {
+    throw Error(ErrorCode::kInvalidInput,
+                "vertex " + std::to_string(largest) + " has a coordinate of magnitude " +
+                    g(largestValue) + ", more than the supported " + g(kMaxCoordinate) +
+                    " (object-space computations in double precision would overflow); "
+                    "scale the mesh down",
+                {raw.source, raw.vertices[largest].line});
+  }
+  const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+  if (extent > 0 && extent < kMinExtent) {
+    throw Error(ErrorCode::kInvalidInput,
+                "the mesh's bounding box is only " + g(extent) +
+                    " across, less than the supported " + g(kMinExtent) +
+                    " (object-space computations in double precision would underflow); "
+                    "scale the mesh up",
+                {raw.source, 0});
+  }
+}
 
 /// Index checks, duplicate and non-manifold detection on the raw records, each problem with
 /// its line; nothing is built yet. After this, TetMesh construction cannot fail.
@@ -378,6 +428,7 @@ mesh::SeamlessMap parseHexex(std::string_view text, std::string_view sourceName,
 
   RawHexex raw = detail::parseRaw(text, sourceName);
   validateIndices(raw, options);
+  validateCoordinateScale(raw);
 
   core::IdVector<core::VertexId, core::Vec3d> positions;
   positions.reserve(raw.vertices.size());
@@ -479,6 +530,36 @@ mesh::SeamlessMap parseHexex(std::string_view text, std::string_view sourceName,
   return map;
 }
 
+namespace {
+
+/// Reads a stream that is not a regular file, in chunks: a NUL byte (binary data, /dev/zero)
+/// is refused as soon as it is seen, and more than `maxBytes` (an endless device) too.
+std::string readStream(std::istream& in, const std::string& name, std::size_t maxBytes) {
+  std::string text;
+  std::array<char, 1 << 16> chunk{};
+  while (in) {
+    in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    const auto got = static_cast<std::size_t>(in.gcount());
+    if (got == 0) break;
+    if (std::find(chunk.begin(), chunk.begin() + static_cast<std::ptrdiff_t>(got), '\0') !=
+        chunk.begin() + static_cast<std::ptrdiff_t>(got)) {
+      throw Error(ErrorCode::kParse,
+                  "contains a NUL byte: not a text .hexex file (binary data or a device?)",
+                  {name, 0});
+    }
+    if (text.size() + got > maxBytes) {
+      throw Error(ErrorCode::kIo,
+                  "input is more than the limit of " + std::to_string(maxBytes) + " bytes",
+                  {name, 0});
+    }
+    text.append(chunk.data(), got);
+  }
+  if (in.bad()) throw Error(ErrorCode::kIo, "read failed", {name, 0});
+  return text;
+}
+
+}  // namespace
+
 mesh::SeamlessMap readHexex(const std::filesystem::path& path, const HexexReadOptions& options,
                             HexexReadReport* report) {
   const std::string name = path.string();
@@ -488,6 +569,11 @@ mesh::SeamlessMap readHexex(const std::filesystem::path& path, const HexexReadOp
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(ErrorCode::kIo, "cannot open file", {name, 0});
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    // A device, FIFO or process substitution has no size to seek to (it used to read as an
+    // empty file: "file ends before the vertex count" for /dev/zero).
+    return parseHexex(readStream(in, name, options.maxFileBytes), name, options, report);
+  }
   in.seekg(0, std::ios::end);
   const std::streamoff size = in.tellg();
   if (size < 0) throw Error(ErrorCode::kIo, "cannot determine file size", {name, 0});

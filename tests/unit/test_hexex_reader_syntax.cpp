@@ -224,7 +224,7 @@ TEST(HexexReader, BadIndices) {
   EXPECT_TRUE(parseFails(w.str(), w.wallLine(1), "wall vertex index is not"));
   w = cubeWithWallsAndFeatures();
   w.featureEdges[0] = "0 4x";
-  EXPECT_TRUE(parseFails(w.str(), w.featureLine(2), "feature vertex index is not"));
+  EXPECT_TRUE(parseFails(w.str(), w.featureLine(2), "feature edge vertex index is not"));
 }
 
 TEST(HexexReader, WrongNumberOfValues) {
