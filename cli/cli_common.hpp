@@ -22,6 +22,7 @@ enum class ExitCode : int {
   kValidation = 5,   ///< a stage's output failed validation
   kUnsupported = 6,
   kInternal = 7,
+  kOutOfMemory = 8,  ///< std::bad_alloc: the input or target needs more memory than available
 };
 
 ExitCode exitCodeFor(core::ErrorCode code);

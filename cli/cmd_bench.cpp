@@ -17,6 +17,9 @@
 
 #include "cli_common.hpp"
 #include "flexhex/core/stopwatch.hpp"
+#include "flexhex/io/text_file.hpp"
+#include "flexhex/quant/quantize_limits.hpp"
+#include "option_checks.hpp"
 
 namespace flexhex::cli {
 namespace {
@@ -30,6 +33,7 @@ struct BenchOptions {
   std::string solver = "auto";
   std::vector<std::string> objectives{"arc"};
   double timeLimit = 600;
+  double maxHexes = quant::QuantizeOptions{}.maxHexes;
   bool verify = true;
   bool hexmesh = false;  ///< run `hexmesh` (the whole job) instead of `quantize`
   std::string csv;
@@ -136,8 +140,10 @@ ExitCode runBench(const BenchOptions& o, const std::string& self) {
     inputs.insert(inputs.end(), more.begin(), more.end());
   }
   if (inputs.empty()) throw core::Error(core::ErrorCode::kInvalidArgument, "no inputs");
-  std::ofstream csv(o.csv);
-  if (!csv) throw core::Error(core::ErrorCode::kIo, "cannot write file", {o.csv, 0});
+  // Rows go to a temporary file beside the CSV (flushed per row, so an interrupted run leaves
+  // its rows in ".NAME.tmp-*"); the CSV itself is replaced only when the run is complete.
+  io::AtomicFile csvFile(o.csv);
+  std::ostream& csv = csvFile.stream();
   csv << "file,mode,objective,target,hexes,objective_value,seconds,peak_memory_mb,status,solver,"
          "solver_status,"
          "lazy_iterations,constraints,zero_arcs,arcs,verified,d_feature,d_arc,placed_min_sj,"
@@ -155,7 +161,8 @@ ExitCode runBench(const BenchOptions& o, const std::string& self) {
                                         "--mode",       mode,
                                         "--solver",     o.solver,
                                         "--objective",  objective,
-                                        "--time-limit", fmt::format("{}", o.timeLimit)};
+                                        "--time-limit", fmt::format("{}", o.timeLimit),
+                                        "--max-hexes",  fmt::format("{}", o.maxHexes)};
           if (o.hexmesh) {
             argv.insert(argv.end(), {"-o", meshPath});  // hexmesh always verifies
           } else {
@@ -174,7 +181,9 @@ ExitCode runBench(const BenchOptions& o, const std::string& self) {
           if (r.timedOut) {
             status = "timeout";
           } else if (r.exitCode != 0 && r.exitCode != 5) {
-            status = fmt::format("exit {}", r.exitCode);
+            status = r.exitCode == static_cast<int>(ExitCode::kOutOfMemory)
+                         ? std::string("out of memory")
+                         : fmt::format("exit {}", r.exitCode);
             message = r.stderrText.substr(0, 300);
           } else {
             if (r.exitCode == 5) {
@@ -221,6 +230,7 @@ ExitCode runBench(const BenchOptions& o, const std::string& self) {
       }
     }
   }
+  csvFile.commit();
   if (o.hexmesh) fs::remove(meshPath);
   std::cout << fmt::format("{} runs, {} failed; wrote {}\n", runs, failures, o.csv);
   return failures == 0 ? ExitCode::kOk : ExitCode::kValidation;
@@ -237,13 +247,16 @@ void addBenchCommand(CLI::App& app, CommandBody& selected, const std::string& se
   cmd->add_option("--modes", o->modes, "singularity modes (fixed flexible padded)")
       ->check(CLI::IsMember({"fixed", "flexible", "padded"}));
   cmd->add_option("--targets", o->targets,
-                  "target hex counts; 1 or 'coarsest' is the coarsest setting");
+                  "target hex counts; 1 or 'coarsest' is the coarsest setting")
+      ->check(targetValue());
+  cmd->add_option("--max-hexes", o->maxHexes, "passed on: refuse targets above this many hexes")
+      ->check(finiteNumber(1, quant::kMaxHexesCeiling));
   cmd->add_option("--solver", o->solver, "auto (default), isp, exact or brute")
       ->check(CLI::IsMember({"auto", "isp", "exact", "brute"}));
   cmd->add_option("--objectives", o->objectives, "objectives: arc and/or feature")
       ->check(CLI::IsMember({"arc", "feature"}));
   cmd->add_option("--time-limit", o->timeLimit, "seconds per run for the solver")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveNumber());
   cmd->add_option("--csv", o->csv, "output CSV file")->required();
   cmd->add_flag("!--no-verify", o->verify, "skip the independent hex-connectivity verification");
   cmd->add_flag("--hexmesh", o->hexmesh,

@@ -7,6 +7,7 @@
 #include "flexhex/generate/quad_layout.hpp"
 #include "flexhex/generate/shapes.hpp"
 #include "flexhex/io/hexex_writer.hpp"
+#include "option_checks.hpp"
 
 namespace flexhex::cli {
 namespace {
@@ -81,7 +82,9 @@ void addGenerateCommand(CLI::App& app, CommandBody& selected) {
       ->required()
       ->check(CLI::IsMember({"box", "prism", "pair"}));
   cmd->add_option("-o,--output", options->output, "output .hexex file")->required();
-  cmd->add_option("--size", options->size, "box: cells along x y z")->expected(3);
+  cmd->add_option("--size", options->size, "box: cells along x y z")
+      ->expected(3)
+      ->check(positiveNumber());
   cmd->add_option("--scale", options->scale,
                   "box: parameter = scale · position (rational, e.g. 3/2)");
   cmd->add_option("--wall-planes-u", options->planesU,
@@ -90,13 +93,16 @@ void addGenerateCommand(CLI::App& app, CommandBody& selected) {
                   "box: interior wall planes v = c (implies --walls)");
   cmd->add_option("--wall-planes-w", options->planesW,
                   "box: interior wall planes w = c (implies --walls)");
-  cmd->add_option("--valence", options->valence, "prism: valence of the central edge (3..6)");
+  cmd->add_option("--valence", options->valence, "prism: valence of the central edge (3..6)")
+      ->check(finiteNumber(3, 6));
   cmd->add_option("--pair", options->pair, "pair: the two valences (3..6 each)")
       ->expected(2)
-      ->check(CLI::Range(3, 6));
-  cmd->add_option("--side", options->side, "prism: sector size; pair: quad size");
-  cmd->add_option("--height", options->height, "prism, pair: height");
-  cmd->add_option("--subdivision", options->subdivision, "prism, pair: grid cells per unit length");
+      ->check(finiteNumber(3, 6));
+  cmd->add_option("--side", options->side, "prism: sector size; pair: quad size")
+      ->check(positiveNumber());
+  cmd->add_option("--height", options->height, "prism, pair: height")->check(positiveNumber());
+  cmd->add_option("--subdivision", options->subdivision, "prism, pair: grid cells per unit length")
+      ->check(positiveNumber());
   cmd->add_flag("--walls", options->walls,
                 "write motorcycle-complex walls (box faces / sector sides / quad sides)");
   cmd->add_flag("--features", options->features, "mark feature vertices, edges and faces");

@@ -10,6 +10,7 @@
 #include "flexhex/core/stopwatch.hpp"
 #include "flexhex/io/hex_mesh_writer.hpp"
 #include "flexhex/pipeline/hex_mesh_job.hpp"
+#include "option_checks.hpp"
 #include "quantize_options.hpp"
 
 namespace flexhex::cli {
@@ -45,11 +46,13 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
   if (!std::filesystem::is_directory(outDir) || ::access(outDir.c_str(), W_OK) != 0)
     throw core::Error(core::ErrorCode::kIo, "cannot write into directory " + outDir.string(),
                       {o.output, 0});
+  // The target is checked before any allocation: against --max-hexes and, at the measured
+  // memory per hex of the whole job, against the memory this process may use.
+  pipeline::HexMeshOptions options;
+  options.quantize = toQuantizeOptions(o, quant::kHexMeshBytesPerHex, "hex meshing");
   const pipeline::Prepared p = pipeline::prepare(std::filesystem::path(o.input));
   const double prepareSeconds = watch.seconds();
 
-  pipeline::HexMeshOptions options;
-  options.quantize = toQuantizeOptions(o);
   options.improve = o.improve;
   options.improveOptions.maxSweeps = o.maxSweeps;
   options.minQuality = o.minQuality;
@@ -166,12 +169,13 @@ void addHexMeshCommand(CLI::App& app, CommandBody& selected) {
       ->required();
   cmd->add_flag("!--no-improve", o->improve, "write the initial placement, not untangled");
   cmd->add_option("--max-sweeps", o->maxSweeps, "untangling/smoothing sweeps at most")
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegativeNumber());
   cmd->add_flag("--allow-invalid", o->allowInvalid,
                 "write the mesh even if hexes are inverted (exit code 5 all the same)");
   cmd->add_option("--min-quality", o->minQuality,
                   "smallest acceptable scaled Jacobian of a hex (default 1e-6: not inverted, not "
-                  "degenerate)");
+                  "degenerate)")
+      ->check(finiteNumber(-1, 1));
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->callback([o, &selected] { selected = [o] { return runHexMesh(*o); }; });
 }

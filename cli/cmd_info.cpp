@@ -8,6 +8,7 @@
 #include "flexhex/core/stopwatch.hpp"
 #include "flexhex/io/analysis_vtk.hpp"
 #include "flexhex/io/hexex_reader.hpp"
+#include "option_checks.hpp"
 
 namespace flexhex::cli {
 namespace {
@@ -163,7 +164,7 @@ void addInfoCommand(CLI::App& app, CommandBody& selected) {
   cmd->add_option("--vtk", options->vtkPrefix, "write PREFIX_*.vtk files for ParaView");
   cmd->add_option("--tolerance", options->tolerance,
                   "accept face transitions with a residual up to this value (decimal inputs)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegativeNumber());
   cmd->callback([options, &selected] { selected = [options] { return runInfo(*options); }; });
 }
 

@@ -2,12 +2,12 @@
 //                       [--solver isp|exact] [--time-limit S] [--json] [--out Q.txt]
 #include <fmt/format.h>
 
-#include <fstream>
 #include <iostream>
 
 #include "cli_common.hpp"
 #include "flexhex/core/stopwatch.hpp"
 #include "flexhex/hex/verify.hpp"
+#include "flexhex/io/text_file.hpp"
 #include "flexhex/pipeline/hex_mesh_job.hpp"
 #include "flexhex/quant/quantize.hpp"
 #include "quantize_options.hpp"
@@ -23,11 +23,11 @@ struct QuantizeCommandOptions : QuantizeCliOptions {
 
 ExitCode runQuantize(const QuantizeCommandOptions& o) {
   core::Stopwatch total, watch;
+  const quant::QuantizeOptions qo = toQuantizeOptions(o);  // checked before any allocation
   const pipeline::Prepared prepared = pipeline::prepare(std::filesystem::path(o.input));
   const mesh::SeamlessMap& map = prepared.map;
   const tmesh::TMesh& tm = prepared.tm;
   const double prepareSeconds = watch.seconds();
-  const quant::QuantizeOptions qo = toQuantizeOptions(o);
   const quant::QuantizationResult r = quant::quantize(map, tm, qo);
   hex::HexVerification verification;
   double verifySeconds = 0;
@@ -38,14 +38,13 @@ ExitCode runQuantize(const QuantizeCommandOptions& o) {
   }
 
   if (!o.out.empty()) {
-    std::ofstream out(o.out);
-    if (!out) throw core::Error(core::ErrorCode::kIo, "cannot write file", {o.out, 0});
-    out << "# arc q length_scaled\n";
-    for (std::size_t a = 0; a < r.q.size(); ++a)
-      out << a << ' ' << r.q[a] << ' '
-          << fmt::format("{:.6g}", tm.arcs[core::ArcId::fromIndex(a)].length.get_d() * r.scale)
-          << '\n';
-    if (!out) throw core::Error(core::ErrorCode::kIo, "write failed", {o.out, 0});
+    io::writeFileAtomically(o.out, [&](std::ostream& out) {
+      out << "# arc q length_scaled\n";
+      for (std::size_t a = 0; a < r.q.size(); ++a)
+        out << a << ' ' << r.q[a] << ' '
+            << fmt::format("{:.6g}", tm.arcs[core::ArcId::fromIndex(a)].length.get_d() * r.scale)
+            << '\n';
+    });
   }
 
   Json byKind = Json::object();

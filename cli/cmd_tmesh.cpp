@@ -11,6 +11,7 @@
 #include "flexhex/tmesh/build_from_walls.hpp"
 #include "flexhex/tmesh/tmesh_summary.hpp"
 #include "flexhex/tmesh/validate.hpp"
+#include "option_checks.hpp"
 
 namespace flexhex::cli {
 namespace {
@@ -130,7 +131,7 @@ void addTMeshCommand(CLI::App& app, CommandBody& selected) {
   cmd->add_option("--vtk", options->vtkPrefix, "write PREFIX_*.vtk files for ParaView");
   cmd->add_option("--scale", options->scale,
                   "multiply arc lengths by this factor for the length statistics")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveNumber());
   cmd->callback([options, &selected] { selected = [options] { return runTMesh(*options); }; });
 }
 

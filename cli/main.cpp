@@ -3,8 +3,11 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <new>
+#include <stdexcept>
 
 #include "cli_common.hpp"
+#include "flexhex/core/memory.hpp"
 
 namespace flexhex::cli {
 
@@ -45,6 +48,7 @@ std::string selfPath(const char* argv0) {
 
 int main(int argc, char** argv) {
   using namespace flexhex::cli;
+  flexhex::core::useThrowingGmpAllocator();  // GMP out of memory: exit 8, not abort()
   CLI::App app{"flexhex: hexahedral meshing from seamless maps with flexible singularities"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "flexhex 0.1.0");
@@ -73,8 +77,16 @@ int main(int argc, char** argv) {
     std::cerr << "flexhex: " << e.what() << std::endl;
     return static_cast<int>(exitCodeFor(e.code()));
   } catch (const std::bad_alloc&) {
-    std::cerr << "flexhex: out of memory" << std::endl;
-    return static_cast<int>(ExitCode::kInternal);
+    // Not an internal error: the input or the target needs more memory than this process may
+    // use (targets are checked up front against an estimate, but estimates can be exceeded).
+    std::cerr << "flexhex: out of memory (the input or the target needs more memory than is "
+                 "available; try a smaller --target or more memory)"
+              << std::endl;
+    return static_cast<int>(ExitCode::kOutOfMemory);
+  } catch (const std::length_error& e) {
+    // A container asked for more than it can hold: the same situation as bad_alloc.
+    std::cerr << "flexhex: out of memory (" << e.what() << ")" << std::endl;
+    return static_cast<int>(ExitCode::kOutOfMemory);
   } catch (const std::exception& e) {
     std::cerr << "flexhex: internal error: " << e.what() << std::endl;
     return static_cast<int>(ExitCode::kInternal);

@@ -1,12 +1,21 @@
 // Quantization options shared by `quantize` and `hexmesh`.
 #include "quantize_options.hpp"
 
+#include <fmt/format.h>
+
+#include "flexhex/core/memory.hpp"
+#include "option_checks.hpp"
+
 namespace flexhex::cli {
 
 void addQuantizeOptions(CLI::App* cmd, QuantizeCliOptions& o) {
   cmd->add_option("file", o.input, "input .hexex file with wall facets")->required();
   auto* target = cmd->add_option("--target", o.target, "target number of hexes (V_l)")
-                     ->check(CLI::PositiveNumber);
+                     ->check(positiveNumber());
+  cmd->add_option("--max-hexes", o.maxHexes,
+                  fmt::format("refuse targets above this many hexes (default {:g}; at most {:g})",
+                              o.maxHexes, quant::kMaxHexesCeiling))
+      ->check(finiteNumber(1, quant::kMaxHexesCeiling));
   cmd->add_flag("--coarsest", o.coarsest,
                 "target 1 hex: the coarsest layout (the paper's lowest setting)")
       ->excludes(target);
@@ -19,7 +28,7 @@ void addQuantizeOptions(CLI::App* cmd, QuantizeCliOptions& o) {
                   "exact (MILP, Cbc) or brute (toys)")
       ->check(CLI::IsMember({"auto", "isp", "exact", "brute"}));
   cmd->add_option("--time-limit", o.timeLimit, "seconds for all solver calls")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveNumber());
   cmd->add_option("--index-bounds", o.indexBounds,
                   "flexible/padded: allowed singularity index range LOW HIGH in quarter turns "
                   "(default -1 2)")
@@ -29,7 +38,8 @@ void addQuantizeOptions(CLI::App* cmd, QuantizeCliOptions& o) {
                 "degenerate hexes)");
 }
 
-quant::QuantizeOptions toQuantizeOptions(const QuantizeCliOptions& o) {
+quant::QuantizeOptions toQuantizeOptions(const QuantizeCliOptions& o, double bytesPerHex,
+                                         const char* job) {
   quant::QuantizeOptions qo;
   qo.targetHexes = o.coarsest || o.target <= 0 ? 1.0 : o.target;
   qo.mode = o.mode == "fixed"      ? quant::SingularityMode::kFixed
@@ -42,6 +52,10 @@ quant::QuantizeOptions toQuantizeOptions(const QuantizeCliOptions& o) {
   qo.indexLow = o.indexBounds[0];
   qo.indexHigh = o.indexBounds[1];
   qo.vertexRule = o.vertexRule;
+  qo.maxHexes = o.maxHexes;
+  // The command's own estimate first (hexmesh needs more than quantize), then the library's.
+  quant::checkTarget(qo.targetHexes, qo.maxHexes, bytesPerHex, core::availableMemoryBytes(), job);
+  quant::checkQuantizeOptions(qo);
   return qo;
 }
 

@@ -6,12 +6,14 @@
 #include <vector>
 
 #include "flexhex/quant/quantize.hpp"
+#include "flexhex/quant/quantize_limits.hpp"
 
 namespace flexhex::cli {
 
 struct QuantizeCliOptions {
   std::string input;
   double target = 0;
+  double maxHexes = quant::QuantizeOptions{}.maxHexes;
   bool coarsest = false;
   std::string mode = "fixed";
   std::string objective = "arc";
@@ -21,10 +23,17 @@ struct QuantizeCliOptions {
   bool vertexRule = true;
 };
 
-/// Registers FILE, --target/--coarsest, --mode, --objective, --solver, --time-limit,
-/// --index-bounds and --no-vertex-rule on `cmd`.
+/// Registers FILE, --target/--coarsest, --max-hexes, --mode, --objective, --solver,
+/// --time-limit, --index-bounds and --no-vertex-rule on `cmd`.
 void addQuantizeOptions(CLI::App* cmd, QuantizeCliOptions& o);
 
-quant::QuantizeOptions toQuantizeOptions(const QuantizeCliOptions& o);
+/// The library options, checked (quant::checkQuantizeOptions: target within --max-hexes and
+/// the memory it needs, time limit, index bounds). Call it before reading the input, so that
+/// an absurd target is refused before any allocation. Throws core::Error(kInvalidArgument).
+/// `bytesPerHex` and `job` are those of the command's whole job (quantize_limits.hpp), for the
+/// memory estimate and the message.
+quant::QuantizeOptions toQuantizeOptions(const QuantizeCliOptions& o,
+                                         double bytesPerHex = quant::kQuantizeBytesPerHex,
+                                         const char* job = "quantizing");
 
 }  // namespace flexhex::cli

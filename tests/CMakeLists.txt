@@ -42,3 +42,10 @@ add_test(NAME compile_fail.wrong_id_kind
   COMMAND ${CMAKE_COMMAND} -E echo "wrong id kind compiles: ${FLEXHEX_WRONG_ID_COMPILES}")
 set_tests_properties(compile_fail.wrong_id_kind PROPERTIES LABELS unit
   FAIL_REGULAR_EXPRESSION "compiles: TRUE")
+
+# CLI-level checks: bad options, limits and messages, by exit code (tests/cli/).
+if(FLEXHEX_BUILD_CLI)
+  add_test(NAME cli.exit_codes
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_exit_codes.sh $<TARGET_FILE:flexhex_cli>)
+  set_tests_properties(cli.exit_codes PROPERTIES LABELS unit TIMEOUT 300)
+endif()

@@ -1,0 +1,94 @@
+#!/usr/bin/env bash
+# CLI-level checks of bad options and limits: every case runs build/bin/flexhex and checks the
+# exit code (README "Exit codes") and a fragment of the message. Usage: cli_exit_codes.sh FLEXHEX
+set -u
+FLEXHEX=$1
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/flexhex-cli.XXXXXX")
+trap 'rm -rf "$WORK"' EXIT
+failures=0
+
+# expect CODE FRAGMENT ARGS...: runs flexhex ARGS, wants exit CODE and FRAGMENT in stderr.
+expect() {
+  local code=$1 fragment=$2
+  shift 2
+  "$FLEXHEX" "$@" >"$WORK/out" 2>"$WORK/err"
+  local got=$?
+  if [[ $got -ne $code ]] || { [[ -n $fragment ]] && ! grep -qF -- "$fragment" "$WORK/err"; }; then
+    echo "FAIL: flexhex $* -> exit $got (want $code), stderr:"
+    sed 's/^/    /' "$WORK/err" | head -5
+    failures=$((failures + 1))
+  else
+    echo "ok:   flexhex $* -> $got"
+  fi
+}
+
+BOX="$WORK/box.hexex"
+"$FLEXHEX" generate box --size 2 2 2 --walls -o "$BOX" >/dev/null || { echo "generate failed"; exit 1; }
+
+# Targets: non-finite, overflowing, beyond --max-hexes or beyond the machine → exit 1.
+expect 1 "not a finite number" quantize "$BOX" --target nan
+expect 1 "not a finite number" quantize "$BOX" --target inf
+expect 1 "exceeds the limit of 5e+07" quantize "$BOX" --target 1e20
+expect 1 "exceeds the limit of 5e+07" quantize "$BOX" --target 1e300
+expect 1 "not a finite number" quantize "$BOX" --target 1e400
+expect 1 "of memory" hexmesh "$BOX" --target 1e9 -o "$WORK/m.vtk"
+expect 1 "does not fit into memory" quantize "$BOX" --target 1e11 --max-hexes 1e12
+expect 1 "out of range" quantize "$BOX" --target 10 --max-hexes 1e13
+expect 1 "is out of range" quantize "$BOX" --target -3
+# NaN, infinity and meaningless negatives for every floating option.
+expect 1 "not a finite number" quantize "$BOX" --time-limit nan
+expect 1 "out of range" quantize "$BOX" --time-limit -1
+expect 1 "not a finite number" hexmesh "$BOX" --min-quality nan -o "$WORK/m.vtk"
+expect 1 "out of range" hexmesh "$BOX" --min-quality 2 -o "$WORK/m.vtk"
+expect 1 "out of range" hexmesh "$BOX" --max-sweeps -1 -o "$WORK/m.vtk"
+expect 1 "not a finite number" info "$BOX" --tolerance nan
+expect 1 "out of range" info "$BOX" --tolerance -1e-3
+expect 1 "not a finite number" tmesh "$BOX" --scale nan
+expect 1 "not a finite number" tmesh "$BOX" --scale inf
+expect 1 "out of range" tmesh "$BOX" --scale 0
+expect 1 "index-bounds" quantize "$BOX" --index-bounds nan 2
+expect 1 "not a finite number" bench "$BOX" --targets nan --csv "$WORK/b.csv"
+expect 1 "not a finite number" bench "$BOX" --time-limit inf --csv "$WORK/b.csv"
+expect 1 "out of range" generate box --size 0 1 1 -o "$WORK/g.hexex"
+# Range messages are compact (no DBL_MAX with 300 digits).
+"$FLEXHEX" info "$BOX" --tolerance -1 2>"$WORK/err" >/dev/null
+if [[ $(wc -c <"$WORK/err") -gt 200 ]]; then
+  echo "FAIL: long range message: $(cat "$WORK/err")"
+  failures=$((failures + 1))
+fi
+# Sane values still work.
+expect 0 "" quantize "$BOX" --target 8 --time-limit 30
+expect 0 "" tmesh "$BOX" --scale 2
+expect 0 "" info "$BOX" --tolerance 0
+
+# Messages on odd input.
+expect 3 "NUL byte" info /dev/zero
+# Coordinates beyond double-safe scales are refused at read time (exit 3).
+awk 'NR==1{n=$1; print; next} NR<=n+1{printf "%.17g %.17g %.17g\n", $1*1e150, $2*1e150, $3*1e150; next} {print}' "$BOX" >"$WORK/big.hexex"
+expect 3 "scale the mesh down" quantize "$WORK/big.hexex" --target 8
+
+# A failed write keeps the previous file: the output folder is a file, so nothing can be
+# created there; the existing output elsewhere is untouched by a run that fails.
+echo previous >"$WORK/q.txt"
+expect 1 "exceeds the limit" quantize "$BOX" --target 1e20 --out "$WORK/q.txt"
+grep -qx previous "$WORK/q.txt" || { echo "FAIL: q.txt changed"; failures=$((failures + 1)); }
+expect 2 "cannot create" generate box -o "$WORK/q.txt/sub.hexex"
+expect 0 "" quantize "$BOX" --target 8 --out "$WORK/q.txt"
+grep -q "^# arc q" "$WORK/q.txt" || { echo "FAIL: q.txt not replaced"; failures=$((failures + 1)); }
+leftovers=$(find "$WORK" -name '.*.tmp-*' | wc -l)
+[[ $leftovers -eq 0 ]] || { echo "FAIL: $leftovers temporary files left"; failures=$((failures + 1)); }
+
+# Out of memory is exit 8, not an internal error: a 64³ box needs GBs; give it 300 MB.
+( ulimit -v 300000 && exec "$FLEXHEX" generate box --size 64 64 64 -o "$WORK/huge.hexex" ) \
+  >"$WORK/out" 2>"$WORK/err"
+got=$?
+if [[ $got -ne 8 ]] || ! grep -q "out of memory" "$WORK/err"; then
+  echo "FAIL: out of memory -> exit $got: $(head -c 300 "$WORK/err")"
+  failures=$((failures + 1))
+else
+  echo "ok:   out of memory -> 8"
+fi
+[[ ! -e "$WORK/huge.hexex" ]] || { echo "FAIL: partial huge.hexex written"; failures=$((failures + 1)); }
+
+echo "$failures failure(s)"
+[[ $failures -eq 0 ]]
