@@ -428,7 +428,7 @@ mesh::SeamlessMap parseHexex(std::string_view text, std::string_view sourceName,
 
   RawHexex raw = detail::parseRaw(text, sourceName);
   validateIndices(raw, options);
-  validateCoordinateScale(raw);
+  if (options.refuseExtremeCoordinates) validateCoordinateScale(raw);
 
   core::IdVector<core::VertexId, core::Vec3d> positions;
   positions.reserve(raw.vertices.size());

@@ -58,7 +58,11 @@ void expectSameMap(const SeamlessMap& a, const SeamlessMap& b) {
 }
 
 SeamlessMap roundTrip(const SeamlessMap& map) {
-  return flexhex::io::parseHexex(flexhex::io::formatHexex(map), "round-trip");
+  // The format carries any double (awkwardTet has DBL_MAX coordinates); the reader's refusal
+  // of coordinates too large for the geometry stages is not what these tests are about.
+  flexhex::io::HexexReadOptions options;
+  options.refuseExtremeCoordinates = false;
+  return flexhex::io::parseHexex(flexhex::io::formatHexex(map), "round-trip", options);
 }
 
 std::vector<std::string> lines(const std::string& text) {

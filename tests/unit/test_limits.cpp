@@ -1,9 +1,15 @@
 // Limits on quantization targets (quantize_limits.hpp) and the 64-bit hex count: absurd targets
 // are refused before any work with the memory they would need; sane ones pass.
+#include <gmpxx.h>
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <fstream>
 #include <limits>
+#include <new>
 #include <string>
 
 #include "built_tmesh.hpp"
@@ -126,5 +132,41 @@ TEST(CoreMemory, AvailableMemoryAndByteFormatting) {
   EXPECT_EQ(flexhex::core::formatBytes(1536), "1.5 KiB");
   EXPECT_EQ(flexhex::core::formatBytes(3.0 * (1 << 30)), "3 GiB");
 }
+
+// Address-space limits cannot be used under AddressSanitizer (it reserves terabytes).
+#if !defined(__SANITIZE_ADDRESS__)
+/// In a child process limited to its current address space + 512 MiB: an 8 GiB GMP number
+/// fails. Returns the child's exit status: 0 = bad_alloc caught, otherwise killed or aborted.
+int gmpOutOfMemoryInChild(bool throwing) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::size_t vmKb = 0;
+    std::ifstream status("/proc/self/status");
+    for (std::string line; std::getline(status, line);)
+      if (line.rfind("VmSize:", 0) == 0) vmKb = std::stoul(line.substr(7));
+    const rlimit limit{vmKb * 1024 + (std::size_t{512} << 20),
+                       vmKb * 1024 + (std::size_t{512} << 20)};
+    if (::setrlimit(RLIMIT_AS, &limit) != 0) _exit(5);
+    if (throwing) flexhex::core::useThrowingGmpAllocator();
+    try {
+      mpz_class a = 1;
+      a <<= (1UL << 36);
+    } catch (const std::bad_alloc&) {
+      _exit(0);
+    }
+    _exit(3);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return status;
+}
+
+TEST(CoreMemory, GmpOutOfMemoryThrowsBadAllocInsteadOfAborting) {
+  EXPECT_EQ(gmpOutOfMemoryInChild(true), 0);
+  // GMP's default allocator aborts: the reason the CLI installs the throwing one.
+  const int status = gmpOutOfMemoryInChild(false);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGABRT) << status;
+}
+#endif
 
 }  // namespace

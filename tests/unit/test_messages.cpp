@@ -73,6 +73,11 @@ TEST(Messages, CoordinatesOutOfTheDoubleSafeRangeAreRefusedAtReadTime) {
   EXPECT_TRUE(contains(tiny.message(), "bounding box is only")) << tiny.what();
   EXPECT_TRUE(contains(tiny.message(), "scale the mesh up")) << tiny.what();
 
+  // Read as data only, on request.
+  io::HexexReadOptions asData;
+  asData.refuseExtremeCoordinates = false;
+  EXPECT_NO_THROW((void)io::parseHexex(scaledBox(1e150), "big.hexex", asData));
+
   // Within the bounds (coordinates up to 2·factor, extent 2·factor) the same box reads.
   for (double factor : {1.0, 4e49, 1e-50, 1e-20, 1e40})
     EXPECT_NO_THROW((void)io::parseHexex(scaledBox(factor), "ok.hexex")) << factor;

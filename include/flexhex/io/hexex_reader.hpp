@@ -23,6 +23,10 @@ struct HexexReadOptions {
   std::size_t maxFileBytes = std::size_t{8} << 30;
   /// At most this many problems are listed in one error message.
   std::size_t maxReportedProblems = 10;
+  /// Refuse coordinates of magnitude above 1e50 and bounding boxes less than 1e-50 across
+  /// (kInvalidInput): object-space geometry in double precision overflows or underflows there
+  /// (volumes, solid angles, Jacobians). Off only to read such files as data (format tests).
+  bool refuseExtremeCoordinates = true;
 };
 
 /// Non-fatal findings (the input is usable).
