@@ -37,6 +37,11 @@ ExitCode runGenerate(const GenerateOptions& o) {
     const std::optional<core::Rational> scale = core::parseRational(o.scale);
     if (!scale)
       throw core::Error(core::ErrorCode::kInvalidArgument, "--scale is not a number: " + o.scale);
+    // Parameters are scale · position and the reader needs each to fit a double: refuse what
+    // would write a file flexhex cannot read back (e.g. --scale 1e400).
+    if (abs(*scale) > core::Rational(1e300))
+      throw core::Error(core::ErrorCode::kInvalidArgument,
+                        "--scale is too large (at most 1e300): " + o.scale);
     b.scale = *scale;
     b.withWalls = o.walls || !o.planesU.empty() || !o.planesV.empty() || !o.planesW.empty();
     b.wallPlanesU = o.planesU;

@@ -50,6 +50,8 @@ expect 1 "index-bounds" quantize "$BOX" --index-bounds nan 2
 expect 1 "not a finite number" bench "$BOX" --targets nan --csv "$WORK/b.csv"
 expect 1 "not a finite number" bench "$BOX" --time-limit inf --csv "$WORK/b.csv"
 expect 1 "out of range" generate box --size 0 1 1 -o "$WORK/g.hexex"
+expect 1 "not a number" generate box --scale nan -o "$WORK/g.hexex"
+expect 1 "too large" generate box --scale 1e400 -o "$WORK/g.hexex"
 # Range messages are compact (no DBL_MAX with 300 digits).
 "$FLEXHEX" info "$BOX" --tolerance -1 2>"$WORK/err" >/dev/null
 if [[ $(wc -c <"$WORK/err") -gt 200 ]]; then
