@@ -117,6 +117,18 @@ TEST(AtomicWrite, DevicesAreWrittenDirectlyNotReplaced) {
   EXPECT_TRUE(fs::is_character_file("/dev/null"));
 }
 
+TEST(AtomicWrite, AFullDeviceIsAnIoError) {
+  // /dev/full fails every write with ENOSPC: what a full disk does to a regular file.
+  const std::string text(1 << 20, 'x');
+  try {
+    io::writeTextFile("/dev/full", text);
+    ADD_FAILURE() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kIo);
+    EXPECT_NE(e.message().find("write failed"), std::string::npos) << e.what();
+  }
+}
+
 TEST(AtomicWrite, ASymlinkKeepsPointingToTheReplacedFile) {
   TempDir dir;
   const fs::path real = dir.path / "real.txt", link = dir.path / "link.txt";
