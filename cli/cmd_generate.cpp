@@ -7,6 +7,7 @@
 #include "flexhex/generate/quad_layout.hpp"
 #include "flexhex/generate/shapes.hpp"
 #include "flexhex/io/hexex_writer.hpp"
+#include "option_checks.hpp"
 
 namespace flexhex::cli {
 namespace {
@@ -36,6 +37,11 @@ ExitCode runGenerate(const GenerateOptions& o) {
     const std::optional<core::Rational> scale = core::parseRational(o.scale);
     if (!scale)
       throw core::Error(core::ErrorCode::kInvalidArgument, "--scale is not a number: " + o.scale);
+    // Parameters are scale · position and the reader needs each to fit a double: refuse what
+    // would write a file flexhex cannot read back (e.g. --scale 1e400).
+    if (abs(*scale) > core::Rational(1e300))
+      throw core::Error(core::ErrorCode::kInvalidArgument,
+                        "--scale is too large (at most 1e300): " + o.scale);
     b.scale = *scale;
     b.withWalls = o.walls || !o.planesU.empty() || !o.planesV.empty() || !o.planesW.empty();
     b.wallPlanesU = o.planesU;
@@ -81,7 +87,9 @@ void addGenerateCommand(CLI::App& app, CommandBody& selected) {
       ->required()
       ->check(CLI::IsMember({"box", "prism", "pair"}));
   cmd->add_option("-o,--output", options->output, "output .hexex file")->required();
-  cmd->add_option("--size", options->size, "box: cells along x y z")->expected(3);
+  cmd->add_option("--size", options->size, "box: cells along x y z")
+      ->expected(3)
+      ->check(positiveNumber());
   cmd->add_option("--scale", options->scale,
                   "box: parameter = scale · position (rational, e.g. 3/2)");
   cmd->add_option("--wall-planes-u", options->planesU,
@@ -90,13 +98,16 @@ void addGenerateCommand(CLI::App& app, CommandBody& selected) {
                   "box: interior wall planes v = c (implies --walls)");
   cmd->add_option("--wall-planes-w", options->planesW,
                   "box: interior wall planes w = c (implies --walls)");
-  cmd->add_option("--valence", options->valence, "prism: valence of the central edge (3..6)");
+  cmd->add_option("--valence", options->valence, "prism: valence of the central edge (3..6)")
+      ->check(finiteNumber(3, 6));
   cmd->add_option("--pair", options->pair, "pair: the two valences (3..6 each)")
       ->expected(2)
-      ->check(CLI::Range(3, 6));
-  cmd->add_option("--side", options->side, "prism: sector size; pair: quad size");
-  cmd->add_option("--height", options->height, "prism, pair: height");
-  cmd->add_option("--subdivision", options->subdivision, "prism, pair: grid cells per unit length");
+      ->check(finiteNumber(3, 6));
+  cmd->add_option("--side", options->side, "prism: sector size; pair: quad size")
+      ->check(positiveNumber());
+  cmd->add_option("--height", options->height, "prism, pair: height")->check(positiveNumber());
+  cmd->add_option("--subdivision", options->subdivision, "prism, pair: grid cells per unit length")
+      ->check(positiveNumber());
   cmd->add_flag("--walls", options->walls,
                 "write motorcycle-complex walls (box faces / sector sides / quad sides)");
   cmd->add_flag("--features", options->features, "mark feature vertices, edges and faces");
