@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "flexhex 0.1.0");
   CommandBody selected;
   addInfoCommand(app, selected);
+  addSanitizeCommand(app, selected);
   addGenerateCommand(app, selected);
   addTMeshCommand(app, selected);
   addQuantizeCommand(app, selected);

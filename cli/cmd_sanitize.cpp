@@ -1,0 +1,93 @@
+// flexhex sanitize IN -o OUT.hexex [--json]: make an approximately seamless map exact.
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "cli_common.hpp"
+#include "flexhex/core/stopwatch.hpp"
+#include "flexhex/io/hexex_reader.hpp"
+#include "flexhex/io/hexex_writer.hpp"
+#include "flexhex/sanitize/sanitize.hpp"
+
+namespace flexhex::cli {
+namespace {
+
+struct SanitizeCliOptions {
+  std::string input;
+  std::string output;
+  bool json = false;
+  sanitize::SanitizeOptions sanitize;
+};
+
+ExitCode runSanitize(const SanitizeCliOptions& o) {
+  core::Stopwatch total;
+  core::Stopwatch watch;
+  const mesh::SeamlessMap map = io::readHexex(o.input);
+  const double readSeconds = watch.seconds();
+  // Throws (exit 4) before anything is written if the map cannot be made exact.
+  const sanitize::SanitizeResult result = sanitize::sanitizeMap(map, o.sanitize);
+  watch.restart();
+  io::writeHexex(result.map, o.output);
+  const double writeSeconds = watch.seconds();
+  const sanitize::SanitizeReport& r = result.report;
+
+  if (o.json) {
+    Json j;
+    j["file"] = o.input;
+    j["output"] = o.output;
+    j["sanitized"] = r.changed;
+    j["tets"] = map.mesh.numTets();
+    j["residual_before"] = r.residualBefore;
+    j["relative_residual_before"] = r.relativeResidualBefore;
+    j["residual_after"] = r.residualAfter;
+    j["max_displacement"] = r.maxDisplacement;
+    j["faces_snapped"] = r.facesSnapped;
+    j["seam_faces"] = r.seamFaces;
+    j["edges_aligned"] = r.edgesAligned;
+    j["feature_faces_made_planar"] = r.featureFacesMadePlanar;
+    j["unknowns"] = r.unknowns;
+    j["rank"] = r.rank;
+    j["pinned_classes"] = r.pinnedClasses;
+    j["walls_dropped"] = r.wallsDropped;
+    j["seconds"] = {{"read", readSeconds},
+                    {"sanitize", r.seconds},
+                    {"write", writeSeconds},
+                    {"total", total.seconds()}};
+    printJson(j);
+    return ExitCode::kOk;
+  }
+  if (!r.changed) {
+    std::cout << fmt::format("{} is exactly seamless and aligned: written unchanged to {}\n",
+                             o.input, o.output);
+    return ExitCode::kOk;
+  }
+  std::cout << fmt::format(
+      "sanitized {} -> {}: residual {:.3g} (relative {:.3g}) -> 0, {} faces snapped, {} seam "
+      "faces, {} edges aligned, {} feature faces made planar, max displacement {:.3g}, {} walls "
+      "dropped, {:.3f} s\n",
+      o.input, o.output, r.residualBefore, r.relativeResidualBefore, r.facesSnapped, r.seamFaces,
+      r.edgesAligned, r.featureFacesMadePlanar, r.maxDisplacement, r.wallsDropped, r.seconds);
+  return ExitCode::kOk;
+}
+
+}  // namespace
+
+void addSanitizeCommand(CLI::App& app, CommandBody& selected) {
+  auto options = std::make_shared<SanitizeCliOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "sanitize",
+      "Make an approximately seamless map exactly seamless and aligned (exit 4 if too far)");
+  cmd->add_option("input", options->input, "input .hexex file")->required();
+  cmd->add_option("-o,--output", options->output, "output .hexex file (exact rationals)")
+      ->required();
+  cmd->add_flag("--json", options->json, "print the report as JSON");
+  cmd->add_option("--max-residual", options->sanitize.maxRelativeResidual,
+                  "largest accepted seam residual relative to the face size")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--max-deviation", options->sanitize.maxAlignmentDeviation,
+                  "largest accepted deviation of singular/feature elements from their axis")
+      ->check(CLI::NonNegativeNumber);
+  cmd->callback([options, &selected] { selected = [options] { return runSanitize(*options); }; });
+}
+
+}  // namespace flexhex::cli

@@ -1,0 +1,94 @@
+#pragma once
+/// Sanitization (DESIGN §3.3, issue #9): turns a map that is only approximately seamless
+/// (decimal or perturbed parameters) into an exactly seamless, exactly aligned rational map.
+///
+/// Method (one pass, linear in the mesh plus a small exact elimination):
+/// 1. every interior face's transition rotation is snapped to the nearest of the 24 (in
+///    double); faces whose rotation is the identity and whose translation is below
+///    `identityTolerance` are glued exactly (translation 0, the charts of the input are kept
+///    as gauge); every other interior face gets three unknown translation components;
+/// 2. the rotational holonomy around every interior edge is checked against its parametric
+///    angle (identity for regular edges, a rotation about the edge's nearly axis-aligned
+///    direction by ± its index for singular ones);
+/// 3. each corner coordinate is a scalar; the transitions, feature planes (boundary and
+///    explicit feature faces: normal coordinate equal) and feature / singular edges (the two
+///    cross coordinates equal) relate scalars as x = ±y + (linear form in the unknown
+///    translations). A union-find with such offsets merges them; closed cycles yield
+///    homogeneous linear equations on the translations or pin a class (x = −x + L);
+/// 4. the equations are eliminated exactly (sparse Gaussian elimination over Q); free
+///    translations take their double estimate rounded to the dyadic grid 2^−gridBits, pivots
+///    follow exactly; each free class takes the rounded average of its corners' estimates;
+/// 5. the rebuilt map is verified with the exact analysis (no tolerance, alignment required)
+///    and positive parametric volume of every tet. A map that fails is never returned.
+///
+/// Not covered (honest limits): no local repair of tets that snapping would invert (that is
+/// an error naming the tet); walls are dropped when the map changes (they are not iso-surfaces
+/// of the new map; trace them anew).
+
+#include <cstddef>
+
+#include "flexhex/mesh/seamless_map.hpp"
+
+namespace flexhex::sanitize {
+
+struct SanitizeOptions {
+  /// Largest accepted seam residual of a face, relative to the face's longest parametric edge:
+  /// max over the face's edge vectors of |R·eA − eB|∞ / max |e|∞ for the best rotation R.
+  /// Faces above it are kNotSeamless (the map is too far from seamless to snap).
+  double maxRelativeResidual = 1e-3;
+  /// An identity-rotation face whose translation estimate is at most this, relative to the
+  /// parameter scale (largest |parameter| of the map, at least 1), is glued with translation 0.
+  double identityTolerance = 1e-5;
+  /// Largest accepted deviation of a singular or feature edge from its axis (|perpendicular
+  /// part| / |edge|) and of a feature face from its axis plane (spread of the normal coordinate
+  /// / spread of the others). Above it: kNotAligned naming the edge or face.
+  double maxAlignmentDeviation = 1e-3;
+  /// Free values (class values and free translations) are rounded to multiples of 2^−gridBits.
+  int gridBits = 40;
+  /// Elements listed in an error message.
+  std::size_t maxReported = 10;
+};
+
+struct SanitizeReport {
+  /// False if the input was exactly seamless and aligned and is returned unchanged.
+  bool changed = false;
+  /// Largest absolute seam residual of the snapped rotations before (same measure as
+  /// analysis::SeamProblem) and after sanitization (0 after: verified exactly).
+  double residualBefore = 0;
+  double relativeResidualBefore = 0;
+  double residualAfter = 0;
+  /// Largest |new − old| over all corner coordinates (double).
+  double maxDisplacement = 0;
+  /// Interior faces whose input parameters had no exact transition.
+  std::size_t facesSnapped = 0;
+  /// Interior faces with a non-identity transition in the output (the seams).
+  std::size_t seamFaces = 0;
+  /// Singular and feature edges not exactly axis-aligned in the input.
+  std::size_t edgesAligned = 0;
+  /// Feature faces (boundary and explicit) not exactly axis-planar in the input.
+  std::size_t featureFacesMadePlanar = 0;
+  /// Unknown translation components, equations eliminated (rank), classes pinned by
+  /// singular holonomy.
+  std::size_t unknowns = 0;
+  std::size_t rank = 0;
+  std::size_t pinnedClasses = 0;
+  /// Wall facets dropped because the map changed.
+  std::size_t wallsDropped = 0;
+  double seconds = 0;
+};
+
+struct SanitizeResult {
+  mesh::SeamlessMap map;
+  SanitizeReport report;
+};
+
+/// Sanitizes `in` (see the file comment). An input that already passes the exact analysis
+/// (analysis::analyzeMap without tolerance, alignment required) is returned unchanged
+/// (`changed == false`, the copy is bit-identical when written). Throws core::Error:
+/// kNotSeamless naming faces whose residual exceeds the bound or a tet that would be inverted;
+/// kNotAligned naming an edge whose rotations are inconsistent with its angle, or a singular /
+/// feature edge or feature face not axis-aligned even approximately, or alignment constraints
+/// that contradict each other; kInvalidStructure if the result fails its own verification.
+SanitizeResult sanitizeMap(const mesh::SeamlessMap& in, const SanitizeOptions& options = {});
+
+}  // namespace flexhex::sanitize

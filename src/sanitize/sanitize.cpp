@@ -1,0 +1,505 @@
+#include "flexhex/sanitize/sanitize.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "flexhex/analysis/map_analysis.hpp"
+#include "flexhex/core/error.hpp"
+#include "flexhex/core/stopwatch.hpp"
+#include "scalar_system.hpp"
+
+namespace flexhex::sanitize {
+namespace {
+
+using core::Direction;
+using core::EdgeId;
+using core::ErrorCode;
+using core::FaceId;
+using core::Rational;
+using core::Rotation;
+using core::TetId;
+using core::Vec3d;
+using core::VertexId;
+using detail::AffineUnionFind;
+using detail::LinearForm;
+using mesh::TetMesh;
+
+/// Snapped transition of one interior face, from the chart of faceHalfFaces(f)[0]'s tet (a)
+/// to the chart of [1]'s tet (b).
+struct FaceSnap {
+  Rotation rotation;
+  Vec3d translation{0, 0, 0};      ///< double estimate, mean over the three corners
+  std::int64_t firstUnknown = -1;  ///< 3 unknowns from here, or −1 if glued exactly
+};
+
+std::string faceName(const TetMesh& mesh, FaceId f) {
+  const auto& v = mesh.faceVertices(f);
+  return "face (" + std::to_string(v[0].index()) + ", " + std::to_string(v[1].index()) + ", " +
+         std::to_string(v[2].index()) + ")";
+}
+
+std::string edgeName(const TetMesh& mesh, EdgeId e) {
+  const auto& v = mesh.edgeVertices(e);
+  return "edge (" + std::to_string(v[0].index()) + ", " + std::to_string(v[1].index()) + ")";
+}
+
+double maxAbs(const Vec3d& v) {
+  return std::max({std::abs(v[0]), std::abs(v[1]), std::abs(v[2])});
+}
+
+std::uint32_t slot(TetId t, int corner, int coord) {
+  return static_cast<std::uint32_t>(12 * t.index() + 3 * corner + coord);
+}
+
+Rational roundToGrid(double x, int bits) {
+  const double scaled = std::nearbyint(std::ldexp(x, bits));
+  mpz_class den(1);
+  den <<= static_cast<mp_bitcnt_t>(bits);
+  Rational q{mpz_class(scaled), den};
+  q.canonicalize();
+  return q;
+}
+
+/// Collects messages and throws them as one error.
+class Problems {
+ public:
+  Problems(ErrorCode code, std::string headline, const mesh::SeamlessMap& map, std::size_t max)
+      : code_(code), headline_(std::move(headline)), map_(map), max_(max) {}
+  void add(std::string what) {
+    if (lines_.size() < max_) lines_.push_back(std::move(what));
+    ++count_;
+  }
+  void throwIfAny() const {
+    if (count_ == 0) return;
+    std::string msg = headline_ + " (" + std::to_string(count_) + "):";
+    for (const std::string& l : lines_) msg += "\n  " + l;
+    if (count_ > lines_.size()) msg += "\n  ...";
+    throw core::Error(code_, msg, {map_.source, 0});
+  }
+
+ private:
+  ErrorCode code_;
+  std::string headline_;
+  const mesh::SeamlessMap& map_;
+  std::size_t max_;
+  std::vector<std::string> lines_;
+  std::size_t count_ = 0;
+};
+
+/// The dominant axis of a parametric vector and how far the vector is from it
+/// (|perpendicular part| / |vector|; infinity for a zero vector).
+std::pair<int, double> dominantAxis(const Vec3d& d) {
+  int axis = 0;
+  for (int i = 1; i < 3; ++i)
+    if (std::abs(d[i]) > std::abs(d[axis])) axis = i;
+  const double len2 = core::dot(d, d);
+  if (!(len2 > 0)) return {axis, std::numeric_limits<double>::infinity()};
+  const double perp2 = len2 - d[axis] * d[axis];
+  return {axis, std::sqrt(std::max(perp2, 0.0) / len2)};
+}
+
+class Sanitizer {
+ public:
+  Sanitizer(const mesh::SeamlessMap& in, const SanitizeOptions& o)
+      : in_(in),
+        mesh_(in.mesh),
+        o_(o),
+        snaps_(mesh_.numFaces()),
+        edgeIndex_(mesh_.numEdges(), 0),
+        uf_(12 * mesh_.numTets()) {}
+
+  SanitizeResult run() {
+    computeScale();
+    snapFaces();
+    checkEdges();
+    gluePerFace();
+    alignFeatureFaces();
+    alignEdges();
+    return rebuild();
+  }
+
+ private:
+  void computeScale() {
+    scale_ = 1;
+    for (TetId t : mesh_.tets())
+      for (const Vec3d& p : in_.paramsD[t]) scale_ = std::max(scale_, maxAbs(p));
+  }
+
+  /// Rotation across half-face h (from its tet's chart to the other side's).
+  [[nodiscard]] Rotation rotationAcross(core::HalfFaceId h) const {
+    const FaceId f = mesh_.faceOf(h);
+    const Rotation r = snaps_[f].rotation;
+    return mesh_.faceHalfFaces(f)[0] == h ? r : r.inverse();
+  }
+
+  void snapFaces() {
+    Problems problems(ErrorCode::kNotSeamless,
+                      "the map is too far from seamless to snap: faces whose relative residual "
+                      "exceeds " +
+                          std::to_string(o_.maxRelativeResidual),
+                      in_, o_.maxReported);
+    for (FaceId f : mesh_.faces()) {
+      if (mesh_.isBoundary(f)) continue;
+      const auto& hf = mesh_.faceHalfFaces(f);
+      const TetId a = TetMesh::tetOf(hf[0]), b = TetMesh::tetOf(hf[1]);
+      const auto& v = mesh_.faceVertices(f);
+      std::array<int, 3> ca{}, cb{};
+      for (int k = 0; k < 3; ++k) {
+        ca[k] = mesh_.localCorner(a, v[k]);
+        cb[k] = mesh_.localCorner(b, v[k]);
+      }
+      const auto& pa = in_.paramsD[a];
+      const auto& pb = in_.paramsD[b];
+      const std::array<Vec3d, 2> ea{pa[ca[1]] - pa[ca[0]], pa[ca[2]] - pa[ca[0]]};
+      const std::array<Vec3d, 2> eb{pb[cb[1]] - pb[cb[0]], pb[cb[2]] - pb[cb[0]]};
+      const double size = std::max({maxAbs(ea[0]), maxAbs(ea[1]), maxAbs(eb[0]), maxAbs(eb[1]),
+                                    maxAbs(ea[1] - ea[0]), maxAbs(eb[1] - eb[0])});
+      Rotation best;
+      double bestResidual = std::numeric_limits<double>::infinity();
+      for (int i = 0; i < Rotation::kCount; ++i) {
+        const Rotation r = Rotation::fromIndex(i);
+        const double res = std::max(maxAbs(r.apply(ea[0]) - eb[0]), maxAbs(r.apply(ea[1]) - eb[1]));
+        if (res < bestResidual) {
+          bestResidual = res;
+          best = r;
+        }
+      }
+      const double relative =
+          size > 0 ? bestResidual / size : std::numeric_limits<double>::infinity();
+      report_.residualBefore = std::max(report_.residualBefore, bestResidual);
+      report_.relativeResidualBefore = std::max(report_.relativeResidualBefore, relative);
+      if (!(relative <= o_.maxRelativeResidual)) {
+        problems.add(faceName(mesh_, f) + ": residual " + std::to_string(bestResidual) +
+                     " (relative " + std::to_string(relative) + ")");
+        continue;
+      }
+      FaceSnap& s = snaps_[f];
+      s.rotation = best;
+      Vec3d t(0, 0, 0);
+      for (int k = 0; k < 3; ++k) t += pb[cb[k]] - best.apply(pa[ca[k]]);
+      s.translation = t * (1.0 / 3.0);
+      // Was the input exact here already?
+      const auto& qa = in_.params[a];
+      const auto& qb = in_.params[b];
+      const bool exact = best.apply(qa[ca[1]] - qa[ca[0]]) == qb[cb[1]] - qb[cb[0]] &&
+                         best.apply(qa[ca[2]] - qa[ca[0]]) == qb[cb[2]] - qb[cb[0]];
+      if (!exact) ++report_.facesSnapped;
+      const bool glued =
+          best.isIdentity() && maxAbs(s.translation) <= o_.identityTolerance * scale_;
+      if (!glued) {
+        s.firstUnknown = static_cast<std::int64_t>(unknownEstimates_.size());
+        for (int i = 0; i < 3; ++i) unknownEstimates_.push_back(s.translation[i]);
+        ++report_.seamFaces;
+      }
+    }
+    problems.throwIfAny();
+  }
+
+  /// Step 2: indices from angles, holonomy of the snapped rotations, direction of singular
+  /// edges.
+  void checkEdges() {
+    Problems problems(ErrorCode::kNotAligned,
+                      "rotations inconsistent with the parametric angle, or singular edges not "
+                      "axis-aligned",
+                      in_, o_.maxReported);
+    for (EdgeId e : mesh_.edges()) {
+      const auto fan = mesh_.edgeFan(e);
+      double turns = 0;
+      for (TetId t : fan) turns += analysis::dihedralQuarterTurns(in_, t, e);
+      const bool boundary = mesh_.isBoundary(e);
+      const long index = std::lround(turns) - (boundary ? 2 : 4);
+      edgeIndex_[e] = static_cast<std::int8_t>(std::clamp(index, -100L, 100L));
+      if (boundary) continue;
+      const auto faces = mesh_.edgeFaces(e);
+      Rotation h;
+      for (std::size_t k = 0; k < fan.size(); ++k) {
+        const FaceId f = faces[(k + 1) % fan.size()];
+        h = h.then(rotationAcross(TetMesh::halfFace(fan[k], mesh_.localFace(fan[k], f))));
+      }
+      if (index == 0) {
+        if (!h.isIdentity())
+          problems.add(edgeName(mesh_, e) +
+                       ": angle 360° but the snapped rotations around it "
+                       "compose to a non-identity rotation");
+        continue;
+      }
+      const auto& ev = mesh_.edgeVertices(e);
+      const Vec3d d = in_.paramsD[fan[0]][mesh_.localCorner(fan[0], ev[1])] -
+                      in_.paramsD[fan[0]][mesh_.localCorner(fan[0], ev[0])];
+      const auto [axis, deviation] = dominantAxis(d);
+      if (!(deviation <= o_.maxAlignmentDeviation)) {
+        problems.add("singular " + edgeName(mesh_, e) + " (index " + std::to_string(index) +
+                     ") is not near a parametric axis (deviation " + std::to_string(deviation) +
+                     ")");
+        continue;
+      }
+      const Direction dir(core::axisFromIndex(axis), d[axis] > 0);
+      const std::optional<int> q = h.quarterTurnsAbout(dir);
+      const int m = static_cast<int>(((index % 4) + 4) % 4);
+      if (!q || (*q != m && *q != (4 - m) % 4)) {
+        problems.add(edgeName(mesh_, e) + ": index " + std::to_string(index) +
+                     " but the snapped rotations around it do not turn about the edge by that");
+        continue;
+      }
+      alignEdge_.push_back({e, fan[0], axis});
+    }
+    problems.throwIfAny();
+  }
+
+  /// Step 3a: corners of a shared vertex across every interior face.
+  void gluePerFace() {
+    for (FaceId f : mesh_.faces()) {
+      if (mesh_.isBoundary(f)) continue;
+      const auto& hf = mesh_.faceHalfFaces(f);
+      const TetId a = TetMesh::tetOf(hf[0]), b = TetMesh::tetOf(hf[1]);
+      const FaceSnap& s = snaps_[f];
+      const core::IntMatrix3& m = s.rotation.matrix();
+      for (VertexId v : mesh_.faceVertices(f)) {
+        const int ca = mesh_.localCorner(a, v), cb = mesh_.localCorner(b, v);
+        for (int i = 0; i < 3; ++i) {
+          int j = 0;
+          while (m[i][j] == 0) ++j;
+          const LinearForm t =
+              s.firstUnknown < 0
+                  ? LinearForm()
+                  : LinearForm::unknown(static_cast<std::uint32_t>(s.firstUnknown + i));
+          // x_b[i] = m[i][j]·x_a[j] + t[i].
+          uf_.unite(slot(b, cb, i), slot(a, ca, j), m[i][j], t);
+        }
+      }
+    }
+  }
+
+  [[nodiscard]] bool isFeatureFace(FaceId f) const {
+    return mesh_.isBoundary(f) ||
+           std::binary_search(in_.features.faces.begin(), in_.features.faces.end(), f);
+  }
+
+  /// Step 3b: boundary and explicit feature faces in an axis plane.
+  void alignFeatureFaces() {
+    Problems problems(ErrorCode::kNotAligned, "feature faces not near a parametric axis plane", in_,
+                      o_.maxReported);
+    for (FaceId f : mesh_.faces()) {
+      if (!isFeatureFace(f)) continue;
+      const TetId t = TetMesh::tetOf(mesh_.faceHalfFaces(f)[0]);
+      const auto& v = mesh_.faceVertices(f);
+      std::array<int, 3> c{};
+      for (int k = 0; k < 3; ++k) c[k] = mesh_.localCorner(t, v[k]);
+      const auto& p = in_.paramsD[t];
+      std::array<double, 3> spread{};
+      for (int i = 0; i < 3; ++i) {
+        const double lo = std::min({p[c[0]][i], p[c[1]][i], p[c[2]][i]});
+        const double hi = std::max({p[c[0]][i], p[c[1]][i], p[c[2]][i]});
+        spread[i] = hi - lo;
+      }
+      const int axis =
+          static_cast<int>(std::min_element(spread.begin(), spread.end()) - spread.begin());
+      double other = 0;
+      for (int i = 0; i < 3; ++i)
+        if (i != axis) other = std::max(other, spread[i]);
+      const double deviation =
+          other > 0 ? spread[axis] / other : std::numeric_limits<double>::infinity();
+      if (!(deviation <= o_.maxAlignmentDeviation)) {
+        problems.add("feature " + faceName(mesh_, f) + " (deviation " + std::to_string(deviation) +
+                     ")");
+        continue;
+      }
+      if (!analysis::faceNormalAxis(in_, f, t)) ++report_.featureFacesMadePlanar;
+      uf_.unite(slot(t, c[1], axis), slot(t, c[0], axis), 1, LinearForm());
+      uf_.unite(slot(t, c[2], axis), slot(t, c[0], axis), 1, LinearForm());
+    }
+    problems.throwIfAny();
+  }
+
+  /// Whether e is a feature edge by the analysis' definition (features.hpp): explicit, sharp
+  /// boundary, implied (≠ 0, ≠ 2 feature faces) or a crease (two feature faces whose normals
+  /// differ: an odd number of quarter turns between them).
+  [[nodiscard]] bool isFeatureEdge(EdgeId e) const {
+    if (std::binary_search(in_.features.edges.begin(), in_.features.edges.end(), e)) return true;
+    if (mesh_.isBoundary(e) && edgeIndex_[e] != 0) return true;
+    const auto faces = mesh_.edgeFaces(e);
+    std::vector<std::size_t> at;
+    for (std::size_t k = 0; k < faces.size(); ++k)
+      if (isFeatureFace(faces[k])) at.push_back(k);
+    if (at.empty()) return false;
+    if (at.size() != 2) return true;
+    // Face k lies between fan[k−1] and fan[k]: the tets between the two are fan[at0..at1−1].
+    const auto fan = mesh_.edgeFan(e);
+    double turns = 0;
+    for (std::size_t k = at[0]; k < at[1]; ++k)
+      turns += analysis::dihedralQuarterTurns(in_, fan[k], e);
+    return std::lround(turns) % 2 != 0;
+  }
+
+  /// Step 3c: feature and singular edges along an axis.
+  void alignEdges() {
+    Problems problems(ErrorCode::kNotAligned, "feature edges not near a parametric axis", in_,
+                      o_.maxReported);
+    for (EdgeId e : mesh_.edges()) {
+      if (!isFeatureEdge(e)) continue;
+      const TetId t = mesh_.edgeFan(e).front();
+      const auto& ev = mesh_.edgeVertices(e);
+      const Vec3d d =
+          in_.paramsD[t][mesh_.localCorner(t, ev[1])] - in_.paramsD[t][mesh_.localCorner(t, ev[0])];
+      const auto [axis, deviation] = dominantAxis(d);
+      if (!(deviation <= o_.maxAlignmentDeviation)) {
+        problems.add("feature " + edgeName(mesh_, e) + " (deviation " + std::to_string(deviation) +
+                     ")");
+        continue;
+      }
+      alignEdge_.push_back({e, t, axis});
+    }
+    problems.throwIfAny();
+    std::sort(alignEdge_.begin(), alignEdge_.end(),
+              [](const EdgeAlign& x, const EdgeAlign& y) { return x.edge < y.edge; });
+    EdgeId last = EdgeId::invalid();
+    for (const EdgeAlign& a : alignEdge_) {
+      if (a.edge == last) continue;  // singular and feature
+      last = a.edge;
+      const auto& ev = mesh_.edgeVertices(a.edge);
+      const int c0 = mesh_.localCorner(a.tet, ev[0]), c1 = mesh_.localCorner(a.tet, ev[1]);
+      if (!analysis::edgeDirection(in_, a.edge, a.tet)) ++report_.edgesAligned;
+      for (int i = 0; i < 3; ++i)
+        if (i != a.axis) uf_.unite(slot(a.tet, c1, i), slot(a.tet, c0, i), 1, LinearForm());
+    }
+  }
+
+  /// Steps 4 and 5: solve, assign, rebuild, verify.
+  SanitizeResult rebuild() {
+    const std::size_t n = unknownEstimates_.size();
+    detail::Eliminator elim(n);
+    for (const LinearForm& eq : uf_.equations()) elim.add(eq);
+    uf_.equations().clear();
+    std::vector<Rational> freeValues(n);
+    for (std::size_t v = 0; v < n; ++v)
+      freeValues[v] = roundToGrid(unknownEstimates_[v], o_.gridBits);
+    const std::vector<Rational> t = elim.solve(freeValues);
+    std::vector<double> td(n);
+    for (std::size_t v = 0; v < n; ++v) td[v] = t[v].get_d();
+    report_.unknowns = n;
+    report_.rank = elim.rank();
+    report_.pinnedClasses = uf_.numPins();
+
+    // Estimate of each free class: mean of its corners' estimates mapped to the root.
+    const std::size_t slots = uf_.size();
+    std::vector<double> sum(slots, 0.0);
+    std::vector<std::uint32_t> count(slots, 0);
+    for (TetId tet : mesh_.tets()) {
+      for (int c = 0; c < 4; ++c) {
+        for (int i = 0; i < 3; ++i) {
+          const auto found = uf_.find(slot(tet, c, i));
+          const double x = in_.paramsD[tet][c][i];
+          sum[found.root] += found.sign * (x - found.offset->evaluate(td));
+          ++count[found.root];
+        }
+      }
+    }
+    std::vector<Rational> rootValue(slots);
+    for (std::uint32_t r = 0; r < slots; ++r) {
+      if (count[r] == 0) continue;
+      if (const LinearForm* pin = uf_.pin(r)) {
+        rootValue[r] = pin->evaluate(t);
+      } else {
+        rootValue[r] = roundToGrid(sum[r] / count[r], o_.gridBits);
+      }
+    }
+
+    SanitizeResult result;
+    mesh::SeamlessMap& out = result.map;
+    out.mesh = in_.mesh;
+    out.params = in_.params;
+    out.features = in_.features;
+    out.exactSyntax = true;
+    out.hasWallSection = in_.hasWallSection;
+    out.source = in_.source;
+    report_.wallsDropped = in_.walls.size();
+    for (TetId tet : mesh_.tets()) {
+      for (int c = 0; c < 4; ++c) {
+        for (int i = 0; i < 3; ++i) {
+          const auto found = uf_.find(slot(tet, c, i));
+          Rational x = rootValue[found.root] * found.sign + found.offset->evaluate(t);
+          out.params[tet][c][i] = std::move(x);
+        }
+      }
+    }
+    mesh::refreshDoubleParams(out);
+    for (TetId tet : mesh_.tets())
+      for (int c = 0; c < 4; ++c)
+        report_.maxDisplacement =
+            std::max(report_.maxDisplacement, maxAbs(out.paramsD[tet][c] - in_.paramsD[tet][c]));
+
+    Problems inverted(ErrorCode::kNotSeamless,
+                      "snapping would leave tets with non-positive parametric volume (local "
+                      "repair is not implemented)",
+                      in_, o_.maxReported);
+    for (TetId tet : mesh_.tets()) {
+      const Rational vol = mesh::parametricVolume6(out, tet);
+      if (sgn(vol) <= 0)
+        inverted.add("tet " + std::to_string(tet.index()) + ": volume×6 " +
+                     std::to_string(vol.get_d()) + " after, " +
+                     std::to_string(mesh::parametricVolume6(in_, tet).get_d()) + " before");
+    }
+    inverted.throwIfAny();
+    try {
+      (void)analysis::analyzeMap(out);  // exact, alignment required
+    } catch (const core::Error& e) {
+      throw core::Error(
+          ErrorCode::kInvalidStructure,
+          "the sanitized map fails the exact analysis (the snapped structure does not fit the "
+          "input's geometry, or a bug): " +
+              e.message(),
+          {in_.source, 0});
+    }
+    report_.changed = true;
+    report_.residualAfter = 0;
+    result.report = report_;
+    return result;
+  }
+
+  struct EdgeAlign {
+    EdgeId edge;
+    TetId tet;
+    int axis;
+  };
+
+  const mesh::SeamlessMap& in_;
+  const TetMesh& mesh_;
+  const SanitizeOptions& o_;
+  double scale_ = 1;
+  core::IdVector<FaceId, FaceSnap> snaps_;
+  core::IdVector<EdgeId, std::int8_t> edgeIndex_;
+  std::vector<double> unknownEstimates_;
+  std::vector<EdgeAlign> alignEdge_;
+  AffineUnionFind uf_;
+  SanitizeReport report_;
+};
+
+}  // namespace
+
+SanitizeResult sanitizeMap(const mesh::SeamlessMap& in, const SanitizeOptions& options) {
+  core::Stopwatch watch;
+  if (options.gridBits < 1 || options.gridBits > 200 || !(options.maxRelativeResidual >= 0) ||
+      !(options.identityTolerance >= 0) || !(options.maxAlignmentDeviation >= 0))
+    throw core::Error(ErrorCode::kInvalidArgument, "sanitize: option out of range");
+  core::require(in.params.size() == in.mesh.numTets() && in.paramsD.size() == in.mesh.numTets(),
+                "sanitize: one parameter set per tet");
+  bool exact = false;
+  try {
+    (void)analysis::analyzeMap(in);
+    exact = true;
+  } catch (const core::Error& e) {
+    if (e.code() != ErrorCode::kNotSeamless && e.code() != ErrorCode::kNotAligned) throw;
+  }
+  if (exact) {
+    SanitizeResult result{in, {}};
+    result.report.seconds = watch.seconds();
+    return result;
+  }
+  SanitizeResult result = Sanitizer(in, options).run();
+  result.report.seconds = watch.seconds();
+  return result;
+}
+
+}  // namespace flexhex::sanitize
