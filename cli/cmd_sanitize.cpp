@@ -51,6 +51,10 @@ ExitCode runSanitize(const SanitizeCliOptions& o) {
     j["walls_dropped"] = r.wallsDropped;
     j["seconds"] = {{"read", readSeconds},
                     {"sanitize", r.seconds},
+                    {"sanitize_snap", r.snapSeconds},
+                    {"sanitize_constraints", r.constraintSeconds},
+                    {"sanitize_solve", r.solveSeconds},
+                    {"sanitize_verify", r.verifySeconds},
                     {"write", writeSeconds},
                     {"total", total.seconds()}};
     printJson(j);

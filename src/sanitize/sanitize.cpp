@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "flexhex/analysis/map_analysis.hpp"
@@ -110,13 +111,22 @@ class Sanitizer {
         edgeIndex_(mesh_.numEdges(), 0),
         uf_(12 * mesh_.numTets()) {}
 
-  SanitizeResult run() {
+  /// Step 1 only; afterwards facesSnapped() tells whether the input was exact face by face.
+  void snap() {
+    core::Stopwatch watch;
     computeScale();
     snapFaces();
+    report_.snapSeconds = watch.seconds();
+  }
+  [[nodiscard]] std::size_t facesSnapped() const { return report_.facesSnapped; }
+
+  SanitizeResult finish() {
+    core::Stopwatch watch;
     checkEdges();
     gluePerFace();
     alignFeatureFaces();
     alignEdges();
+    report_.constraintSeconds = watch.seconds();
     return rebuild();
   }
 
@@ -368,6 +378,7 @@ class Sanitizer {
 
   /// Steps 4 and 5: solve, assign, rebuild, verify.
   SanitizeResult rebuild() {
+    core::Stopwatch watch;
     const std::size_t n = unknownEstimates_.size();
     detail::Eliminator elim(n);
     for (const LinearForm& eq : uf_.equations()) elim.add(eq);
@@ -442,6 +453,8 @@ class Sanitizer {
                      std::to_string(mesh::parametricVolume6(in_, tet).get_d()) + " before");
     }
     inverted.throwIfAny();
+    report_.solveSeconds = watch.seconds();
+    watch.restart();
     try {
       (void)analysis::analyzeMap(out);  // exact, alignment required
     } catch (const core::Error& e) {
@@ -452,6 +465,7 @@ class Sanitizer {
               e.message(),
           {in_.source, 0});
     }
+    report_.verifySeconds = watch.seconds();
     report_.changed = true;
     report_.residualAfter = 0;
     result.report = report_;
@@ -485,19 +499,27 @@ SanitizeResult sanitizeMap(const mesh::SeamlessMap& in, const SanitizeOptions& o
     throw core::Error(ErrorCode::kInvalidArgument, "sanitize: option out of range");
   core::require(in.params.size() == in.mesh.numTets() && in.paramsD.size() == in.mesh.numTets(),
                 "sanitize: one parameter set per tet");
-  bool exact = false;
-  try {
-    (void)analysis::analyzeMap(in);
-    exact = true;
-  } catch (const core::Error& e) {
-    if (e.code() != ErrorCode::kNotSeamless && e.code() != ErrorCode::kNotAligned) throw;
-  }
-  if (exact) {
+  // An exactly seamless and aligned input is returned as it is. Files in num/den syntax
+  // usually are exact: check that first; decimal files usually are not: snap first (cheap, in
+  // double) and run the exact analysis only if every face turned out exact.
+  const auto unchanged = [&]() -> std::optional<SanitizeResult> {
+    try {
+      (void)analysis::analyzeMap(in);
+    } catch (const core::Error& e) {
+      if (e.code() != ErrorCode::kNotSeamless && e.code() != ErrorCode::kNotAligned) throw;
+      return std::nullopt;
+    }
     SanitizeResult result{in, {}};
     result.report.seconds = watch.seconds();
     return result;
-  }
-  SanitizeResult result = Sanitizer(in, options).run();
+  };
+  if (in.exactSyntax)
+    if (auto r = unchanged()) return std::move(*r);
+  Sanitizer sanitizer(in, options);
+  sanitizer.snap();
+  if (!in.exactSyntax && sanitizer.facesSnapped() == 0)
+    if (auto r = unchanged()) return std::move(*r);
+  SanitizeResult result = sanitizer.finish();
   result.report.seconds = watch.seconds();
   return result;
 }

@@ -134,30 +134,53 @@ void AffineUnionFind::unite(std::uint32_t a, std::uint32_t b, int sign, const Li
 }
 
 Eliminator::Eliminator(std::size_t numUnknowns)
-    : pivot_(numUnknowns, 0), expr_(numUnknowns), occurs_(numUnknowns) {}
+    : pivot_(numUnknowns, 0),
+      expr_(numUnknowns),
+      occurs_(numUnknowns),
+      scratch_(numUnknowns),
+      inScratch_(numUnknowns, 0) {}
 
-LinearForm Eliminator::reduce(const LinearForm& f) const {
-  LinearForm out;
-  LinearForm freePart;
+LinearForm Eliminator::reduce(const LinearForm& f) {
+  // Dense scratch accumulator: one pass over the terms of the substituted expressions.
+  touched_.clear();
+  auto accumulate = [&](std::uint32_t v, const Rational& c) {
+    if (!inScratch_[v]) {
+      inScratch_[v] = 1;
+      scratch_[v] = c;
+      touched_.push_back(v);
+    } else {
+      scratch_[v] += c;
+    }
+  };
   for (const auto& [v, c] : f.terms()) {
     if (pivot_[v]) {
-      out = out.plus(expr_[v], c);
+      for (const auto& [w, d] : expr_[v].terms()) accumulate(w, c * d);
     } else {
-      freePart = freePart.plus(LinearForm::unknown(v), c);
+      accumulate(v, c);
     }
   }
-  return out.plus(freePart, 1);
+  std::sort(touched_.begin(), touched_.end());
+  LinearForm out;
+  for (std::uint32_t v : touched_) {
+    inScratch_[v] = 0;
+    if (scratch_[v] != 0) out.pushBack(v, scratch_[v]);
+  }
+  return out;
 }
 
 void Eliminator::add(const LinearForm& equation) {
   const LinearForm e = reduce(equation);
   if (e.isZero()) return;
-  // Prefer a unit coefficient (keeps numbers small), else the first term.
+  // Prefer a unit coefficient (keeps numbers small), then the unknown in the fewest pivot
+  // expressions (less fill-in).
   std::size_t pick = 0;
+  bool unit = false;
   for (std::size_t k = 0; k < e.terms().size(); ++k) {
-    if (abs(e.terms()[k].second) == 1) {
+    const bool u = abs(e.terms()[k].second) == 1;
+    const std::size_t occ = occurs_[e.terms()[k].first].size();
+    if ((u && !unit) || (u == unit && occ < occurs_[e.terms()[pick].first].size())) {
       pick = k;
-      break;
+      unit = unit || u;
     }
   }
   const std::uint32_t p = e.terms()[pick].first;

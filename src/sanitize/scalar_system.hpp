@@ -26,6 +26,8 @@ class LinearForm {
     f.terms_.emplace_back(var, Rational(1));
     return f;
   }
+  /// Appends a term; `var` must be larger than every unknown already present, c ≠ 0.
+  void pushBack(std::uint32_t var, Rational c) { terms_.emplace_back(var, std::move(c)); }
   [[nodiscard]] bool isZero() const { return terms_.empty(); }
   [[nodiscard]] const std::vector<std::pair<std::uint32_t, Rational>>& terms() const {
     return terms_;
@@ -89,13 +91,16 @@ class Eliminator {
   [[nodiscard]] std::vector<Rational> solve(const std::vector<Rational>& freeValues) const;
 
  private:
-  [[nodiscard]] LinearForm reduce(const LinearForm& f) const;
+  LinearForm reduce(const LinearForm& f);
 
   std::vector<std::uint8_t> pivot_;
   std::vector<LinearForm> expr_;
   /// Pivots whose expression may contain an unknown (lazy: checked on use).
   std::vector<std::vector<std::uint32_t>> occurs_;
   std::size_t rank_ = 0;
+  std::vector<Rational> scratch_;
+  std::vector<std::uint8_t> inScratch_;
+  std::vector<std::uint32_t> touched_;
 };
 
 }  // namespace flexhex::sanitize::detail

@@ -74,7 +74,11 @@ struct SanitizeReport {
   std::size_t pinnedClasses = 0;
   /// Wall facets dropped because the map changed.
   std::size_t wallsDropped = 0;
+  /// Wall-clock seconds in total and per step: snapping faces (incl. the exactness test),
+  /// edge checks and constraints (union-find), elimination and rebuilding, verification
+  /// (the exact analysis of the result).
   double seconds = 0;
+  double snapSeconds = 0, constraintSeconds = 0, solveSeconds = 0, verifySeconds = 0;
 };
 
 struct SanitizeResult {
