@@ -33,6 +33,16 @@ if(Python3_FOUND AND FLEXHEX_BUILD_CLI AND EXISTS ${FLEXHEX_DATA_DIR}/samples)
   endforeach()
 endif()
 
+# scripts/perturb_hexex.py + `flexhex sanitize` end to end on a few samples (issue #9).
+if(Python3_FOUND AND FLEXHEX_BUILD_CLI AND EXISTS ${FLEXHEX_DATA_DIR}/samples)
+  foreach(rel hexme/s01c_cube.hexex hexme/s02c_prism.hexex scf/fanpart.hexex hexalab/2019_double-torus.hexex)
+    add_test(NAME sanitize_cli.${rel}
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_sanitize_cli.py
+              $<TARGET_FILE:flexhex_cli> ${FLEXHEX_DATA_DIR}/samples/${rel})
+    set_tests_properties(sanitize_cli.${rel} PROPERTIES LABELS data TIMEOUT 300)
+  endforeach()
+endif()
+
 # Compile-fail test: indexing an id-indexed array with the wrong id kind must not compile.
 try_compile(FLEXHEX_WRONG_ID_COMPILES
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/wrong_id_kind.cpp

@@ -221,6 +221,37 @@ TEST(Sanitize, RotationsInconsistentAroundAnEdgeAreNotAligned) {
   }
 }
 
+TEST(Sanitize, SingularEdgeFarFromItsAxisIsNotAligned) {
+  generate::PrismOptions p;
+  p.valence = 3;
+  const SeamlessMap exact = generate::singularPrism(p);
+  // The middle vertex of the central chain (u = v = 0, w = 1), moved by 0.2 along u in every
+  // chart: the faces stay within a loose residual bound, the singular edges tilt by ~0.2.
+  SeamlessMap in = perturbed(exact, 1e-9, 4);
+  core::VertexId mid = core::VertexId::invalid();
+  for (TetId t : exact.mesh.tets())
+    for (int c = 0; c < 4; ++c)
+      if (exact.params[t][c] == core::Vec3Q(0, 0, 1)) mid = exact.mesh.tetVertices(t)[c];
+  ASSERT_TRUE(mid.isValid());
+  for (TetId t : in.mesh.vertexTets(mid)) {
+    const int c = in.mesh.localCorner(t, mid);
+    in.params[t][c][0] += core::Rational(1, 5);
+  }
+  mesh::refreshDoubleParams(in);
+  sanitize::SanitizeOptions loose;
+  loose.maxRelativeResidual = 1.0;
+  try {
+    (void)sanitize::sanitizeMap(in, loose);
+    FAIL() << "expected kNotAligned";
+  } catch (const core::Error& err) {
+    EXPECT_EQ(err.code(), ErrorCode::kNotAligned);
+    EXPECT_NE(err.message().find("singular edge ("), std::string::npos) << err.message();
+    EXPECT_NE(err.message().find("not near a parametric axis"), std::string::npos) << err.message();
+  }
+  // Must not fire: the same map without the move sanitizes.
+  EXPECT_NO_THROW((void)sanitize::sanitizeMap(perturbed(exact, 1e-9, 4), loose));
+}
+
 TEST(Sanitize, FeatureFaceFarFromAxisPlaneIsNotAligned) {
   generate::BoxOptions b;
   b.nx = b.ny = b.nz = 2;
