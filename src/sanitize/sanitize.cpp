@@ -430,8 +430,14 @@ class Sanitizer {
       for (int c = 0; c < 4; ++c) {
         for (int i = 0; i < 3; ++i) {
           const auto found = uf_.find(slot(tet, c, i));
-          Rational x = rootValue[found.root] * found.sign + found.offset->evaluate(t);
-          out.params[tet][c][i] = std::move(x);
+          Rational& x = out.params[tet][c][i];  // assigned in place: no allocation
+          const Rational& root = rootValue[found.root];
+          if (found.offset->isZero()) {
+            x = root;
+            if (found.sign < 0) mpq_neg(x.get_mpq_t(), x.get_mpq_t());
+          } else {
+            x = root * found.sign + found.offset->evaluate(t);
+          }
         }
       }
     }
