@@ -89,16 +89,23 @@ class Problems {
   std::size_t count_ = 0;
 };
 
-/// The dominant axis of a parametric vector and how far the vector is from it
-/// (|perpendicular part| / |vector|; infinity for a zero vector).
-std::pair<int, double> dominantAxis(const Vec3d& d) {
+/// The dominant axis of a parametric vector, how far the vector is from it relative to its
+/// length (infinity for a zero vector) and the absolute length of its perpendicular part.
+struct AxisFit {
   int axis = 0;
+  double deviation = 0;
+  double perpendicular = 0;
+};
+
+AxisFit dominantAxis(const Vec3d& d) {
+  AxisFit fit;
   for (int i = 1; i < 3; ++i)
-    if (std::abs(d[i]) > std::abs(d[axis])) axis = i;
+    if (std::abs(d[i]) > std::abs(d[fit.axis])) fit.axis = i;
   const double len2 = core::dot(d, d);
-  if (!(len2 > 0)) return {axis, std::numeric_limits<double>::infinity()};
-  const double perp2 = len2 - d[axis] * d[axis];
-  return {axis, std::sqrt(std::max(perp2, 0.0) / len2)};
+  fit.perpendicular = std::sqrt(std::max(len2 - d[fit.axis] * d[fit.axis], 0.0));
+  fit.deviation =
+      len2 > 0 ? fit.perpendicular / std::sqrt(len2) : std::numeric_limits<double>::infinity();
+  return fit;
 }
 
 class Sanitizer {
@@ -137,6 +144,12 @@ class Sanitizer {
       for (const Vec3d& p : in_.paramsD[t]) scale_ = std::max(scale_, maxAbs(p));
   }
 
+  /// A relative misfit is accepted below its bound, or if the absolute misfit is below
+  /// absoluteTolerance · scale (elements tiny in parameter space next to the noise).
+  [[nodiscard]] bool withinBound(double relative, double bound, double absolute) const {
+    return relative <= bound || absolute <= o_.absoluteTolerance * scale_;
+  }
+
   /// Rotation across half-face h (from its tet's chart to the other side's).
   [[nodiscard]] Rotation rotationAcross(core::HalfFaceId h) const {
     const FaceId f = mesh_.faceOf(h);
@@ -146,9 +159,9 @@ class Sanitizer {
 
   void snapFaces() {
     Problems problems(ErrorCode::kNotSeamless,
-                      "the map is too far from seamless to snap: faces whose relative residual "
-                      "exceeds " +
-                          std::to_string(o_.maxRelativeResidual),
+                      "the map is too far from seamless to snap: faces whose residual exceeds " +
+                          std::to_string(o_.maxRelativeResidual) + " of the face size and " +
+                          std::to_string(o_.absoluteTolerance * scale_) + " absolute",
                       in_, o_.maxReported);
     for (FaceId f : mesh_.faces()) {
       if (mesh_.isBoundary(f)) continue;
@@ -180,7 +193,7 @@ class Sanitizer {
           size > 0 ? bestResidual / size : std::numeric_limits<double>::infinity();
       report_.residualBefore = std::max(report_.residualBefore, bestResidual);
       report_.relativeResidualBefore = std::max(report_.relativeResidualBefore, relative);
-      if (!(relative <= o_.maxRelativeResidual)) {
+      if (!withinBound(relative, o_.maxRelativeResidual, bestResidual)) {
         problems.add(faceName(mesh_, f) + ": residual " + std::to_string(bestResidual) +
                      " (relative " + std::to_string(relative) + ")");
         continue;
@@ -238,8 +251,8 @@ class Sanitizer {
       const auto& ev = mesh_.edgeVertices(e);
       const Vec3d d = in_.paramsD[fan[0]][mesh_.localCorner(fan[0], ev[1])] -
                       in_.paramsD[fan[0]][mesh_.localCorner(fan[0], ev[0])];
-      const auto [axis, deviation] = dominantAxis(d);
-      if (!(deviation <= o_.maxAlignmentDeviation)) {
+      const auto [axis, deviation, perpendicular] = dominantAxis(d);
+      if (!withinBound(deviation, o_.maxAlignmentDeviation, perpendicular)) {
         problems.add("singular " + edgeName(mesh_, e) + " (index " + std::to_string(index) +
                      ") is not near a parametric axis (deviation " + std::to_string(deviation) +
                      ")");
@@ -311,7 +324,7 @@ class Sanitizer {
         if (i != axis) other = std::max(other, spread[i]);
       const double deviation =
           other > 0 ? spread[axis] / other : std::numeric_limits<double>::infinity();
-      if (!(deviation <= o_.maxAlignmentDeviation)) {
+      if (!withinBound(deviation, o_.maxAlignmentDeviation, spread[axis])) {
         problems.add("feature " + faceName(mesh_, f) + " (deviation " + std::to_string(deviation) +
                      ")");
         continue;
@@ -353,8 +366,8 @@ class Sanitizer {
       const auto& ev = mesh_.edgeVertices(e);
       const Vec3d d =
           in_.paramsD[t][mesh_.localCorner(t, ev[1])] - in_.paramsD[t][mesh_.localCorner(t, ev[0])];
-      const auto [axis, deviation] = dominantAxis(d);
-      if (!(deviation <= o_.maxAlignmentDeviation)) {
+      const auto [axis, deviation, perpendicular] = dominantAxis(d);
+      if (!withinBound(deviation, o_.maxAlignmentDeviation, perpendicular)) {
         problems.add("feature " + edgeName(mesh_, e) + " (deviation " + std::to_string(deviation) +
                      ")");
         continue;
@@ -501,7 +514,8 @@ class Sanitizer {
 SanitizeResult sanitizeMap(const mesh::SeamlessMap& in, const SanitizeOptions& options) {
   core::Stopwatch watch;
   if (options.gridBits < 1 || options.gridBits > 200 || !(options.maxRelativeResidual >= 0) ||
-      !(options.identityTolerance >= 0) || !(options.maxAlignmentDeviation >= 0))
+      !(options.identityTolerance >= 0) || !(options.maxAlignmentDeviation >= 0) ||
+      !(options.absoluteTolerance >= 0))
     throw core::Error(ErrorCode::kInvalidArgument, "sanitize: option out of range");
   core::require(in.params.size() == in.mesh.numTets() && in.paramsD.size() == in.mesh.numTets(),
                 "sanitize: one parameter set per tet");

@@ -43,6 +43,10 @@ struct SanitizeOptions {
   /// part| / |edge|) and of a feature face from its axis plane (spread of the normal coordinate
   /// / spread of the others). Above it: kNotAligned naming the edge or face.
   double maxAlignmentDeviation = 1e-3;
+  /// Elements small in parameter space are also accepted when their absolute misfit (face
+  /// residual, perpendicular part of an edge, normal spread of a face) is at most this times
+  /// the parameter scale: relative noise on large coordinates would otherwise reject slivers.
+  double absoluteTolerance = 1e-6;
   /// Free values (class values and free translations) are rounded to multiples of 2^−gridBits.
   int gridBits = 40;
   /// Elements listed in an error message.
