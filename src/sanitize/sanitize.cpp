@@ -454,6 +454,11 @@ class Sanitizer {
         }
       }
     }
+    // The scalar system is done: release it before the verification allocates its own.
+    uf_ = AffineUnionFind(0);
+    std::vector<Rational>().swap(rootValue);
+    std::vector<double>().swap(sum);
+    std::vector<std::uint32_t>().swap(count);
     mesh::refreshDoubleParams(out);
     for (TetId tet : mesh_.tets())
       for (int c = 0; c < 4; ++c)
