@@ -24,6 +24,7 @@ struct TMeshOptions {
   bool json = false;
   bool validate = false;
   bool retrace = false;
+  bool sanitize = true;
   std::string vtkPrefix;
   double scale = 1.0;
 };
@@ -44,6 +45,7 @@ ExitCode runTMesh(const TMeshOptions& o) {
   core::Stopwatch total, watch;
   pipeline::PrepareOptions prepareOptions;
   prepareOptions.retrace = o.retrace;
+  prepareOptions.sanitize = o.sanitize;
   const pipeline::Prepared prepared =
       pipeline::prepare(std::filesystem::path(o.input), prepareOptions);
   const mesh::SeamlessMap& map = prepared.map;
@@ -148,9 +150,7 @@ void addTMeshCommand(CLI::App& app, CommandBody& selected) {
   cmd->add_flag("--json", options->json, "print one JSON object");
   cmd->add_flag("--validate", options->validate,
                 "check every T-mesh invariant (exit code 5 if one fails)");
-  cmd->add_flag("--retrace", options->retrace,
-                "ignore the file's walls and trace the motorcycle complex anew (files without "
-                "walls are always traced)");
+  addPrepareOptions(cmd, options->retrace, options->sanitize);
   cmd->add_option("--vtk", options->vtkPrefix, "write PREFIX_*.vtk files for ParaView");
   cmd->add_option("--scale", options->scale,
                   "multiply arc lengths by this factor for the length statistics")

@@ -37,12 +37,24 @@ void addQuantizeOptions(CLI::App* cmd, QuantizeCliOptions& o) {
   cmd->add_flag("!--no-vertex-rule", o.vertexRule,
                 "do not enforce enough hex corners per vertex (the paper's rules alone; may give "
                 "degenerate hexes)");
-  cmd->add_flag("--retrace", o.retrace,
+  addPrepareOptions(cmd, o.retrace, o.sanitize);
+}
+
+void addPrepareOptions(CLI::App* cmd, bool& retrace, bool& sanitize) {
+  cmd->add_flag("--retrace", retrace,
                 "ignore the file's walls and trace the motorcycle complex anew (files without "
                 "walls are always traced)");
+  cmd->add_flag("!--no-sanitize", sanitize,
+                "refuse a map that is not exactly seamless and aligned instead of sanitizing it "
+                "(exit 4)");
 }
 
 void addPrepareJson(nlohmann::ordered_json& j, const pipeline::PrepareReport& report) {
+  j["sanitized"] = report.sanitized;
+  if (report.sanitized) {
+    j["sanitize_residual_before"] = report.sanitize.residualBefore;
+    j["sanitize_seconds"] = report.seconds.sanitize;
+  }
   j["traced"] = report.traced;
   j["trace_seconds"] = report.seconds.trace;
   j["input_tets"] = report.inputTets;
@@ -53,6 +65,7 @@ void addPrepareJson(nlohmann::ordered_json& j, const pipeline::PrepareReport& re
 pipeline::PrepareOptions toPrepareOptions(const QuantizeCliOptions& o) {
   pipeline::PrepareOptions po;
   po.retrace = o.retrace;
+  po.sanitize = o.sanitize;
   return po;
 }
 

@@ -24,10 +24,11 @@ struct QuantizeCliOptions {
   std::vector<int> indexBounds{-1, 2};
   bool vertexRule = true;
   bool retrace = false;
+  bool sanitize = true;
 };
 
 /// Registers FILE, --target/--coarsest, --max-hexes, --mode, --objective, --solver,
-/// --time-limit, --index-bounds, --no-vertex-rule and --retrace on `cmd`.
+/// --time-limit, --index-bounds, --no-vertex-rule, --retrace and --no-sanitize on `cmd`.
 void addQuantizeOptions(CLI::App* cmd, QuantizeCliOptions& o);
 
 /// The library options, checked (quant::checkQuantizeOptions: target within --max-hexes and
@@ -39,11 +40,14 @@ quant::QuantizeOptions toQuantizeOptions(const QuantizeCliOptions& o,
                                          double bytesPerHex = quant::kQuantizeBytesPerHex,
                                          const char* job = "quantizing");
 
-/// Adds what preparing the input did: traced, trace_seconds, input_tets, refined_tets,
-/// toroidal_cuts.
+/// Adds what preparing the input did: sanitized, traced, trace_seconds, input_tets,
+/// refined_tets, toroidal_cuts, sanitize_residual_before.
 void addPrepareJson(nlohmann::ordered_json& j, const pipeline::PrepareReport& report);
 
 /// How the input is prepared (tracing).
 pipeline::PrepareOptions toPrepareOptions(const QuantizeCliOptions& o);
+
+/// Registers --retrace and --no-sanitize (part of addQuantizeOptions; tmesh uses it alone).
+void addPrepareOptions(CLI::App* cmd, bool& retrace, bool& sanitize);
 
 }  // namespace flexhex::cli

@@ -28,8 +28,22 @@ Prepared prepare(mesh::SeamlessMap map, const PrepareOptions& options) {
   Prepared p;
   p.map = std::move(map);
   p.report.inputTets = p.map.mesh.numTets();
-  p.analysis = analysis::analyzeMap(p.map);
-  p.report.seconds.analysis = watch.seconds();
+  try {
+    p.analysis = analysis::analyzeMap(p.map);
+    p.report.seconds.analysis = watch.seconds();
+  } catch (const core::Error& e) {
+    const bool inexact =
+        e.code() == core::ErrorCode::kNotSeamless || e.code() == core::ErrorCode::kNotAligned;
+    if (!inexact || !options.sanitize) throw;
+    p.report.seconds.analysis = watch.seconds();
+    watch.restart();
+    sanitize::SanitizeResult s = sanitize::sanitizeMap(p.map, options.sanitizeOptions);
+    p.map = std::move(s.map);
+    p.report.sanitized = s.report.changed;
+    p.report.sanitize = s.report;
+    p.analysis = analysis::analyzeMap(p.map);
+    p.report.seconds.sanitize = watch.seconds();
+  }
   if (!hasWalls(p.map) || options.retrace) {
     watch.restart();
     trace::TraceResult traced = trace::traceMotorcycleComplex(p.map, p.analysis, options.trace);

@@ -1,6 +1,8 @@
 // The whole job on generated inputs (pipeline/hex_mesh_job.hpp).
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "flexhex/core/error.hpp"
 #include "flexhex/generate/quad_layout.hpp"
 #include "flexhex/generate/shapes.hpp"
@@ -78,6 +80,40 @@ TEST(Pipeline, MapWithoutWallsIsTracedAndMeshed) {
   const pipeline::Prepared again = pipeline::prepare(prism(3), retrace);
   EXPECT_TRUE(again.report.traced);
   EXPECT_EQ(again.tm.blocks.size(), walled.tm.blocks.size());
+}
+
+TEST(Pipeline, PerturbedMapIsSanitizedTracedAndMeshed) {
+  // What a floating-point parametrization tool writes: the prism with relative noise 1e-9
+  // on every parameter and no walls. prepare sanitizes it, traces it and the job meshes it.
+  mesh::SeamlessMap m = prism(3);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (core::TetId t : m.mesh.tets())
+    for (auto& corner : m.params[t])
+      for (int i = 0; i < 3; ++i)
+        corner[i] = core::fromDouble(corner[i].get_d() * (1 + 1e-9 * unit(rng)) + 1e-9 * unit(rng));
+  mesh::refreshDoubleParams(m);
+  m.walls.clear();
+  pipeline::PrepareOptions refuse;
+  refuse.sanitize = false;
+  try {
+    (void)pipeline::prepare(m, refuse);
+    FAIL() << "accepted an inexact map with --no-sanitize";
+  } catch (const core::Error& e) {
+    EXPECT_EQ(e.code(), core::ErrorCode::kNotSeamless);
+  }
+  const pipeline::Prepared p = pipeline::prepare(m);
+  EXPECT_TRUE(p.report.sanitized);
+  EXPECT_TRUE(p.report.traced);
+  EXPECT_EQ(p.tm.blocks.size(), 3u);
+  // Tracing splits edges, so compare singular curves (the sanitizer's own tests compare edges).
+  EXPECT_EQ(p.analysis.singularities.curves.size(),
+            pipeline::prepare(prism(3)).analysis.singularities.curves.size());
+  pipeline::HexMeshOptions o;
+  o.quantize.targetHexes = 200;
+  const pipeline::HexMeshResult r = pipeline::makeHexMesh(p, o);
+  EXPECT_TRUE(r.verification.ok());
+  EXPECT_TRUE(r.valid());
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "flexhex/hex/verify.hpp"
 #include "flexhex/mesh/seamless_map.hpp"
 #include "flexhex/quant/quantize.hpp"
+#include "flexhex/sanitize/sanitize.hpp"
 #include "flexhex/tmesh/tmesh.hpp"
 #include "flexhex/trace/trace.hpp"
 
@@ -21,17 +22,23 @@ namespace flexhex::pipeline {
 struct PrepareOptions {
   /// Ignore the walls a file carries and trace the motorcycle complex anew.
   bool retrace = false;
+  /// Sanitize a map that is not exactly seamless or aligned (sanitize::sanitizeMap) instead of
+  /// refusing it. A sanitized map has new parameters, so its walls are dropped and traced anew.
+  bool sanitize = true;
+  sanitize::SanitizeOptions sanitizeOptions;
   trace::TraceOptions trace;
 };
 
 /// What preparing an input did, with times per stage (seconds).
 struct PrepareReport {
-  bool traced = false;          ///< the walls were traced (the input had none, or retrace)
-  std::size_t inputTets = 0;    ///< tets of the map as given
-  std::size_t refinedTets = 0;  ///< tets after tracing split them (= inputTets if not traced)
-  trace::TraceReport trace;     ///< filled if traced
+  bool sanitized = false;  ///< the map was not exactly seamless/aligned and was sanitized
+  sanitize::SanitizeReport sanitize;  ///< filled if sanitized
+  bool traced = false;                ///< the walls were traced (the input had none, or retrace)
+  std::size_t inputTets = 0;          ///< tets of the map as given
+  std::size_t refinedTets = 0;        ///< tets after tracing split them (= inputTets if not traced)
+  trace::TraceReport trace;           ///< filled if traced
   struct Seconds {
-    double read = 0, analysis = 0, trace = 0, tmesh = 0;
+    double read = 0, analysis = 0, sanitize = 0, trace = 0, tmesh = 0;
   } seconds;
 };
 
@@ -50,8 +57,10 @@ struct Prepared {
 bool hasWalls(const mesh::SeamlessMap& map);
 
 /// Analyses a map and builds its T-mesh: from its walls, or — if it has none, or
-/// options.retrace — from walls traced from scratch (trace::traceMotorcycleComplex). Throws
-/// core::Error: kNotSeamless / kNotAligned from the analysis, the tracer's errors,
+/// options.retrace — from walls traced from scratch (trace::traceMotorcycleComplex). A map
+/// that is not exactly seamless or aligned is sanitized first (unless !options.sanitize).
+/// Throws core::Error: kNotSeamless / kNotAligned from the analysis or the sanitizer (too far
+/// from seamless), the tracer's errors,
 /// kInvalidInput/kUnsupported from the T-mesh construction.
 Prepared prepare(mesh::SeamlessMap map, const PrepareOptions& options = {});
 /// The same for a .hexex file (reader errors first).
