@@ -54,10 +54,11 @@ TEST_P(RetraceTest, TracedWallsFormAValidTMesh) {
   ASSERT_EQ(before.size(), after.size());
   for (const auto& [key, length] : before) EXPECT_NEAR(after.at(key), length, 1e-9 * length);
   EXPECT_EQ(traced.analysis.features.curves.size(), fromFile.analysis.features.curves.size());
-  // Block counts: measured on all 47 (docs/results/trace.md); at most twice the file's here.
+  // Block counts (docs/results/trace.md): within 1.25× the file's walls (issue #9's bound;
+  // the greedy reduction gives at most 1.1× on the 47 samples, fewer blocks on 13).
   RecordProperty("file_blocks", static_cast<int>(fromFile.tm.blocks.size()));
   RecordProperty("traced_blocks", static_cast<int>(traced.tm.blocks.size()));
-  EXPECT_LE(traced.tm.blocks.size(), 2 * fromFile.tm.blocks.size());
+  EXPECT_LE(4 * traced.tm.blocks.size(), 5 * fromFile.tm.blocks.size());
 }
 
 INSTANTIATE_TEST_SUITE_P(Samples, RetraceTest, ::testing::ValuesIn(testdata::sampleNames()),
