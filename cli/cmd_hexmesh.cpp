@@ -118,6 +118,7 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
     j["peak_memory_bytes"] = core::peakMemoryBytes();
     printJson(j);
   } else {
+    std::cout << prepareText(p.report);
     std::cout << fmt::format("hex mesh       {} hexes, {} vertices ({} mode, target {})\n",
                              placed.mesh.numHexes(), placed.mesh.numVertices(), o.mode, r.target);
     std::string singular;

@@ -91,6 +91,7 @@ ExitCode runQuantize(const QuantizeCommandOptions& o) {
     j["peak_memory_bytes"] = core::peakMemoryBytes();
     printJson(j);
   } else {
+    std::cout << prepareText(prepared.report);
     std::cout << fmt::format("quantization   {} hexes for target {} (scale {:.4g})\n", r.hexes,
                              r.target, r.scale);
     std::cout << fmt::format("objective      {:.6g} ({} objective, solver {} → {})\n", r.objective,

@@ -105,11 +105,7 @@ ExitCode runTMesh(const TMeshOptions& o) {
     std::string sing;
     for (const auto& [index, n] : s.singularArcs)
       sing += fmt::format("{}{} index {:+d}", sing.empty() ? "" : ", ", n, index);
-    if (pr.traced) {
-      std::cout << fmt::format(
-          "traced         walls traced from scratch: {} → {} tets, {} toroidal cuts, {:.3f} s\n",
-          pr.inputTets, pr.refinedTets, pr.trace.toroidalCuts, pr.seconds.trace);
-    }
+    std::cout << prepareText(pr);
     if (blocksFromFile >= 0) std::cout << fmt::format("file walls     {} blocks\n", blocksFromFile);
     std::cout << fmt::format("T-mesh         {} nodes, {} arcs, {} patches, {} blocks\n", s.nodes,
                              s.arcs, s.patches, s.blocks);

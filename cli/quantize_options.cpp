@@ -62,6 +62,24 @@ void addPrepareJson(nlohmann::ordered_json& j, const pipeline::PrepareReport& re
   if (report.traced) j["toroidal_cuts"] = report.trace.toroidalCuts;
 }
 
+std::string prepareText(const pipeline::PrepareReport& report) {
+  std::string s;
+  if (report.sanitized) {
+    s += fmt::format(
+        "input          sanitized: residual {:.3g} → 0, {} faces snapped, {} edges aligned "
+        "({:.3f} s)\n",
+        report.sanitize.residualBefore, report.sanitize.facesSnapped, report.sanitize.edgesAligned,
+        report.seconds.sanitize);
+  }
+  if (report.traced) {
+    s += fmt::format(
+        "input          walls traced: {} blocks, {} → {} tets, {} toroidal cuts ({:.3f} s)\n",
+        report.trace.blocks, report.inputTets, report.refinedTets, report.trace.toroidalCuts,
+        report.seconds.trace);
+  }
+  return s;
+}
+
 pipeline::PrepareOptions toPrepareOptions(const QuantizeCliOptions& o) {
   pipeline::PrepareOptions po;
   po.retrace = o.retrace;

@@ -44,6 +44,10 @@ quant::QuantizeOptions toQuantizeOptions(const QuantizeCliOptions& o,
 /// refined_tets, toroidal_cuts, sanitize_residual_before.
 void addPrepareJson(nlohmann::ordered_json& j, const pipeline::PrepareReport& report);
 
+/// One text line per thing preparing did ("input  sanitized …", "input  walls traced …"), or
+/// nothing if the input was used as given.
+std::string prepareText(const pipeline::PrepareReport& report);
+
 /// How the input is prepared (tracing).
 pipeline::PrepareOptions toPrepareOptions(const QuantizeCliOptions& o);
 
