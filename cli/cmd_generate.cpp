@@ -18,11 +18,14 @@ struct GenerateOptions {
   std::string scale = "1";
   int valence = 3;
   std::vector<int> pair{3, 5};
+  int tunnels = 1;
+  int arm = 3;
   int side = 2;
   int height = 2;
   int subdivision = 1;
   bool walls = false;
   bool features = false;
+  bool rows = false;
   std::vector<int> planesU, planesV, planesW;
 };
 
@@ -43,14 +46,20 @@ ExitCode runGenerate(const GenerateOptions& o) {
     b.wallPlanesW = o.planesW;
     b.withFeatures = o.features;
     map = generate::box(b);
-  } else if (o.kind == "pair") {
+  } else if (o.kind == "pair" || o.kind == "tunnels" || o.kind == "bent-bar" || o.kind == "ring") {
     generate::ExtrusionOptions e;
     e.side = o.side;
     e.height = o.height;
     e.subdivision = o.subdivision;
-    e.withWalls = o.walls;
+    e.withWalls = o.walls || o.rows;
+    e.wallsAtConstU = !o.rows;
     e.withFeatures = o.features;
-    map = generate::extrudeQuadLayout(generate::singularPairLayout(o.pair[0], o.pair[1]), e);
+    const generate::QuadLayout layout = o.kind == "pair"
+                                            ? generate::singularPairLayout(o.pair[0], o.pair[1])
+                                        : o.kind == "tunnels" ? generate::tunnelsLayout(o.tunnels)
+                                        : o.kind == "ring"    ? generate::ringLayout()
+                                                              : generate::bentBarLayout(o.arm);
+    map = generate::extrudeQuadLayout(layout, e);
   } else {
     generate::PrismOptions p;
     p.valence = o.valence;
@@ -73,13 +82,17 @@ ExitCode runGenerate(const GenerateOptions& o) {
 void addGenerateCommand(CLI::App& app, CommandBody& selected) {
   auto options = std::make_shared<GenerateOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "generate", "Write an exact seamless map of a simple shape (box, prism, pair)");
+      "generate",
+      "Write an exact seamless map of a simple shape (box, prism, pair, tunnels, ring, bent-bar)");
   cmd->add_option("kind", options->kind,
                   "box: identity map of an axis-aligned box; prism: k sectors around "
                   "one interior singular edge (valence k); pair: two interior singular edges of "
-                  "valences A and B (--pair A B), two polygons glued along an edge and extruded")
+                  "valences A and B (--pair A B), two polygons glued along an edge and extruded; "
+                  "tunnels: a slab with N tunnels (--tunnels N, genus N); ring: a solid square "
+                  "torus of four blocks, no interior singularity; bent-bar: a bar bent "
+                  "into a C whose ends face each other across a one-cell gap (--arm L)")
       ->required()
-      ->check(CLI::IsMember({"box", "prism", "pair"}));
+      ->check(CLI::IsMember({"box", "prism", "pair", "tunnels", "bent-bar", "ring"}));
   cmd->add_option("-o,--output", options->output, "output .hexex file")->required();
   cmd->add_option("--size", options->size, "box: cells along x y z")->expected(3);
   cmd->add_option("--scale", options->scale,
@@ -94,11 +107,18 @@ void addGenerateCommand(CLI::App& app, CommandBody& selected) {
   cmd->add_option("--pair", options->pair, "pair: the two valences (3..6 each)")
       ->expected(2)
       ->check(CLI::Range(3, 6));
-  cmd->add_option("--side", options->side, "prism: sector size; pair: quad size");
-  cmd->add_option("--height", options->height, "prism, pair: height");
-  cmd->add_option("--subdivision", options->subdivision, "prism, pair: grid cells per unit length");
+  cmd->add_option("--tunnels", options->tunnels, "tunnels: number of tunnels (1..100)");
+  cmd->add_option("--arm", options->arm, "bent-bar: cells between the bends (1..100)");
+  cmd->add_option("--side", options->side,
+                  "prism: sector size; pair, tunnels, bent-bar: quad size");
+  cmd->add_option("--height", options->height, "prism, pair, tunnels, bent-bar: height");
+  cmd->add_option("--subdivision", options->subdivision,
+                  "prism, pair, tunnels, bent-bar: grid cells per unit length");
   cmd->add_flag("--walls", options->walls,
                 "write motorcycle-complex walls (box faces / sector sides / quad sides)");
+  cmd->add_flag("--rows", options->rows,
+                "tunnels, bent-bar: walls only between grid rows (implies --walls): blocks are "
+                "whole rows, so tunnels and gaps are bounded by few, long blocks");
   cmd->add_flag("--features", options->features, "mark feature vertices, edges and faces");
   cmd->callback([options, &selected] { selected = [options] { return runGenerate(*options); }; });
 }

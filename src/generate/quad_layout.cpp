@@ -236,10 +236,12 @@ SeamlessMap extrudeQuadLayout(const QuadLayout& layout, const ExtrusionOptions& 
     addBoundaryFaces(map.mesh, map.walls);
     addFacesWhere(
         map.mesh, assembly.grid,
-        [n](const GridPoint& a, const GridPoint& b, const GridPoint& c) {
-          for (std::size_t ax = 0; ax < 2; ++ax)
+        [n, &o](const GridPoint& a, const GridPoint& b, const GridPoint& c) {
+          for (std::size_t ax = 0; ax < 2; ++ax) {
+            if (!(ax == 0 ? o.wallsAtConstU : o.wallsAtConstV)) continue;
             for (long long side : {0LL, n})
               if (a[ax] == side && b[ax] == side && c[ax] == side) return true;
+          }
           return false;
         },
         map.walls);
@@ -338,6 +340,91 @@ QuadLayout singularPairLayout(int valenceA, int valenceB) {
   };
   addPolygon(valenceA, -1.0);
   addPolygon(valenceB, +1.0);
+  return layout;
+}
+
+QuadLayout gridLayout(int nx, int ny, const std::vector<std::array<int, 2>>& holes) {
+  requireArgument(nx >= 1 && ny >= 1 && nx <= 1000 && ny <= 1000,
+                  "grid layout size must be in 1..1000");
+  std::set<std::array<int, 2>> skip;
+  for (const auto& h : holes) {
+    requireArgument(h[0] >= 0 && h[0] < nx && h[1] >= 0 && h[1] < ny,
+                    "grid layout hole (" + std::to_string(h[0]) + ", " + std::to_string(h[1]) +
+                        ") is outside the grid");
+    skip.insert(h);
+  }
+  QuadLayout layout;
+  layout.name = "grid-" + std::to_string(nx) + "x" + std::to_string(ny);
+  auto id = [&](int i, int j) { return j * (nx + 1) + i; };
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) layout.points.push_back({2.0 * i, 2.0 * j});
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      if (!skip.contains({i, j}))
+        layout.quads.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+  requireArgument(!layout.quads.empty(), "grid layout: every cell is a hole");
+  // Unused points would be isolated vertices of the tet mesh: drop them.
+  std::vector<int> renumber(layout.points.size(), -1);
+  std::vector<Point2> used;
+  for (auto& q : layout.quads)
+    for (int& v : q) {
+      int& r = renumber[static_cast<std::size_t>(v)];
+      if (r < 0) {
+        r = static_cast<int>(used.size());
+        used.push_back(layout.points[static_cast<std::size_t>(v)]);
+      }
+      v = r;
+    }
+  layout.points = std::move(used);
+  // A point met only diagonally by two quads is not a manifold layout point: the extrusion
+  // would be pinched along an edge.
+  std::vector<int> uses(layout.points.size(), 0);
+  std::map<std::pair<int, int>, int> edges;
+  for (const auto& q : layout.quads)
+    for (int i = 0; i < 4; ++i) {
+      ++uses[static_cast<std::size_t>(q[static_cast<std::size_t>(i)])];
+      const int a = q[static_cast<std::size_t>(i)], b = q[static_cast<std::size_t>((i + 1) % 4)];
+      ++edges[{std::min(a, b), std::max(a, b)}];
+    }
+  std::vector<int> boundaryDegree(layout.points.size(), 0);
+  for (const auto& [e, n] : edges)
+    if (n == 1) {
+      ++boundaryDegree[static_cast<std::size_t>(e.first)];
+      ++boundaryDegree[static_cast<std::size_t>(e.second)];
+    }
+  for (std::size_t v = 0; v < boundaryDegree.size(); ++v)
+    requireArgument(boundaryDegree[v] == 0 || boundaryDegree[v] == 2,
+                    "grid layout: the holes make a non-manifold point (cells meeting at a corner "
+                    "only)");
+  return layout;
+}
+
+QuadLayout tunnelsLayout(int tunnels) {
+  requireArgument(tunnels >= 1 && tunnels <= 100, "the number of tunnels must be in 1..100");
+  std::vector<std::array<int, 2>> holes;
+  for (int i = 0; i < tunnels; ++i) holes.push_back({2 * i + 1, 1});
+  QuadLayout layout = gridLayout(2 * tunnels + 1, 3, holes);
+  layout.name = "tunnels-" + std::to_string(tunnels);
+  return layout;
+}
+
+QuadLayout ringLayout() {
+  QuadLayout layout;
+  layout.name = "ring";
+  // Outer corners 0..3, inner corners 4..7, counter-clockwise from (−, −).
+  layout.points = {{-3, -3}, {3, -3}, {3, 3}, {-3, 3}, {-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  layout.quads = {{0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  return layout;
+}
+
+QuadLayout bentBarLayout(int arm) {
+  requireArgument(arm >= 1 && arm <= 100, "the bent bar's arm length must be in 1..100");
+  const int nx = arm + 2;
+  std::vector<std::array<int, 2>> holes;
+  for (int i = 1; i + 1 < nx; ++i) holes.push_back({i, 1});
+  holes.push_back({nx / 2, 0});
+  QuadLayout layout = gridLayout(nx, 3, holes);
+  layout.name = "bent-bar-" + std::to_string(arm);
   return layout;
 }
 

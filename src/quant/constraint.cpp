@@ -20,6 +20,8 @@ std::string_view toString(ConstraintKind kind) {
       return "singularity index";
     case ConstraintKind::kSelfAdjacency:
       return "self-adjacency";
+    case ConstraintKind::kMultiEdge:
+      return "multi-edge";
   }
   return "?";
 }

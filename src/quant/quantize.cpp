@@ -10,6 +10,7 @@
 #include "flexhex/quant/feature_objective.hpp"
 #include "flexhex/quant/flexible_checks.hpp"
 #include "flexhex/quant/integer_grid_graph.hpp"
+#include "flexhex/quant/multi_edge.hpp"
 #include "flexhex/quant/structure_check.hpp"
 #include "flexhex/quant/topology.hpp"
 #include "flexhex/solve/auto_solver.hpp"
@@ -130,6 +131,7 @@ QuantizationResult quantize(const mesh::SeamlessMap& map, const tmesh::TMesh& tm
            findIndexViolations(tm, graph, options.indexLow, options.indexHigh))
         found.push_back(std::move(v));
     }
+    for (StructureViolation& v : findMultiEdgeViolations(tm, graph)) found.push_back(std::move(v));
     // The vertex rule runs last, only on solutions the paper's checks accept: its violations
     // often vanish once those are resolved, and a constraint once added is never removed.
     if (options.vertexRule && found.empty()) {
@@ -149,6 +151,7 @@ QuantizationResult quantize(const mesh::SeamlessMap& map, const tmesh::TMesh& tm
       }
       std::vector<std::uint32_t> support;
       for (ArcId a : v.zeroArcs) support.push_back(a.index());
+      support.push_back(static_cast<std::uint32_t>(-v.rhs));  // rows differ by their rhs too
       if (!lazySupports.insert(support).second) continue;
       constraints.push_back(constraintFor(v));
       ++added;

@@ -28,7 +28,10 @@ void addEntityStarts(BundleSearch& search, const IntegerGridGraph& g, const Crit
 }  // namespace
 
 Constraint constraintFor(const StructureViolation& v) {
-  return atLeastOne(v.zeroArcs, v.kind);
+  if (v.rhs == 1) return atLeastOne(v.zeroArcs, v.kind);
+  std::vector<ArcTerm> terms;
+  for (ArcId a : v.zeroArcs) terms.push_back({a, 1});
+  return makeConstraint(std::move(terms), ConstraintSense::kGreaterEqual, v.rhs, v.kind);
 }
 
 std::vector<StructureViolation> findSeparationViolations(const tmesh::TMesh& tm,

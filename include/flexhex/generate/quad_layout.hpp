@@ -39,6 +39,11 @@ struct ExtrusionOptions {
   int subdivision = 1;
   /// Walls = all boundary faces plus the vertical faces on quad sides: one block per quad.
   bool withWalls = false;
+  /// With walls: whether the vertical faces on quad sides u = const (chart u = 0 or side) and
+  /// v = const are walls. Leaving out one direction merges quads into longer blocks where the
+  /// layout allows it (e.g. gridLayout rows), as a motorcycle complex would trace them.
+  bool wallsAtConstU = true;
+  bool wallsAtConstV = true;
   /// Explicit features: the boundary faces, the vertical edges at boundary points not met by
   /// exactly two quads (parametric corners), the boundary edges of the top and bottom faces and
   /// the vertices where those meet.
@@ -59,5 +64,27 @@ mesh::SeamlessMap extrudeQuadLayout(const QuadLayout& layout, const ExtrusionOpt
 /// a valence-3/5 pair in a domain with 4 corners, whose singularities may cancel; (3, 3) is a
 /// pair that would form index −2 if merged.
 QuadLayout singularPairLayout(int valenceA, int valenceB);
+
+/// A grid of nx × ny unit squares (side 2 in the object) with the listed cells (column, row)
+/// left out. A left-out cell not touching the grid's border becomes a tunnel through the
+/// extruded solid (genus +1; its four corners are 270° boundary edges, index +1); one on the
+/// border a notch. Throws core::Error(kInvalidArgument) for sizes < 1, cells outside the grid,
+/// or a layout that is not a manifold (two left-out cells meeting at a corner only, say).
+QuadLayout gridLayout(int nx, int ny, const std::vector<std::array<int, 2>>& holes);
+
+/// `tunnels` tunnels side by side: a (2·tunnels + 1) × 3 grid with cells (2i + 1, 1) left out
+/// (genus = tunnels, only boundary singular edges).
+QuadLayout tunnelsLayout(int tunnels);
+
+/// A square ring of four trapezoids around a square hole (a solid torus): every layout point
+/// is met by two quads, so the map has no singular edge at all inside and the boundary's only
+/// singular edges are the four rim circles (90°). Along the ring the blocks may shrink to
+/// length 0 one by one: the smallest valid rings are 3 hexes long.
+QuadLayout ringLayout();
+
+/// A bar bent into a C whose two ends face each other across a one-cell gap: the border of a
+/// (arm + 2) × 3 grid without its middle row's inner cells and without the bottom-middle cell,
+/// so the ends are one cell apart in the object but far apart along the bar (arm ≥ 1).
+QuadLayout bentBarLayout(int arm);
 
 }  // namespace flexhex::generate

@@ -23,6 +23,7 @@ enum class ConstraintKind : std::uint8_t {
   kTopology,       ///< lazy: an incontractible loop must not collapse (§4.3.1)
   kSingularIndex,  ///< lazy: a singularity cluster out of the index bounds must split (§4.3.2)
   kSelfAdjacency,  ///< a priori: a block glued to itself keeps ≥ 3 hexes between its two sides
+  kMultiEdge,      ///< lazy (ours): a loop of two hex edges must grow to ≥ 3 (multi_edge.hpp)
 };
 
 std::string_view toString(ConstraintKind kind);

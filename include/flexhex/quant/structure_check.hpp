@@ -20,6 +20,9 @@ struct StructureViolation {
   /// The arcs of arcPath with q = 0 (the constraint's support); empty if none was found,
   /// which the lazy loop reports as an internal failure.
   std::vector<ArcId> zeroArcs;
+  /// The constraint is Σ_{zeroArcs} q ≥ rhs: 1 for the paper's checks (the arcs must not all
+  /// stay zero), more for rules that lengthen a loop (multi_edge.hpp).
+  long rhs = 1;
   std::string description;
 };
 
@@ -32,7 +35,7 @@ std::vector<StructureViolation> findSeparationViolations(const tmesh::TMesh& tm,
                                                          const CriticalEntities& entities,
                                                          const IntegerGridGraph& graph);
 
-/// The constraint Σ_{zero arcs of v} q ≥ 1.
+/// The constraint Σ_{zero arcs of v} q ≥ v.rhs.
 Constraint constraintFor(const StructureViolation& v);
 
 }  // namespace flexhex::quant
