@@ -161,7 +161,7 @@ ExitCode runBench(const BenchOptions& o, const std::string& self) {
           } else {
             argv.push_back(o.verify ? "--verify" : "--no-verify");
           }
-          if (target == "coarsest" || target == "1") {
+          if (target == "coarsest") {
             argv.push_back("--coarsest");
           } else {
             argv.push_back("--target");
@@ -200,9 +200,9 @@ ExitCode runBench(const BenchOptions& o, const std::string& self) {
           };
           for (char& c : message)
             if (c == '\n') c = ' ';
-          csv << csvField(input.string()) << ',' << mode << ',' << objective << ','
-              << (target == "coarsest" ? "1" : target) << ',' << field("hexes") << ','
-              << field("objective") << ',' << fmt::format("{:.3f}", r.seconds) << ','
+          csv << csvField(input.string()) << ',' << mode << ',' << objective << ',' << target << ','
+              << field("hexes") << ',' << field("objective") << ','
+              << fmt::format("{:.3f}", r.seconds) << ','
               << fmt::format("{:.1f}", static_cast<double>(r.peakKiB) / 1024) << ','
               << csvField(status) << ',' << field("solver") << ',' << field("solver_status") << ','
               << field("lazy_iterations") << ',' << field("constraints") << ','
@@ -237,7 +237,7 @@ void addBenchCommand(CLI::App& app, CommandBody& selected, const std::string& se
   cmd->add_option("--modes", o->modes, "singularity modes (fixed flexible padded)")
       ->check(CLI::IsMember({"fixed", "flexible", "padded"}));
   cmd->add_option("--targets", o->targets,
-                  "target hex counts; 1 or 'coarsest' is the coarsest setting");
+                  "target hex counts, or 'coarsest' (quantize --coarsest)");
   cmd->add_option("--solver", o->solver, "auto (default), isp, exact or brute")
       ->check(CLI::IsMember({"auto", "isp", "exact", "brute"}));
   cmd->add_option("--objectives", o->objectives, "objectives: arc and/or feature")

@@ -60,6 +60,12 @@ ExitCode runQuantize(const QuantizeCommandOptions& o) {
     j["solver"] = r.solver;
     j["solver_status"] = r.solverStatus;
     j["target"] = r.target;
+    j["coarsest"] = qo.coarsest;
+    if (qo.coarsest) {
+      Json runs = Json::array();
+      for (const auto& [t, h] : r.coarsestRuns) runs.push_back({{"target", t}, {"hexes", h}});
+      j["coarsest_runs"] = runs;
+    }
     j["scale"] = r.scale;
     j["hexes"] = r.hexes;
     j["objective"] = r.objective;

@@ -1,6 +1,9 @@
 // Quantization options shared by `quantize` and `hexmesh`.
 #include "quantize_options.hpp"
 
+#include "flexhex/hex/verify.hpp"
+#include "flexhex/pipeline/hex_mesh_job.hpp"
+
 namespace flexhex::cli {
 
 void addQuantizeOptions(CLI::App* cmd, QuantizeCliOptions& o) {
@@ -8,7 +11,9 @@ void addQuantizeOptions(CLI::App* cmd, QuantizeCliOptions& o) {
   auto* target = cmd->add_option("--target", o.target, "target number of hexes (V_l)")
                      ->check(CLI::PositiveNumber);
   cmd->add_flag("--coarsest", o.coarsest,
-                "target 1 hex: the coarsest layout (the paper's lowest setting)")
+                "the fewest hexes the method finds: the lazy loop at targets 1, 0.1, 0.01, "
+                "1e-4 and 1e-6, the fewest verified hexes win (ties: the larger target); "
+                "--target 1 is the paper's lowest setting")
       ->excludes(target);
   cmd->add_option("--mode", o.mode, "singularities: fixed, flexible or padded")
       ->check(CLI::IsMember({"fixed", "flexible", "padded"}));
@@ -42,6 +47,16 @@ quant::QuantizeOptions toQuantizeOptions(const QuantizeCliOptions& o) {
   qo.indexLow = o.indexBounds[0];
   qo.indexHigh = o.indexBounds[1];
   qo.vertexRule = o.vertexRule;
+  qo.coarsest = o.coarsest;
+  if (o.coarsest) {
+    // Only layouts the independent verifier accepts count as coarsest (the same check that
+    // `quantize --verify` and `hexmesh` run on the result).
+    const hex::VerifyOptions vo = pipeline::verifyOptionsFor(qo);
+    qo.accept = [vo](const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
+                     const std::vector<long>& q) {
+      return hex::verifyQuantization(map, tm, q, vo).count == 0;
+    };
+  }
   return qo;
 }
 

@@ -1,6 +1,7 @@
 #include "flexhex/quant/quantize.hpp"
 
 #include <cmath>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -58,8 +59,52 @@ std::vector<double> targetLengths(const tmesh::TMesh& tm, double targetHexes, do
   return ell;
 }
 
+namespace {
+
+/// Coarsest mode: the fewest accepted hexes over kCoarsestTargets (ties: the larger target).
+/// A target whose run throws is skipped; if none succeeds, the first error is rethrown.
+QuantizationResult quantizeCoarsest(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
+                                    const QuantizeOptions& options) {
+  core::Stopwatch total;
+  std::optional<QuantizationResult> best;
+  std::optional<Error> firstError;
+  std::vector<std::pair<double, long long>> runs;
+  double solveSeconds = 0, checkSeconds = 0;
+  for (double target : kCoarsestTargets) {
+    QuantizeOptions o = options;
+    o.coarsest = false;
+    o.targetHexes = target;
+    o.timeLimitSeconds = std::max(1.0, options.timeLimitSeconds - total.seconds());
+    try {
+      QuantizationResult r = quantize(map, tm, o);
+      solveSeconds += r.solveSeconds;
+      checkSeconds += r.checkSeconds;
+      const bool accepted = !options.accept || options.accept(map, tm, r.q);
+      runs.push_back({target, accepted ? r.hexes : -1});
+      if (accepted && (!best || r.hexes < best->hexes)) best = std::move(r);
+    } catch (const Error& e) {
+      if (e.code() == ErrorCode::kInvalidArgument) throw;  // bad options: same for every target
+      runs.push_back({target, -1});
+      if (!firstError) firstError = e;
+    }
+  }
+  if (!best) {
+    if (firstError) throw *firstError;
+    throw Error(ErrorCode::kInvalidStructure,
+                "coarsest: no target gave a quantization that passes verification");
+  }
+  best->coarsestRuns = std::move(runs);
+  best->solveSeconds = solveSeconds;
+  best->checkSeconds = checkSeconds;
+  best->seconds = total.seconds();
+  return std::move(*best);
+}
+
+}  // namespace
+
 QuantizationResult quantize(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
                             const QuantizeOptions& options) {
+  if (options.coarsest) return quantizeCoarsest(map, tm, options);
   core::Stopwatch total;
   if (options.indexLow > options.indexHigh) {
     throw Error(ErrorCode::kInvalidArgument, "the lower index bound exceeds the upper one");

@@ -3,6 +3,8 @@
 /// current constraints, look for structure violations in the integer-grid graph of the
 /// solution, add constraints for them, repeat until none is found.
 
+#include <array>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -34,7 +36,20 @@ struct QuantizeOptions {
   /// its solid angle needs. Off reproduces the paper's rule set alone, which admits degenerate
   /// layouts such as a one-hex tetrahedron.
   bool vertexRule = true;
+  /// Coarsest mode (`--coarsest`): instead of one target, run the lazy loop at every target of
+  /// kCoarsestTargets and return the result with the fewest hexes that `accept` (if set, e.g.
+  /// the independent verifier) takes; ties go to the largest target, whose arc (or feature)
+  /// preference is the paper's setting. targetHexes is ignored then.
+  bool coarsest = false;
+  std::function<bool(const mesh::SeamlessMap&, const tmesh::TMesh&, const std::vector<long>&)>
+      accept;
 };
+
+/// Targets tried in coarsest mode, largest first. 1 is the paper's lowest setting; smaller
+/// targets make every ℓ ≈ 0, so the objective prefers short arcs over the paper's length
+/// ratios and often finds fewer hexes (docs/results/quantize-coarsest.md); none of them is
+/// best on every model, hence the sweep.
+inline constexpr std::array<double, 5> kCoarsestTargets{1.0, 1e-1, 1e-2, 1e-4, 1e-6};
 
 struct QuantizationResult {
   std::vector<long> q;  ///< per arc
@@ -53,11 +68,13 @@ struct QuantizationResult {
   double seconds = 0, solveSeconds = 0, checkSeconds = 0;
   /// Exact solver only: proven lower bound of the last solve (−∞ if unknown).
   double lowerBound = 0;
+  /// Coarsest mode: (target, hexes) of every run, −1 hexes if it threw or was not accepted.
+  std::vector<std::pair<double, long long>> coarsestRuns;
 };
 
-/// Runs the lazy loop. Throws core::Error(kInvalidStructure) if the solver fails or the loop
-/// does not converge within maxIterations; the result is always consistent, non-negative
-/// and free of detected violations.
+/// Runs the lazy loop (or, with options.coarsest, one per kCoarsestTargets). Throws
+/// core::Error(kInvalidStructure) if the solver fails or the loop does not converge within
+/// maxIterations; the result is always consistent, non-negative and free of detected violations.
 QuantizationResult quantize(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
                             const QuantizeOptions& options);
 
