@@ -61,6 +61,9 @@ std::vector<double> targetLengths(const tmesh::TMesh& tm, double targetHexes, do
 
 namespace {
 
+QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
+                                const QuantizeOptions& options, std::vector<Constraint>& lazy);
+
 /// Coarsest mode: the fewest accepted hexes over kCoarsestTargets (ties: the larger target).
 /// A target whose run throws is skipped; if none succeeds, the first error is rethrown.
 QuantizationResult quantizeCoarsest(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
@@ -76,7 +79,12 @@ QuantizationResult quantizeCoarsest(const mesh::SeamlessMap& map, const tmesh::T
     o.targetHexes = target;
     o.timeLimitSeconds = std::max(1.0, options.timeLimitSeconds - total.seconds());
     try {
-      QuantizationResult r = quantize(map, tm, o);
+      // Each target runs on its own: starting a run with the lazy rows of the runs before
+      // (valid structure rows for every target) was tried and cuts iterations, but changes the
+      // lazy path and so the result, for better and worse (s05c_cube_sphere flexible 2 → 3,
+      // femur-shell1 13 → 6); independent runs keep each count equal to `--target T`'s.
+      std::vector<Constraint> lazy;
+      QuantizationResult r = quantizeOnce(map, tm, o, lazy);
       solveSeconds += r.solveSeconds;
       checkSeconds += r.checkSeconds;
       const bool accepted = !options.accept || options.accept(map, tm, r.q);
@@ -100,11 +108,10 @@ QuantizationResult quantizeCoarsest(const mesh::SeamlessMap& map, const tmesh::T
   return std::move(*best);
 }
 
-}  // namespace
-
-QuantizationResult quantize(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
-                            const QuantizeOptions& options) {
-  if (options.coarsest) return quantizeCoarsest(map, tm, options);
+/// One lazy loop at options.targetHexes, starting with the rows in `lazy` (constraints an
+/// earlier run added); on return `lazy` also holds the rows this run added.
+QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
+                                const QuantizeOptions& options, std::vector<Constraint>& lazy) {
   core::Stopwatch total;
   if (options.indexLow > options.indexHigh) {
     throw Error(ErrorCode::kInvalidArgument, "the lower index bound exceeds the upper one");
@@ -131,7 +138,18 @@ QuantizationResult quantize(const mesh::SeamlessMap& map, const tmesh::TMesh& tm
   std::vector<Constraint> constraints = consistencyConstraints(tm);
   for (Constraint& c : curveLengthConstraints(entities)) constraints.push_back(std::move(c));
   for (Constraint& c : selfAdjacencyConstraints(tm)) constraints.push_back(std::move(c));
-  std::set<std::vector<std::uint32_t>> lazySupports;  // supports of lazy Σ ≥ 1 rows, to dedupe
+  std::set<std::vector<std::uint32_t>> lazySupports;  // supports (and rhs) of lazy rows
+  auto supportKey = [](const std::vector<ArcId>& arcs, long rhs) {
+    std::vector<std::uint32_t> key;
+    for (ArcId a : arcs) key.push_back(a.index());
+    key.push_back(static_cast<std::uint32_t>(-rhs));  // rows differ by their rhs too
+    return key;
+  };
+  for (const Constraint& c : lazy) {
+    std::vector<ArcId> arcs;
+    for (const ArcTerm& t : c.terms) arcs.push_back(t.arc);
+    if (lazySupports.insert(supportKey(arcs, c.rhs)).second) constraints.push_back(c);
+  }
 
   std::unique_ptr<solve::Solver> solver = makeSolver(options.solver);
   std::vector<long> q(tm.arcs.size(), 0);
@@ -194,11 +212,9 @@ QuantizationResult quantize(const mesh::SeamlessMap& map, const tmesh::TMesh& tm
             ErrorCode::kInternal,
             "structure violation without a zero arc on its arc path (" + v.description + ")");
       }
-      std::vector<std::uint32_t> support;
-      for (ArcId a : v.zeroArcs) support.push_back(a.index());
-      support.push_back(static_cast<std::uint32_t>(-v.rhs));  // rows differ by their rhs too
-      if (!lazySupports.insert(support).second) continue;
+      if (!lazySupports.insert(supportKey(v.zeroArcs, v.rhs)).second) continue;
       constraints.push_back(constraintFor(v));
+      lazy.push_back(constraints.back());
       ++added;
     }
     if (added == 0) {
@@ -221,6 +237,15 @@ QuantizationResult quantize(const mesh::SeamlessMap& map, const tmesh::TMesh& tm
   for (long v : q) r.zeroArcs += v == 0;
   r.seconds = total.seconds();
   return r;
+}
+
+}  // namespace
+
+QuantizationResult quantize(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
+                            const QuantizeOptions& options) {
+  if (options.coarsest) return quantizeCoarsest(map, tm, options);
+  std::vector<Constraint> lazy;
+  return quantizeOnce(map, tm, options, lazy);
 }
 
 }  // namespace flexhex::quant

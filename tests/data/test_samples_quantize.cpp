@@ -1,8 +1,10 @@
-// Every sample quantized at the coarsest setting and at 10^2, 10^4, 10^6 target hexes: the
+// Every sample quantized at the paper's coarsest setting (1), below it (10^-2, 10^-4: `slow`)
+// and at 10^2, 10^4, 10^6 target hexes: the
 // result must be consistent, non-negative, free of structure violations, and pass the
 // independent hex-connectivity verification.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <tuple>
 
 #include "flexhex/analysis/map_analysis.hpp"
@@ -70,6 +72,10 @@ std::vector<Param> params(const std::vector<double>& targets, quant::Singularity
 
 std::string name(const ::testing::TestParamInfo<Param>& info) {
   const auto& [file, target, mode] = info.param;
+  // Targets below 1 by their exponent: 0.01 → "_tm2".
+  if (target < 1)
+    return testdata::testName(file) + "_tm" +
+           std::to_string(static_cast<long long>(std::lround(-std::log10(target))));
   return testdata::testName(file) + "_t" + std::to_string(static_cast<long long>(target));
 }
 
@@ -109,6 +115,22 @@ INSTANTIATE_TEST_SUITE_P(Flexible, QuantizeSample,
                          name);
 INSTANTIATE_TEST_SUITE_P(Padded, QuantizeSample,
                          ::testing::ValuesIn(params({1, 100}, quant::SingularityMode::kPadded)),
+                         name);
+// Coarser than the paper's lowest setting (issue #10): ℓ ≈ 0 makes every collapse the
+// checks allow attractive, which is where the lazy checks used to let invalid layouts through
+// (hexalab/2019_double-torus: two hexes on the same 8 vertices, now the multi-edge rule).
+// 47 × 3 modes × 2 targets take several minutes: labelled `slow` (tests/CMakeLists.txt).
+INSTANTIATE_TEST_SUITE_P(FixedCoarse, QuantizeSample,
+                         ::testing::ValuesIn(params({0.01, 0.0001},
+                                                    quant::SingularityMode::kFixed)),
+                         name);
+INSTANTIATE_TEST_SUITE_P(FlexibleCoarse, QuantizeSample,
+                         ::testing::ValuesIn(params({0.01, 0.0001},
+                                                    quant::SingularityMode::kFlexible)),
+                         name);
+INSTANTIATE_TEST_SUITE_P(PaddedCoarse, QuantizeSample,
+                         ::testing::ValuesIn(params({0.01, 0.0001},
+                                                    quant::SingularityMode::kPadded)),
                          name);
 // The finest targets are the slowest part of the suite; ctest labels them `slow`
 // (tests/CMakeLists.txt).

@@ -49,7 +49,7 @@ struct QuantizeOptions {
 /// targets make every ℓ ≈ 0, so the objective prefers short arcs over the paper's length
 /// ratios and often finds fewer hexes (docs/results/quantize-coarsest.md); none of them is
 /// best on every model, hence the sweep.
-inline constexpr std::array<double, 5> kCoarsestTargets{1.0, 1e-1, 1e-2, 1e-4, 1e-6};
+inline constexpr std::array<double, 3> kCoarsestTargets{1.0, 1e-2, 1e-4};
 
 struct QuantizationResult {
   std::vector<long> q;  ///< per arc
