@@ -148,6 +148,15 @@ TEST(GenerateGrid, TunnelsHaveTheirGenusAndBadHolesAreRejected) {
   const Built two = extruded(generate::tunnelsLayout(2), true);
   EXPECT_EQ(mesh::boundaryComponents(two.map.mesh).eulerCharacteristic, std::vector<long>{-2});
   EXPECT_EQ(two.tm.blocks.size(), 5u);  // rows: the bottom and top rows, three pillars
+  // The verifier counts the genus of a valid coarse layout right (issue #10 asked whether it
+  // miscounts: a genus-2 boundary must come out as χ = −2).
+  quant::QuantizeOptions o;
+  o.mode = quant::SingularityMode::kFlexible;
+  o.targetHexes = 0.01;
+  const hex::HexVerification v =
+      verifyAs(two, quant::quantize(two.map, two.tm, o).q, quant::SingularityMode::kFlexible);
+  EXPECT_TRUE(v.ok());
+  EXPECT_EQ(v.boundaryEuler, std::vector<long>{-2});
   EXPECT_THROW((void)generate::gridLayout(3, 3, {{0, 0}, {1, 1}}), core::Error);  // corner
   EXPECT_THROW((void)generate::gridLayout(2, 2, {{2, 0}}), core::Error);          // outside
   EXPECT_THROW((void)generate::tunnelsLayout(0), core::Error);
