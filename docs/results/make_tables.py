@@ -5,6 +5,9 @@ Usage: make_tables.py fixed   FIXED.csv EXACT.csv INDEX.tsv > quantize-fixed.md
        make_tables.py coarsest COARSEST.csv INDEX.tsv      > quantize-coarsest.md
        make_tables.py targets TARGETS.csv                   > quantize-flexible-targets.md
        make_tables.py hexmesh HEXMESH.csv                   > hexmesh.md (table only)
+       make_tables.py sweep SWEEP.tsv INDEX.tsv             > the --coarsest table of
+                                                              quantize-coarsest.md (from
+                                                              coarsest_sweep.py)
 """
 import csv
 import sys
@@ -163,5 +166,60 @@ def hexmesh(hexmesh_csv):
               f"had inverted hexes; slowest run {worst:.1f} s")
 
 
+def sweep(sweep_tsv, index_tsv):
+    """quantize --coarsest per mode beside the paper's V_fix/V_flex/V_pad (Tables 1-3)."""
+    idx = load_index(index_tsv)
+    runs = defaultdict(dict)
+    for r in csv.DictReader(open(sweep_tsv), delimiter="\t"):
+        runs[r["file"]][r["mode"]] = r
+    modes = [("fixed", "paper_v_fix_min"), ("flexible", "paper_v_flex_min"),
+             ("padded", "paper_v_pad_min")]
+    tally = {m: {"=": 0, "lower": 0, "higher": 0, "failed": 0} for m, _ in modes}
+    order_bad, slowest, over10 = [], (0.0, ""), 0
+    print("| model | fixed: paper / ours | flexible: paper / ours | padded: paper / ours | "
+          "flexible at target 1 | interior singular hex edges (flexible) | s (slowest mode) |")
+    print("|---|---|---|---|---|---|---|")
+    for f in idx:
+        cells, counts = [], {}
+        for m, col in modes:
+            r = runs[f].get(m)
+            if not r or r["exit"] != "0":
+                tally[m]["failed"] += 1
+                cells.append(f"{idx[f][col] or '–'} / ✗ ({r['exit'] if r else 'missing'})")
+                continue
+            counts[m] = int(r["hexes"])
+            mark = cmp_mark(r["hexes"], idx[f][col])
+            if mark:
+                tally[m][mark] += 1
+            arrow = {"lower": " ↓", "higher": " ↑"}.get(mark, "")
+            cells.append(f"{idx[f][col] or '–'} / {r['hexes']}{arrow}")
+        if len(counts) == 3 and not (counts["fixed"] >= counts["padded"] >= counts["flexible"]):
+            order_bad.append(f)
+        flex = runs[f].get("flexible", {})
+        at_one = ""
+        for item in flex.get("runs", "").split():
+            t, h = item.split(":")
+            if float(t) == 1:
+                at_one = h
+        secs = max((float(runs[f][m]["quantize_s"] or 0) for m, _ in modes if m in runs[f]),
+                   default=0)
+        over10 += secs > 10
+        if secs > slowest[0]:
+            slowest = (secs, f)
+        print(f"| {f} | " + " | ".join(cells) +
+              f" | {at_one} | {flex.get('interior_singular_edges', '')} | {secs:.1f} |")
+    print()
+    print("| mode | equal | below the paper | above the paper | failed |")
+    print("|---|---|---|---|---|")
+    for m, _ in modes:
+        t = tally[m]
+        print(f"| {m} | {t['=']} | {t['lower']} | {t['higher']} | {t['failed']} |")
+    print()
+    print(f"- fixed ≥ padded ≥ flexible violated on: {', '.join(order_bad) or 'no model'}")
+    print(f"- slowest: {slowest[1]} ({slowest[0]:.1f} s quantize time, all three targets); "
+          f"{over10} model(s) above 10 s in some mode")
+
+
 if __name__ == "__main__":
-    {"fixed": fixed, "coarsest": coarsest, "targets": targets, "hexmesh": hexmesh}[sys.argv[1]](*sys.argv[2:])
+    {"fixed": fixed, "coarsest": coarsest, "targets": targets, "hexmesh": hexmesh,
+     "sweep": sweep}[sys.argv[1]](*sys.argv[2:])
