@@ -83,9 +83,15 @@ std::vector<StructureViolation> findMultiEdgeViolations(const tmesh::TMesh& tm,
     out.push_back(std::move(v));
   };
   for (ArcId a : tm.arcs.ids()) {
-    if (q[a.index()] != 1) continue;
     const std::int32_t x = r.ofNode[tm.arcs[a].from.index()];
     const std::int32_t y = r.ofNode[tm.arcs[a].to.index()];
+    if (q[a.index()] == 2 && x == y) {
+      // Two hex edges v–w, w–v: a loop of two edges on one arc (its ends merged).
+      violation({a}, "arc " + std::to_string(a.index()) +
+                         " of length 2 is a loop of two hex edges (its ends are one hex vertex)");
+      continue;
+    }
+    if (q[a.index()] != 1) continue;
     if (x == y) {
       // A loop of one hex edge (its two ends merged through zero arcs): as short as a loop
       // can get; it too must reach 3.

@@ -101,6 +101,26 @@ TEST(MultiEdge, RingOfOneHexFires) {
   EXPECT_FALSE(verifyAs(b, q, quant::SingularityMode::kFlexible).ok());
 }
 
+TEST(MultiEdge, RingOfOneBlockOfLengthTwoFires) {
+  const Built b = extruded(generate::ringLayout());
+  std::vector<long> q = ringLengths(b, {RingSide::kBottom, RingSide::kTop, RingSide::kLeft});
+  const std::vector<long> one = q;
+  // The right block's ring arcs (the only ones still 1) become 2: the ring is one block of
+  // length 2, its two ends merged.
+  for (ArcId a : b.tm.arcs.ids()) {
+    const core::Vec3d d = arcDirection(b, a);
+    if (one[a.index()] == 1 && std::abs(d[1]) > 0.5 && std::abs(d[0]) < 1e-9 &&
+        std::abs(d[2]) < 1e-9)
+      q[a.index()] = 2;
+  }
+  ASSERT_EQ(quant::hexCount(b.tm, q), 2);
+  const auto found = multiEdges(b, q);
+  ASSERT_FALSE(found.empty());
+  for (const quant::StructureViolation& v : found)
+    EXPECT_FALSE(quant::constraintFor(v).isSatisfied(q)) << v.description;
+  EXPECT_FALSE(verifyAs(b, q, quant::SingularityMode::kFlexible).ok());
+}
+
 TEST(MultiEdge, RingsOfThreeOrFourHexesDoNotFire) {
   const Built b = extruded(generate::ringLayout());
   for (const std::vector<long>& q : {ringLengths(b, {}), ringLengths(b, {RingSide::kBottom}),

@@ -13,8 +13,11 @@
 /// are not one hex edge seen twice) form a loop that must get longer: Σ q ≥ 3 over the two
 /// arcs and the zero arcs of the paths joining their ends. Likewise a unit arc whose two ends
 /// fall into one zero region (a loop of one hex edge: a ring of blocks quantized to length
-/// 1, `generate ring` at target 0.01) gets Σ q ≥ 3 over itself and that zero path. Conservative: it
-/// may also cut off a layout where a different collapse would have merged the two edges instead.
+/// 1, `generate ring` at target 0.01) gets Σ q ≥ 3 over itself and that zero path, and so
+/// does an arc of length 2 whose ends fall into one zero region (a loop of two hex edges on
+/// one arc). Longer arcs and loops of two edges through patch interiors are not checked.
+/// Conservative: it may also cut off a layout where a different collapse would have merged the two
+/// edges instead.
 
 #include <vector>
 
