@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 
 #include "flexhex/core/memory.hpp"
+#include "flexhex/hex/verify.hpp"
+#include "flexhex/pipeline/hex_mesh_job.hpp"
 #include "option_checks.hpp"
 
 namespace flexhex::cli {
@@ -18,7 +20,9 @@ void addQuantizeOptions(CLI::App* cmd, QuantizeCliOptions& o) {
                               o.maxHexes, quant::kMaxHexesCeiling))
       ->check(finiteNumber(1, quant::kMaxHexesCeiling));
   cmd->add_flag("--coarsest", o.coarsest,
-                "target 1 hex: the coarsest layout (the paper's lowest setting)")
+                "the fewest hexes the method finds: the lazy loop at targets 1, 0.1, 0.01, "
+                "1e-4 and 1e-6, the fewest verified hexes win (ties: the larger target); "
+                "--target 1 is the paper's lowest setting")
       ->excludes(target);
   cmd->add_option("--mode", o.mode, "singularities: fixed, flexible or padded")
       ->check(CLI::IsMember({"fixed", "flexible", "padded"}));
@@ -105,6 +109,16 @@ quant::QuantizeOptions toQuantizeOptions(const QuantizeCliOptions& o, double byt
   // The command's own estimate first (hexmesh needs more than quantize), then the library's.
   quant::checkTarget(qo.targetHexes, qo.maxHexes, bytesPerHex, core::availableMemoryBytes(), job);
   quant::checkQuantizeOptions(qo);
+  qo.coarsest = o.coarsest;
+  if (o.coarsest) {
+    // Only layouts the independent verifier accepts count as coarsest (the same check that
+    // `quantize --verify` and `hexmesh` run on the result).
+    const hex::VerifyOptions vo = pipeline::verifyOptionsFor(qo);
+    qo.accept = [vo](const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
+                     const std::vector<long>& q) {
+      return hex::verifyQuantization(map, tm, q, vo).count == 0;
+    };
+  }
   return qo;
 }
 

@@ -1,6 +1,7 @@
 #include "flexhex/quant/quantize.hpp"
 
 #include <cmath>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -10,6 +11,7 @@
 #include "flexhex/quant/feature_objective.hpp"
 #include "flexhex/quant/flexible_checks.hpp"
 #include "flexhex/quant/integer_grid_graph.hpp"
+#include "flexhex/quant/multi_edge.hpp"
 #include "flexhex/quant/quantize_limits.hpp"
 #include "flexhex/quant/structure_check.hpp"
 #include "flexhex/quant/topology.hpp"
@@ -58,8 +60,59 @@ std::vector<double> targetLengths(const tmesh::TMesh& tm, double targetHexes, do
   return ell;
 }
 
-QuantizationResult quantize(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
-                            const QuantizeOptions& options) {
+namespace {
+
+QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
+                                const QuantizeOptions& options, std::vector<Constraint>& lazy);
+
+/// Coarsest mode: the fewest accepted hexes over kCoarsestTargets (ties: the larger target).
+/// A target whose run throws is skipped; if none succeeds, the first error is rethrown.
+QuantizationResult quantizeCoarsest(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
+                                    const QuantizeOptions& options) {
+  core::Stopwatch total;
+  std::optional<QuantizationResult> best;
+  std::optional<Error> firstError;
+  std::vector<std::pair<double, long long>> runs;
+  double solveSeconds = 0, checkSeconds = 0;
+  for (double target : kCoarsestTargets) {
+    QuantizeOptions o = options;
+    o.coarsest = false;
+    o.targetHexes = target;
+    o.timeLimitSeconds = std::max(1.0, options.timeLimitSeconds - total.seconds());
+    try {
+      // Each target runs on its own: starting a run with the lazy rows of the runs before
+      // (valid structure rows for every target) was tried and cuts iterations, but changes the
+      // lazy path and so the result, for better and worse (s05c_cube_sphere flexible 2 → 3,
+      // femur-shell1 13 → 6); independent runs keep each count equal to `--target T`'s.
+      std::vector<Constraint> lazy;
+      QuantizationResult r = quantizeOnce(map, tm, o, lazy);
+      solveSeconds += r.solveSeconds;
+      checkSeconds += r.checkSeconds;
+      const bool accepted = !options.accept || options.accept(map, tm, r.q);
+      runs.push_back({target, accepted ? r.hexes : -1});
+      if (accepted && (!best || r.hexes < best->hexes)) best = std::move(r);
+    } catch (const Error& e) {
+      if (e.code() == ErrorCode::kInvalidArgument) throw;  // bad options: same for every target
+      runs.push_back({target, -1});
+      if (!firstError) firstError = e;
+    }
+  }
+  if (!best) {
+    if (firstError) throw *firstError;
+    throw Error(ErrorCode::kInvalidStructure,
+                "coarsest: no target gave a quantization that passes verification");
+  }
+  best->coarsestRuns = std::move(runs);
+  best->solveSeconds = solveSeconds;
+  best->checkSeconds = checkSeconds;
+  best->seconds = total.seconds();
+  return std::move(*best);
+}
+
+/// One lazy loop at options.targetHexes, starting with the rows in `lazy` (constraints an
+/// earlier run added); on return `lazy` also holds the rows this run added.
+QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
+                                const QuantizeOptions& options, std::vector<Constraint>& lazy) {
   core::Stopwatch total;
   checkQuantizeOptions(options);  // before any allocation (quantize_limits.hpp)
   QuantizationResult r;
@@ -84,7 +137,18 @@ QuantizationResult quantize(const mesh::SeamlessMap& map, const tmesh::TMesh& tm
   std::vector<Constraint> constraints = consistencyConstraints(tm);
   for (Constraint& c : curveLengthConstraints(entities)) constraints.push_back(std::move(c));
   for (Constraint& c : selfAdjacencyConstraints(tm)) constraints.push_back(std::move(c));
-  std::set<std::vector<std::uint32_t>> lazySupports;  // supports of lazy Σ ≥ 1 rows, to dedupe
+  std::set<std::vector<std::uint32_t>> lazySupports;  // supports (and rhs) of lazy rows
+  auto supportKey = [](const std::vector<ArcId>& arcs, long rhs) {
+    std::vector<std::uint32_t> key;
+    for (ArcId a : arcs) key.push_back(a.index());
+    key.push_back(static_cast<std::uint32_t>(-rhs));  // rows differ by their rhs too
+    return key;
+  };
+  for (const Constraint& c : lazy) {
+    std::vector<ArcId> arcs;
+    for (const ArcTerm& t : c.terms) arcs.push_back(t.arc);
+    if (lazySupports.insert(supportKey(arcs, c.rhs)).second) constraints.push_back(c);
+  }
 
   std::unique_ptr<solve::Solver> solver = makeSolver(options.solver);
   std::vector<long> q(tm.arcs.size(), 0);
@@ -129,6 +193,7 @@ QuantizationResult quantize(const mesh::SeamlessMap& map, const tmesh::TMesh& tm
            findIndexViolations(tm, graph, options.indexLow, options.indexHigh))
         found.push_back(std::move(v));
     }
+    for (StructureViolation& v : findMultiEdgeViolations(tm, graph)) found.push_back(std::move(v));
     // The vertex rule runs last, only on solutions the paper's checks accept: its violations
     // often vanish once those are resolved, and a constraint once added is never removed.
     if (options.vertexRule && found.empty()) {
@@ -146,10 +211,9 @@ QuantizationResult quantize(const mesh::SeamlessMap& map, const tmesh::TMesh& tm
             ErrorCode::kInternal,
             "structure violation without a zero arc on its arc path (" + v.description + ")");
       }
-      std::vector<std::uint32_t> support;
-      for (ArcId a : v.zeroArcs) support.push_back(a.index());
-      if (!lazySupports.insert(support).second) continue;
+      if (!lazySupports.insert(supportKey(v.zeroArcs, v.rhs)).second) continue;
       constraints.push_back(constraintFor(v));
+      lazy.push_back(constraints.back());
       ++added;
     }
     if (added == 0) {
@@ -172,6 +236,15 @@ QuantizationResult quantize(const mesh::SeamlessMap& map, const tmesh::TMesh& tm
   for (long v : q) r.zeroArcs += v == 0;
   r.seconds = total.seconds();
   return r;
+}
+
+}  // namespace
+
+QuantizationResult quantize(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
+                            const QuantizeOptions& options) {
+  if (options.coarsest) return quantizeCoarsest(map, tm, options);
+  std::vector<Constraint> lazy;
+  return quantizeOnce(map, tm, options, lazy);
 }
 
 }  // namespace flexhex::quant
