@@ -2,6 +2,7 @@
 
 #include "flexhex/analysis/edge_chains.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -29,8 +30,15 @@ double dihedralAngle(const mesh::SeamlessMap& map, TetId t, VertexId a, VertexId
   // doubles, loses the angle entirely. Their angle is the dihedral angle at e.
   const auto& p = map.params[t];
   const core::Vec3Q e = p[lb] - p[la];
-  const Vec3d c = core::toDouble(core::cross(e, core::Vec3Q(p[lc] - p[la])));
-  const Vec3d d = core::toDouble(core::cross(e, core::Vec3Q(p[ld] - p[la])));
+  // Scaled to unit size before they are multiplied: on slivers of size 1e-40 the products
+  // underflow otherwise.
+  const auto unit = [](const core::Vec3Q& q) {
+    Vec3d v = core::toDouble(q);
+    const double m = std::max({std::abs(v[0]), std::abs(v[1]), std::abs(v[2])});
+    return m > 0 ? v * (1.0 / m) : v;
+  };
+  const Vec3d c = unit(core::cross(e, core::Vec3Q(p[lc] - p[la])));
+  const Vec3d d = unit(core::cross(e, core::Vec3Q(p[ld] - p[la])));
   const Vec3d x = core::cross(c, d);
   return std::atan2(std::sqrt(core::dot(x, x)), core::dot(c, d));
 }
