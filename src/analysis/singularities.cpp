@@ -30,12 +30,14 @@ double dihedralAngle(const mesh::SeamlessMap& map, TetId t, VertexId a, VertexId
   // doubles, loses the angle entirely. Their angle is the dihedral angle at e.
   const auto& p = map.params[t];
   const core::Vec3Q e = p[lb] - p[la];
-  // Scaled to unit size before they are multiplied: on slivers of size 1e-40 the products
-  // underflow otherwise.
-  const auto unit = [](const core::Vec3Q& q) {
-    Vec3d v = core::toDouble(q);
-    const double m = std::max({std::abs(v[0]), std::abs(v[1]), std::abs(v[2])});
-    return m > 0 ? v * (1.0 / m) : v;
+  // Scaled exactly to unit size before they are rounded: on cascades of slivers the normals
+  // get smaller than a double can hold (and their products sooner).
+  const auto unit = [](core::Vec3Q q) {
+    core::Rational m = 0;
+    for (std::size_t i = 0; i < 3; ++i) m = std::max(m, core::Rational(abs(q[i])));
+    if (sgn(m) != 0)
+      for (std::size_t i = 0; i < 3; ++i) q[i] /= m;
+    return core::toDouble(q);
   };
   const Vec3d c = unit(core::cross(e, core::Vec3Q(p[lc] - p[la])));
   const Vec3d d = unit(core::cross(e, core::Vec3Q(p[ld] - p[la])));
