@@ -205,23 +205,24 @@ TraceResult traceMotorcycleComplex(const mesh::SeamlessMap& map,
   TraceReport report;
   std::vector<ToroidalWitness> witnesses;
   report.blocks = findBlocks(rm, witnesses).blocks;
+  // One cut at a time: a cut crosses walls, so it may sever other toroidal blocks too.
   while (!witnesses.empty()) {
-    if (report.toroidalCuts + witnesses.size() > options.maxToroidalCuts) {
+    if (report.toroidalCuts >= options.maxToroidalCuts) {
       throw core::Error(core::ErrorCode::kUnsupported,
                         "trace: " + std::to_string(witnesses.size()) +
                             " toroidal block(s) left after " + std::to_string(report.toroidalCuts) +
                             " extra walls (maxToroidalCuts)",
                         {map.source, 0});
     }
-    for (const ToroidalWitness& w : witnesses) {
-      if (!rm.alive(w.tet)) continue;  // split by an earlier cut of this round
-      Rational centre = 0;
-      for (int c = 0; c < 4; ++c) centre += rm.params(w.tet)[c][w.axis];
-      centre /= 4;
-      tracer.seedCut(w.tet, w.axis, centre);
-      ++report.toroidalCuts;
-      guard(tracer.propagate(maxTets));
-    }
+    const ToroidalWitness w = witnesses.front();
+    Rational centre = 0;
+    for (int c = 0; c < 4; ++c) centre += rm.params(w.tet)[c][w.axis];
+    centre /= 4;
+    tracer.setCrossWalls(true);
+    tracer.seedCut(w.tet, w.axis, centre);
+    ++report.toroidalCuts;
+    guard(tracer.propagate(maxTets));
+    tracer.setCrossWalls(false);
     report.blocks = findBlocks(rm, witnesses).blocks;
   }
   if (options.reduce) {

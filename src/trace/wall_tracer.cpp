@@ -153,7 +153,8 @@ void WallTracer::processEdge(const Front& front, Index a, Index b) {
       candidate[s] = Candidate{true, true, i, f.x, f.y, std::move(lambda), std::move(vm)};
     }
   }
-  if (crossWall[0] && crossWall[1]) {  // the motorcycle rule: a wall passes through e
+  if (crossWall[0] && crossWall[1] &&
+      !crossWalls_) {  // the motorcycle rule: a wall passes through e
     ++counts_.stopped;
     return;
   }

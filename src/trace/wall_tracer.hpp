@@ -43,6 +43,11 @@ class WallTracer {
   void seedVertex(Index v);
   /// Seeds the plane `axis` = `value` of tet t's chart across tet t (which it must cut).
   void seedCut(Index t, int axis, const Rational& value);
+  /// While set, fronts cross walls instead of stopping at them (the motorcycle rule is off):
+  /// used for the cuts of toroidal blocks, so that one cut severs every block around a loop
+  /// at the same place instead of each block getting its own cut (which leaves slivers of
+  /// blocks between nearby cuts).
+  void setCrossWalls(bool on) { crossWalls_ = on; }
   /// Grows all fronts until none is left. Stops early (returns false) once the mesh has more
   /// than `maxLiveTets` tets.
   bool propagate(std::size_t maxLiveTets);
@@ -71,6 +76,7 @@ class WallTracer {
   std::uint64_t sequence_ = 0;
   TracerCounts counts_;
   std::vector<Index> scratch_;
+  bool crossWalls_ = false;
 };
 
 }  // namespace flexhex::trace::detail
