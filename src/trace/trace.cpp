@@ -226,12 +226,17 @@ TraceResult traceMotorcycleComplex(const mesh::SeamlessMap& map,
     report.blocks = findBlocks(rm, witnesses).blocks;
   }
   if (options.reduce) {
-    for (std::size_t merged = 1; merged > 0;) {
-      merged = detail::mergeBoxPairs(rm, findBlocks(rm, witnesses));
+    // Rounds until one merges nothing; that round's charting gives the final count.
+    for (;;) {
+      const detail::BlockCharting charting = findBlocks(rm, witnesses);
+      core::require(witnesses.empty(), "trace: merging blocks made one toroidal");
+      const std::size_t merged = detail::mergeBoxPairs(rm, charting);
+      if (merged == 0) {
+        report.blocks = charting.blocks;
+        break;
+      }
       report.mergedBlocks += merged;
     }
-    report.blocks = findBlocks(rm, witnesses).blocks;
-    core::require(witnesses.empty(), "trace: merging blocks made one toroidal");
   }
 
   TraceResult result;

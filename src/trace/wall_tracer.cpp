@@ -56,8 +56,8 @@ bool WallTracer::placeWall(Index a, Index b, Index z, Index chart, int axis, dou
   return true;
 }
 
-bool WallTracer::walkFan(Index a, Index b, Index t0, std::vector<FanTet>& fan) const {
-  std::vector<Index> around;
+bool WallTracer::walkFan(Index a, Index b, Index t0, std::vector<FanTet>& fan) {
+  std::vector<Index>& around = around_;
   mesh_.tetsWithEdge(a, b, around);
   fan.clear();
   Index cur = t0;
@@ -84,9 +84,10 @@ bool WallTracer::walkFan(Index a, Index b, Index t0, std::vector<FanTet>& fan) c
 }
 
 void WallTracer::processFront(const Front& front) {
-  std::vector<std::array<Index, 2>> pieces;
-  mesh_.subEdges(front.a, front.b, pieces);
-  for (const auto& p : pieces) processEdge(front, p[0], p[1]);
+  pieces_.clear();
+  mesh_.subEdges(front.a, front.b, pieces_);
+  // processEdge does not touch pieces_, so iterating it is safe.
+  for (const auto& p : pieces_) processEdge(front, p[0], p[1]);
 }
 
 void WallTracer::processEdge(const Front& front, Index a, Index b) {
@@ -103,7 +104,7 @@ void WallTracer::processEdge(const Front& front, Index a, Index b) {
     }
   }
   core::require(t0 != kNone, "trace: a front's chart does not reach its edge");
-  std::vector<FanTet> fan;
+  std::vector<FanTet>& fan = fan_;
   if (!walkFan(a, b, t0, fan)) {  // boundary (or singular) edge: walls end here
     ++counts_.stopped;
     return;

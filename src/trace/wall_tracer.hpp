@@ -62,7 +62,7 @@ class WallTracer {
   };
   /// Tets around edge (a, b) in rotational order from t0; false if the fan is open (boundary)
   /// or does not close with the identity rotation (singular).
-  bool walkFan(Index a, Index b, Index t0, std::vector<FanTet>& fan) const;
+  bool walkFan(Index a, Index b, Index t0, std::vector<FanTet>& fan);
   void processFront(const Front& front);
   void processEdge(const Front& front, Index a, Index b);
   /// Marks face (a, b, z) as a wall at `distance` (if it is not one yet) and pushes fronts
@@ -75,7 +75,11 @@ class WallTracer {
   std::priority_queue<Front, std::vector<Front>, FrontOrder> queue_;
   std::uint64_t sequence_ = 0;
   TracerCounts counts_;
-  std::vector<Index> scratch_;
+  // Scratch buffers reused by every front step (the hot path): tets around an edge, the
+  // ordered fan, the pieces of a split edge.
+  std::vector<Index> scratch_, around_;
+  std::vector<FanTet> fan_;
+  std::vector<std::array<Index, 2>> pieces_;
   bool crossWalls_ = false;
 };
 
