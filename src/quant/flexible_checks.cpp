@@ -5,20 +5,13 @@
 #include <set>
 #include <string>
 
-#include "flexhex/quant/arc_path.hpp"
+#include "check_support.hpp"
 #include "flexhex/tmesh/singular_curves.hpp"
 
 namespace flexhex::quant {
 namespace {
 
-void finish(StructureViolation& v, const tmesh::TMesh& tm, const IntegerGridGraph& g,
-            const BundleSearch& search, const std::vector<std::int32_t>& path) {
-  v.arcPath = arcPathOfSearchPath(tm, g, search, path);
-  for (ArcId a : v.arcPath)
-    if (g.q()[a.index()] == 0) v.zeroArcs.push_back(a);
-  std::sort(v.zeroArcs.begin(), v.zeroArcs.end());
-  v.zeroArcs.erase(std::unique(v.zeroArcs.begin(), v.zeroArcs.end()), v.zeroArcs.end());
-}
+using detail::finishViolation;
 
 int distanceToBounds(int index, int low, int high) {
   if (index < low) return low - index;
@@ -126,7 +119,7 @@ std::vector<StructureViolation> findIndexViolations(const tmesh::TMesh& tm,
         v.description = "singularity cluster of index " + std::to_string(index) + " (bounds " +
                         std::to_string(low) + " … " + std::to_string(high) + ") splits into " +
                         std::to_string(i1) + " and " + std::to_string(i2);
-        finish(v, tm, g, search, chain);
+        finishViolation(v, tm, g, search, chain);
         out.push_back(std::move(v));
       }
     }
@@ -195,7 +188,7 @@ std::vector<StructureViolation> findPaddingViolations(const tmesh::TMesh& tm,
       StructureViolation v;
       v.kind = ConstraintKind::kSeparation;
       v.description = "an interior singularity merges into the boundary (padding)";
-      finish(v, tm, g, search, search.pathTo(h));
+      finishViolation(v, tm, g, search, search.pathTo(h));
       out.push_back(std::move(v));
     }
   }
@@ -203,18 +196,6 @@ std::vector<StructureViolation> findPaddingViolations(const tmesh::TMesh& tm,
 }
 
 namespace {
-
-double elementAngle(const IntegerGridGraph& g, const ObjectAngles& angles, ElementIndex e) {
-  switch (g.kind(e)) {
-    case ElementKind::kNode:
-      return angles.node[g.node(e).index()];
-    case ElementKind::kArc:
-      return angles.arc[g.arc(e).index()];
-    case ElementKind::kPatch:
-      return angles.patch[g.patch(e).index()];
-  }
-  return 0;
-}
 
 /// Hex corners at a vertex point: octants of positive-volume blocks around its distinct block
 /// positions.
@@ -249,16 +230,8 @@ std::vector<StructureViolation> findVertexViolations(const tmesh::TMesh& tm,
                                                      const ObjectAngles& angles) {
   std::vector<StructureViolation> out;
   std::set<std::pair<ElementIndex, std::array<long, 2>>> done;
-  auto linked = [&](ElementIndex e, const LocalBox& point) {
-    for (std::uint32_t i : g.incidencesOf(e)) {
-      const Box3 p = g.incidence(i).placement.toBlock(point);
-      for (const Link& l : g.links(i))
-        if (!intersect(p, l.overlap).isEmpty()) return true;
-    }
-    return false;
-  };
   auto analyse = [&](ElementIndex e, const LocalBox& point) {
-    if (done.contains({e, point.lo}) || !linked(e, point)) return;
+    if (done.contains({e, point.lo}) || !detail::isLinked(g, e, point)) return;
     BundleSearch search(g);
     search.addStart(e, point);
     search.run([](ElementIndex) { return true; }, [](std::int32_t) { return true; });
@@ -267,7 +240,7 @@ std::vector<StructureViolation> findVertexViolations(const tmesh::TMesh& tm,
     for (std::size_t k = 0; k < search.numStates(); ++k) {
       const SearchState& s = search.state(static_cast<std::int32_t>(k));
       done.insert({s.element, s.box.lo});
-      const double w = elementAngle(g, angles, s.element);
+      const double w = detail::elementSolidAngle(g, angles, s.element);
       if (w < omegaMin) {
         omegaMin = w;
         tightest = static_cast<std::int32_t>(k);
@@ -284,19 +257,19 @@ std::vector<StructureViolation> findVertexViolations(const tmesh::TMesh& tm,
     rooted.run([](ElementIndex) { return true; }, [](std::int32_t) { return true; });
     bool anyLarger = false;
     for (std::size_t k = 1; k < rooted.numStates(); ++k)
-      anyLarger =
-          anyLarger || elementAngle(g, angles, rooted.state(static_cast<std::int32_t>(k)).element) >
-                           omegaMin + 1e-6;
+      anyLarger = anyLarger || detail::elementSolidAngle(
+                                   g, angles, rooted.state(static_cast<std::int32_t>(k)).element) >
+                                   omegaMin + 1e-6;
     for (std::size_t k = 1; k < rooted.numStates(); ++k) {
       const SearchState& s = rooted.state(static_cast<std::int32_t>(k));
       if (s.element == root.element) continue;
-      if (anyLarger && elementAngle(g, angles, s.element) <= omegaMin + 1e-6) continue;
+      if (anyLarger && detail::elementSolidAngle(g, angles, s.element) <= omegaMin + 1e-6) continue;
       StructureViolation v;
       v.kind = ConstraintKind::kSingularIndex;
       v.description = "a hex vertex keeps " + std::to_string(corners) +
                       " hex corner(s) for solid angle " + std::to_string(omegaMin) + " (needs " +
                       std::to_string(needed) + ")";
-      finish(v, tm, g, rooted, rooted.pathTo(static_cast<std::int32_t>(k)));
+      finishViolation(v, tm, g, rooted, rooted.pathTo(static_cast<std::int32_t>(k)));
       if (!v.zeroArcs.empty()) out.push_back(std::move(v));
     }
   };

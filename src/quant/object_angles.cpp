@@ -45,6 +45,30 @@ double objectDihedral(const mesh::TetMesh& mesh, core::TetId t, core::VertexId a
   return std::atan2(norm(core::cross(u, w)), core::dot(u, w));
 }
 
+/// Whether all faces of a patch lie in one plane (normals within kFlatPatchAngle of the
+/// first face's, and every vertex on that face's plane up to the same angle at its distance).
+bool isFlat(const mesh::TetMesh& mesh, const tmesh::Patch& p) {
+  if (p.faces.empty()) return false;
+  auto normalOf = [&](core::FaceId f) {
+    const auto& v = mesh.faceVertices(f);
+    Vec3d n = core::cross(mesh.position(v[1]) - mesh.position(v[0]),
+                          mesh.position(v[2]) - mesh.position(v[0]));
+    const double l = norm(n);
+    return l > 0 ? n * (1.0 / l) : n;
+  };
+  const Vec3d n0 = normalOf(p.faces.front());
+  const Vec3d x0 = mesh.position(mesh.faceVertices(p.faces.front())[0]);
+  const double sinTol = std::sin(kFlatPatchAngle);
+  for (core::FaceId f : p.faces) {
+    if (norm(core::cross(normalOf(f), n0)) > sinTol) return false;
+    for (core::VertexId v : mesh.faceVertices(f)) {
+      const Vec3d d = mesh.position(v) - x0;
+      if (std::abs(core::dot(d, n0)) > sinTol * norm(d)) return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 ObjectAngles computeObjectAngles(const mesh::SeamlessMap& map, const tmesh::TMesh& tm) {
@@ -62,9 +86,31 @@ ObjectAngles computeObjectAngles(const mesh::SeamlessMap& map, const tmesh::TMes
     for (core::TetId t : mesh.edgeFan(e)) angle += objectDihedral(mesh, t, ev[0], ev[1]);
     out.arc.push_back(2 * angle);
   }
-  for (const tmesh::Patch& p : tm.patches)
+  for (const tmesh::Patch& p : tm.patches) {
     out.patch.push_back(p.isBoundary() ? 2 * std::numbers::pi : 4 * std::numbers::pi);
+    out.patchEdge.push_back(!p.isBoundary()   ? 2 * std::numbers::pi
+                            : isFlat(mesh, p) ? std::numbers::pi
+                                              : 0.0);
+  }
+  for (const tmesh::Arc& a : tm.arcs) {
+    double demand = 2 * std::numbers::pi;
+    if (a.onBoundary) {
+      const double dihedral = out.arc[out.arcEdge.size()] / 2;
+      if (std::abs(dihedral - std::numbers::pi) >= kCreaseAngle) {
+        demand = dihedral;
+      } else {
+        demand = std::numbers::pi;
+        for (core::PatchId p : a.patches)
+          if (tm.patches[p].isBoundary() && out.patchEdge[p.index()] == 0) demand = 0;
+      }
+    }
+    out.arcEdge.push_back(demand);
+  }
   return out;
+}
+
+int minimumHexesAroundEdge(double dihedral) {
+  return static_cast<int>(std::floor((dihedral + kCreaseAngle) / std::numbers::pi)) + 1;
 }
 
 int minimumHexCorners(double solidAngle) {

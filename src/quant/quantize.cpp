@@ -8,6 +8,8 @@
 #include "flexhex/core/error.hpp"
 #include "flexhex/core/stopwatch.hpp"
 #include "flexhex/quant/apriori_constraints.hpp"
+#include "flexhex/quant/dihedral_rule.hpp"
+#include "flexhex/quant/feature_corner_rule.hpp"
 #include "flexhex/quant/feature_objective.hpp"
 #include "flexhex/quant/flexible_checks.hpp"
 #include "flexhex/quant/integer_grid_graph.hpp"
@@ -198,6 +200,12 @@ QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh
     // often vanish once those are resolved, and a constraint once added is never removed.
     if (options.vertexRule && found.empty()) {
       for (StructureViolation& v : findVertexViolations(tm, graph, angles))
+        found.push_back(std::move(v));
+    }
+    if (options.geometryRules && found.empty()) {
+      for (StructureViolation& v : findDihedralViolations(tm, graph, angles))
+        found.push_back(std::move(v));
+      for (StructureViolation& v : findStraightFeatureCorners(map, tm, graph))
         found.push_back(std::move(v));
     }
     if (options.mode == SingularityMode::kPadded) {

@@ -12,6 +12,8 @@
 #include "flexhex/generate/quad_layout.hpp"
 #include "flexhex/generate/shapes.hpp"
 #include "flexhex/hex/verify.hpp"
+#include "flexhex/quant/dihedral_rule.hpp"
+#include "flexhex/quant/feature_corner_rule.hpp"
 #include "flexhex/quant/flexible_checks.hpp"
 #include "flexhex/quant/integer_grid_graph.hpp"
 #include "flexhex/quant/quantize.hpp"
@@ -392,6 +394,71 @@ TEST(FlexibleVertexRule, CornerCountsFollowTheSolidAngle) {
   EXPECT_EQ(quant::minimumHexCorners(2 * std::numbers::pi), 2);
   EXPECT_EQ(quant::minimumHexCorners(2 * std::numbers::pi - 1e-3), 1);
   EXPECT_EQ(quant::minimumHexCorners(std::numbers::pi), 1);
+}
+
+}  // namespace
+
+namespace {
+
+// Geometry rules (issue #11): the edge demands follow the object's shape — 2π inside, π on a
+// flat face, the crease angle on a box edge, 0 (no demand) on a curved face — and neither rule
+// fires on the seamless lengths. (The firing cases, a singularity merged into a flat face or a
+// straight feature edge, are data tests: tests/data/test_samples_geometry_rules.cpp.)
+TEST(FlexibleGeometryRules, EdgeDemandsFollowTheShape) {
+  EXPECT_EQ(quant::minimumHexesAroundEdge(2 * std::numbers::pi), 3);
+  EXPECT_EQ(quant::minimumHexesAroundEdge(std::numbers::pi), 2);
+  EXPECT_EQ(quant::minimumHexesAroundEdge(std::numbers::pi * 175 / 180), 2);
+  EXPECT_EQ(quant::minimumHexesAroundEdge(std::numbers::pi * 3 / 2), 2);
+  EXPECT_EQ(quant::minimumHexesAroundEdge(std::numbers::pi / 2), 1);
+  EXPECT_EQ(quant::minimumHexesAroundEdge(0), 1);
+
+  generate::BoxOptions bo;
+  bo.nx = bo.ny = bo.nz = 2;
+  bo.withWalls = true;
+  bo.wallPlanesU = bo.wallPlanesV = bo.wallPlanesW = {1};
+  const Built box = build(generate::box(bo));
+  const quant::ObjectAngles a = quant::computeObjectAngles(box.map, box.tm);
+  for (core::PatchId p : box.tm.patches.ids())
+    EXPECT_DOUBLE_EQ(a.patchEdge[p.index()],
+                     box.tm.patches[p].isBoundary() ? std::numbers::pi : 2 * std::numbers::pi);
+  for (core::ArcId e : box.tm.arcs.ids()) {
+    const tmesh::Arc& arc = box.tm.arcs[e];
+    const bool crease = arc.onBoundary && arc.patches.size() == 2;  // a box edge
+    const double expected = !arc.onBoundary ? 2 * std::numbers::pi
+                            : crease        ? std::numbers::pi / 2
+                                            : std::numbers::pi;
+    EXPECT_NEAR(a.arcEdge[e.index()], expected, 1e-9);
+  }
+  const quant::IntegerGridGraph g(box.tm, seamless(box.tm), 2);
+  EXPECT_TRUE(quant::findDihedralViolations(box.tm, g, a).empty());
+  EXPECT_TRUE(quant::findStraightFeatureCorners(box.map, box.tm, g).empty());
+
+  // The polar prism's outer faces are curved: no demand there.
+  const Built p = prism(5);
+  const quant::ObjectAngles pa = quant::computeObjectAngles(p.map, p.tm);
+  std::size_t curved = 0;
+  for (core::PatchId f : p.tm.patches.ids())
+    if (p.tm.patches[f].isBoundary() && pa.patchEdge[f.index()] == 0) ++curved;
+  EXPECT_GT(curved, 0u);
+  const quant::IntegerGridGraph pg(p.tm, seamless(p.tm), 2);
+  EXPECT_TRUE(quant::findDihedralViolations(p.tm, pg, pa).empty());
+  EXPECT_TRUE(quant::findStraightFeatureCorners(p.map, p.tm, pg).empty());
+}
+
+// Collapsing a whole slab of a box (every arc along x in x ∈ [1, 2]) merges its far face into
+// the wall: the merged edges lie on box edges (90°) or flat faces with the two hexes beside
+// them, so the one-slab box stays valid and the rule must not fire.
+TEST(FlexibleGeometryRules, CollapsedSlabIsNoViolation) {
+  generate::BoxOptions bo;
+  bo.nx = bo.ny = 2;
+  bo.withWalls = true;
+  bo.wallPlanesU = bo.wallPlanesV = {1};
+  const Built box = build(generate::box(bo));
+  const std::vector<long> q =
+      collapse(box.tm, 0, [](const core::Vec3Q& start) { return start[0] == core::Rational(1); });
+  const quant::IntegerGridGraph g(box.tm, q, 2);
+  const quant::ObjectAngles a = quant::computeObjectAngles(box.map, box.tm);
+  EXPECT_TRUE(quant::findDihedralViolations(box.tm, g, a).empty());
 }
 
 }  // namespace

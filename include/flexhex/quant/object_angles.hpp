@@ -15,11 +15,27 @@ struct ObjectAngles {
   std::vector<double> node;   ///< per node: solid angle at its vertex
   std::vector<double> arc;    ///< per arc: 2 × the dihedral angle around it (its interior points)
   std::vector<double> patch;  ///< per patch: 2π on the boundary, 4π inside
+  /// The dihedral angle a hex edge through an interior point of the element must share among
+  /// its hexes (dihedral rule, dihedral_rule.hpp): 2π inside; on the boundary π where the
+  /// surface is flat (patch: all its faces coplanar; arc: a non-crease arc between flat
+  /// patches), the crease's dihedral on a feature-like arc (|α − π| ≥ kCreaseAngle), and 0 on
+  /// curved boundary — hex edges there are chords, and their hexes' dihedrals can stay below π.
+  std::vector<double> arcEdge, patchEdge;
 };
+
+/// Dihedral angles within this of π count as a smooth (non-crease) boundary arc (radians).
+inline constexpr double kCreaseAngle = 0.1745329251994330;  // 10°
+/// Face normals within this angle of each other make a patch flat (radians).
+inline constexpr double kFlatPatchAngle = 0.0087266462599716;  // 0.5°
 
 ObjectAngles computeObjectAngles(const mesh::SeamlessMap& map, const tmesh::TMesh& tm);
 
 /// The fewest hex corners a vertex of solid angle Ω can have without a degenerate corner.
 int minimumHexCorners(double solidAngle);
+
+/// The fewest hexes around a hex edge of dihedral demand α (ObjectAngles::arcEdge/patchEdge):
+/// every hex's dihedral stays below π − kCreaseAngle, so 1 for α < π − 10°, 2 for a flat face,
+/// 3 inside.
+int minimumHexesAroundEdge(double dihedral);
 
 }  // namespace flexhex::quant

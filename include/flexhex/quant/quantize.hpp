@@ -39,6 +39,12 @@ struct QuantizeOptions {
   /// its solid angle needs. Off reproduces the paper's rule set alone, which admits degenerate
   /// layouts such as a one-hex tetrahedron.
   bool vertexRule = true;
+  /// Enforce the geometry rules (ours, docs/design.md): the dihedral rule (dihedral_rule.hpp:
+  /// no hex edge with fewer hexes around it than the object's dihedral angle there needs —
+  /// three inside, two on a flat face) and the straight-feature rule (feature_corner_rule.hpp:
+  /// no quad corner of 180° along a straight feature curve). Off admits layouts whose hexes
+  /// must be flat, e.g. a singularity merged into a flat face or a straight feature edge.
+  bool geometryRules = true;
   /// Coarsest mode (`--coarsest`): instead of one target, run the lazy loop at every target of
   /// kCoarsestTargets and return the result with the fewest hexes that `accept` (if set, e.g.
   /// the independent verifier) takes; ties go to the largest target, whose arc (or feature)

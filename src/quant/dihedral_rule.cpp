@@ -1,0 +1,117 @@
+#include "flexhex/quant/dihedral_rule.hpp"
+
+#include <array>
+#include <set>
+#include <string>
+
+#include "check_support.hpp"
+
+namespace flexhex::quant {
+namespace {
+
+/// Dihedral demand at an interior point of an arc or patch (nodes are never edge midpoints).
+double edgeDemand(const IntegerGridGraph& g, const ObjectAngles& angles, ElementIndex e) {
+  switch (g.kind(e)) {
+    case ElementKind::kArc:
+      return angles.arcEdge[g.arc(e).index()];
+    case ElementKind::kPatch:
+      return angles.patchEdge[g.patch(e).index()];
+    case ElementKind::kNode:
+      break;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int hexesAroundEdge(const tmesh::TMesh& tm, const IntegerGridGraph& g, const BundleSearch& search) {
+  std::set<std::pair<std::uint32_t, std::array<long, 3>>> positions;
+  for (std::size_t k = 0; k < search.numStates(); ++k) {
+    const SearchState& s = search.state(static_cast<std::int32_t>(k));
+    for (std::uint32_t i : g.incidencesOf(s.element)) {
+      const Box3 p = g.incidence(i).placement.toBlock(s.box);
+      positions.insert({g.incidence(i).block.index(), {p.lo[0], p.lo[1], p.lo[2]}});
+    }
+  }
+  int hexes = 0;
+  for (const auto& [b, p] : positions) {
+    const Vec3i e = blockExtent(tm, BlockId(b), g.q()) * g.resolution();
+    int around = 1;
+    for (int axis = 0; axis < 3; ++axis) {
+      if (e[axis] == 0)
+        around = 0;
+      else if (p[axis] % 2 == 0 && p[axis] != 0 && p[axis] != e[axis])
+        around *= 2;  // an even coordinate inside the block: cells on both sides
+    }
+    hexes += around;
+  }
+  return hexes;
+}
+
+std::vector<StructureViolation> findDihedralViolations(const tmesh::TMesh& tm,
+                                                       const IntegerGridGraph& g,
+                                                       const ObjectAngles& angles) {
+  std::vector<StructureViolation> out;
+  std::set<std::pair<ElementIndex, std::array<long, 2>>> done;
+  auto analyse = [&](ElementIndex e, const LocalBox& point) {
+    if (done.contains({e, point.lo}) || !detail::isLinked(g, e, point)) return;
+    BundleSearch search(g);
+    search.addStart(e, point);
+    search.run([](ElementIndex) { return true; }, [](std::int32_t) { return true; });
+    double demand = 1e300;
+    std::int32_t tightest = 0;
+    for (std::size_t k = 0; k < search.numStates(); ++k) {
+      const SearchState& s = search.state(static_cast<std::int32_t>(k));
+      done.insert({s.element, s.box.lo});
+      const double d = edgeDemand(g, angles, s.element);
+      if (d < demand) {
+        demand = d;
+        tightest = static_cast<std::int32_t>(k);
+      }
+    }
+    const int hexes = hexesAroundEdge(tm, g, search);
+    const int needed = minimumHexesAroundEdge(demand);
+    if (hexes == 0 || hexes >= needed) return;
+    const SearchState& root = search.state(tightest);
+    BundleSearch rooted(g);
+    rooted.addStart(root.element, root.box);
+    rooted.run([](ElementIndex) { return true; }, [](std::int32_t) { return true; });
+    bool anyLarger = false;
+    for (std::size_t k = 1; k < rooted.numStates(); ++k)
+      anyLarger =
+          anyLarger ||
+          edgeDemand(g, angles, rooted.state(static_cast<std::int32_t>(k)).element) > demand + 1e-9;
+    for (std::size_t k = 1; k < rooted.numStates(); ++k) {
+      const SearchState& s = rooted.state(static_cast<std::int32_t>(k));
+      if (s.element == root.element) continue;
+      if (anyLarger && edgeDemand(g, angles, s.element) <= demand + 1e-9) continue;
+      StructureViolation v;
+      v.kind = ConstraintKind::kSingularIndex;
+      v.description = "a hex edge keeps " + std::to_string(hexes) +
+                      " hex(es) around it for a dihedral angle of " + std::to_string(demand) +
+                      " (needs " + std::to_string(needed) + ")";
+      detail::finishViolation(v, tm, g, rooted, rooted.pathTo(static_cast<std::int32_t>(k)));
+      if (!v.zeroArcs.empty()) out.push_back(std::move(v));
+    }
+  };
+  // Only points some link touches can merge: enumerate the hex-edge midpoints (exactly one
+  // odd coordinate at resolution 2; local parity equals block parity) of the link overlaps.
+  if (g.resolution() != 2) return out;
+  for (std::uint32_t i = 0; i < g.numIncidences(); ++i) {
+    const Incidence& inc = g.incidence(i);
+    for (const Link& l : g.links(i)) {
+      const LocalBox box = inc.placement.toLocal(l.overlap);
+      if (box.dim == 0) continue;
+      const long t1 = box.dim == 2 ? box.hi[1] : 0;
+      for (long t = box.dim == 2 ? box.lo[1] : 0; t <= t1; ++t)
+        for (long s = box.lo[0]; s <= box.hi[0]; ++s) {
+          const int odd =
+              static_cast<int>(s % 2 != 0) + static_cast<int>(box.dim == 2 && t % 2 != 0);
+          if (odd == 1) analyse(inc.element, LocalBox{box.dim, {s, t}, {s, t}});
+        }
+    }
+  }
+  return out;
+}
+
+}  // namespace flexhex::quant
