@@ -1,6 +1,70 @@
 #include "flexhex/quant/apriori_constraints.hpp"
 
+#include <cmath>
+#include <map>
+#include <optional>
+
 namespace flexhex::quant {
+namespace {
+
+/// The polyline of a curve's arcs walked as one chain (closed: first point repeated at the
+/// end); nullopt if the arcs branch or fall apart.
+std::optional<std::vector<core::Vec3d>> curvePolyline(const mesh::TetMesh& mesh,
+                                                      const tmesh::TMesh& tm,
+                                                      const std::vector<ArcId>& arcs) {
+  std::map<std::uint32_t, std::vector<std::size_t>> atNode;  // node → indices into arcs
+  for (std::size_t i = 0; i < arcs.size(); ++i) {
+    atNode[tm.arcs[arcs[i]].from.index()].push_back(i);
+    atNode[tm.arcs[arcs[i]].to.index()].push_back(i);
+  }
+  NodeId start = tm.arcs[arcs.front()].from;
+  for (const auto& [n, list] : atNode) {
+    if (list.size() > 2) return std::nullopt;
+    if (list.size() == 1) start = NodeId(n);
+  }
+  std::vector<std::uint8_t> used(arcs.size(), 0);
+  std::vector<core::Vec3d> points{mesh.position(tm.nodes[start].vertex)};
+  NodeId at = start;
+  for (std::size_t step = 0; step < arcs.size(); ++step) {
+    std::optional<std::size_t> next;
+    for (std::size_t i : atNode[at.index()])
+      if (!used[i]) next = i;
+    if (!next) return std::nullopt;
+    used[*next] = 1;
+    const tmesh::Arc& a = tm.arcs[arcs[*next]];
+    const bool forward = a.from == at;
+    for (std::size_t k = 1; k < a.vertices.size(); ++k)
+      points.push_back(mesh.position(a.vertices[forward ? k : a.vertices.size() - 1 - k]));
+    at = forward ? a.to : a.from;
+  }
+  return points;
+}
+
+/// The smallest chord/length ratio over k equal-length pieces of a polyline.
+double worstChordRatio(const std::vector<core::Vec3d>& points, int k) {
+  std::vector<double> cumulative{0};
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    const core::Vec3d d = points[i] - points[i - 1];
+    cumulative.push_back(cumulative.back() + std::sqrt(core::dot(d, d)));
+  }
+  const double total = cumulative.back();
+  if (total <= 0) return 1;
+  auto at = [&](double s) {
+    std::size_t i = 0;
+    while (i + 2 < cumulative.size() && cumulative[i + 1] < s) ++i;
+    const double span = cumulative[i + 1] - cumulative[i];
+    const double u = span > 0 ? (s - cumulative[i]) / span : 0;
+    return points[i] + (points[i + 1] - points[i]) * u;
+  };
+  double worst = 1;
+  for (int j = 0; j < k; ++j) {
+    const core::Vec3d d = at(total * (j + 1) / k) - at(total * j / k);
+    worst = std::min(worst, std::sqrt(core::dot(d, d)) / (total / k));
+  }
+  return worst;
+}
+
+}  // namespace
 
 std::vector<Constraint> consistencyConstraints(const tmesh::TMesh& tm) {
   std::vector<Constraint> out;
@@ -22,6 +86,25 @@ std::vector<Constraint> curveLengthConstraints(const CriticalEntities& entities)
   for (const CriticalEntity& e : entities.entities)
     if (e.isCurve() && !e.arcs.empty())
       out.push_back(atLeastOne(e.arcs, ConstraintKind::kCurveLength));
+  return out;
+}
+
+std::vector<Constraint> curvedCurveConstraints(const mesh::TetMesh& mesh, const tmesh::TMesh& tm,
+                                               const CriticalEntities& entities) {
+  constexpr int kMaxPieces = 8;
+  std::vector<Constraint> out;
+  for (const CriticalEntity& e : entities.entities) {
+    if (!e.isCurve() || e.arcs.empty()) continue;
+    const auto points = curvePolyline(mesh, tm, e.arcs);
+    if (!points) continue;
+    int k = 1;
+    while (k < kMaxPieces && worstChordRatio(*points, k) < kMinChordRatio) ++k;
+    if (k < 2) continue;
+    std::vector<ArcTerm> terms;
+    for (ArcId a : e.arcs) terms.push_back({a, 1});
+    out.push_back(makeConstraint(std::move(terms), ConstraintSense::kGreaterEqual, k,
+                                 ConstraintKind::kCurveLength));
+  }
   return out;
 }
 

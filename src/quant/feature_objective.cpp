@@ -215,7 +215,12 @@ double dualArea(const TMesh& tm, ArcId a, double scale) {
 FeatureObjective buildFeatureObjective(const TMesh& tm, const std::vector<double>& ell,
                                        double targetHexes) {
   FeatureObjective out;
-  out.lambda = 1e-3 * targetHexes;
+  // λ must keep λ·d_arc a tie-breaker at every target. The path weights w_e = A_e / (3‖e_ℓ‖)
+  // are lengths in grid units (area over length, ∝ V_ℓ^{1/3}), d_arc is unitless, so λ must be
+  // a length too: the paper's 10⁻³ V_ℓ grows like V_ℓ^{2/3} relative to d_feature, and the
+  // regulariser made up 57% of the objective at V_ℓ = 10³ and 99% at 10⁶ (issue #13).
+  // 10⁻³ V_ℓ^{1/3} equals the paper's value at its coarsest setting V_ℓ = 1.
+  out.lambda = 1e-3 * std::cbrt(targetHexes);
   double scale = 0;
   for (std::size_t a = 0; a < tm.arcs.size(); ++a) {
     const double len = tm.arcs[ArcId::fromIndex(a)].length.get_d();

@@ -139,6 +139,9 @@ QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh
   std::vector<Constraint> constraints = consistencyConstraints(tm);
   for (Constraint& c : curveLengthConstraints(entities)) constraints.push_back(std::move(c));
   for (Constraint& c : selfAdjacencyConstraints(tm)) constraints.push_back(std::move(c));
+  if (options.geometryRules)
+    for (Constraint& c : curvedCurveConstraints(map.mesh, tm, entities))
+      constraints.push_back(std::move(c));
   std::set<std::vector<std::uint32_t>> lazySupports;  // supports (and rhs) of lazy rows
   auto supportKey = [](const std::vector<ArcId>& arcs, long rhs) {
     std::vector<std::uint32_t> key;

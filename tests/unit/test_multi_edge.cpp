@@ -9,6 +9,8 @@
 #include "flexhex/generate/quad_layout.hpp"
 #include "flexhex/hex/verify.hpp"
 #include "flexhex/mesh/components.hpp"
+#include "flexhex/quant/apriori_constraints.hpp"
+#include "flexhex/quant/critical_entities.hpp"
 #include "flexhex/quant/integer_grid_graph.hpp"
 #include "flexhex/quant/multi_edge.hpp"
 #include "flexhex/quant/quantize.hpp"
@@ -136,11 +138,18 @@ TEST(MultiEdge, LazyLoopStopsTheRingAtThreeHexesInEveryMode) {
     quant::QuantizeOptions o;
     o.mode = mode;
     o.targetHexes = 0.01;  // ℓ ≈ 0: the objective alone would shrink the ring to 1 hex
+    // The rule alone: the geometry rules ask for 4 hex edges along the square loops a priori
+    // (curvedCurveConstraints), which pre-empts it.
+    o.geometryRules = false;
     const quant::QuantizationResult r = quant::quantize(b.map, b.tm, o);
     EXPECT_EQ(r.hexes, 3);
     EXPECT_GT(r.constraintsByKind.count(quant::ConstraintKind::kMultiEdge), 0u);
     const hex::HexVerification v = verifyAs(b, r.q, mode);
     EXPECT_TRUE(v.ok()) << (v.problems.empty() ? "" : v.problems.front());
+    o.geometryRules = true;
+    const quant::QuantizationResult g = quant::quantize(b.map, b.tm, o);
+    EXPECT_EQ(g.hexes, 4);
+    EXPECT_TRUE(verifyAs(b, g.q, mode).ok());
   }
 }
 
@@ -183,10 +192,32 @@ TEST(GenerateGrid, TunnelsHaveTheirGenusAndBadHolesAreRejected) {
   EXPECT_NO_THROW((void)generate::gridLayout(3, 3, {{1, 1}}));
 }
 
+// Curved critical curves need enough hex edges (geometry rules): a square loop cut into 3
+// equal pieces has pieces bent by 90° over a third of their length (chord/length < 0.8), so the
+// ring's loops need 4; the straight curves of a bar need none beyond the paper's 1.
+TEST(CurvedCurves, LoopsNeedFourHexEdgesStraightCurvesNone) {
+  const Built ring = extruded(generate::ringLayout());
+  const auto ringRows = quant::curvedCurveConstraints(
+      ring.map.mesh, ring.tm,
+      quant::findCriticalEntities(ring.tm, quant::SingularityMode::kFlexible));
+  ASSERT_FALSE(ringRows.empty());
+  for (const quant::Constraint& c : ringRows) EXPECT_EQ(c.rhs, 4);
+  const Built bar = extruded(generate::bentBarLayout(3));
+  const auto entities = quant::findCriticalEntities(bar.tm, quant::SingularityMode::kFlexible);
+  std::size_t straight = 0;
+  for (const quant::CriticalEntity& e : entities.entities) straight += e.isCurve();
+  const auto barRows = quant::curvedCurveConstraints(bar.map.mesh, bar.tm, entities);
+  // The C-shaped bar's long outline curves bend twice by 90°; its short straight curves
+  // (the vertical edges) get no row.
+  EXPECT_LT(barRows.size(), straight);
+  for (const quant::Constraint& c : barRows) EXPECT_GE(c.rhs, 2);
+}
+
 TEST(QuantCoarsest, TakesTheFewestAcceptedHexesOverTheTargets) {
   const Built b = extruded(generate::ringLayout());
   quant::QuantizeOptions o;
   o.mode = quant::SingularityMode::kFlexible;
+  o.geometryRules = false;  // with them every target gives the ring's 4 hexes
   const long long atOne = quant::quantize(b.map, b.tm, o).hexes;
   o.coarsest = true;
   o.accept = [](const mesh::SeamlessMap& map, const tmesh::TMesh& tm, const std::vector<long>& q) {

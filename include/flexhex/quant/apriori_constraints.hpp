@@ -11,6 +11,8 @@
 #include "flexhex/quant/constraint.hpp"
 #include "flexhex/quant/critical_entities.hpp"
 
+#include "flexhex/mesh/tet_mesh.hpp"
+
 namespace flexhex::quant {
 
 /// Σ side0 − Σ side2 = 0 and Σ side1 − Σ side3 = 0 for every patch (rows that cancel to
@@ -19,6 +21,19 @@ std::vector<Constraint> consistencyConstraints(const tmesh::TMesh& tm);
 
 /// Σ_{arcs of c} q ≥ 1 for every critical curve c.
 std::vector<Constraint> curveLengthConstraints(const CriticalEntities& entities);
+
+/// Smallest chord-to-length ratio of a hex edge along a curved critical curve (a 128° arc of a
+/// circle): a hex edge is a chord, and a chord across a sharper bend leaves its hexes with
+/// corners of 25° or less — a semicircle per hex edge (ratio 2/π) makes them flat.
+inline constexpr double kMinChordRatio = 0.8;
+
+/// Σ_{arcs of c} q ≥ k(c) for every critical curve c (feature or singular) that bends too much
+/// for fewer hex edges (ours, geometry rules, docs/design.md): k(c) is the smallest k ≤ 8 for
+/// which cutting c's polyline into k pieces of equal length gives every piece a chord at least
+/// kMinChordRatio of its length (a closed circle: 3; a bar bent into a C: 3). Only k ≥ 2 yields
+/// a row. Curves whose arcs do not form one chain are skipped.
+std::vector<Constraint> curvedCurveConstraints(const mesh::TetMesh& mesh, const tmesh::TMesh& tm,
+                                               const CriticalEntities& entities);
 
 /// For every patch with the same block on both sides (a block glued to itself, which the
 /// T-mesh keeps instead of splitting): the block's extent across the patch ≥ 3. With 1 the

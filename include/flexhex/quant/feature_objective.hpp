@@ -13,7 +13,9 @@
 /// area of the interface (per interface arc and incident block: the quad of the arc midpoint,
 /// the two adjacent patch midpoints and the block midpoint),
 ///   d_feature = Σ_e w_e Σ_dir (Σ_i s_e,i,dir (q_i − ℓ_i))²,   w_e = A_e / (3 ‖e_ℓ‖),
-/// and the solver minimises d_feature + λ Σ (q − ℓ)² with λ = 10⁻³ V_ℓ (eq. 10).
+/// and the solver minimises d_feature + λ Σ (q − ℓ)² (eq. 10) with λ = 10⁻³ V_ℓ^{1/3}: the
+/// paper suggests 10⁻³ V_ℓ, which lets the regulariser dominate at fine targets since w_e
+/// grows only like V_ℓ^{1/3} (docs/design.md "Objectives").
 
 #include <array>
 #include <vector>

@@ -42,8 +42,10 @@ struct QuantizeOptions {
   /// Enforce the geometry rules (ours, docs/design.md): the dihedral rule (dihedral_rule.hpp:
   /// no hex edge with fewer hexes around it than the object's dihedral angle there needs —
   /// three inside, two on a flat face) and the straight-feature rule (feature_corner_rule.hpp:
-  /// no quad corner of 180° along a straight feature curve). Off admits layouts whose hexes
-  /// must be flat, e.g. a singularity merged into a flat face or a straight feature edge.
+  /// no quad corner of 180° along a straight feature curve), and a priori enough hex edges
+  /// along every curved critical curve (apriori_constraints.hpp: curvedCurveConstraints). Off
+  /// admits layouts whose hexes must be flat, e.g. a singularity merged into a flat face or a
+  /// straight feature edge, or one hex edge across a bar bent into a C.
   bool geometryRules = true;
   /// Coarsest mode (`--coarsest`): instead of one target, run the lazy loop at every target of
   /// kCoarsestTargets and return the result with the fewest hexes that `accept` (if set, e.g.
