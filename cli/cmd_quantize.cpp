@@ -75,6 +75,9 @@ ExitCode runQuantize(const QuantizeCommandOptions& o) {
     j["feature_paths"] = r.featurePaths;
     j["lower_bound"] = std::isfinite(r.lowerBound) ? Json(r.lowerBound) : Json(nullptr);
     j["lazy_iterations"] = r.lazyIterations;
+    j["relax_trials"] = r.relaxTrials;
+    j["relax_dropped"] = r.relaxDropped;
+    j["objective_before_relax"] = r.objectiveBeforeRelax;
     j["constraints"] = r.constraints;
     j["constraints_by_kind"] = byKind;
     j["arcs"] = r.q.size();

@@ -20,9 +20,9 @@ void addQuantizeOptions(CLI::App* cmd, QuantizeCliOptions& o) {
                               o.maxHexes, quant::kMaxHexesCeiling))
       ->check(finiteNumber(1, quant::kMaxHexesCeiling));
   cmd->add_flag("--coarsest", o.coarsest,
-                "the fewest hexes the method finds: the lazy loop at targets 1, 0.1, 0.01, "
-                "1e-4 and 1e-6, the fewest verified hexes win (ties: the larger target); "
-                "--target 1 is the paper's lowest setting")
+                "the fewest hexes the method finds: the lazy loop at targets 1, 0.01 and 1e-4, "
+                "the fewest verified hexes win (ties: the larger target); --target 1 is the "
+                "paper's lowest setting")
       ->excludes(target);
   cmd->add_option("--mode", o.mode, "singularities: fixed, flexible or padded")
       ->check(CLI::IsMember({"fixed", "flexible", "padded"}));
@@ -41,6 +41,13 @@ void addQuantizeOptions(CLI::App* cmd, QuantizeCliOptions& o) {
   cmd->add_flag("!--no-vertex-rule", o.vertexRule,
                 "do not enforce enough hex corners per vertex (the paper's rules alone; may give "
                 "degenerate hexes)");
+  cmd->add_flag("!--no-geometry-rules", o.geometryRules,
+                "do not enforce the geometry rules (hexes around an edge vs its dihedral angle, "
+                "no 180° corner on a straight feature, enough hex edges along curved curves)");
+  cmd->add_option("--relax", o.relaxTrials,
+                  "after the lazy loop: try dropping up to N of its rows (newest first) and keep "
+                  "a drop whose re-run converges to a lower objective (default 0: off)")
+      ->check(CLI::Range(0, 10000));
   addPrepareOptions(cmd, o.retrace, o.sanitize);
 }
 
@@ -105,6 +112,8 @@ quant::QuantizeOptions toQuantizeOptions(const QuantizeCliOptions& o, double byt
   qo.indexLow = o.indexBounds[0];
   qo.indexHigh = o.indexBounds[1];
   qo.vertexRule = o.vertexRule;
+  qo.geometryRules = o.geometryRules;
+  qo.relaxTrials = o.relaxTrials;
   qo.maxHexes = o.maxHexes;
   // The command's own estimate first (hexmesh needs more than quantize), then the library's.
   quant::checkTarget(qo.targetHexes, qo.maxHexes, bytesPerHex, core::availableMemoryBytes(), job);

@@ -23,12 +23,15 @@ struct QuantizeCliOptions {
   double timeLimit = 600;
   std::vector<int> indexBounds{-1, 2};
   bool vertexRule = true;
+  bool geometryRules = true;
+  int relaxTrials = 0;
   bool retrace = false;
   bool sanitize = true;
 };
 
 /// Registers FILE, --target/--coarsest, --max-hexes, --mode, --objective, --solver,
-/// --time-limit, --index-bounds, --no-vertex-rule, --retrace and --no-sanitize on `cmd`.
+/// --time-limit, --index-bounds, --no-vertex-rule, --no-geometry-rules, --relax, --retrace and
+/// --no-sanitize on `cmd`.
 void addQuantizeOptions(CLI::App* cmd, QuantizeCliOptions& o);
 
 /// The library options, checked (quant::checkQuantizeOptions: target within --max-hexes and

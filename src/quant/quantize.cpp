@@ -67,6 +67,51 @@ namespace {
 QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
                                 const QuantizeOptions& options, std::vector<Constraint>& lazy);
 
+/// The lazy loop, then options.relaxTrials drop-and-rerun trials (QuantizeOptions::relaxTrials).
+/// A trial that throws (e.g. does not converge) is discarded.
+QuantizationResult quantizeRelaxed(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
+                                   const QuantizeOptions& options) {
+  core::Stopwatch total;
+  std::vector<Constraint> lazy;
+  QuantizationResult best = quantizeOnce(map, tm, options, lazy);
+  best.objectiveBeforeRelax = best.objective;
+  int trials = 0, dropped = 0;
+  double solveSeconds = best.solveSeconds, checkSeconds = best.checkSeconds;
+  int iterations = best.lazyIterations;
+  // Newest first: index k counts from the end, so that a kept drop (which replaces `lazy`)
+  // still leaves the untried older rows in front.
+  for (std::size_t k = lazy.size(); k-- > 0 && trials < options.relaxTrials;) {
+    if (k >= lazy.size()) continue;
+    ++trials;
+    std::vector<Constraint> trial = lazy;
+    trial.erase(trial.begin() + static_cast<std::ptrdiff_t>(k));
+    QuantizeOptions o = options;
+    o.timeLimitSeconds = std::max(1.0, options.timeLimitSeconds - total.seconds());
+    try {
+      QuantizationResult r = quantizeOnce(map, tm, o, trial);
+      solveSeconds += r.solveSeconds;
+      checkSeconds += r.checkSeconds;
+      iterations += r.lazyIterations;
+      if (r.objective < best.objective - 1e-9 * std::max(1.0, std::abs(best.objective))) {
+        r.objectiveBeforeRelax = best.objectiveBeforeRelax;
+        best = std::move(r);
+        // Rows the re-run added go to the end; the older rows keep their positions below k.
+        lazy = std::move(trial);
+        ++dropped;
+      }
+    } catch (const Error& e) {
+      if (e.code() == ErrorCode::kInvalidArgument) throw;
+    }
+  }
+  best.relaxTrials = trials;
+  best.relaxDropped = dropped;
+  best.solveSeconds = solveSeconds;
+  best.checkSeconds = checkSeconds;
+  best.lazyIterations = iterations;
+  best.seconds = total.seconds();
+  return best;
+}
+
 /// Coarsest mode: the fewest accepted hexes over kCoarsestTargets (ties: the larger target).
 /// A target whose run throws is skipped; if none succeeds, the first error is rethrown.
 QuantizationResult quantizeCoarsest(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
@@ -86,8 +131,7 @@ QuantizationResult quantizeCoarsest(const mesh::SeamlessMap& map, const tmesh::T
       // (valid structure rows for every target) was tried and cuts iterations, but changes the
       // lazy path and so the result, for better and worse (s05c_cube_sphere flexible 2 → 3,
       // femur-shell1 13 → 6); independent runs keep each count equal to `--target T`'s.
-      std::vector<Constraint> lazy;
-      QuantizationResult r = quantizeOnce(map, tm, o, lazy);
+      QuantizationResult r = quantizeRelaxed(map, tm, o);
       solveSeconds += r.solveSeconds;
       checkSeconds += r.checkSeconds;
       const bool accepted = !options.accept || options.accept(map, tm, r.q);
@@ -254,8 +298,7 @@ QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh
 QuantizationResult quantize(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
                             const QuantizeOptions& options) {
   if (options.coarsest) return quantizeCoarsest(map, tm, options);
-  std::vector<Constraint> lazy;
-  return quantizeOnce(map, tm, options, lazy);
+  return quantizeRelaxed(map, tm, options);
 }
 
 }  // namespace flexhex::quant

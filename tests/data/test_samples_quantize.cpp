@@ -143,3 +143,28 @@ INSTANTIATE_TEST_SUITE_P(FlexibleFine, QuantizeSample,
                          name);
 
 }  // namespace
+
+// Relaxation (QuantizeOptions::relaxTrials, issue #13): the rows the lazy loop collects can cut
+// off better layouts. On s05c_cube_sphere (flexible, target 0.01) dropping one of them and
+// re-running reaches a lower objective with fewer hexes; the result still verifies, and the
+// objective never goes up.
+TEST(QuantizeRelax, DroppingAnOverCuttingRowFindsALowerObjective) {
+  if (!testdata::haveSamples()) GTEST_SKIP() << "no shared data";
+  const mesh::SeamlessMap map =
+      io::readHexex(testdata::dataDir() / "samples" / "hexme/s05c_cube_sphere.hexex");
+  const analysis::MapAnalysis a = analysis::analyzeMap(map);
+  const tmesh::TMesh tm = tmesh::buildFromWalls(map, a);
+  quant::QuantizeOptions o;
+  o.mode = quant::SingularityMode::kFlexible;
+  o.targetHexes = 0.01;
+  const quant::QuantizationResult plain = quant::quantize(map, tm, o);
+  o.relaxTrials = 30;
+  const quant::QuantizationResult relaxed = quant::quantize(map, tm, o);
+  EXPECT_EQ(relaxed.objectiveBeforeRelax, plain.objective);
+  EXPECT_LT(relaxed.objective, plain.objective);
+  EXPECT_GT(relaxed.relaxDropped, 0);
+  EXPECT_LE(relaxed.relaxTrials, 30);
+  hex::VerifyOptions vo;
+  vo.mode = o.mode;
+  EXPECT_TRUE(hex::verifyQuantization(map, tm, relaxed.q, vo).ok());
+}

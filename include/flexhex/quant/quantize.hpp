@@ -47,6 +47,13 @@ struct QuantizeOptions {
   /// admits layouts whose hexes must be flat, e.g. a singularity merged into a flat face or a
   /// straight feature edge, or one hex edge across a bar bent into a C.
   bool geometryRules = true;
+  /// Relaxation (issue #13, "lazy constraints that do not over-cut"): after the loop
+  /// converges, drop its lazy rows one at a time (newest first, at most this many trials) and
+  /// re-run the loop from the rest; a drop is kept if that run converges to a lower
+  /// objective. The rows the loop collects on its way are sufficient, not necessary: an early
+  /// row can cut off a better layout that a later one would have handled differently.
+  /// Deterministic (a trial count, not a time budget). 0: off.
+  int relaxTrials = 0;
   /// Coarsest mode (`--coarsest`): instead of one target, run the lazy loop at every target of
   /// kCoarsestTargets and return the result with the fewest hexes that `accept` (if set, e.g.
   /// the independent verifier) takes; ties go to the largest target, whose arc (or feature)
@@ -81,6 +88,9 @@ struct QuantizationResult {
   double lowerBound = 0;
   /// Coarsest mode: (target, hexes) of every run, −1 hexes if it threw or was not accepted.
   std::vector<std::pair<double, long long>> coarsestRuns;
+  /// Relaxation: trials run, rows dropped, and the objective before it.
+  int relaxTrials = 0, relaxDropped = 0;
+  double objectiveBeforeRelax = 0;
 };
 
 /// Runs the lazy loop (or, with options.coarsest, one per kCoarsestTargets). Throws
