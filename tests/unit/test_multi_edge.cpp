@@ -138,8 +138,8 @@ TEST(MultiEdge, LazyLoopStopsTheRingAtThreeHexesInEveryMode) {
     quant::QuantizeOptions o;
     o.mode = mode;
     o.targetHexes = 0.01;  // ℓ ≈ 0: the objective alone would shrink the ring to 1 hex
-    // The rule alone: the geometry rules ask for 4 hex edges along the square loops a priori
-    // (curvedCurveConstraints), which pre-empts it.
+    // The rule alone, and then with the geometry rules, which ask for 3 hex edges along the
+    // square loops a priori (curvedCurveConstraints): the same count.
     o.geometryRules = false;
     const quant::QuantizationResult r = quant::quantize(b.map, b.tm, o);
     EXPECT_EQ(r.hexes, 3);
@@ -148,7 +148,7 @@ TEST(MultiEdge, LazyLoopStopsTheRingAtThreeHexesInEveryMode) {
     EXPECT_TRUE(v.ok()) << (v.problems.empty() ? "" : v.problems.front());
     o.geometryRules = true;
     const quant::QuantizationResult g = quant::quantize(b.map, b.tm, o);
-    EXPECT_EQ(g.hexes, 4);
+    EXPECT_EQ(g.hexes, 3);
     EXPECT_TRUE(verifyAs(b, g.q, mode).ok());
   }
 }
@@ -192,16 +192,16 @@ TEST(GenerateGrid, TunnelsHaveTheirGenusAndBadHolesAreRejected) {
   EXPECT_NO_THROW((void)generate::gridLayout(3, 3, {{1, 1}}));
 }
 
-// Curved critical curves need enough hex edges (geometry rules): a square loop cut into 3
-// equal pieces has pieces bent by 90° over a third of their length (chord/length < 0.8), so the
-// ring's loops need 4; the straight curves of a bar need none beyond the paper's 1.
-TEST(CurvedCurves, LoopsNeedFourHexEdgesStraightCurvesNone) {
+// Curved critical curves need enough hex edges (geometry rules): a square loop cut into 2
+// halves has chords of 0 or 1 side over 2 sides of length (< 0.7), into 3 pieces it passes, so
+// the ring's loops need 3; the straight curves of a bar need none beyond the paper's 1.
+TEST(CurvedCurves, LoopsNeedThreeHexEdgesStraightCurvesNone) {
   const Built ring = extruded(generate::ringLayout());
   const auto ringRows = quant::curvedCurveConstraints(
       ring.map.mesh, ring.tm,
       quant::findCriticalEntities(ring.tm, quant::SingularityMode::kFlexible));
   ASSERT_FALSE(ringRows.empty());
-  for (const quant::Constraint& c : ringRows) EXPECT_EQ(c.rhs, 4);
+  for (const quant::Constraint& c : ringRows) EXPECT_EQ(c.rhs, 3);
   const Built bar = extruded(generate::bentBarLayout(3));
   const auto entities = quant::findCriticalEntities(bar.tm, quant::SingularityMode::kFlexible);
   std::size_t straight = 0;
@@ -217,7 +217,7 @@ TEST(QuantCoarsest, TakesTheFewestAcceptedHexesOverTheTargets) {
   const Built b = extruded(generate::ringLayout());
   quant::QuantizeOptions o;
   o.mode = quant::SingularityMode::kFlexible;
-  o.geometryRules = false;  // with them every target gives the ring's 4 hexes
+  o.geometryRules = false;  // with them the ring's loops need 3 hex edges a priori
   const long long atOne = quant::quantize(b.map, b.tm, o).hexes;
   o.coarsest = true;
   o.accept = [](const mesh::SeamlessMap& map, const tmesh::TMesh& tm, const std::vector<long>& q) {

@@ -22,15 +22,16 @@ std::vector<Constraint> consistencyConstraints(const tmesh::TMesh& tm);
 /// Σ_{arcs of c} q ≥ 1 for every critical curve c.
 std::vector<Constraint> curveLengthConstraints(const CriticalEntities& entities);
 
-/// Smallest chord-to-length ratio of a hex edge along a curved critical curve (a 128° arc of a
-/// circle): a hex edge is a chord, and a chord across a sharper bend leaves its hexes with
-/// corners of 25° or less — a semicircle per hex edge (ratio 2/π) makes them flat.
-inline constexpr double kMinChordRatio = 0.8;
+/// Smallest chord-to-length ratio of a hex edge along a curved critical curve: a hex edge is
+/// a chord, and across a bend of ≈ 150° or more (0.7; a semicircle is 2/π ≈ 0.64) the hexes on
+/// it turn flat. 0.8 (≈ 128°) was tried first: it cost coarseness on models whose coarsest
+/// meshes were valid (n12c flexible 1 → 3 hexes, 2019_fandisk 53 → 57).
+inline constexpr double kMinChordRatio = 0.7;
 
 /// Σ_{arcs of c} q ≥ k(c) for every critical curve c (feature or singular) that bends too much
 /// for fewer hex edges (ours, geometry rules, docs/design.md): k(c) is the smallest k ≤ 8 for
 /// which cutting c's polyline into k pieces of equal length gives every piece a chord at least
-/// kMinChordRatio of its length (a closed circle: 3; a bar bent into a C: 3). Only k ≥ 2 yields
+/// kMinChordRatio of its length (a closed circle: 3). Only k ≥ 2 yields
 /// a row. Curves whose arcs do not form one chain are skipped.
 std::vector<Constraint> curvedCurveConstraints(const mesh::TetMesh& mesh, const tmesh::TMesh& tm,
                                                const CriticalEntities& entities);
