@@ -138,8 +138,9 @@ TEST(MultiEdge, LazyLoopStopsTheRingAtThreeHexesInEveryMode) {
     quant::QuantizeOptions o;
     o.mode = mode;
     o.targetHexes = 0.01;  // ℓ ≈ 0: the objective alone would shrink the ring to 1 hex
-    // The rule alone, and then with the geometry rules, which ask for 3 hex edges along the
-    // square loops a priori (curvedCurveConstraints): the same count.
+    // The rule alone, and then with the geometry rules (which ask for 2 hex edges along the
+    // square loops a priori, curvedCurveConstraints, and leave the rest to the rule): the same
+    // count.
     o.geometryRules = false;
     const quant::QuantizationResult r = quant::quantize(b.map, b.tm, o);
     EXPECT_EQ(r.hexes, 3);
@@ -192,16 +193,17 @@ TEST(GenerateGrid, TunnelsHaveTheirGenusAndBadHolesAreRejected) {
   EXPECT_NO_THROW((void)generate::gridLayout(3, 3, {{1, 1}}));
 }
 
-// Curved critical curves need enough hex edges (geometry rules): a square loop cut into 2
-// halves has chords of 0 or 1 side over 2 sides of length (< 0.7), into 3 pieces it passes, so
-// the ring's loops need 3; the straight curves of a bar need none beyond the paper's 1.
-TEST(CurvedCurves, LoopsNeedThreeHexEdgesStraightCurvesNone) {
+// Curved critical curves need enough hex edges (geometry rules): a closed loop as one hex edge
+// has a chord of 0; the square loops, cut into 2 halves from a corner node, have chords of √2
+// over 2 sides (0.707 ≥ 0.7), so they need 2; the straight curves of a bar need none beyond
+// the paper's 1.
+TEST(CurvedCurves, LoopsNeedTwoHexEdgesStraightCurvesNone) {
   const Built ring = extruded(generate::ringLayout());
   const auto ringRows = quant::curvedCurveConstraints(
       ring.map.mesh, ring.tm,
       quant::findCriticalEntities(ring.tm, quant::SingularityMode::kFlexible));
   ASSERT_FALSE(ringRows.empty());
-  for (const quant::Constraint& c : ringRows) EXPECT_EQ(c.rhs, 3);
+  for (const quant::Constraint& c : ringRows) EXPECT_EQ(c.rhs, 2);
   const Built bar = extruded(generate::bentBarLayout(3));
   const auto entities = quant::findCriticalEntities(bar.tm, quant::SingularityMode::kFlexible);
   std::size_t straight = 0;
