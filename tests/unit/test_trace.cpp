@@ -70,6 +70,29 @@ TEST(Trace, SingularEdgeSpawnsOneWallPerSector) {
   EXPECT_EQ(traceAndBuild(prism(4, false)).tm.blocks.size(), 1u);
 }
 
+TEST(Trace, WallsPassThroughTheSingularNodes) {
+  // The central singular edge ends on the top and bottom faces in singular nodes; all k walls
+  // through the edge pass through them, so each node joins the central arc and the k arcs where
+  // the walls meet the face (a wall that stopped short would leave fewer, or an L-junction).
+  for (int k : {3, 5}) {
+    SCOPED_TRACE(k);
+    const Traced t = traceAndBuild(prism(k, false));
+    ASSERT_TRUE(t.validation.ok());
+    std::size_t singularBoundaryNodes = 0;
+    for (const tmesh::Node& n : t.tm.nodes) {
+      if (!(n.flags & tmesh::kNodeSingular) || !(n.flags & tmesh::kNodeBoundary)) continue;
+      std::size_t central = 0, onFace = 0;
+      for (core::ArcId a : n.arcs)
+        (t.tm.arcs[a].isSingular() && !t.tm.arcs[a].onBoundary ? central : onFace)++;
+      if (central == 0) continue;  // an outer corner edge's end
+      ++singularBoundaryNodes;
+      EXPECT_EQ(central, 1u);
+      EXPECT_EQ(onFace, static_cast<std::size_t>(k));
+    }
+    EXPECT_EQ(singularBoundaryNodes, 2u);
+  }
+}
+
 TEST(Trace, WallsMeetWallsBetweenTwoSingularEdges) {
   // A triangle and a pentagon glued along an edge: two interior singular edges whose walls
   // run into each other (the motorcycle rule decides which one stops).
