@@ -38,6 +38,7 @@ void addTraceCommand(CLI::App& app, CommandBody& selected);
 void addQuantizeCommand(CLI::App& app, CommandBody& selected);
 void addHexMeshCommand(CLI::App& app, CommandBody& selected);
 void addSanitizeCommand(CLI::App& app, CommandBody& selected);
+void addSubdivideCommand(CLI::App& app, CommandBody& selected);
 /// `self` is the path of the running flexhex binary (bench runs it as a child process).
 void addBenchCommand(CLI::App& app, CommandBody& selected, const std::string& self);
 

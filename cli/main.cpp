@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
   addInfoCommand(app, selected);
   addSanitizeCommand(app, selected);
   addGenerateCommand(app, selected);
+  addSubdivideCommand(app, selected);
   addTraceCommand(app, selected);
   addTMeshCommand(app, selected);
   addQuantizeCommand(app, selected);
