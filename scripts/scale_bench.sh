@@ -14,6 +14,7 @@
 #   -t  quantize targets (default "1e4 1e5 1e6 1e7")
 #   -q  run quantize only on inputs with at most this many tets (default: all)
 #   -s  stages to run (default "info trace sanitize tmesh quantize")
+#   -B  label of the binary in the `build` column (default: its path)
 #
 # Stages (each a fresh process on the same input):
 #   info      `info F --json`: read + analysis (the JSON splits read / analysis)
@@ -23,8 +24,10 @@
 #   tmesh     `tmesh F --validate --json`: read, analysis, T-mesh from the file's walls, validate
 #   quantize  `quantize F --target T --json` per target (verification included)
 # Columns: sample level tets stage target status cpu_s wall_s peak_kib read_s stage_s detail
+# build load
 # (stage_s: analysis for info, trace for trace, sanitize for sanitize, tmesh + validate for
-# tmesh, solve + check for quantize; detail: a few JSON figures).
+# tmesh, solve + check for quantize; detail: a few JSON figures; build: -B; load: the 1-minute
+# load average when the run ended — CPU times grow under contention on the shared machine).
 # Summarize with scripts/scale_fit.py OUT.tsv (per-tet figures and log-log growth exponents).
 set -euo pipefail
 
@@ -36,7 +39,8 @@ levels="0 1 2"
 targets="1e4 1e5 1e6 1e7"
 quantizeMax=0
 stages="info trace sanitize tmesh quantize"
-while getopts "b:w:o:l:t:q:s:" opt; do
+label=
+while getopts "b:w:o:l:t:q:s:B:" opt; do
   case $opt in
     b) bin=$OPTARG ;;
     w) work=$OPTARG ;;
@@ -45,7 +49,8 @@ while getopts "b:w:o:l:t:q:s:" opt; do
     t) targets=$OPTARG ;;
     q) quantizeMax=$OPTARG ;;
     s) stages=$OPTARG ;;
-    *) sed -n 2,28p "$0" >&2; exit 1 ;;
+    B) label=$OPTARG ;;
+    *) sed -n 2,31p "$0" >&2; exit 1 ;;
   esac
 done
 shift $((OPTIND - 1))
@@ -54,7 +59,8 @@ shift $((OPTIND - 1))
 [ -x /usr/bin/time ] || { echo "scale_bench.sh: /usr/bin/time is missing (apt-get install time)" >&2; exit 1; }
 mkdir -p "$work"
 out=${out:-$work/scale.tsv}
-[ -s "$out" ] || printf 'sample\tlevel\ttets\tstage\ttarget\tstatus\tcpu_s\twall_s\tpeak_kib\tread_s\tstage_s\tdetail\n' >"$out"
+label=${label:-$bin}
+[ -s "$out" ] || printf 'sample\tlevel\ttets\tstage\ttarget\tstatus\tcpu_s\twall_s\tpeak_kib\tread_s\tstage_s\tdetail\tbuild\tload\n' >"$out"
 
 # json_field FILE EXPR: a Python expression over the JSON object j; empty if absent.
 json_field() {
@@ -83,9 +89,10 @@ run() {
   rss=$(awk -F': ' '/Maximum resident set size/ {print $2}' "$timing")
   local cpu
   cpu=$(awk -v u="$user" -v s="$sys" 'BEGIN { printf "%.3f", u + s }')
-  printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$name" "$level" "$tets" "$stage" \
-    "$target" "$status" "$cpu" "$wall" "$rss" "$(json_field "$json" "$readExpr")" \
-    "$(json_field "$json" "$stageExpr")" "$(json_field "$json" "$detailExpr")" >>"$out"
+  printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$name" "$level" "$tets" \
+    "$stage" "$target" "$status" "$cpu" "$wall" "$rss" "$(json_field "$json" "$readExpr")" \
+    "$(json_field "$json" "$stageExpr")" "$(json_field "$json" "$detailExpr")" "$label" \
+    "$(cut -d' ' -f1 /proc/loadavg)" >>"$out"
   echo "  $stage ${target:+target $target }: exit $status, ${cpu} s CPU, $((rss / 1024)) MiB" >&2
 }
 

@@ -3,7 +3,7 @@
 peak memory, µs and bytes per tet at each size, and the growth exponent b of a least-squares
 fit cpu ≈ a·tets^b (and peak ≈ a·tets^b) over the sizes with at least --min-tets tets.
 
-    scripts/scale_fit.py SCALE.tsv [--min-tets 5000] [--markdown]
+    scripts/scale_fit.py SCALE.tsv [MORE.tsv ...] [--min-tets 5000] [--markdown]
 
 Plain python3, no third-party modules.
 """
@@ -32,16 +32,19 @@ def main():
     ap.add_argument("--min-tets", type=int, default=5000,
                     help="fit only sizes with at least this many tets (default 5000)")
     ap.add_argument("--markdown", action="store_true", help="print Markdown tables")
+    ap.add_argument("more", nargs="*", help="further TSVs of the same format")
     args = ap.parse_args()
 
     groups = defaultdict(list)
-    with open(args.tsv) as f:
-        for row in csv.DictReader(f, delimiter="\t"):
-            key = (row["sample"], row["stage"], row["target"])
-            groups[key].append(row)
+    for path in [args.tsv] + args.more:
+        with open(path) as f:
+            for row in csv.DictReader(f, delimiter="\t"):
+                # Rows of different binaries (the `build` column, if any) are fitted apart.
+                key = (row["sample"], row.get("build") or "", row["stage"], row["target"])
+                groups[key].append(row)
 
     sep = " | " if args.markdown else "\t"
-    head = ["sample", "stage", "target", "tets", "status", "cpu s", "µs/tet", "peak MiB",
+    head = ["sample", "build", "stage", "target", "tets", "status", "cpu s", "µs/tet", "peak MiB",
             "KiB/tet", "stage s", "cpu exp", "mem exp"]
     if args.markdown:
         print("| " + sep.join(head) + " |")
@@ -58,7 +61,7 @@ def main():
             n = int(r["tets"])
             cpu = float(r["cpu_s"])
             peak = float(r["peak_kib"])
-            cells = [r["sample"], r["stage"], r["target"] or "–", str(n), r["status"],
+            cells = [r["sample"], r.get("build") or "", r["stage"], r["target"] or "–", str(n), r["status"],
                      "%.2f" % cpu, "%.1f" % (1e6 * cpu / n), "%.0f" % (peak / 1024),
                      "%.2f" % (peak / n), r["stage_s"] and "%.3f" % float(r["stage_s"]) or "–",
                      "%.2f" % cpuExp if (cpuExp is not None and i == len(rows) - 1) else "",

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "flexhex/core/error.hpp"
 
@@ -16,6 +17,39 @@ using core::TetId;
 using core::Vec3d;
 using mesh::TetMesh;
 
+/// Dihedral angle from the double mirror of the parameters (SeamlessMap::paramsD), or nullopt
+/// when rounding could have moved a face normal by more than ~1e-6 rad; then the exact path
+/// below decides. Profiling `info` at 10^5 tets (docs/results/scale.md) showed the exact
+/// normals of every (edge, tet) pair taking a third of the whole analysis; on sane tets the
+/// filter accepts and costs ~1% of that.
+///
+/// Error bound, with u = 2^-53 and M = the largest |coordinate| of the tet's 4 corners: each
+/// mirrored corner is within 2uM of the exact one (mpq_get_d truncates: one ulp), so each
+/// double edge vector is within 6uM of the exact one per coordinate and at most 2M(1 + u) in
+/// size; a double cross product of two of them is then within 48uM² (inputs) + 16uM² (its own
+/// roundings) per coordinate of the exact cross product of the exact edge vectors. Taking
+/// 128uM² per coordinate, |error| ≤ √3·128uM² < 256uM². A normal of length ≥ 2^20 · 256uM²
+/// = 2^-25·M² thus has relative error ≤ 2^-20 and direction error ≤ ~1e-6 rad, and the angle
+/// between two such normals is within ~2e-6 rad (1.3e-6 quarter turns) of the exact one —
+/// far inside the ±0.5 quarter turn that rounding an edge's angle sum to its index allows
+/// (and the ±0.25 that tmesh's flat-joint test allows). M outside [1e-100, 1e100] (where M²
+/// could leave the normal double range) always takes the exact path.
+std::optional<double> filteredDihedral(const mesh::TetParamsD& p, int la, int lb, int lc, int ld) {
+  double m = 0;
+  for (const Vec3d& q : p)
+    for (std::size_t i = 0; i < 3; ++i) m = std::max(m, std::abs(q[i]));
+  if (!(m >= 1e-100 && m <= 1e100)) return std::nullopt;
+  const double threshold = std::ldexp(m * m, -25);
+  const Vec3d e = p[lb] - p[la];
+  const Vec3d c = core::cross(e, Vec3d(p[lc] - p[la]));
+  const Vec3d d = core::cross(e, Vec3d(p[ld] - p[la]));
+  const double cc = core::dot(c, c), dd = core::dot(d, d);
+  if (!(cc >= threshold * threshold && dd >= threshold * threshold)) return std::nullopt;
+  const Vec3d cu = c * (1 / std::sqrt(cc)), du = d * (1 / std::sqrt(dd));
+  const Vec3d x = core::cross(cu, du);
+  return std::atan2(std::sqrt(core::dot(x, x)), core::dot(cu, du));
+}
+
 /// Dihedral angle of tet t at its edge (a, b), in t's chart.
 double dihedralAngle(const mesh::SeamlessMap& map, TetId t, VertexId a, VertexId b) {
   const TetMesh& mesh = map.mesh;
@@ -24,6 +58,10 @@ double dihedralAngle(const mesh::SeamlessMap& map, TetId t, VertexId a, VertexId
   for (int i = 0; i < 4; ++i) {
     if (i == la || i == lb) continue;
     (lc < 0 ? lc : ld) = i;
+  }
+  if (map.paramsD.size() == map.params.size()) {
+    if (const std::optional<double> fast = filteredDihedral(map.paramsD[t], la, lb, lc, ld))
+      return *fast;
   }
   // The face normals e×c and e×d are computed exactly and only then rounded: refined meshes
   // (traced walls) have sliver tets for which rounding the corners first, or projecting in
@@ -43,6 +81,22 @@ double dihedralAngle(const mesh::SeamlessMap& map, TetId t, VertexId a, VertexId
   const Vec3d d = unit(core::cross(e, core::Vec3Q(p[ld] - p[la])));
   const Vec3d x = core::cross(c, d);
   return std::atan2(std::sqrt(core::dot(x, x)), core::dot(c, d));
+}
+
+/// The rotation part of edgeHolonomy: all that the singularity checks need, without composing
+/// exact translations (rational arithmetic) around every edge.
+core::Rotation holonomyRotation(const mesh::SeamlessMap& map, const FaceTransitions& transitions,
+                                EdgeId e) {
+  const TetMesh& mesh = map.mesh;
+  const auto fan = mesh.edgeFan(e);
+  const auto faces = mesh.edgeFaces(e);
+  core::Rotation total;
+  for (std::size_t k = 0; k < fan.size(); ++k) {
+    const core::FaceId f = faces[(k + 1) % fan.size()];
+    const int lf = mesh.localFace(fan[k], f);
+    total = total.then(transitions.rotationAcross(TetMesh::halfFace(fan[k], lf)));
+  }
+  return total;
 }
 
 }  // namespace
@@ -102,7 +156,7 @@ Singularities computeSingularities(const mesh::SeamlessMap& map,
     s.index[e] = static_cast<std::int8_t>(std::clamp(index, -100L, 100L));
     if (index == 0) {
       // Regular interior edges must have trivial holonomy; singular ones are checked below.
-      if (!boundary && !edgeHolonomy(map, transitions, e).rotation().isIdentity())
+      if (!boundary && !holonomyRotation(map, transitions, e).isIdentity())
         s.holonomyMismatch.push_back(e);
       continue;
     }
@@ -115,8 +169,7 @@ Singularities computeSingularities(const mesh::SeamlessMap& map,
     if (!boundary) {
       // The holonomy is a rotation about the edge by the index in quarter turns (mod 4);
       // the sense depends on the fan orientation, so accept ±index.
-      const Transition h = edgeHolonomy(map, transitions, e);
-      const std::optional<int> q = h.rotation().quarterTurnsAbout(*dir);
+      const std::optional<int> q = holonomyRotation(map, transitions, e).quarterTurnsAbout(*dir);
       const int m = static_cast<int>(((index % 4) + 4) % 4);
       if (!q || (*q != m && *q != (4 - m) % 4)) s.holonomyMismatch.push_back(e);
     }

@@ -59,6 +59,8 @@ Singularities computeSingularities(const mesh::SeamlessMap& map,
 std::optional<core::Direction> edgeDirection(const mesh::SeamlessMap& map, EdgeId e, core::TetId t);
 
 /// Parametric dihedral angle of tet t at its edge e, in t's chart, in quarter turns (double).
+/// From the double parameters when an error bound shows they fix it to ~1e-6 quarter turns,
+/// otherwise from exact face normals (slivers, far-off charts); see singularities.cpp.
 double dihedralQuarterTurns(const mesh::SeamlessMap& map, core::TetId t, EdgeId e);
 
 /// Holonomy of the transitions around an interior edge: the transition that maps the chart of
