@@ -76,6 +76,19 @@ expect 1 "exceeds the limit" quantize "$BOX" --target 1e20 --out "$WORK/q.txt"
 grep -qx previous "$WORK/q.txt" || { echo "FAIL: q.txt changed"; failures=$((failures + 1)); }
 expect 2 "cannot create" generate box -o "$WORK/q.txt/sub.hexex"
 expect 0 "" quantize "$BOX" --target 8 --out "$WORK/q.txt"
+# subdivide: levels outside 1..8 or NaN are usage errors, a missing input an I/O error; the
+# result has 8^K times the tets (the 2x2x2 box: 48 tets) and reads back.
+expect 1 "out of range" subdivide "$BOX" -o "$WORK/sub.hexex" --levels 0
+expect 1 "out of range" subdivide "$BOX" -o "$WORK/sub.hexex" --levels 9
+expect 1 "not a finite number" subdivide "$BOX" -o "$WORK/sub.hexex" --levels nan
+expect 2 "cannot open" subdivide "$WORK/missing.hexex" -o "$WORK/sub.hexex"
+expect 0 "" subdivide "$BOX" -o "$WORK/sub.hexex" --levels 2
+if "$FLEXHEX" info "$WORK/sub.hexex" --json | grep -q '"tets": 3072,'; then
+  echo "ok:   subdivide --levels 2 -> 3072 tets"
+else
+  echo "FAIL: subdivide --levels 2 of a 48-tet box did not give 3072 readable tets"
+  failures=$((failures + 1))
+fi
 grep -q "^# arc q" "$WORK/q.txt" || { echo "FAIL: q.txt not replaced"; failures=$((failures + 1)); }
 leftovers=$(find "$WORK" -name '.*.tmp-*' | wc -l)
 [[ $leftovers -eq 0 ]] || { echo "FAIL: $leftovers temporary files left"; failures=$((failures + 1)); }
