@@ -1,5 +1,5 @@
-// flexhex hexmesh FILE -o OUT.{vtk,mesh,msh} [quantization options] [--no-improve]
-//                [--max-sweeps N] [--allow-invalid] [--json]
+// flexhex hexmesh FILE -o OUT.{vtk,vtu,mesh,msh} [quantization options] [--no-improve]
+//                [--max-sweeps N] [--allow-invalid] [--ascii] [--json]
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -21,6 +21,7 @@ struct HexMeshCliOptions : QuantizeCliOptions {
   bool improve = true;
   int maxSweeps = 200;
   bool allowInvalid = false;
+  bool ascii = false;  ///< .vtk as ASCII text instead of binary
   bool json = false;
   /// Every hex needs a scaled Jacobian at least this large; the default only excludes
   /// inverted and (numerically) degenerate hexes.
@@ -34,12 +35,24 @@ Json qualityJson(const hex::HexQuality& q) {
           {"below_0.3", q.below(0.3)}};
 }
 
+Json certificateJson(const hex::MeshJacobianCertificate& c) {
+  return {{"certified", c.certified},
+          {"uncertified", c.uncertified},
+          {"negative", c.negative},
+          {"subdivided", c.subdivided},
+          {"max_depth", c.maxDepth}};
+}
+
 ExitCode runHexMesh(const HexMeshCliOptions& o) {
   core::Stopwatch total, watch;
-  const std::optional<io::HexMeshFormat> format = io::hexMeshFormatFromPath(o.output);
+  std::optional<io::HexMeshFormat> format = io::hexMeshFormatFromPath(o.output);
   if (!format)
+    throw core::Error(core::ErrorCode::kInvalidArgument, "unknown output format for '" + o.output +
+                                                             "' (use .vtk, .vtu, .mesh or .msh)");
+  if (o.ascii && *format == io::HexMeshFormat::kVtu)
     throw core::Error(core::ErrorCode::kInvalidArgument,
-                      "unknown output format for '" + o.output + "' (use .vtk, .mesh or .msh)");
+                      "--ascii: .vtu is written binary only; use .vtk for ASCII VTK");
+  if (o.ascii && *format == io::HexMeshFormat::kVtkBinary) format = io::HexMeshFormat::kVtk;
   // Fail before the work, not after it, if the output cannot be written.
   const std::filesystem::path outDir =
       std::filesystem::absolute(std::filesystem::path(o.output)).parent_path();
@@ -111,10 +124,12 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
     j["improve_sweeps"] = improve.sweeps;
     j["min_quality"] = o.minQuality;
     j["below_min_quality"] = bad;
+    j["jacobian_certificate"] = certificateJson(job.certificate);
     j["valid"] = valid;
-    j["seconds"] = {{"prepare", prepareSeconds}, {"quantize", quantizeSeconds},
-                    {"place", placeSeconds},     {"improve", improve.seconds},
-                    {"write", writeSeconds},     {"total", total.seconds()}};
+    j["seconds"] = {{"prepare", prepareSeconds},      {"quantize", quantizeSeconds},
+                    {"place", placeSeconds},          {"improve", improve.seconds},
+                    {"certify", job.seconds.certify}, {"write", writeSeconds},
+                    {"total", total.seconds()}};
     j["peak_memory_bytes"] = core::peakMemoryBytes();
     printJson(j);
   } else {
@@ -137,22 +152,33 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
           "sweep(s)\n",
           quality.minScaledJacobian, quality.meanScaledJacobian, quality.nonPositive,
           improve.sweeps);
+    const hex::MeshJacobianCertificate& cert = job.certificate;
+    std::cout << fmt::format(
+        "certificate    det J > 0 on the whole hex: {} certified, {} uncertified, {} negative "
+        "({} subdivided)\n",
+        cert.certified, cert.uncertified, cert.negative, cert.subdivided);
     std::cout << fmt::format(
         "time           prepare {:.3f} s, quantize {:.3f} s, place {:.3f} s, improve {:.3f} s, "
-        "write {:.3f} s\n",
-        prepareSeconds, quantizeSeconds, placeSeconds, improve.seconds, writeSeconds);
+        "certify {:.3f} s, write {:.3f} s\n",
+        prepareSeconds, quantizeSeconds, placeSeconds, improve.seconds, job.seconds.certify,
+        writeSeconds);
     if (written)
       std::cout << fmt::format("written        {}{}\n", o.output,
                                valid ? "" : " (INVALID: --allow-invalid)");
   }
   if (!valid) {
-    std::cerr << fmt::format(
-                     "flexhex: {} hex(es) have a scaled Jacobian below {:g} (min {:.3g}) after "
-                     "{}; {}",
-                     bad, o.minQuality, quality.minScaledJacobian,
-                     o.improve ? "untangling" : "placement",
-                     written ? "written anyway (--allow-invalid)"
-                             : "no mesh written (--allow-invalid writes it anyway)")
+    const hex::MeshJacobianCertificate& cert = job.certificate;
+    const std::string why =
+        bad > 0 ? fmt::format("{} hex(es) have a scaled Jacobian below {:g} (min {:.3g})", bad,
+                              o.minQuality, quality.minScaledJacobian)
+                : fmt::format(
+                      "{} hex(es) are inverted inside and {} could not be certified "
+                      "positive (det J over the whole hex)",
+                      cert.negative, cert.uncertified);
+    std::cerr << fmt::format("flexhex: {} after {}; {}", why,
+                             o.improve ? "untangling" : "placement",
+                             written ? "written anyway (--allow-invalid)"
+                                     : "no mesh written (--allow-invalid writes it anyway)")
               << std::endl;
     return ExitCode::kValidation;
   }
@@ -164,11 +190,11 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
 void addHexMeshCommand(CLI::App& app, CommandBody& selected) {
   auto o = std::make_shared<HexMeshCliOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "hexmesh", "Quantize, then build, untangle and write the hex mesh (.vtk, .mesh, .msh)");
+      "hexmesh", "Quantize, then build, untangle and write the hex mesh (.vtk, .vtu, .mesh, .msh)");
   addQuantizeOptions(cmd, *o);
   cmd->add_option("-o,--output", o->output,
-                  "output hex mesh: .vtk (ParaView), .mesh (HexaLab), "
-                  ".msh (Gmsh 4.1)")
+                  "output hex mesh: .vtk (legacy VTK, binary; ParaView), .vtu (VTK XML), .mesh "
+                  "(HexaLab), .msh (Gmsh 4.1)")
       ->required();
   cmd->add_flag("!--no-improve", o->improve, "write the initial placement, not untangled");
   cmd->add_option("--max-sweeps", o->maxSweeps, "untangling/smoothing sweeps at most")
@@ -179,6 +205,7 @@ void addHexMeshCommand(CLI::App& app, CommandBody& selected) {
                   "smallest acceptable scaled Jacobian of a hex (default 1e-6: not inverted, not "
                   "degenerate)")
       ->check(finiteNumber(-1, 1));
+  cmd->add_flag("--ascii", o->ascii, "write .vtk as ASCII text (binary by default)");
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->callback([o, &selected] { selected = [o] { return runHexMesh(*o); }; });
 }

@@ -43,6 +43,30 @@ if(Python3_FOUND AND FLEXHEX_BUILD_CLI AND EXISTS ${FLEXHEX_DATA_DIR}/samples)
   endforeach()
 endif()
 
+# `hexmesh` output in its VTK formats read back by meshio (python3-meshio, scripts/setup.sh);
+# the interpreter found first may lack it (pyenv), so the system one is tried too.
+if(FLEXHEX_BUILD_CLI)
+  set(FLEXHEX_MESHIO_PYTHON "")
+  foreach(py ${Python3_EXECUTABLE} /usr/bin/python3)
+    if(NOT FLEXHEX_MESHIO_PYTHON AND EXISTS ${py})
+      execute_process(COMMAND ${py} -c "import meshio, numpy" RESULT_VARIABLE rc
+                      OUTPUT_QUIET ERROR_QUIET)
+      if(rc EQUAL 0)
+        set(FLEXHEX_MESHIO_PYTHON ${py})
+      endif()
+    endif()
+  endforeach()
+  if(FLEXHEX_MESHIO_PYTHON)
+    add_test(NAME cli.hexmesh_formats_meshio
+      COMMAND ${FLEXHEX_MESHIO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_hexmesh_formats.py
+              $<TARGET_FILE:flexhex_cli>)
+    set_tests_properties(cli.hexmesh_formats_meshio PROPERTIES LABELS unit TIMEOUT 300
+      SKIP_RETURN_CODE 77)
+  else()
+    message(STATUS "meshio not found: cli.hexmesh_formats_meshio not added (apt install python3-meshio)")
+  endif()
+endif()
+
 # Compile-fail test: indexing an id-indexed array with the wrong id kind must not compile.
 try_compile(FLEXHEX_WRONG_ID_COMPILES
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/wrong_id_kind.cpp

@@ -26,12 +26,14 @@
 
 #include "flexhex/core/error.hpp"
 #include "flexhex/io/text_file.hpp"
+#include "hex_mesh_output.hpp"
 
 namespace flexhex::io {
 namespace {
 
 using core::Error;
 using core::ErrorCode;
+using detail::OutputSink;
 using mesh::HexMesh;
 
 /// VTK_HEXAHEDRON and Gmsh's 8-node hexahedron element type.
@@ -138,9 +140,9 @@ void appendCorners(std::string& out, const HexMesh::Hex& hex, std::uint64_t base
   }
 }
 
-std::string formatVtk(const HexMesh& m, const std::vector<HexCellField>& fields) {
-  std::string out;
-  out.reserve(64 * m.numVertices() + 96 * m.numHexes() * (1 + fields.size()));
+void formatVtk(OutputSink& sink, const HexMesh& m, const std::vector<HexCellField>& fields) {
+  std::string& out = sink.buffer();
+  sink.reserve(64 * m.numVertices() + 96 * m.numHexes() * (1 + fields.size()));
   // HexaLab's VTK reader wants one point and one cell per line, as written here.
   out += "# vtk DataFile Version 3.0\nflexhex hex mesh\nASCII\nDATASET UNSTRUCTURED_GRID\n";
   out += "POINTS ";
@@ -149,6 +151,7 @@ std::string formatVtk(const HexMesh& m, const std::vector<HexCellField>& fields)
   for (const core::Vec3d& p : m.positions) {
     appendPosition(out, p);
     out += '\n';
+    sink.poll();
   }
   out += "CELLS ";
   appendInt(out, m.numHexes());
@@ -159,19 +162,22 @@ std::string formatVtk(const HexMesh& m, const std::vector<HexCellField>& fields)
     out += "8 ";
     appendCorners(out, hex, 0);
     out += '\n';
+    sink.poll();
   }
   appendLine(out, "CELL_TYPES ", m.numHexes());
   for (std::size_t h = 0; h < m.numHexes(); ++h) {
     appendInt(out, kVtkHexahedron);
     out += '\n';
+    sink.poll();
   }
-  if (m.hexTag.empty() && fields.empty()) return out;
+  if (m.hexTag.empty() && fields.empty()) return;
   appendLine(out, "CELL_DATA ", m.numHexes());
   if (!m.hexTag.empty()) {
     out += "SCALARS tag int 1\nLOOKUP_TABLE default\n";
     for (std::int32_t t : m.hexTag) {
       appendInt(out, t);
       out += '\n';
+      sink.poll();
     }
   }
   for (const HexCellField& f : fields) {
@@ -179,14 +185,14 @@ std::string formatVtk(const HexMesh& m, const std::vector<HexCellField>& fields)
     for (double v : f.values) {
       appendDouble(out, v);
       out += '\n';
+      sink.poll();
     }
   }
-  return out;
 }
 
-std::string formatMedit(const HexMesh& m) {
-  std::string out;
-  out.reserve(64 * m.numVertices() + 96 * m.numHexes());
+void formatMedit(OutputSink& sink, const HexMesh& m) {
+  std::string& out = sink.buffer();
+  sink.reserve(64 * m.numVertices() + 96 * m.numHexes());
   // Version 2: coordinates are doubles.
   out += "MeshVersionFormatted 2\n\nDimension 3\n\nVertices\n";
   appendInt(out, m.numVertices());
@@ -194,6 +200,7 @@ std::string formatMedit(const HexMesh& m) {
   for (const core::Vec3d& p : m.positions) {
     appendPosition(out, p);
     out += " 0\n";
+    sink.poll();
   }
   out += "\nHexahedra\n";
   appendInt(out, m.numHexes());
@@ -203,15 +210,16 @@ std::string formatMedit(const HexMesh& m) {
     out += ' ';
     appendInt(out, m.hexTag.empty() ? 0 : m.hexTag[h]);
     out += '\n';
+    sink.poll();
   }
   out += "\nEnd\n";
-  return out;
 }
 
 /// One $ElementData view over all hexes (element tags 1..n), value(h) for hex h.
 template <class Value>
-void appendGmshElementData(std::string& out, const std::string& name, std::size_t nHexes,
+void appendGmshElementData(OutputSink& sink, const std::string& name, std::size_t nHexes,
                            Value value) {
+  std::string& out = sink.buffer();
   // 1 string tag (the view name), 1 real tag (time 0), 3 integer tags (time step 0,
   // 1 component, nHexes values).
   out += "$ElementData\n1\n\"" + name + "\"\n1\n0\n3\n0\n1\n";
@@ -222,15 +230,16 @@ void appendGmshElementData(std::string& out, const std::string& name, std::size_
     out += ' ';
     value(out, h);
     out += '\n';
+    sink.poll();
   }
   out += "$EndElementData\n";
 }
 
-std::string formatGmsh(const HexMesh& m, const std::vector<HexCellField>& fields) {
+void formatGmsh(OutputSink& sink, const HexMesh& m, const std::vector<HexCellField>& fields) {
   const std::size_t nv = m.numVertices();
   const std::size_t nh = m.numHexes();
-  std::string out;
-  out.reserve(72 * nv + 112 * nh + 32 * nh * fields.size());
+  std::string& out = sink.buffer();
+  sink.reserve(72 * nv + 112 * nh + 32 * nh * fields.size());
   out += "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
 
   // numEntityBlocks numNodes minNodeTag maxNodeTag, then the block header
@@ -246,13 +255,16 @@ std::string formatGmsh(const HexMesh& m, const std::vector<HexCellField>& fields
     out += "\n3 1 0 ";
     appendInt(out, nv);
     out += '\n';
+    sink.poll();
     for (std::size_t v = 0; v < nv; ++v) {
       appendInt(out, v + 1);
       out += '\n';
+      sink.poll();
     }
     for (const core::Vec3d& p : m.positions) {
       appendPosition(out, p);
       out += '\n';
+      sink.poll();
     }
   }
   out += "$EndNodes\n";
@@ -272,25 +284,26 @@ std::string formatGmsh(const HexMesh& m, const std::vector<HexCellField>& fields
     out += ' ';
     appendInt(out, nh);
     out += '\n';
+    sink.poll();
     for (std::size_t h = 0; h < nh; ++h) {
       appendInt(out, h + 1);
       out += ' ';
       appendCorners(out, m.hexes[h], 1);
       out += '\n';
+      sink.poll();
     }
   }
   out += "$EndElements\n";
 
-  if (nh == 0) return out;  // a view without values would be empty
+  if (nh == 0) return;  // a view without values would be empty
   if (!m.hexTag.empty()) {
-    appendGmshElementData(out, "tag", nh,
+    appendGmshElementData(sink, "tag", nh,
                           [&](std::string& o, std::size_t h) { appendInt(o, m.hexTag[h]); });
   }
   for (const HexCellField& f : fields) {
-    appendGmshElementData(out, f.name, nh,
+    appendGmshElementData(sink, f.name, nh,
                           [&](std::string& o, std::size_t h) { appendDouble(o, f.values[h]); });
   }
-  return out;
 }
 
 }  // namespace
@@ -300,29 +313,63 @@ std::optional<HexMeshFormat> hexMeshFormatFromPath(std::string_view path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
-  if (ext == ".vtk") return HexMeshFormat::kVtk;
+  if (ext == ".vtk") return HexMeshFormat::kVtkBinary;
+  if (ext == ".vtu") return HexMeshFormat::kVtu;
   if (ext == ".mesh") return HexMeshFormat::kMedit;
   if (ext == ".msh") return HexMeshFormat::kGmsh;
   return std::nullopt;
 }
 
-std::string formatHexMesh(const HexMesh& mesh, HexMeshFormat format,
-                          const std::vector<HexCellField>& cellFields) {
-  validate(mesh, cellFields);
+namespace {
+
+/// Every check, before any output.
+void check(const HexMesh& mesh, HexMeshFormat format, const std::vector<HexCellField>& fields) {
+  validate(mesh, fields);
+  detail::checkFormatLimits(mesh, format);
+}
+
+/// Writes a checked `mesh` in `format` into `sink`.
+void writeFormatted(OutputSink& sink, const HexMesh& mesh, HexMeshFormat format,
+                    const std::vector<HexCellField>& cellFields) {
   switch (format) {
     case HexMeshFormat::kVtk:
-      return formatVtk(mesh, cellFields);
+      formatVtk(sink, mesh, cellFields);
+      return;
+    case HexMeshFormat::kVtkBinary:
+      detail::writeVtkBinary(sink, mesh, cellFields);
+      return;
+    case HexMeshFormat::kVtu:
+      detail::writeVtu(sink, mesh, cellFields);
+      return;
     case HexMeshFormat::kMedit:
-      return formatMedit(mesh);
+      formatMedit(sink, mesh);
+      return;
     case HexMeshFormat::kGmsh:
-      return formatGmsh(mesh, cellFields);
+      formatGmsh(sink, mesh, cellFields);
+      return;
   }
   throw Error(ErrorCode::kInvalidArgument, "hex mesh: unknown output format");
 }
 
+}  // namespace
+
+std::string formatHexMesh(const HexMesh& mesh, HexMeshFormat format,
+                          const std::vector<HexCellField>& cellFields) {
+  check(mesh, format, cellFields);
+  OutputSink sink(nullptr);
+  writeFormatted(sink, mesh, format, cellFields);
+  return sink.take();
+}
+
 void writeHexMesh(const HexMesh& mesh, const std::string& path, HexMeshFormat format,
                   const std::vector<HexCellField>& cellFields) {
-  writeTextFile(path, formatHexMesh(mesh, format, cellFields));
+  // The checks run before the file is touched: a mesh that cannot be written leaves no file.
+  check(mesh, format, cellFields);
+  writeFileAtomically(path, [&](std::ostream& stream) {
+    OutputSink sink(&stream);
+    writeFormatted(sink, mesh, format, cellFields);
+    sink.flush();
+  });
 }
 
 }  // namespace flexhex::io

@@ -97,6 +97,8 @@ HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options) 
     r.quality = r.placedQuality;
   }
   r.belowMinQuality = r.quality.below(options.minQuality);
+  r.certificate = hex::certifyMeshJacobians(r.mesh.mesh, options.certificate);
+  r.seconds.certify = r.certificate.seconds;
   return r;
 }
 

@@ -41,6 +41,8 @@ expect 1 "out of range" quantize "$BOX" --time-limit -1
 expect 1 "not a finite number" hexmesh "$BOX" --min-quality nan -o "$WORK/m.vtk"
 expect 1 "out of range" hexmesh "$BOX" --min-quality 2 -o "$WORK/m.vtk"
 expect 1 "out of range" hexmesh "$BOX" --max-sweeps -1 -o "$WORK/m.vtk"
+expect 1 "binary only" hexmesh "$BOX" --ascii -o "$WORK/m.vtu"
+expect 1 "use .vtk, .vtu, .mesh or .msh" hexmesh "$BOX" -o "$WORK/m.vtx"
 expect 1 "not a finite number" info "$BOX" --tolerance nan
 expect 1 "out of range" info "$BOX" --tolerance -1e-3
 expect 1 "not a finite number" tmesh "$BOX" --scale nan

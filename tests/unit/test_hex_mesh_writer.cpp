@@ -399,14 +399,14 @@ TEST(HexMeshWriterTestMesh, CornersFollowTheVtkConventionOfHexMesh) {
 
 TEST(HexMeshWriterFormat, DetectsTheFormatFromTheExtension) {
   using flexhex::io::hexMeshFormatFromPath;
-  EXPECT_EQ(hexMeshFormatFromPath("out.vtk"), HexMeshFormat::kVtk);
+  EXPECT_EQ(hexMeshFormatFromPath("out.vtk"), HexMeshFormat::kVtkBinary);  // kVtk: ASCII, asked for
   EXPECT_EQ(hexMeshFormatFromPath("dir/sub/out.mesh"), HexMeshFormat::kMedit);
   EXPECT_EQ(hexMeshFormatFromPath("/abs/out.msh"), HexMeshFormat::kGmsh);
-  EXPECT_EQ(hexMeshFormatFromPath("OUT.VTK"), HexMeshFormat::kVtk);
+  EXPECT_EQ(hexMeshFormatFromPath("OUT.VTK"), HexMeshFormat::kVtkBinary);
   EXPECT_EQ(hexMeshFormatFromPath("a.b.Mesh"), HexMeshFormat::kMedit);
   EXPECT_EQ(hexMeshFormatFromPath("out.MSH"), HexMeshFormat::kGmsh);
-  for (const char* none : {"out", "out.", "out.vtu", "out.meshb", "out.msh2", "out.vtk.gz",
-                           "dir.vtk/out", ".vtk", "", "out.hexex"}) {
+  for (const char* none : {"out", "out.", "out.meshb", "out.msh2", "out.vtk.gz", "dir.vtk/out",
+                           ".vtk", "", "out.hexex"}) {
     EXPECT_EQ(hexMeshFormatFromPath(none), std::nullopt) << "'" << none << "'";
   }
 }

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "flexhex/analysis/map_analysis.hpp"
+#include "flexhex/hex/jacobian_certificate.hpp"
 #include "flexhex/hex/placement.hpp"
 #include "flexhex/hex/quality.hpp"
 #include "flexhex/hex/untangle.hpp"
@@ -74,8 +75,9 @@ struct HexMeshOptions {
   bool improve = true;
   hex::ImproveOptions improveOptions;
   /// A mesh is valid if no hex has a scaled Jacobian below this (default: not inverted, not
-  /// degenerate).
+  /// degenerate) and every hex's Jacobian is certified positive on the whole hex.
   double minQuality = 1e-6;
+  hex::JacobianCertificateOptions certificate;
 };
 
 struct HexMeshResult {
@@ -85,16 +87,20 @@ struct HexMeshResult {
   hex::HexQuality placedQuality, quality;
   hex::ImproveReport improve;
   std::size_t belowMinQuality = 0;
+  /// det J > 0 on the whole of every hex (hex/jacobian_certificate.hpp) of the final mesh: the
+  /// scaled Jacobian only looks at corners and centre.
+  hex::MeshJacobianCertificate certificate;
   struct Seconds {
-    double quantize = 0, verify = 0, place = 0, improve = 0;
+    double quantize = 0, verify = 0, place = 0, improve = 0, certify = 0;
   } seconds;
-  [[nodiscard]] bool valid() const { return belowMinQuality == 0; }
+  /// No hex below minQuality and every hex certified positive.
+  [[nodiscard]] bool valid() const { return belowMinQuality == 0 && certificate.allCertified(); }
 };
 
 /// Quantizes, verifies and builds the hex mesh. Throws core::Error(kInvalidStructure) if the
 /// quantization fails the independent verification — no mesh is built from it. An invalid
-/// mesh (hexes below minQuality) is returned with valid() false: the caller decides whether
-/// to write it.
+/// mesh (hexes below minQuality, or not certified positive) is returned with valid() false: the
+/// caller decides whether to write it.
 HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options);
 
 }  // namespace flexhex::pipeline
