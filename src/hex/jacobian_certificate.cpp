@@ -152,10 +152,17 @@ HexJacobianCertificate certifyHexJacobian(const Corners& corners,
 
   HexJacobianCertificate r;
   if (!std::isfinite(bound)) return r;  // non-finite coordinates: nothing can be certified
+  const JacobianBernstein root = coefficients(e);
+  if (*std::min_element(root.begin(), root.end()) > bound) {
+    // The common case, decided without the octree (and without allocating).
+    r.verdict = JacobianVerdict::kPositive;
+    r.boxes = 1;
+    return r;
+  }
   bool undecided = false;
   // Depth-first over the octree; at most 7 siblings wait per level.
   std::vector<Box> stack;
-  stack.push_back({coefficients(e), 0});
+  stack.push_back({root, 0});
   while (!stack.empty()) {
     const Box box = stack.back();
     stack.pop_back();
