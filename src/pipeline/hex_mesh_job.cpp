@@ -99,6 +99,7 @@ HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options) 
   r.belowMinQuality = r.quality.below(options.minQuality);
   r.certificate = hex::certifyMeshJacobians(r.mesh.mesh, options.certificate);
   r.seconds.certify = r.certificate.seconds;
+  r.certificateRequired = options.minQuality > 0;
   return r;
 }
 

@@ -32,6 +32,8 @@ TEST(Pipeline, FineFlexibleMeshOfAPairIsValid) {
   EXPECT_TRUE(r.verification.ok());
   EXPECT_EQ(r.mesh.mesh.numHexes(), static_cast<std::size_t>(r.quantization.hexes));
   EXPECT_TRUE(r.valid());
+  EXPECT_TRUE(r.certificate.allCertified());
+  EXPECT_EQ(r.certificate.certified, r.mesh.mesh.numHexes());
   EXPECT_GT(r.quality.minScaledJacobian, 0.1);
   EXPECT_GE(r.quality.minScaledJacobian, r.placedQuality.minScaledJacobian);
 }
@@ -114,6 +116,33 @@ TEST(Pipeline, PerturbedMapIsSanitizedTracedAndMeshed) {
   const pipeline::HexMeshResult r = pipeline::makeHexMesh(p, o);
   EXPECT_TRUE(r.verification.ok());
   EXPECT_TRUE(r.valid());
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Pipeline, ValidNeedsTheCertificateUnlessInvertedHexesAreAccepted) {
+  // A result whose scaled Jacobians are all fine but one hex is inverted inside (what the
+  // certificate finds on 2019_brokenbullet flexible @1, docs/design.md).
+  flexhex::pipeline::HexMeshResult r;
+  r.certificate.verdict = {flexhex::hex::JacobianVerdict::kPositive,
+                           flexhex::hex::JacobianVerdict::kNonPositive};
+  r.certificate.certified = 1;
+  r.certificate.negative = 1;
+  EXPECT_FALSE(r.valid());
+  r.certificate.verdict[1] = flexhex::hex::JacobianVerdict::kPositive;
+  r.certificate.certified = 2;
+  r.certificate.negative = 0;
+  EXPECT_TRUE(r.valid());
+  r.certificate.verdict[1] = flexhex::hex::JacobianVerdict::kUndecided;
+  r.certificate.certified = 1;
+  r.certificate.uncertified = 1;
+  EXPECT_FALSE(r.valid());        // uncertified is not valid either
+  r.certificateRequired = false;  // --min-quality ≤ 0
+  EXPECT_TRUE(r.valid());
+  r.belowMinQuality = 1;
+  EXPECT_FALSE(r.valid());
 }
 
 }  // namespace

@@ -75,7 +75,8 @@ struct HexMeshOptions {
   bool improve = true;
   hex::ImproveOptions improveOptions;
   /// A mesh is valid if no hex has a scaled Jacobian below this (default: not inverted, not
-  /// degenerate) and every hex's Jacobian is certified positive on the whole hex.
+  /// degenerate) and, if this is > 0, every hex's Jacobian is certified positive on the whole
+  /// hex (a threshold ≤ 0 accepts inverted hexes, so it does not ask for the certificate).
   double minQuality = 1e-6;
   hex::JacobianCertificateOptions certificate;
 };
@@ -90,11 +91,14 @@ struct HexMeshResult {
   /// det J > 0 on the whole of every hex (hex/jacobian_certificate.hpp) of the final mesh: the
   /// scaled Jacobian only looks at corners and centre.
   hex::MeshJacobianCertificate certificate;
+  bool certificateRequired = true;  ///< options.minQuality > 0
   struct Seconds {
     double quantize = 0, verify = 0, place = 0, improve = 0, certify = 0;
   } seconds;
-  /// No hex below minQuality and every hex certified positive.
-  [[nodiscard]] bool valid() const { return belowMinQuality == 0 && certificate.allCertified(); }
+  /// No hex below minQuality and (if required) every hex certified positive.
+  [[nodiscard]] bool valid() const {
+    return belowMinQuality == 0 && (!certificateRequired || certificate.allCertified());
+  }
 };
 
 /// Quantizes, verifies and builds the hex mesh. Throws core::Error(kInvalidStructure) if the
