@@ -168,15 +168,17 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
   }
   if (!valid) {
     const hex::MeshJacobianCertificate& cert = job.certificate;
-    const std::string why =
-        bad > 0 ? fmt::format("{} hex(es) have a scaled Jacobian below {:g} (min {:.3g})", bad,
-                              o.minQuality, quality.minScaledJacobian)
-                : fmt::format(
-                      "{} hex(es) are inverted inside and {} could not be certified "
-                      "positive (det J over the whole hex)",
-                      cert.negative, cert.uncertified);
-    std::cerr << fmt::format("flexhex: {} after {}; {}", why,
-                             o.improve ? "untangling" : "placement",
+    std::string why;
+    if (bad > 0)
+      why = fmt::format("{} hex(es) have a scaled Jacobian below {:g} (min {:.3g})", bad,
+                        o.minQuality, quality.minScaledJacobian);
+    if (job.certificateRequired && !cert.allCertified())
+      why += fmt::format(
+          "{}{} hex(es) have det J ≤ 0 somewhere in the hex and {} could not be "
+          "certified positive",
+          why.empty() ? "" : "; ", cert.negative, cert.uncertified);
+    std::cerr << fmt::format("flexhex: after {}, {}; {}", o.improve ? "untangling" : "placement",
+                             why,
                              written ? "written anyway (--allow-invalid)"
                                      : "no mesh written (--allow-invalid writes it anyway)")
               << std::endl;
