@@ -148,7 +148,7 @@ ExitCode runBench(const BenchOptions& o, const std::string& self) {
          "solver_status,"
          "lazy_iterations,constraints,zero_arcs,arcs,verified,d_feature,d_arc,placed_min_sj,"
          "placed_non_positive,min_sj,mean_sj,below_min_quality,valid_mesh,improve_seconds,"
-         "message\n";
+         "certified_hexes,uncertified_hexes,negative_hexes,message\n";
   const std::string meshPath =
       (fs::temp_directory_path() / fmt::format("flexhex-bench-{}.vtk", ::getpid())).string();
   std::size_t failures = 0, runs = 0;
@@ -221,7 +221,9 @@ ExitCode runBench(const BenchOptions& o, const std::string& self) {
               << ',' << nested("quality", "min_scaled_jacobian") << ','
               << nested("quality", "mean_scaled_jacobian") << ',' << field("below_min_quality")
               << ',' << field("valid") << ',' << nested("seconds", "improve") << ','
-              << csvField(message) << '\n';
+              << nested("jacobian_certificate", "certified") << ','
+              << nested("jacobian_certificate", "uncertified") << ','
+              << nested("jacobian_certificate", "negative") << ',' << csvField(message) << '\n';
           csv.flush();
           std::cerr << fmt::format("[{}] {} {} {} target {}: {} {} ({:.2f} s)\n", runs,
                                    input.filename().string(), mode, objective, target, status,
