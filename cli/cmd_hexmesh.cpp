@@ -205,7 +205,7 @@ void addHexMeshCommand(CLI::App& app, CommandBody& selected) {
                 "write the mesh even if hexes are inverted (exit code 5 all the same)");
   cmd->add_option("--min-quality", o->minQuality,
                   "smallest acceptable scaled Jacobian of a hex (default 1e-6: not inverted, not "
-                  "degenerate)")
+                  "degenerate); above 0, every hex must also be certified positive inside")
       ->check(finiteNumber(-1, 1));
   cmd->add_flag("--ascii", o->ascii, "write .vtk as ASCII text (binary by default)");
   cmd->add_flag("--json", o->json, "print one JSON object");
