@@ -6,8 +6,8 @@
 ///   meshio. CELL_DATA holds hexTag as the int field "tag" (when present) and every
 ///   HexCellField as a double field. Legacy cell data is 32-bit: at most 2³¹ − 1 vertices and
 ///   (2³¹ − 1)/9 hexes.
-/// - kVtk: the same as ASCII text (`hexmesh --ascii`), which HexaLab also reads; about 3 times
-///   the size and much slower to write and read.
+/// - kVtk: the same as ASCII text (`hexmesh --ascii`), which HexaLab also reads; about twice
+///   the size and 5 times slower to write (10⁶ hexes: 144 MB in 1.0 s against 77 MB in 0.2 s).
 /// - kVtu: VTK XML UnstructuredGrid with raw appended data (little-endian, UInt64 block
 ///   headers), the same fields; Int32 connectivity and offsets where they fit, Int64 beyond.
 /// - kMedit: MEDIT .mesh (MeshVersionFormatted 2), read by HexaLab, MEDIT and the INRIA Gamma
