@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "cli_common.hpp"
+#include "hexmesh_blocks.hpp"
 #include "flexhex/core/stopwatch.hpp"
 #include "flexhex/io/hex_mesh_writer.hpp"
 #include "flexhex/pipeline/hex_mesh_job.hpp"
@@ -25,6 +26,8 @@ struct HexMeshCliOptions : QuantizeCliOptions {
   /// Every hex needs a scaled Jacobian at least this large; the default only excludes
   /// inverted and (numerically) degenerate hexes.
   double minQuality = 1e-6;
+  /// --block-structured LAYOUT_TARGET (a number or "coarsest"; empty: off) and --layout-out.
+  std::string blockStructured, layoutOut;
 };
 
 Json qualityJson(const hex::HexQuality& q) {
@@ -35,6 +38,10 @@ Json qualityJson(const hex::HexQuality& q) {
 }
 
 ExitCode runHexMesh(const HexMeshCliOptions& o) {
+  if (!o.blockStructured.empty()) {
+    return runBlockStructured({&o, o.blockStructured, o.output, o.layoutOut, o.improve,
+                               o.maxSweeps, o.allowInvalid, o.json, o.minQuality});
+  }
   core::Stopwatch total, watch;
   const std::optional<io::HexMeshFormat> format = io::hexMeshFormatFromPath(o.output);
   if (!format)
@@ -180,6 +187,14 @@ void addHexMeshCommand(CLI::App& app, CommandBody& selected) {
                   "degenerate)")
       ->check(finiteNumber(-1, 1));
   cmd->add_flag("--json", o->json, "print one JSON object");
+  auto* blocks =
+      cmd->add_option("--block-structured", o->blockStructured,
+                      "block-structured mesh: quantize at this layout target (a number, or "
+                      "'coarsest'), then refine every layout hex to reach --target N")
+          ->check(targetValue());
+  cmd->add_option("--layout-out", o->layoutOut,
+                  "with --block-structured: also write the layout itself as a hex mesh")
+      ->needs(blocks);
   cmd->callback([o, &selected] { selected = [o] { return runHexMesh(*o); }; });
 }
 

@@ -36,11 +36,12 @@ Vec3d lerp(const Vec3d& a, const Vec3d& b, double f) {
 class Placer {
  public:
   Placer(const mesh::SeamlessMap& map, const tmesh::TMesh& tm, const std::vector<long>& q,
-         const HexConnectivity& c)
+         const HexConnectivity& c, const GridRefinement* refinement)
       : map_(map),
         tm_(tm),
         q_(q),
         c_(c),
+        refinement_(refinement),
         rank_(c.numVertices, kNoRank),
         sum_(c.numVertices, Vec3d(0, 0, 0)),
         count_(c.numVertices, 0) {
@@ -196,8 +197,10 @@ class Placer {
       cumulative.push_back(0);
       for (core::EdgeId e : arc.edges) cumulative.push_back(cumulative.back() + edgeLength(e));
     }
-    const double target =
-        cumulative.back() * static_cast<double>(t) / static_cast<double>(q_[a.index()]);
+    const double fraction =
+        refinement_ ? refinedFraction(refinement_->arc[a.index()], static_cast<long>(t))
+                    : static_cast<double>(t) / static_cast<double>(q_[a.index()]);
+    const double target = cumulative.back() * fraction;
     const std::size_t i = std::min<std::size_t>(
         static_cast<std::size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), target) -
                                  cumulative.begin()),
@@ -250,8 +253,10 @@ class Placer {
                                 sideLength(p, 0), sideLength(p, 1)});
     }
     const Vec3d corner = core::toDouble(block.nodes[bp.corner].position);
-    const double fs = static_cast<double>(s) / static_cast<double>(loc->width);
-    const double ft = static_cast<double>(t) / static_cast<double>(loc->height);
+    const double fs = refinement_ ? refinedFraction(refinement_->patch[p.index()][0], s)
+                                  : static_cast<double>(s) / static_cast<double>(loc->width);
+    const double ft = refinement_ ? refinedFraction(refinement_->patch[p.index()][1], t)
+                                  : static_cast<double>(t) / static_cast<double>(loc->height);
     const Vec3d x = corner + bp.dirS.vector<double>() * (fs * core::toDouble(patch.width)) +
                     bp.dirT.vector<double>() * (ft * core::toDouble(patch.height));
     const auto hit = loc->locator.locate({x[axisS], x[axisT]});
@@ -281,8 +286,10 @@ class Placer {
     const Vec3d lo = core::toDouble(block.boxMin), hi = core::toDouble(block.boxMax);
     std::array<double, 3> x{};
     for (std::size_t a = 0; a < 3; ++a) {
-      const double extent = static_cast<double>(loc->extent[a]);
-      x[a] = lo[a] + (hi[a] - lo[a]) * static_cast<double>(g[a]) / extent;
+      const double f = refinement_
+                           ? refinedFraction(refinement_->block[b.index()][a], g[a])
+                           : static_cast<double>(g[a]) / static_cast<double>(loc->extent[a]);
+      x[a] = lo[a] + (hi[a] - lo[a]) * f;
     }
     const auto hit = loc->locator.locate(x);
     core::require(hit.simplex >= 0, "block " + std::to_string(b.index()) + " has no tets");
@@ -308,6 +315,7 @@ class Placer {
   const tmesh::TMesh& tm_;
   const std::vector<long>& q_;
   const HexConnectivity& c_;
+  const GridRefinement* refinement_;  ///< null: uniform t/q fractions
   std::vector<Rank> rank_;
   std::vector<Vec3d> sum_;
   std::vector<int> count_;
@@ -326,9 +334,14 @@ class Placer {
 }  // namespace
 
 PlacedHexMesh placeHexMesh(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
-                           const std::vector<long>& q, const HexConnectivity& connectivity) {
+                           const std::vector<long>& q, const HexConnectivity& connectivity,
+                           const GridRefinement* refinement) {
   core::require(q.size() == tm.arcs.size(), "quantization has the wrong number of arcs");
-  return Placer(map, tm, q, connectivity).run();
+  core::require(!refinement || (refinement->arc.size() == tm.arcs.size() &&
+                                refinement->patch.size() == tm.patches.size() &&
+                                refinement->block.size() == tm.blocks.size()),
+                "grid refinement does not match the T-mesh");
+  return Placer(map, tm, q, connectivity, refinement).run();
 }
 
 }  // namespace flexhex::hex

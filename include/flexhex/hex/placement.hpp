@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "flexhex/hex/grid_refinement.hpp"
 #include "flexhex/hex/hex_connectivity.hpp"
 #include "flexhex/mesh/hex_mesh.hpp"
 #include "flexhex/mesh/seamless_map.hpp"
@@ -50,7 +51,12 @@ struct PlacedHexMesh {
   std::size_t offElement = 0;
 };
 
+/// With `refinement` (q refines a coarser quantization, grid_refinement.hpp), a grid point's
+/// fraction along each running direction of its element is its fractional coarse position
+/// (refinedFraction) instead of t/q: the fine mesh then subdivides each coarse cell where the
+/// seamless map puts that cell.
 PlacedHexMesh placeHexMesh(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
-                           const std::vector<long>& q, const HexConnectivity& connectivity);
+                           const std::vector<long>& q, const HexConnectivity& connectivity,
+                           const GridRefinement* refinement = nullptr);
 
 }  // namespace flexhex::hex

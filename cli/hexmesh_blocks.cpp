@@ -1,0 +1,188 @@
+// hexmesh --block-structured: layout, per-sheet fine quantization, fine mesh, both written.
+#include "hexmesh_blocks.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include "flexhex/core/memory.hpp"
+#include "flexhex/core/stopwatch.hpp"
+#include "flexhex/io/hex_mesh_writer.hpp"
+#include "flexhex/pipeline/block_structured.hpp"
+
+namespace flexhex::cli {
+namespace {
+
+io::HexMeshFormat checkedOutput(const std::string& path) {
+  const std::optional<io::HexMeshFormat> format = io::hexMeshFormatFromPath(path);
+  if (!format)
+    throw core::Error(core::ErrorCode::kInvalidArgument,
+                      "unknown output format for '" + path + "' (use .vtk, .mesh or .msh)");
+  const std::filesystem::path dir =
+      std::filesystem::absolute(std::filesystem::path(path)).parent_path();
+  if (!std::filesystem::is_directory(dir) || ::access(dir.c_str(), W_OK) != 0)
+    throw core::Error(core::ErrorCode::kIo, "cannot write into directory " + dir.string(),
+                      {path, 0});
+  return *format;
+}
+
+Json qualityJson(const hex::HexQuality& q) {
+  return {{"min_scaled_jacobian", q.minScaledJacobian},
+          {"mean_scaled_jacobian", q.meanScaledJacobian},
+          {"non_positive", q.nonPositive},
+          {"below_0.3", q.below(0.3)}};
+}
+
+std::vector<double> asDoubles(const std::vector<std::uint32_t>& v) {
+  return {v.begin(), v.end()};
+}
+
+}  // namespace
+
+ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
+  core::Stopwatch total, watch;
+  const QuantizeCliOptions& qc = *o.quantize;
+  if (qc.target <= 0 || qc.coarsest)
+    throw core::Error(core::ErrorCode::kInvalidArgument,
+                      "--block-structured needs the fine hex count as --target N (the layout's "
+                      "target is its own argument: a number or 'coarsest')");
+  const io::HexMeshFormat format = checkedOutput(o.output);
+  std::optional<io::HexMeshFormat> layoutFormat;
+  if (!o.layoutOut.empty()) layoutFormat = checkedOutput(o.layoutOut);
+
+  pipeline::BlockStructuredOptions options;
+  // The fine target is the one the memory and --max-hexes checks are about.
+  options.targetHexes = toQuantizeOptions(qc, quant::kHexMeshBytesPerHex, "hex meshing").targetHexes;
+  QuantizeCliOptions layoutCli = qc;
+  layoutCli.coarsest = o.layoutTarget == "coarsest";
+  layoutCli.target = layoutCli.coarsest ? 0 : std::stod(o.layoutTarget);
+  options.layout.quantize = toQuantizeOptions(layoutCli, quant::kHexMeshBytesPerHex, "hex meshing");
+  options.layout.improve = o.improve;
+  options.layout.improveOptions.maxSweeps = o.maxSweeps;
+  options.layout.minQuality = o.minQuality;
+
+  const pipeline::Prepared p = pipeline::prepare(std::filesystem::path(qc.input),
+                                                 toPrepareOptions(qc));
+  const double prepareSeconds = watch.seconds();
+  const pipeline::BlockStructuredResult job = pipeline::makeBlockStructuredMesh(p, options);
+  const pipeline::HexMeshResult& layout = job.layout;
+  const bool valid = job.valid();
+  const bool layoutValid = job.layoutValid();
+
+  watch = core::Stopwatch();
+  bool written = false, layoutWritten = false;
+  if (valid || o.allowInvalid) {
+    io::writeHexMesh(job.mesh.mesh, o.output, format,
+                     {{"scaled_jacobian", job.quality.scaledJacobian},
+                      {"block", asDoubles(job.block)}});
+    written = true;
+  }
+  if (layoutFormat && (layoutValid || o.allowInvalid)) {
+    std::vector<double> ids(layout.mesh.mesh.numHexes());
+    for (std::size_t h = 0; h < ids.size(); ++h) ids[h] = static_cast<double>(h);
+    io::writeHexMesh(layout.mesh.mesh, o.layoutOut, *layoutFormat,
+                     {{"scaled_jacobian", layout.quality.scaledJacobian}, {"block", ids}});
+    layoutWritten = true;
+  }
+  const double writeSeconds = watch.seconds();
+
+  if (o.json) {
+    Json j;
+    j["file"] = qc.input;
+    addPrepareJson(j, p.report);
+    j["output"] = written ? Json(o.output) : Json(nullptr);
+    j["layout_output"] = layoutWritten ? Json(o.layoutOut) : Json(nullptr);
+    j["mode"] = qc.mode;
+    j["objective_kind"] = qc.objective;
+    j["block_structured"] = true;
+    j["layout_target"] = layoutCli.coarsest ? Json("coarsest") : Json(layout.quantization.target);
+    j["target"] = options.targetHexes;
+    j["layout_solver"] = layout.quantization.solver;
+    j["layout_objective"] = layout.quantization.objective;
+    j["layout_zero_arcs"] = layout.quantization.zeroArcs;
+    j["layout_blocks"] = job.layoutBlocks();
+    j["layout_verified"] = layout.verification.ok();
+    j["layout_quality"] = qualityJson(layout.quality);
+    j["layout_valid"] = layoutValid;
+    j["sheets"] = job.sheets.numSheets;
+    j["sheet_scale"] = job.counts.scale;
+    long maxN = 0;
+    for (long n : job.counts.n) maxN = std::max(maxN, n);
+    j["max_sheet_count"] = maxN;
+    j["hexes"] = job.mesh.mesh.numHexes();
+    j["vertices"] = job.mesh.mesh.numVertices();
+    j["verified"] = job.fineVerification.ok();
+    j["placed"] = qualityJson(job.placedQuality);
+    j["quality"] = qualityJson(job.quality);
+    j["improve_sweeps"] = job.improve.sweeps;
+    j["min_quality"] = o.minQuality;
+    j["below_min_quality"] = job.belowMinQuality;
+    j["valid"] = valid;
+    j["seconds"] = {{"prepare", prepareSeconds},
+                    {"layout", job.seconds.layout},
+                    {"refine", job.seconds.refine + job.seconds.verify},
+                    {"place", job.seconds.place},
+                    {"improve", job.seconds.improve},
+                    {"write", writeSeconds},
+                    {"total", total.seconds()}};
+    j["peak_memory_bytes"] = core::peakMemoryBytes();
+    printJson(j);
+  } else {
+    std::cout << prepareText(p.report);
+    std::cout << fmt::format(
+        "layout         {} blocks ({} mode, target {}), scaled Jacobian min {:.3f}{}\n",
+        job.layoutBlocks(), qc.mode, o.layoutTarget, layout.quality.minScaledJacobian,
+        layoutValid ? "" : " (INVALID)");
+    std::cout << fmt::format("sheets         {}, fine counts 1…{} (scale {:.4g})\n",
+                             job.sheets.numSheets,
+                             *std::max_element(job.counts.n.begin(), job.counts.n.end()),
+                             job.counts.scale);
+    std::cout << fmt::format("hex mesh       {} hexes, {} vertices (target {:g})\n",
+                             job.mesh.mesh.numHexes(), job.mesh.mesh.numVertices(),
+                             options.targetHexes);
+    std::cout << fmt::format(
+        "placed         scaled Jacobian min {:.3f}, mean {:.3f}, {} hex(es) ≤ 0\n",
+        job.placedQuality.minScaledJacobian, job.placedQuality.meanScaledJacobian,
+        job.placedQuality.nonPositive);
+    if (o.improve)
+      std::cout << fmt::format(
+          "improved       scaled Jacobian min {:.3f}, mean {:.3f}, {} hex(es) ≤ 0 after {} "
+          "sweep(s)\n",
+          job.quality.minScaledJacobian, job.quality.meanScaledJacobian, job.quality.nonPositive,
+          job.improve.sweeps);
+    std::cout << fmt::format(
+        "time           prepare {:.3f} s, layout {:.3f} s, refine {:.3f} s, place {:.3f} s, "
+        "improve {:.3f} s, write {:.3f} s\n",
+        prepareSeconds, job.seconds.layout, job.seconds.refine + job.seconds.verify,
+        job.seconds.place, job.seconds.improve, writeSeconds);
+    if (written)
+      std::cout << fmt::format("written        {}{}\n", o.output,
+                               valid ? "" : " (INVALID: --allow-invalid)");
+    if (layoutWritten)
+      std::cout << fmt::format("written        {} (layout){}\n", o.layoutOut,
+                               layoutValid ? "" : " (INVALID: --allow-invalid)");
+  }
+  const char* suffix = "no mesh written (--allow-invalid writes it anyway)";
+  if (!valid) {
+    std::cerr << fmt::format(
+                     "flexhex: {} hex(es) of the block-structured mesh have a scaled Jacobian "
+                     "below {:g} (min {:.3g}); {}",
+                     job.belowMinQuality, o.minQuality, job.quality.minScaledJacobian,
+                     written ? "written anyway (--allow-invalid)" : suffix)
+              << std::endl;
+  }
+  if (layoutFormat && !layoutValid) {
+    std::cerr << fmt::format(
+                     "flexhex: {} layout hex(es) have a scaled Jacobian below {:g} (min {:.3g}); "
+                     "{}",
+                     layout.belowMinQuality, o.minQuality, layout.quality.minScaledJacobian,
+                     layoutWritten ? "layout written anyway (--allow-invalid)"
+                                   : "no layout written (--allow-invalid writes it anyway)")
+              << std::endl;
+  }
+  return valid && (!layoutFormat || layoutValid) ? ExitCode::kOk : ExitCode::kValidation;
+}
+
+}  // namespace flexhex::cli

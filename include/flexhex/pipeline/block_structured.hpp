@@ -1,0 +1,59 @@
+#pragma once
+/// Block-structured hex meshes (issue #11 item 3, paper §6 "Block structuring"): quantize at a
+/// coarse layout target, take the coarse hex mesh (zero elements collapsed) as the block
+/// layout, quantize that layout a second time, strictly positive, at the fine target — one
+/// integer per sheet of the layout (hex/sheets.hpp) — and mesh the result. Every fine hex lies
+/// in exactly one layout block, and every block is a structured n_u × n_v × n_w grid.
+///
+/// Geometry: the fine mesh is the T-mesh quantization that refines the coarse one
+/// (hex/grid_refinement.hpp), placed through the seamless map at the fine vertices' fractional
+/// coarse positions, with features constrained as in placement.hpp, then improved by
+/// hex::improveHexMesh. The layout itself is placed and improved the same way (at its own
+/// resolution), for `--layout-out`.
+
+#include <cstdint>
+#include <vector>
+
+#include "flexhex/hex/grid_refinement.hpp"
+#include "flexhex/hex/sheets.hpp"
+#include "flexhex/pipeline/hex_mesh_job.hpp"
+
+namespace flexhex::pipeline {
+
+struct BlockStructuredOptions {
+  /// The layout's quantization (targetHexes = LAYOUT_TARGET, or coarsest), the improvement of
+  /// both meshes and the validity threshold.
+  HexMeshOptions layout;
+  /// Fine target N: the per-sheet scale is chosen so that Σ_hex n_u n_v n_w is nearest to it.
+  double targetHexes = 1000;
+};
+
+struct BlockStructuredResult {
+  /// The layout: its verified quantization and its own placed (and improved) hex mesh, whose
+  /// hex i is layout block i.
+  HexMeshResult layout;
+  hex::SheetDecomposition sheets;
+  hex::SheetCounts counts;
+  hex::RefinedQuantization refined;          ///< the fine quantization of the T-mesh
+  hex::HexVerification fineVerification;     ///< of refined.q, independently
+  hex::PlacedHexMesh mesh;                   ///< the fine mesh
+  std::vector<std::uint32_t> block;          ///< per fine hex: its layout block (layout hex)
+  hex::HexQuality placedQuality, quality;    ///< of the fine mesh
+  hex::ImproveReport improve;                ///< of the fine mesh
+  std::size_t belowMinQuality = 0;           ///< fine hexes below minQuality
+  struct Seconds {
+    double layout = 0, refine = 0, verify = 0, place = 0, improve = 0;
+  } seconds;
+  [[nodiscard]] bool valid() const { return belowMinQuality == 0; }
+  [[nodiscard]] bool layoutValid() const { return layout.valid(); }
+  [[nodiscard]] std::size_t layoutBlocks() const { return layout.mesh.mesh.numHexes(); }
+};
+
+/// Runs the layout job (makeHexMesh with options.layout; its errors, e.g. kInvalidStructure for
+/// a layout that fails verification), then the fine quantization of the layout, its
+/// independent verification (kInvalidStructure if it fails — it should not, by construction),
+/// placement and improvement. An invalid fine mesh is returned with valid() false.
+BlockStructuredResult makeBlockStructuredMesh(const Prepared& input,
+                                              const BlockStructuredOptions& options);
+
+}  // namespace flexhex::pipeline

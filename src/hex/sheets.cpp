@@ -1,0 +1,235 @@
+// Sheets of the collapsed coarse layout and their fine counts (hex/sheets.hpp).
+#include "flexhex/hex/sheets.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <string>
+
+#include "flexhex/core/error.hpp"
+#include "flexhex/core/rational.hpp"
+#include "flexhex/mesh/hex_mesh.hpp"
+#include "flexhex/quant/integer_grid_graph.hpp"
+
+namespace flexhex::hex {
+namespace {
+
+std::uint64_t edgeKey(HexVertexId a, HexVertexId b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<std::uint64_t>(a) << 32) | b;
+}
+
+/// The 4 edges of a hex along local axis a, as corner pairs.
+constexpr std::array<std::array<std::array<int, 2>, 4>, 3> kAxisEdges{{
+    {{{0, 1}, {3, 2}, {4, 5}, {7, 6}}},
+    {{{0, 3}, {1, 2}, {4, 7}, {5, 6}}},
+    {{{0, 4}, {1, 5}, {2, 6}, {3, 7}}},
+}};
+
+class UnionFind {
+ public:
+  explicit UnionFind(std::size_t n) : parent_(n) {
+    std::iota(parent_.begin(), parent_.end(), std::uint32_t{0});
+  }
+  std::uint32_t find(std::uint32_t x) {
+    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
+    return x;
+  }
+  void unite(std::uint32_t a, std::uint32_t b) {
+    a = find(a);
+    b = find(b);
+    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
+  }
+
+ private:
+  std::vector<std::uint32_t> parent_;
+};
+
+}  // namespace
+
+std::uint32_t SheetDecomposition::sheetOf(HexVertexId a, HexVertexId b) const {
+  const auto it = edgeSheet.find(edgeKey(a, b));
+  if (it == edgeSheet.end())
+    throw core::Error(core::ErrorCode::kInternal, "vertices " + std::to_string(a) + " and " +
+                                                      std::to_string(b) +
+                                                      " span no edge of the coarse layout");
+  return it->second;
+}
+
+SheetDecomposition findSheets(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
+                              const std::vector<long>& q, const HexConnectivity& coarse,
+                              const std::vector<core::Vec3d>& layoutPositions) {
+  core::require(coarse.hexBlock.size() == coarse.hexes.size(), "coarse connectivity incomplete");
+  core::require(layoutPositions.size() == coarse.numVertices,
+                "findSheets: one layout position per coarse vertex");
+  // Edge ids in order of first appearance, with their summed length and count.
+  std::unordered_map<std::uint64_t, std::uint32_t> edgeId;
+  std::vector<double> lengthSum;
+  std::vector<int> lengthCount;
+  auto idOf = [&](HexVertexId a, HexVertexId b) {
+    const auto [it, added] = edgeId.try_emplace(edgeKey(a, b), lengthSum.size());
+    if (added) {
+      lengthSum.push_back(0);
+      lengthCount.push_back(0);
+    }
+    return it->second;
+  };
+  // Parametric units per object unit in each block (the map's local scale, so that a sizing
+  // field in the map carries over): ∛(box volume / object volume of its tets).
+  std::vector<double> blockScale(tm.blocks.size(), 0.0);
+  for (core::BlockId b : tm.blocks.ids()) {
+    const core::Vec3d size =
+        core::toDouble(tm.blocks[b].boxMax) - core::toDouble(tm.blocks[b].boxMin);
+    double object = 0;
+    for (core::TetId t : tm.blocks[b].tets) {
+      const auto& v = map.mesh.tetVertices(t);
+      const core::Vec3d x0 = map.mesh.position(v[0]);
+      object += std::abs(core::dot(map.mesh.position(v[1]) - x0,
+                                   core::cross(map.mesh.position(v[2]) - x0,
+                                               map.mesh.position(v[3]) - x0))) /
+                6.0;
+    }
+    const double param = size[0] * size[1] * size[2];
+    if (object > 0 && param > 0) blockScale[b.index()] = std::cbrt(param / object);
+  }
+  double meanScale = 0;
+  for (double s : blockScale) meanScale += s;
+  meanScale = tm.blocks.empty() ? 1.0 : meanScale / static_cast<double>(tm.blocks.size());
+  std::vector<std::array<std::uint32_t, 3>> hexEdge(coarse.hexes.size());
+  for (std::size_t h = 0; h < coarse.hexes.size(); ++h) {
+    const Hex& hex = coarse.hexes[h];
+    const double scale = blockScale[coarse.hexBlock[h].index()] > 0
+                             ? blockScale[coarse.hexBlock[h].index()]
+                             : meanScale;
+    for (std::size_t a = 0; a < 3; ++a)
+      for (const auto& [c0, c1] : kAxisEdges[a]) {
+        const HexVertexId v0 = hex[static_cast<std::size_t>(c0)];
+        const HexVertexId v1 = hex[static_cast<std::size_t>(c1)];
+        const std::uint32_t id = idOf(v0, v1);
+        const core::Vec3d d = layoutPositions[v1] - layoutPositions[v0];
+        lengthSum[id] += std::sqrt(core::dot(d, d)) * scale;
+        ++lengthCount[id];
+      }
+  }
+  const std::size_t hexEdges = lengthSum.size();
+  // Arc grid edges that no hex contains (a positive arc between collapsed blocks): their own
+  // sheets, ℓ_arc / q_arc long.
+  for (core::ArcId a : tm.arcs.ids()) {
+    const long qa = q[a.index()];
+    if (qa <= 0) continue;
+    const std::vector<HexVertexId> chain = coarse.arcChain(tm, a);
+    const double step = core::toDouble(tm.arcs[a].length) / static_cast<double>(qa);
+    for (std::size_t i = 0; i + 1 < chain.size(); ++i) {
+      const std::uint32_t id = idOf(chain[i], chain[i + 1]);
+      if (id >= hexEdges && lengthCount[id] == 0) {
+        lengthSum[id] = step;
+        lengthCount[id] = 1;
+      }
+    }
+  }
+
+  UnionFind uf(lengthSum.size());
+  for (std::size_t h = 0; h < coarse.hexes.size(); ++h) {
+    const Hex& hex = coarse.hexes[h];
+    for (std::size_t a = 0; a < 3; ++a) {
+      std::array<std::uint32_t, 4> ids{};
+      for (std::size_t k = 0; k < 4; ++k) {
+        const auto& [c0, c1] = kAxisEdges[a][k];
+        ids[k] = edgeId.at(edgeKey(hex[static_cast<std::size_t>(c0)],
+                                   hex[static_cast<std::size_t>(c1)]));
+        uf.unite(ids[0], ids[k]);
+      }
+      hexEdge[h][a] = ids[0];
+    }
+  }
+
+  SheetDecomposition out;
+  out.numEdges = lengthSum.size();
+  std::vector<std::uint32_t> sheetOfRoot(lengthSum.size(), UINT32_MAX);
+  std::vector<std::uint32_t> sheetOfEdge(lengthSum.size());
+  std::vector<double> sum;
+  std::vector<int> count;
+  for (std::uint32_t e = 0; e < lengthSum.size(); ++e) {
+    const std::uint32_t r = uf.find(e);
+    if (sheetOfRoot[r] == UINT32_MAX) {
+      sheetOfRoot[r] = static_cast<std::uint32_t>(sum.size());
+      sum.push_back(0);
+      count.push_back(0);
+    }
+    const std::uint32_t s = sheetOfRoot[r];
+    sheetOfEdge[e] = s;
+    // Objective Σ_e (n − λ ℓ_e)²: its minimiser is λ times the plain mean over the edges.
+    sum[s] += lengthSum[e] / lengthCount[e];
+    ++count[s];
+  }
+  out.numSheets = sum.size();
+  out.length.resize(sum.size());
+  for (std::size_t s = 0; s < sum.size(); ++s) out.length[s] = sum[s] / count[s];
+  for (const auto& [key, id] : edgeId) out.edgeSheet.emplace(key, sheetOfEdge[id]);
+  out.hexSheet.resize(coarse.hexes.size());
+  for (std::size_t h = 0; h < coarse.hexes.size(); ++h)
+    for (std::size_t a = 0; a < 3; ++a) out.hexSheet[h][a] = sheetOfEdge[hexEdge[h][a]];
+  return out;
+}
+
+long long refinedHexCount(const SheetDecomposition& sheets, const std::vector<long>& n) {
+  long long total = 0;
+  for (const auto& hs : sheets.hexSheet)
+    total += static_cast<long long>(n[hs[0]]) * n[hs[1]] * n[hs[2]];
+  return total;
+}
+
+SheetCounts chooseSheetCounts(const SheetDecomposition& sheets, double targetHexes) {
+  if (!(targetHexes > 0) || !std::isfinite(targetHexes))
+    throw core::Error(core::ErrorCode::kInvalidArgument,
+                      "the fine target must be a positive finite number");
+  auto countsAt = [&](double scale) {
+    std::vector<long> n(sheets.numSheets);
+    for (std::size_t s = 0; s < n.size(); ++s)
+      n[s] = std::max(1L, std::lround(scale * sheets.length[s]));
+    return n;
+  };
+  // The hex count as a double (no overflow while bracketing a large scale).
+  auto hexesAt = [&](double scale) {
+    const std::vector<long> n = countsAt(scale);
+    double total = 0;
+    for (const auto& hs : sheets.hexSheet)
+      total += static_cast<double>(n[hs[0]]) * static_cast<double>(n[hs[1]]) *
+               static_cast<double>(n[hs[2]]);
+    return total;
+  };
+  SheetCounts best;
+  double bestGap = std::abs(hexesAt(0) - targetHexes);
+  best.scale = 0;
+  auto consider = [&](double scale, double hexes) {
+    const double gap = std::abs(hexes - targetHexes);
+    if (gap < bestGap) {
+      bestGap = gap;
+      best.scale = scale;
+    }
+  };
+  // Start at the scale whose unrounded count is the target, bracket, then bisect: the count
+  // is a non-decreasing step function of the scale.
+  double volume = 0;
+  for (const auto& hs : sheets.hexSheet)
+    volume += sheets.length[hs[0]] * sheets.length[hs[1]] * sheets.length[hs[2]];
+  if (volume > 0 && hexesAt(0) < targetHexes) {
+    double lo = 0, hi = std::cbrt(targetHexes / volume);
+    for (int i = 0; i < 200 && hexesAt(hi) < targetHexes; ++i) {
+      lo = hi;
+      hi *= 2;
+    }
+    consider(hi, hexesAt(hi));
+    for (int i = 0; i < 100 && hi - lo > 1e-12 * hi; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      const double h = hexesAt(mid);
+      consider(mid, h);
+      (h < targetHexes ? lo : hi) = mid;
+    }
+  }
+  best.n = countsAt(best.scale);
+  best.hexes = refinedHexCount(sheets, best.n);
+  return best;
+}
+
+}  // namespace flexhex::hex

@@ -1,0 +1,56 @@
+// Block-structured meshes: layout, per-sheet fine quantization, fine mesh
+// (pipeline/block_structured.hpp).
+#include "flexhex/pipeline/block_structured.hpp"
+
+#include "flexhex/core/error.hpp"
+#include "flexhex/core/stopwatch.hpp"
+#include "flexhex/hex/hex_connectivity.hpp"
+
+namespace flexhex::pipeline {
+
+BlockStructuredResult makeBlockStructuredMesh(const Prepared& input,
+                                              const BlockStructuredOptions& options) {
+  BlockStructuredResult r;
+  core::Stopwatch watch;
+  r.layout = makeHexMesh(input, options.layout);
+  r.seconds.layout = watch.seconds();
+
+  watch = core::Stopwatch();
+  const std::vector<long>& q = r.layout.quantization.q;
+  const hex::HexConnectivity coarse = hex::buildHexConnectivity(input.tm, q);
+  r.sheets = hex::findSheets(input.map, input.tm, q, coarse, r.layout.mesh.mesh.positions);
+  r.counts = hex::chooseSheetCounts(r.sheets, options.targetHexes);
+  r.refined = hex::refineQuantization(input.tm, q, coarse, r.sheets, r.counts.n);
+  r.seconds.refine = watch.seconds();
+
+  // The refinement of a verified layout is valid by construction; check it all the same,
+  // with the same verifier, before building a mesh from it.
+  watch = core::Stopwatch();
+  r.fineVerification = hex::verifyQuantization(input.map, input.tm, r.refined.q,
+                                               verifyOptionsFor(options.layout.quantize));
+  r.seconds.verify = watch.seconds();
+  if (!r.fineVerification.ok()) {
+    throw core::Error(core::ErrorCode::kInvalidStructure,
+                      "the fine quantization of the layout failed independent verification (" +
+                          r.fineVerification.problems.front() + "); no mesh built");
+  }
+
+  watch = core::Stopwatch();
+  const hex::HexConnectivity fine = hex::buildHexConnectivity(input.tm, r.refined.q);
+  r.block = hex::coarseHexOf(input.tm, q, coarse, r.refined, fine);
+  r.mesh = hex::placeHexMesh(input.map, input.tm, r.refined.q, fine, &r.refined.refinement);
+  r.placedQuality = hex::measureQuality(r.mesh.mesh);
+  r.seconds.place = watch.seconds();
+  if (options.layout.improve) {
+    r.improve =
+        hex::improveHexMesh(r.mesh, input.map, input.tm, options.layout.improveOptions);
+    r.seconds.improve = r.improve.seconds;
+    r.quality = hex::measureQuality(r.mesh.mesh);
+  } else {
+    r.quality = r.placedQuality;
+  }
+  r.belowMinQuality = r.quality.below(options.layout.minQuality);
+  return r;
+}
+
+}  // namespace flexhex::pipeline

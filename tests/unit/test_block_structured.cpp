@@ -1,0 +1,176 @@
+// Block-structured meshes: sheets, the per-sheet fine quantization, the refined placement and
+// the whole job (hex/sheets.hpp, hex/grid_refinement.hpp, pipeline/block_structured.hpp).
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+#include "flexhex/core/error.hpp"
+#include "flexhex/generate/quad_layout.hpp"
+#include "flexhex/generate/shapes.hpp"
+#include "flexhex/pipeline/block_structured.hpp"
+
+namespace {
+
+using namespace flexhex;
+
+pipeline::Prepared box(int nx, std::vector<int> planesU) {
+  generate::BoxOptions o;
+  o.nx = nx;
+  o.ny = 2;
+  o.nz = 2;
+  o.withWalls = true;
+  o.withFeatures = true;
+  o.wallPlanesU = std::move(planesU);
+  return pipeline::prepare(generate::box(o));
+}
+
+pipeline::Prepared prism(int valence) {
+  generate::PrismOptions o;
+  o.valence = valence;
+  o.withWalls = true;
+  o.withFeatures = true;
+  return pipeline::prepare(generate::singularPrism(o));
+}
+
+pipeline::BlockStructuredOptions options(quant::SingularityMode mode, double layoutTarget,
+                                         double fineTarget) {
+  pipeline::BlockStructuredOptions o;
+  o.layout.quantize.mode = mode;
+  o.layout.quantize.targetHexes = layoutTarget;
+  o.targetHexes = fineTarget;
+  return o;
+}
+
+/// The block structure of a result, checked from the fine mesh itself: block ids are layout
+/// hexes and cover all of them; block h holds n_u·n_v·n_w fine hexes (the counts of its
+/// sheets) spanning (n_u+1)(n_v+1)(n_w+1) distinct vertices, as a structured grid does; and
+/// a fine vertex shared by two blocks lies on both blocks' common boundary, so the fine hexes
+/// of one block have their own interior vertices.
+void expectBlockStructure(const pipeline::BlockStructuredResult& r) {
+  const std::size_t blocks = r.layoutBlocks();
+  ASSERT_EQ(r.block.size(), r.mesh.mesh.numHexes());
+  std::vector<std::size_t> hexesIn(blocks, 0);
+  std::vector<std::set<std::uint32_t>> verticesIn(blocks);
+  for (std::size_t h = 0; h < r.block.size(); ++h) {
+    ASSERT_LT(r.block[h], blocks);
+    ++hexesIn[r.block[h]];
+    for (std::uint32_t v : r.mesh.mesh.hexes[h]) verticesIn[r.block[h]].insert(v);
+  }
+  const std::set<std::uint32_t> distinct(r.block.begin(), r.block.end());
+  EXPECT_EQ(distinct.size(), blocks);
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const auto& s = r.sheets.hexSheet[b];
+    const long nu = r.counts.n[s[0]], nv = r.counts.n[s[1]], nw = r.counts.n[s[2]];
+    EXPECT_EQ(hexesIn[b], static_cast<std::size_t>(nu * nv * nw)) << "block " << b;
+    EXPECT_EQ(verticesIn[b].size(), static_cast<std::size_t>((nu + 1) * (nv + 1) * (nw + 1)))
+        << "block " << b;
+  }
+  EXPECT_EQ(static_cast<long long>(r.mesh.mesh.numHexes()), r.counts.hexes);
+}
+
+TEST(BlockStructured, RefinedFractionFollowsTheCoarseCells) {
+  const std::vector<long> breaks{0, 2, 5};  // two coarse cells, refined by 2 and 3
+  EXPECT_DOUBLE_EQ(hex::refinedFraction(breaks, 0), 0.0);
+  EXPECT_DOUBLE_EQ(hex::refinedFraction(breaks, 1), 0.25);
+  EXPECT_DOUBLE_EQ(hex::refinedFraction(breaks, 2), 0.5);
+  EXPECT_DOUBLE_EQ(hex::refinedFraction(breaks, 3), (1 + 1.0 / 3) / 2);
+  EXPECT_DOUBLE_EQ(hex::refinedFraction(breaks, 5), 1.0);
+}
+
+TEST(BlockStructured, SheetsOfAStructuredBoxLayout) {
+  // Three blocks along u (walls at u = 1 and 2 of a 3×2×2 box) at layout target 12 (its
+  // volume: every ℓ an integer): the layout is the 3×2×2 unit grid, whose sheets are its
+  // grid slabs: 3 across u, 2 across v, 2 across w.
+  const pipeline::Prepared p = box(3, {1, 2});
+  const pipeline::BlockStructuredResult r =
+      pipeline::makeBlockStructuredMesh(p, options(quant::SingularityMode::kFixed, 12, 1500));
+  ASSERT_EQ(r.layoutBlocks(), 12u);
+  EXPECT_EQ(r.sheets.numSheets, 7u);
+  // Every sheet has unit length, so all get the same count: 12 n³ ≈ 1500 → n = 5.
+  for (long n : r.counts.n) EXPECT_EQ(n, 5);
+  EXPECT_EQ(r.counts.hexes, 1500);
+  EXPECT_TRUE(r.fineVerification.ok());
+  EXPECT_TRUE(r.valid());
+  EXPECT_GT(r.quality.minScaledJacobian, 0.99);  // a box: every fine hex a cube
+  expectBlockStructure(r);
+}
+
+TEST(BlockStructured, CollapsedWallsAndTargetBelowTheLayout) {
+  // At layout target 1 the walls collapse (fixed mode keeps only critical entities): one
+  // layout hex, 3 sheets. A fine target below the layout's hex count keeps every sheet at
+  // one fine edge (the second quantization is strictly positive): the fine mesh is the layout.
+  const pipeline::Prepared p = box(3, {1, 2});
+  const pipeline::BlockStructuredResult one =
+      pipeline::makeBlockStructuredMesh(p, options(quant::SingularityMode::kFixed, 1, 0.5));
+  ASSERT_EQ(one.layoutBlocks(), 1u);
+  EXPECT_EQ(one.sheets.numSheets, 3u);
+  EXPECT_EQ(one.counts.hexes, 1);
+  for (long n : one.counts.n) EXPECT_EQ(n, 1);
+  expectBlockStructure(one);
+  // The same layout at 600: the sheet along u is 1.5 times as long as the others (3 vs 2),
+  // so its count is about 1.5 times theirs.
+  const pipeline::BlockStructuredResult fine =
+      pipeline::makeBlockStructuredMesh(p, options(quant::SingularityMode::kFixed, 1, 600));
+  const auto& s = fine.sheets.hexSheet[0];
+  EXPECT_NEAR(static_cast<double>(fine.counts.n[s[0]]) / static_cast<double>(fine.counts.n[s[1]]),
+              1.5, 0.15);
+  EXPECT_NEAR(static_cast<double>(fine.counts.hexes), 600, 0.15 * 600);
+  EXPECT_TRUE(fine.valid());
+  expectBlockStructure(fine);
+}
+
+TEST(BlockStructured, FlexiblePrismLayoutIsRefinedAroundItsBlocks) {
+  // The valence-3 prism in flexible mode: the layout merges the three sectors (fewer hexes
+  // than the fixed layout's three), and the fine mesh subdivides each layout hex.
+  const pipeline::Prepared p = prism(3);
+  const pipeline::BlockStructuredResult r =
+      pipeline::makeBlockStructuredMesh(p, options(quant::SingularityMode::kFlexible, 1, 2000));
+  EXPECT_GE(r.layoutBlocks(), 1u);
+  EXPECT_NEAR(static_cast<double>(r.counts.hexes), 2000, 0.15 * 2000);
+  EXPECT_TRUE(r.fineVerification.ok());
+  EXPECT_TRUE(r.valid()) << r.quality.minScaledJacobian;
+  expectBlockStructure(r);
+}
+
+TEST(BlockStructured, FixedPrismAndPairLayouts) {
+  for (int valence : {3, 5}) {
+    const pipeline::Prepared p = prism(valence);
+    const pipeline::BlockStructuredResult r =
+        pipeline::makeBlockStructuredMesh(p, options(quant::SingularityMode::kFixed, 1, 1000));
+    EXPECT_EQ(r.layoutBlocks(), static_cast<std::size_t>(r.layout.quantization.hexes));
+    EXPECT_NEAR(static_cast<double>(r.counts.hexes), 1000, 0.15 * 1000) << valence;
+    EXPECT_TRUE(r.valid()) << valence << ": " << r.quality.minScaledJacobian;
+    expectBlockStructure(r);
+  }
+  generate::ExtrusionOptions e;
+  e.withWalls = true;
+  const pipeline::Prepared pair =
+      pipeline::prepare(generate::extrudeQuadLayout(generate::singularPairLayout(3, 5), e));
+  const pipeline::BlockStructuredResult r =
+      pipeline::makeBlockStructuredMesh(pair, options(quant::SingularityMode::kFlexible, 1, 3000));
+  EXPECT_TRUE(r.fineVerification.ok());
+  EXPECT_TRUE(r.valid()) << r.quality.minScaledJacobian;
+  expectBlockStructure(r);
+}
+
+TEST(BlockStructured, ZeroCountsAreRefused) {
+  const pipeline::Prepared p = box(2, {1});
+  const std::vector<long> q = quant::quantize(p.map, p.tm, {}).q;
+  const hex::HexConnectivity coarse = hex::buildHexConnectivity(p.tm, q);
+  const hex::PlacedHexMesh layout = hex::placeHexMesh(p.map, p.tm, q, coarse);
+  const hex::SheetDecomposition sheets =
+      hex::findSheets(p.map, p.tm, q, coarse, layout.mesh.positions);
+  std::vector<long> n(sheets.numSheets, 1);
+  EXPECT_NO_THROW(hex::refineQuantization(p.tm, q, coarse, sheets, n));
+  n[0] = 0;
+  try {
+    hex::refineQuantization(p.tm, q, coarse, sheets, n);
+    FAIL() << "a zero sheet count was accepted";
+  } catch (const core::Error& e) {
+    EXPECT_EQ(e.code(), core::ErrorCode::kInvalidArgument);
+  }
+  EXPECT_THROW(hex::chooseSheetCounts(sheets, 0), core::Error);
+}
+
+}  // namespace
