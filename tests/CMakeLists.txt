@@ -58,4 +58,11 @@ if(FLEXHEX_BUILD_CLI)
   add_test(NAME cli.exit_codes
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_exit_codes.sh $<TARGET_FILE:flexhex_cli>)
   set_tests_properties(cli.exit_codes PROPERTIES LABELS unit TIMEOUT 300)
+  if(Python3_FOUND)
+    # hexmesh --block-structured on a generated prism, checked from the written files.
+    add_test(NAME cli.block_structured
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_block_structured_cli.py
+              $<TARGET_FILE:flexhex_cli>)
+    set_tests_properties(cli.block_structured PROPERTIES LABELS unit TIMEOUT 300)
+  endif()
 endif()
