@@ -7,10 +7,10 @@
 #include <iostream>
 
 #include "cli_common.hpp"
-#include "hexmesh_blocks.hpp"
 #include "flexhex/core/stopwatch.hpp"
 #include "flexhex/io/hex_mesh_writer.hpp"
 #include "flexhex/pipeline/hex_mesh_job.hpp"
+#include "hexmesh_blocks.hpp"
 #include "option_checks.hpp"
 #include "quantize_options.hpp"
 
@@ -39,8 +39,8 @@ Json qualityJson(const hex::HexQuality& q) {
 
 ExitCode runHexMesh(const HexMeshCliOptions& o) {
   if (!o.blockStructured.empty()) {
-    return runBlockStructured({&o, o.blockStructured, o.output, o.layoutOut, o.improve,
-                               o.maxSweeps, o.allowInvalid, o.json, o.minQuality});
+    return runBlockStructured({&o, o.blockStructured, o.output, o.layoutOut, o.improve, o.maxSweeps,
+                               o.allowInvalid, o.json, o.minQuality});
   }
   core::Stopwatch total, watch;
   const std::optional<io::HexMeshFormat> format = io::hexMeshFormatFromPath(o.output);

@@ -54,7 +54,8 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
 
   pipeline::BlockStructuredOptions options;
   // The fine target is the one the memory and --max-hexes checks are about.
-  options.targetHexes = toQuantizeOptions(qc, quant::kHexMeshBytesPerHex, "hex meshing").targetHexes;
+  options.targetHexes =
+      toQuantizeOptions(qc, quant::kHexMeshBytesPerHex, "hex meshing").targetHexes;
   QuantizeCliOptions layoutCli = qc;
   layoutCli.coarsest = o.layoutTarget == "coarsest";
   layoutCli.target = layoutCli.coarsest ? 0 : std::stod(o.layoutTarget);
@@ -63,8 +64,8 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
   options.layout.improveOptions.maxSweeps = o.maxSweeps;
   options.layout.minQuality = o.minQuality;
 
-  const pipeline::Prepared p = pipeline::prepare(std::filesystem::path(qc.input),
-                                                 toPrepareOptions(qc));
+  const pipeline::Prepared p =
+      pipeline::prepare(std::filesystem::path(qc.input), toPrepareOptions(qc));
   const double prepareSeconds = watch.seconds();
   const pipeline::BlockStructuredResult job = pipeline::makeBlockStructuredMesh(p, options);
   const pipeline::HexMeshResult& layout = job.layout;
@@ -74,9 +75,9 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
   watch = core::Stopwatch();
   bool written = false, layoutWritten = false;
   if (valid || o.allowInvalid) {
-    io::writeHexMesh(job.mesh.mesh, o.output, format,
-                     {{"scaled_jacobian", job.quality.scaledJacobian},
-                      {"block", asDoubles(job.block)}});
+    io::writeHexMesh(
+        job.mesh.mesh, o.output, format,
+        {{"scaled_jacobian", job.quality.scaledJacobian}, {"block", asDoubles(job.block)}});
     written = true;
   }
   if (layoutFormat && (layoutValid || o.allowInvalid)) {
@@ -135,10 +136,9 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
         "layout         {} blocks ({} mode, target {}), scaled Jacobian min {:.3f}{}\n",
         job.layoutBlocks(), qc.mode, o.layoutTarget, layout.quality.minScaledJacobian,
         layoutValid ? "" : " (INVALID)");
-    std::cout << fmt::format("sheets         {}, fine counts 1…{} (scale {:.4g})\n",
-                             job.sheets.numSheets,
-                             *std::max_element(job.counts.n.begin(), job.counts.n.end()),
-                             job.counts.scale);
+    std::cout << fmt::format(
+        "sheets         {}, fine counts 1…{} (scale {:.4g})\n", job.sheets.numSheets,
+        *std::max_element(job.counts.n.begin(), job.counts.n.end()), job.counts.scale);
     std::cout << fmt::format("hex mesh       {} hexes, {} vertices (target {:g})\n",
                              job.mesh.mesh.numHexes(), job.mesh.mesh.numVertices(),
                              options.targetHexes);

@@ -27,7 +27,8 @@ std::vector<long> sideBreaks(const tmesh::Patch& patch, int side,
 /// Index of the coarse interval [breaks[x], breaks[x+1]) that holds fine position `fine`.
 std::size_t coarseIndex(const std::vector<long>& breaks, long fine) {
   const auto it = std::upper_bound(breaks.begin(), breaks.end(), fine);
-  const std::size_t x = static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - breaks.begin(), 1) - 1);
+  const std::size_t x =
+      static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - breaks.begin(), 1) - 1);
   return std::min(x, breaks.size() - 2);
 }
 
@@ -37,8 +38,8 @@ double refinedFraction(const std::vector<long>& breaks, long fine) {
   core::require(breaks.size() >= 2, "refinedFraction: an element without coarse cells");
   const std::size_t x = coarseIndex(breaks, fine);
   const double q = static_cast<double>(breaks.size() - 1);
-  const double within = static_cast<double>(fine - breaks[x]) /
-                        static_cast<double>(breaks[x + 1] - breaks[x]);
+  const double within =
+      static_cast<double>(fine - breaks[x]) / static_cast<double>(breaks[x + 1] - breaks[x]);
   return (static_cast<double>(x) + within) / q;
 }
 
@@ -126,9 +127,9 @@ std::vector<std::uint32_t> coarseHexOf(const tmesh::TMesh& tm, const std::vector
     const core::BlockId b = fine.hexBlock[h];
     const auto& breaks = refined.refinement.block[b.index()];
     if (first[b.index()] == SIZE_MAX || breaks[0].empty())
-      throw core::Error(core::ErrorCode::kInternal,
-                        "fine hex " + std::to_string(h) + " in block " +
-                            std::to_string(b.index()) + ", which has no coarse hex");
+      throw core::Error(core::ErrorCode::kInternal, "fine hex " + std::to_string(h) + " in block " +
+                                                        std::to_string(b.index()) +
+                                                        ", which has no coarse hex");
     const core::Vec3i e = quant::blockExtent(tm, b, q);
     core::Vec3i cell;
     for (std::size_t a = 0; a < 3; ++a)

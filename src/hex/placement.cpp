@@ -197,9 +197,9 @@ class Placer {
       cumulative.push_back(0);
       for (core::EdgeId e : arc.edges) cumulative.push_back(cumulative.back() + edgeLength(e));
     }
-    const double fraction =
-        refinement_ ? refinedFraction(refinement_->arc[a.index()], static_cast<long>(t))
-                    : static_cast<double>(t) / static_cast<double>(q_[a.index()]);
+    const double fraction = refinement_
+                                ? refinedFraction(refinement_->arc[a.index()], static_cast<long>(t))
+                                : static_cast<double>(t) / static_cast<double>(q_[a.index()]);
     const double target = cumulative.back() * fraction;
     const std::size_t i = std::min<std::size_t>(
         static_cast<std::size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), target) -

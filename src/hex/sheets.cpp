@@ -84,9 +84,9 @@ SheetDecomposition findSheets(const mesh::SeamlessMap& map, const tmesh::TMesh& 
     for (core::TetId t : tm.blocks[b].tets) {
       const auto& v = map.mesh.tetVertices(t);
       const core::Vec3d x0 = map.mesh.position(v[0]);
-      object += std::abs(core::dot(map.mesh.position(v[1]) - x0,
-                                   core::cross(map.mesh.position(v[2]) - x0,
-                                               map.mesh.position(v[3]) - x0))) /
+      object += std::abs(core::dot(
+                    map.mesh.position(v[1]) - x0,
+                    core::cross(map.mesh.position(v[2]) - x0, map.mesh.position(v[3]) - x0))) /
                 6.0;
     }
     const double param = size[0] * size[1] * size[2];
@@ -135,8 +135,8 @@ SheetDecomposition findSheets(const mesh::SeamlessMap& map, const tmesh::TMesh& 
       std::array<std::uint32_t, 4> ids{};
       for (std::size_t k = 0; k < 4; ++k) {
         const auto& [c0, c1] = kAxisEdges[a][k];
-        ids[k] = edgeId.at(edgeKey(hex[static_cast<std::size_t>(c0)],
-                                   hex[static_cast<std::size_t>(c1)]));
+        ids[k] = edgeId.at(
+            edgeKey(hex[static_cast<std::size_t>(c0)], hex[static_cast<std::size_t>(c1)]));
         uf.unite(ids[0], ids[k]);
       }
       hexEdge[h][a] = ids[0];

@@ -42,8 +42,7 @@ BlockStructuredResult makeBlockStructuredMesh(const Prepared& input,
   r.placedQuality = hex::measureQuality(r.mesh.mesh);
   r.seconds.place = watch.seconds();
   if (options.layout.improve) {
-    r.improve =
-        hex::improveHexMesh(r.mesh, input.map, input.tm, options.layout.improveOptions);
+    r.improve = hex::improveHexMesh(r.mesh, input.map, input.tm, options.layout.improveOptions);
     r.seconds.improve = r.improve.seconds;
     r.quality = hex::measureQuality(r.mesh.mesh);
   } else {

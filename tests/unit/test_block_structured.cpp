@@ -9,6 +9,7 @@
 #include "flexhex/generate/quad_layout.hpp"
 #include "flexhex/generate/shapes.hpp"
 #include "flexhex/pipeline/block_structured.hpp"
+#include "unit/block_structure_check.hpp"
 
 namespace {
 
@@ -42,33 +43,6 @@ pipeline::BlockStructuredOptions options(quant::SingularityMode mode, double lay
   return o;
 }
 
-/// The block structure of a result, checked from the fine mesh itself: block ids are layout
-/// hexes and cover all of them; block h holds n_u·n_v·n_w fine hexes (the counts of its
-/// sheets) spanning (n_u+1)(n_v+1)(n_w+1) distinct vertices, as a structured grid does; and
-/// a fine vertex shared by two blocks lies on both blocks' common boundary, so the fine hexes
-/// of one block have their own interior vertices.
-void expectBlockStructure(const pipeline::BlockStructuredResult& r) {
-  const std::size_t blocks = r.layoutBlocks();
-  ASSERT_EQ(r.block.size(), r.mesh.mesh.numHexes());
-  std::vector<std::size_t> hexesIn(blocks, 0);
-  std::vector<std::set<std::uint32_t>> verticesIn(blocks);
-  for (std::size_t h = 0; h < r.block.size(); ++h) {
-    ASSERT_LT(r.block[h], blocks);
-    ++hexesIn[r.block[h]];
-    for (std::uint32_t v : r.mesh.mesh.hexes[h]) verticesIn[r.block[h]].insert(v);
-  }
-  const std::set<std::uint32_t> distinct(r.block.begin(), r.block.end());
-  EXPECT_EQ(distinct.size(), blocks);
-  for (std::size_t b = 0; b < blocks; ++b) {
-    const auto& s = r.sheets.hexSheet[b];
-    const long nu = r.counts.n[s[0]], nv = r.counts.n[s[1]], nw = r.counts.n[s[2]];
-    EXPECT_EQ(hexesIn[b], static_cast<std::size_t>(nu * nv * nw)) << "block " << b;
-    EXPECT_EQ(verticesIn[b].size(), static_cast<std::size_t>((nu + 1) * (nv + 1) * (nw + 1)))
-        << "block " << b;
-  }
-  EXPECT_EQ(static_cast<long long>(r.mesh.mesh.numHexes()), r.counts.hexes);
-}
-
 TEST(BlockStructured, RefinedFractionFollowsTheCoarseCells) {
   const std::vector<long> breaks{0, 2, 5};  // two coarse cells, refined by 2 and 3
   EXPECT_DOUBLE_EQ(hex::refinedFraction(breaks, 0), 0.0);
@@ -93,7 +67,7 @@ TEST(BlockStructured, SheetsOfAStructuredBoxLayout) {
   EXPECT_TRUE(r.fineVerification.ok());
   EXPECT_TRUE(r.valid());
   EXPECT_GT(r.quality.minScaledJacobian, 0.99);  // a box: every fine hex a cube
-  expectBlockStructure(r);
+  testsupport::expectBlockStructure(r);
 }
 
 TEST(BlockStructured, CollapsedWallsAndTargetBelowTheLayout) {
@@ -107,7 +81,7 @@ TEST(BlockStructured, CollapsedWallsAndTargetBelowTheLayout) {
   EXPECT_EQ(one.sheets.numSheets, 3u);
   EXPECT_EQ(one.counts.hexes, 1);
   for (long n : one.counts.n) EXPECT_EQ(n, 1);
-  expectBlockStructure(one);
+  testsupport::expectBlockStructure(one);
   // The same layout at 600: the sheet along u is 1.5 times as long as the others (3 vs 2),
   // so its count is about 1.5 times theirs.
   const pipeline::BlockStructuredResult fine =
@@ -117,7 +91,7 @@ TEST(BlockStructured, CollapsedWallsAndTargetBelowTheLayout) {
               1.5, 0.15);
   EXPECT_NEAR(static_cast<double>(fine.counts.hexes), 600, 0.15 * 600);
   EXPECT_TRUE(fine.valid());
-  expectBlockStructure(fine);
+  testsupport::expectBlockStructure(fine);
 }
 
 TEST(BlockStructured, FlexiblePrismLayoutIsRefinedAroundItsBlocks) {
@@ -130,7 +104,7 @@ TEST(BlockStructured, FlexiblePrismLayoutIsRefinedAroundItsBlocks) {
   EXPECT_NEAR(static_cast<double>(r.counts.hexes), 2000, 0.15 * 2000);
   EXPECT_TRUE(r.fineVerification.ok());
   EXPECT_TRUE(r.valid()) << r.quality.minScaledJacobian;
-  expectBlockStructure(r);
+  testsupport::expectBlockStructure(r);
 }
 
 TEST(BlockStructured, FixedPrismAndPairLayouts) {
@@ -141,7 +115,7 @@ TEST(BlockStructured, FixedPrismAndPairLayouts) {
     EXPECT_EQ(r.layoutBlocks(), static_cast<std::size_t>(r.layout.quantization.hexes));
     EXPECT_NEAR(static_cast<double>(r.counts.hexes), 1000, 0.15 * 1000) << valence;
     EXPECT_TRUE(r.valid()) << valence << ": " << r.quality.minScaledJacobian;
-    expectBlockStructure(r);
+    testsupport::expectBlockStructure(r);
   }
   generate::ExtrusionOptions e;
   e.withWalls = true;
@@ -151,7 +125,7 @@ TEST(BlockStructured, FixedPrismAndPairLayouts) {
       pipeline::makeBlockStructuredMesh(pair, options(quant::SingularityMode::kFlexible, 1, 3000));
   EXPECT_TRUE(r.fineVerification.ok());
   EXPECT_TRUE(r.valid()) << r.quality.minScaledJacobian;
-  expectBlockStructure(r);
+  testsupport::expectBlockStructure(r);
 }
 
 TEST(BlockStructured, ZeroCountsAreRefused) {

@@ -1,0 +1,78 @@
+// Block-structured meshes on the shared samples (issue #11 item 3): flexible layouts at target
+// 1, refined to a fine target. On every sample the fine quantization passes the independent
+// verifier and the block structure holds (block ids = the layout's hexes, each a structured
+// n_u × n_v × n_w grid); validity is asserted where the layout is meshable (results and the
+// failures explained in docs/results/block-structured.md).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "flexhex/pipeline/block_structured.hpp"
+#include "sample_files.hpp"
+#include "unit/block_structure_check.hpp"
+
+namespace {
+
+using namespace flexhex;
+
+/// Valid meshes out of 47 at --block-structured 1 --target 10000, flexible, when measured
+/// (docs/results/block-structured.md): a floor against regressions, not the goal (95%).
+constexpr std::size_t kMeasuredValid = 38;
+
+pipeline::BlockStructuredResult run(const std::string& file, double fineTarget) {
+  const pipeline::Prepared p = pipeline::prepare(testdata::dataDir() / "samples" / file);
+  pipeline::BlockStructuredOptions o;
+  o.layout.quantize.mode = quant::SingularityMode::kFlexible;
+  o.layout.quantize.targetHexes = 1;
+  o.targetHexes = fineTarget;
+  return pipeline::makeBlockStructuredMesh(p, o);
+}
+
+class BlockStructuredSample : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    if (!testdata::haveSamples()) GTEST_SKIP() << "no shared data at " << testdata::dataDir();
+  }
+};
+
+// A few samples whose flexible layouts at target 1 are meshable (measured): valid meshes with
+// the block structure, near the target.
+TEST_P(BlockStructuredSample, FlexibleLayoutRefined) {
+  const pipeline::BlockStructuredResult r = run(GetParam(), 3000);
+  EXPECT_TRUE(r.fineVerification.ok());
+  testsupport::expectBlockStructure(r);
+  EXPECT_NEAR(static_cast<double>(r.mesh.mesh.numHexes()), 3000, 0.2 * 3000);
+  EXPECT_TRUE(r.layoutValid());
+  EXPECT_TRUE(r.valid()) << "min scaled Jacobian " << r.quality.minScaledJacobian;
+}
+
+INSTANTIATE_TEST_SUITE_P(Samples, BlockStructuredSample,
+                         ::testing::Values("hexme/s01c_cube.hexex", "hexme/s03c_pentagon.hexex",
+                                           "hexme/s04c_tetrahedron.hexex",
+                                           "hexme/n02c_skijump_anti_box_cyl.hexex"),
+                         [](const auto& p) {
+                           std::string n = p.param;
+                           for (char& c : n)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return n;
+                         });
+
+// All samples at the measured setting (--block-structured 1 --target 10000, flexible): the
+// structure on every one, and at least as many valid meshes as measured when this was written
+// (docs/results/block-structured.md; the refused ones have a layout hex with a flat corner).
+// Several minutes: label slow (the name has "Fine").
+TEST(BlockStructuredFine, AllSamplesAtTenThousand) {
+  if (!testdata::haveSamples()) GTEST_SKIP() << "no shared data at " << testdata::dataDir();
+  std::size_t valid = 0, total = 0;
+  for (const testdata::SampleEntry& e : testdata::sampleEntries()) {
+    SCOPED_TRACE(e.file);
+    const pipeline::BlockStructuredResult r = run(e.file, 10000);
+    ++total;
+    EXPECT_TRUE(r.fineVerification.ok());
+    testsupport::expectBlockStructure(r);
+    if (r.valid()) ++valid;
+  }
+  EXPECT_GE(valid, kMeasuredValid) << valid << " of " << total << " valid";
+}
+
+}  // namespace
