@@ -2,6 +2,8 @@
 // the whole job (hex/sheets.hpp, hex/grid_refinement.hpp, pipeline/block_structured.hpp).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <map>
 #include <set>
 
@@ -126,6 +128,62 @@ TEST(BlockStructured, FixedPrismAndPairLayouts) {
   EXPECT_TRUE(r.fineVerification.ok());
   EXPECT_TRUE(r.valid()) << r.quality.minScaledJacobian;
   testsupport::expectBlockStructure(r);
+}
+
+/// Largest distance between a coarse grid point of an arc or patch, placed in the coarse
+/// mesh, and the same point of the refined mesh (fine index = the refinement's breakpoint).
+double coarsePointsMoved(const pipeline::Prepared& p, const std::vector<long>& q,
+                         const hex::HexConnectivity& coarse, const hex::PlacedHexMesh& coarseMesh,
+                         const hex::RefinedQuantization& refined, const hex::HexConnectivity& fine,
+                         const hex::PlacedHexMesh& fineMesh) {
+  double worst = 0;
+  auto compare = [&](hex::HexVertexId c, hex::HexVertexId f) {
+    const core::Vec3d d = coarseMesh.mesh.positions[c] - fineMesh.mesh.positions[f];
+    worst = std::max(worst, std::sqrt(core::dot(d, d)));
+  };
+  for (core::ArcId a : p.tm.arcs.ids()) {
+    const auto& breaks = refined.refinement.arc[a.index()];
+    for (long t = 1; t < q[a.index()]; ++t)
+      compare(coarse.arcVertices[a.index()][static_cast<std::size_t>(t - 1)],
+              fine.arcVertices[a.index()]
+                              [static_cast<std::size_t>(breaks[static_cast<std::size_t>(t)] - 1)]);
+  }
+  for (core::PatchId pa : p.tm.patches.ids()) {
+    const auto& bs = refined.refinement.patch[pa.index()][0];
+    const auto& bt = refined.refinement.patch[pa.index()][1];
+    for (std::size_t s = 0; s < bs.size(); ++s)
+      for (std::size_t t = 0; t < bt.size(); ++t)
+        compare(coarse.patchPoint(p.tm, q, pa, static_cast<long>(s), static_cast<long>(t)),
+                fine.patchPoint(p.tm, refined.q, pa, bs[s], bt[t]));
+  }
+  return worst;
+}
+
+TEST(BlockStructured, FineVerticesAtCoarsePointsStayWhereTheLayoutHasThem) {
+  // The 3×2×2 unit layout of the three-block box, refined by different counts per sheet
+  // (1, 2, 3, 1, …): with the refinement, every coarse grid point of an arc or patch is placed
+  // exactly where the layout has it (a fine vertex at coarse cell + i/n); placed uniformly
+  // along each element instead (X/q′), the points of arcs with q = 2 whose two sheets differ
+  // move.
+  const pipeline::Prepared p = box(3, {1, 2});
+  quant::QuantizeOptions qo;
+  qo.targetHexes = 12;
+  const std::vector<long> q = quant::quantize(p.map, p.tm, qo).q;
+  const hex::HexConnectivity coarse = hex::buildHexConnectivity(p.tm, q);
+  ASSERT_EQ(coarse.hexes.size(), 12u);
+  const hex::PlacedHexMesh coarseMesh = hex::placeHexMesh(p.map, p.tm, q, coarse);
+  const hex::SheetDecomposition sheets =
+      hex::findSheets(p.map, p.tm, q, coarse, coarseMesh.mesh.positions);
+  std::vector<long> n(sheets.numSheets);
+  for (std::size_t s = 0; s < n.size(); ++s) n[s] = 1 + static_cast<long>(s % 3);
+  const hex::RefinedQuantization refined = hex::refineQuantization(p.tm, q, coarse, sheets, n);
+  const hex::HexConnectivity fine = hex::buildHexConnectivity(p.tm, refined.q);
+  EXPECT_EQ(static_cast<long long>(fine.hexes.size()), hex::refinedHexCount(sheets, n));
+  const hex::PlacedHexMesh fractional =
+      hex::placeHexMesh(p.map, p.tm, refined.q, fine, &refined.refinement);
+  const hex::PlacedHexMesh uniform = hex::placeHexMesh(p.map, p.tm, refined.q, fine);
+  EXPECT_LT(coarsePointsMoved(p, q, coarse, coarseMesh, refined, fine, fractional), 1e-9);
+  EXPECT_GT(coarsePointsMoved(p, q, coarse, coarseMesh, refined, fine, uniform), 0.1);
 }
 
 TEST(BlockStructured, ZeroCountsAreRefused) {
