@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -109,9 +110,9 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
     j["layout_valid"] = layoutValid;
     j["sheets"] = job.sheets.numSheets;
     j["sheet_scale"] = job.counts.scale;
-    long maxN = 0;
-    for (long n : job.counts.n) maxN = std::max(maxN, n);
-    j["max_sheet_count"] = maxN;
+    long maxCount = 0;
+    for (long n : job.counts.n) maxCount = std::max(maxCount, n);
+    j["max_sheet_count"] = maxCount;
     j["hexes"] = job.mesh.mesh.numHexes();
     j["vertices"] = job.mesh.mesh.numVertices();
     j["verified"] = job.fineVerification.ok();
@@ -136,9 +137,13 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
         "layout         {} blocks ({} mode, target {}), scaled Jacobian min {:.3f}{}\n",
         job.layoutBlocks(), qc.mode, o.layoutTarget, layout.quality.minScaledJacobian,
         layoutValid ? "" : " (INVALID)");
-    std::cout << fmt::format(
-        "sheets         {}, fine counts 1…{} (scale {:.4g})\n", job.sheets.numSheets,
-        *std::max_element(job.counts.n.begin(), job.counts.n.end()), job.counts.scale);
+    long minN = 0, maxN = 0;
+    if (!job.counts.n.empty()) {
+      minN = *std::min_element(job.counts.n.begin(), job.counts.n.end());
+      maxN = *std::max_element(job.counts.n.begin(), job.counts.n.end());
+    }
+    std::cout << fmt::format("sheets         {}, fine edges per sheet {}…{} (scale {:.4g})\n",
+                             job.sheets.numSheets, minN, maxN, job.counts.scale);
     std::cout << fmt::format("hex mesh       {} hexes, {} vertices (target {:g})\n",
                              job.mesh.mesh.numHexes(), job.mesh.mesh.numVertices(),
                              options.targetHexes);

@@ -122,6 +122,8 @@ std::vector<std::uint32_t> coarseHexOf(const tmesh::TMesh& tm, const std::vector
   // The coarse hexes of a block are consecutive, x fastest (buildHexConnectivity's order).
   std::vector<std::size_t> first(tm.blocks.size(), SIZE_MAX);
   for (std::size_t h = coarse.hexes.size(); h-- > 0;) first[coarse.hexBlock[h].index()] = h;
+  std::vector<core::Vec3i> extent(tm.blocks.size());
+  for (core::BlockId b : tm.blocks.ids()) extent[b.index()] = quant::blockExtent(tm, b, q);
   std::vector<std::uint32_t> out(fine.hexes.size());
   for (std::size_t h = 0; h < fine.hexes.size(); ++h) {
     const core::BlockId b = fine.hexBlock[h];
@@ -130,7 +132,7 @@ std::vector<std::uint32_t> coarseHexOf(const tmesh::TMesh& tm, const std::vector
       throw core::Error(core::ErrorCode::kInternal, "fine hex " + std::to_string(h) + " in block " +
                                                         std::to_string(b.index()) +
                                                         ", which has no coarse hex");
-    const core::Vec3i e = quant::blockExtent(tm, b, q);
+    const core::Vec3i& e = extent[b.index()];
     core::Vec3i cell;
     for (std::size_t a = 0; a < 3; ++a)
       cell[a] = static_cast<long>(coarseIndex(breaks[a], fine.hexCell[h][a]));

@@ -45,6 +45,54 @@ class UnionFind {
   std::vector<std::uint32_t> parent_;
 };
 
+/// One scale moves every sheet at once, so sheets of equal length step together and the count
+/// can stay far from the target (a 5×5×5 layout: 8000 or 15 625 for 10 000). Each n_s may be
+/// rounded the other way (to the other of ⌊λℓ_s⌋, ⌈λℓ_s⌉, never below 1): flip, one sheet at
+/// a time, the flip that brings the count nearer the target at the smallest increase of the
+/// objective Σ_e (n_s − λℓ_e)² (edges × the change of (n − λℓ_s)²), each sheet at most once.
+void roundTowardsTarget(const SheetDecomposition& sheets, double scale, double target,
+                        std::vector<long>& n) {
+  std::vector<std::vector<std::uint32_t>> hexesOf(sheets.numSheets);
+  for (std::uint32_t h = 0; h < sheets.hexSheet.size(); ++h)
+    for (std::uint32_t s : sheets.hexSheet[h])
+      if (hexesOf[s].empty() || hexesOf[s].back() != h) hexesOf[s].push_back(h);
+  auto product = [&](std::uint32_t h, std::uint32_t changed, long value) {
+    double p = 1;
+    for (std::uint32_t s : sheets.hexSheet[h])
+      p *= static_cast<double>(s == changed ? value : n[s]);
+    return p;
+  };
+  double hexes = static_cast<double>(refinedHexCount(sheets, n));
+  std::vector<std::uint8_t> flipped(sheets.numSheets, 0);
+  for (;;) {
+    const double gap = std::abs(hexes - target);
+    std::size_t bestSheet = SIZE_MAX;
+    long bestValue = 0;
+    double bestCost = 0, bestHexes = hexes;
+    for (std::uint32_t s = 0; s < sheets.numSheets; ++s) {
+      if (flipped[s]) continue;
+      const double x = scale * sheets.length[s];
+      const long other = static_cast<double>(n[s]) < x ? n[s] + 1 : n[s] - 1;
+      if (other < 1 || std::abs(static_cast<double>(other) - x) >= 1) continue;
+      double h = hexes;
+      for (std::uint32_t hex : hexesOf[s]) h += product(hex, s, other) - product(hex, s, n[s]);
+      if (std::abs(h - target) >= gap) continue;
+      const double d0 = static_cast<double>(n[s]) - x, d1 = static_cast<double>(other) - x;
+      const double cost = static_cast<double>(sheets.edges[s]) * (d1 * d1 - d0 * d0);
+      if (bestSheet == SIZE_MAX || cost < bestCost) {
+        bestSheet = s;
+        bestValue = other;
+        bestCost = cost;
+        bestHexes = h;
+      }
+    }
+    if (bestSheet == SIZE_MAX) return;
+    n[bestSheet] = bestValue;
+    flipped[bestSheet] = 1;
+    hexes = bestHexes;
+  }
+}
+
 }  // namespace
 
 std::uint32_t SheetDecomposition::sheetOf(HexVertexId a, HexVertexId b) const {
@@ -165,6 +213,7 @@ SheetDecomposition findSheets(const mesh::SeamlessMap& map, const tmesh::TMesh& 
   out.numSheets = sum.size();
   out.length.resize(sum.size());
   for (std::size_t s = 0; s < sum.size(); ++s) out.length[s] = sum[s] / count[s];
+  out.edges.assign(count.begin(), count.end());
   for (const auto& [key, id] : edgeId) out.edgeSheet.emplace(key, sheetOfEdge[id]);
   out.hexSheet.resize(coarse.hexes.size());
   for (std::size_t h = 0; h < coarse.hexes.size(); ++h)
@@ -228,6 +277,7 @@ SheetCounts chooseSheetCounts(const SheetDecomposition& sheets, double targetHex
     }
   }
   best.n = countsAt(best.scale);
+  roundTowardsTarget(sheets, best.scale, targetHexes, best.n);
   best.hexes = refinedHexCount(sheets, best.n);
   return best;
 }

@@ -72,6 +72,29 @@ TEST(BlockStructured, SheetsOfAStructuredBoxLayout) {
   testsupport::expectBlockStructure(r);
 }
 
+TEST(BlockStructured, EqualSheetsRoundApartToReachTheTarget) {
+  // A 5×5×5 layout (walls at every unit plane, layout target 125): 15 sheets of equal length.
+  // One scale moves them together: 4³·125 = 8000 or 5³·125 = 15 625 for a target of 10 000.
+  // Rounding some sheets up instead (each n_s stays ⌊λℓ⌋ or ⌈λℓ⌉) gets within a few percent.
+  generate::BoxOptions b;
+  b.nx = b.ny = b.nz = 5;
+  b.withWalls = true;
+  b.withFeatures = true;
+  b.wallPlanesU = b.wallPlanesV = b.wallPlanesW = {1, 2, 3, 4};
+  const pipeline::Prepared p = pipeline::prepare(generate::box(b));
+  const pipeline::BlockStructuredResult r =
+      pipeline::makeBlockStructuredMesh(p, options(quant::SingularityMode::kFixed, 125, 10000));
+  ASSERT_EQ(r.layoutBlocks(), 125u);
+  ASSERT_EQ(r.sheets.numSheets, 15u);
+  EXPECT_NEAR(static_cast<double>(r.counts.hexes), 10000, 0.05 * 10000);
+  for (long n : r.counts.n) {
+    EXPECT_GE(n, 4);
+    EXPECT_LE(n, 5);
+  }
+  EXPECT_TRUE(r.valid());
+  testsupport::expectBlockStructure(r);
+}
+
 TEST(BlockStructured, CollapsedWallsAndTargetBelowTheLayout) {
   // At layout target 1 the walls collapse (fixed mode keeps only critical entities): one
   // layout hex, 3 sheets. A fine target below the layout's hex count keeps every sheet at

@@ -35,6 +35,8 @@ struct SheetDecomposition {
   /// chart: a coarse edge that absorbed collapsed zero arcs spans more than its own block's
   /// box — docs/design.md "Block-structured meshes".)
   std::vector<double> length;
+  /// Per sheet: its number of coarse edges (the weight of its term in the objective).
+  std::vector<std::size_t> edges;
   /// Sheet of the coarse edge between two vertices (either order); throws
   /// core::Error(kInternal) if they span no coarse edge.
   [[nodiscard]] std::uint32_t sheetOf(HexVertexId a, HexVertexId b) const;
@@ -56,8 +58,10 @@ struct SheetCounts {
 };
 
 /// The per-sheet integers n_s = max(1, round(λ · length_s)) with λ chosen by bisection so that
-/// the fine hex count is as close to targetHexes as the steps of n allow (at least one fine
-/// hex per coarse hex: a target below the coarse count gives all n_s = 1).
+/// the fine hex count is as close to targetHexes as one scale allows, then sheets rounded the
+/// other way (n_s stays ⌊λ·length_s⌋ or ⌈λ·length_s⌉), cheapest first in the objective, while
+/// that brings the count nearer the target. At least one fine hex per coarse hex: a target
+/// below the coarse count gives all n_s = 1.
 SheetCounts chooseSheetCounts(const SheetDecomposition& sheets, double targetHexes);
 
 /// Fine hexes for the counts n (Σ_h Π_a n[hexSheet[h][a]]).
