@@ -17,7 +17,7 @@ using namespace flexhex;
 
 /// Valid meshes out of 47 at --block-structured 1 --target 10000, flexible, when measured
 /// (docs/results/block-structured.md): a floor against regressions, not the goal (95%).
-constexpr std::size_t kMeasuredValid = 34;
+constexpr std::size_t kMeasuredValid = 40;
 
 pipeline::BlockStructuredResult run(const std::string& file, double fineTarget) {
   const pipeline::Prepared p = pipeline::prepare(testdata::dataDir() / "samples" / file);
