@@ -10,6 +10,7 @@
 #include "flexhex/core/stopwatch.hpp"
 #include "flexhex/io/hex_mesh_writer.hpp"
 #include "flexhex/pipeline/hex_mesh_job.hpp"
+#include "hexmesh_blocks.hpp"
 #include "option_checks.hpp"
 #include "quantize_options.hpp"
 
@@ -26,6 +27,8 @@ struct HexMeshCliOptions : QuantizeCliOptions {
   /// Every hex needs a scaled Jacobian at least this large; the default only excludes
   /// inverted and (numerically) degenerate hexes.
   double minQuality = 1e-6;
+  /// --block-structured LAYOUT_TARGET (a number or "coarsest"; empty: off) and --layout-out.
+  std::string blockStructured, layoutOut;
 };
 
 Json qualityJson(const hex::HexQuality& q) {
@@ -44,6 +47,10 @@ Json certificateJson(const hex::MeshJacobianCertificate& c) {
 }
 
 ExitCode runHexMesh(const HexMeshCliOptions& o) {
+  if (!o.blockStructured.empty()) {
+    return runBlockStructured({&o, o.blockStructured, o.output, o.layoutOut, o.improve, o.maxSweeps,
+                               o.allowInvalid, o.json, o.minQuality});
+  }
   core::Stopwatch total, watch;
   std::optional<io::HexMeshFormat> format = io::hexMeshFormatFromPath(o.output);
   if (!format)
@@ -209,6 +216,14 @@ void addHexMeshCommand(CLI::App& app, CommandBody& selected) {
       ->check(finiteNumber(-1, 1));
   cmd->add_flag("--ascii", o->ascii, "write .vtk as ASCII text (binary by default)");
   cmd->add_flag("--json", o->json, "print one JSON object");
+  auto* blocks =
+      cmd->add_option("--block-structured", o->blockStructured,
+                      "block-structured mesh: quantize at this layout target (a number, or "
+                      "'coarsest'), then refine every layout hex to reach --target N")
+          ->check(targetValue());
+  cmd->add_option("--layout-out", o->layoutOut,
+                  "with --block-structured: also write the layout itself as a hex mesh")
+      ->needs(blocks);
   cmd->callback([o, &selected] { selected = [o] { return runHexMesh(*o); }; });
 }
 
