@@ -49,7 +49,7 @@ Json certificateJson(const hex::MeshJacobianCertificate& c) {
 ExitCode runHexMesh(const HexMeshCliOptions& o) {
   if (!o.blockStructured.empty()) {
     return runBlockStructured({&o, o.blockStructured, o.output, o.layoutOut, o.improve, o.maxSweeps,
-                               o.allowInvalid, o.json, o.minQuality});
+                               o.allowInvalid, o.json, o.minQuality, o.ascii});
   }
   core::Stopwatch total, watch;
   std::optional<io::HexMeshFormat> format = io::hexMeshFormatFromPath(o.output);

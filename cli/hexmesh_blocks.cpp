@@ -16,11 +16,15 @@
 namespace flexhex::cli {
 namespace {
 
-io::HexMeshFormat checkedOutput(const std::string& path) {
-  const std::optional<io::HexMeshFormat> format = io::hexMeshFormatFromPath(path);
+io::HexMeshFormat checkedOutput(const std::string& path, bool ascii) {
+  std::optional<io::HexMeshFormat> format = io::hexMeshFormatFromPath(path);
   if (!format)
     throw core::Error(core::ErrorCode::kInvalidArgument,
-                      "unknown output format for '" + path + "' (use .vtk, .mesh or .msh)");
+                      "unknown output format for '" + path + "' (use .vtk, .vtu, .mesh or .msh)");
+  if (ascii && *format == io::HexMeshFormat::kVtu)
+    throw core::Error(core::ErrorCode::kInvalidArgument,
+                      "--ascii: .vtu is written binary only; use .vtk for ASCII VTK");
+  if (ascii && *format == io::HexMeshFormat::kVtkBinary) format = io::HexMeshFormat::kVtk;
   const std::filesystem::path dir =
       std::filesystem::absolute(std::filesystem::path(path)).parent_path();
   if (!std::filesystem::is_directory(dir) || ::access(dir.c_str(), W_OK) != 0)
@@ -49,9 +53,9 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
     throw core::Error(core::ErrorCode::kInvalidArgument,
                       "--block-structured needs the fine hex count as --target N (the layout's "
                       "target is its own argument: a number or 'coarsest')");
-  const io::HexMeshFormat format = checkedOutput(o.output);
+  const io::HexMeshFormat format = checkedOutput(o.output, o.ascii);
   std::optional<io::HexMeshFormat> layoutFormat;
-  if (!o.layoutOut.empty()) layoutFormat = checkedOutput(o.layoutOut);
+  if (!o.layoutOut.empty()) layoutFormat = checkedOutput(o.layoutOut, o.ascii);
 
   pipeline::BlockStructuredOptions options;
   // The fine target is the one the memory and --max-hexes checks are about.

@@ -18,6 +18,7 @@ struct BlockStructuredCliOptions {
   bool allowInvalid = false;
   bool json = false;
   double minQuality = 1e-6;
+  bool ascii = false;  ///< .vtk as ASCII text (hexmesh --ascii)
 };
 
 ExitCode runBlockStructured(const BlockStructuredCliOptions& o);
