@@ -1,5 +1,6 @@
 // flexhex hexmesh FILE -o OUT.{vtk,mesh,msh} [quantization options] [--no-improve]
-//                [--max-sweeps N] [--allow-invalid] [--json]
+//                [--untangler global|local] [--max-sweeps N] [--max-iterations N]
+//                [--allow-invalid] [--json]
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -20,6 +21,8 @@ struct HexMeshCliOptions : QuantizeCliOptions {
   std::string output;
   bool improve = true;
   int maxSweeps = 200;
+  std::string untangler = "global";
+  int maxIterations = hex::ImproveOptions{}.maxIterations;
   bool allowInvalid = false;
   bool json = false;
   /// Every hex needs a scaled Jacobian at least this large; the default only excludes
@@ -56,6 +59,9 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
 
   options.improve = o.improve;
   options.improveOptions.maxSweeps = o.maxSweeps;
+  options.improveOptions.maxIterations = o.maxIterations;
+  options.improveOptions.method =
+      o.untangler == "local" ? hex::UntangleMethod::kLocal : hex::UntangleMethod::kGlobal;
   options.minQuality = o.minQuality;
   const pipeline::HexMeshResult job = pipeline::makeHexMesh(p, options);
   const quant::QuantizationResult& r = job.quantization;
@@ -109,6 +115,14 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
     j["placed"] = qualityJson(placedQuality);
     j["quality"] = qualityJson(quality);
     j["improve_sweeps"] = improve.sweeps;
+    j["improve"] = {{"method", hex::untangleMethodName(improve.method)},
+                    {"sweeps", improve.sweeps},
+                    {"iterations", improve.iterations},
+                    {"epsilon_updates", improve.epsilonUpdates},
+                    {"hit_cap", improve.hitCap},
+                    {"unrepairable", improve.unrepairable},
+                    {"notes", improve.notes},
+                    {"phases", improve.phases}};
     j["min_quality"] = o.minQuality;
     j["below_min_quality"] = bad;
     j["valid"] = valid;
@@ -131,12 +145,21 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
         "placed         scaled Jacobian min {:.3f}, mean {:.3f}, {} hex(es) ≤ 0\n",
         placedQuality.minScaledJacobian, placedQuality.meanScaledJacobian,
         placedQuality.nonPositive);
-    if (o.improve)
+    if (o.improve) {
+      const std::string work = improve.method == hex::UntangleMethod::kGlobal
+                                   ? fmt::format("{} L-BFGS iteration(s), {} ε update(s)",
+                                                 improve.iterations, improve.epsilonUpdates)
+                                   : fmt::format("{} Gauss–Seidel sweep(s)", improve.sweeps);
       std::cout << fmt::format(
-          "improved       scaled Jacobian min {:.3f}, mean {:.3f}, {} hex(es) ≤ 0 after {} "
-          "sweep(s)\n",
-          quality.minScaledJacobian, quality.meanScaledJacobian, quality.nonPositive,
-          improve.sweeps);
+          "improved       scaled Jacobian min {:.3f}, mean {:.3f}, {} hex(es) ≤ 0 after {}\n",
+          quality.minScaledJacobian, quality.meanScaledJacobian, quality.nonPositive, work);
+      if (improve.unrepairable > 0)
+        std::cout << fmt::format(
+            "unrepairable   {} inverted hex(es) with only fixed corners (feature nodes)\n",
+            improve.unrepairable);
+      for (const std::string& note : improve.notes)
+        std::cout << fmt::format("improve note   {}\n", note);
+    }
     std::cout << fmt::format(
         "time           prepare {:.3f} s, quantize {:.3f} s, place {:.3f} s, improve {:.3f} s, "
         "write {:.3f} s\n",
@@ -171,7 +194,14 @@ void addHexMeshCommand(CLI::App& app, CommandBody& selected) {
                   ".msh (Gmsh 4.1)")
       ->required();
   cmd->add_flag("!--no-improve", o->improve, "write the initial placement, not untangled");
-  cmd->add_option("--max-sweeps", o->maxSweeps, "untangling/smoothing sweeps at most")
+  cmd->add_option("--untangler", o->untangler,
+                  "global (L-BFGS over the whole mesh, then quality phases) or local "
+                  "(Gauss–Seidel around poor hexes)")
+      ->check(CLI::IsMember({"global", "local"}));
+  cmd->add_option("--max-sweeps", o->maxSweeps, "local untangler: sweeps at most")
+      ->check(nonNegativeNumber());
+  cmd->add_option("--max-iterations", o->maxIterations,
+                  "global untangler: L-BFGS iterations at most, all phases")
       ->check(nonNegativeNumber());
   cmd->add_flag("--allow-invalid", o->allowInvalid,
                 "write the mesh even if hexes are inverted (exit code 5 all the same)");

@@ -16,6 +16,12 @@ double norm2(const Vec3d& v) {
   return core::dot(v, v);
 }
 
+/// v / |v|, or zero for a zero vector (a degenerate segment or triangle).
+Vec3d unit(const Vec3d& v) {
+  const double l = std::sqrt(norm2(v));
+  return l > 0 ? v * (1 / l) : Vec3d();
+}
+
 }  // namespace
 
 Vec3d closestOnSegment(const Segment& s, const Vec3d& p) {
@@ -50,17 +56,20 @@ Vec3d closestOnTriangle(const Triangle& t, const Vec3d& p) {
 PolylineProjector::PolylineProjector(std::vector<Segment> segments)
     : segments_(std::move(segments)) {}
 
-Vec3d PolylineProjector::project(const Vec3d& p) const {
+Vec3d PolylineProjector::project(const Vec3d& p, Vec3d* tangent) const {
   Vec3d best = p;
   double bestD = std::numeric_limits<double>::infinity();
+  const Segment* bestSegment = nullptr;
   for (const Segment& s : segments_) {
     const Vec3d c = closestOnSegment(s, p);
     const double d = norm2(c - p);
     if (d < bestD) {
       bestD = d;
       best = c;
+      bestSegment = &s;
     }
   }
+  if (tangent) *tangent = bestSegment ? unit((*bestSegment)[1] - (*bestSegment)[0]) : Vec3d();
   return best;
 }
 
@@ -119,7 +128,8 @@ std::array<long, 3> SurfaceProjector::cellOf(const Vec3d& p) const {
   return c;
 }
 
-Vec3d SurfaceProjector::project(const Vec3d& p) const {
+Vec3d SurfaceProjector::project(const Vec3d& p, Vec3d* normal) const {
+  if (normal) *normal = Vec3d();
   if (triangles_.empty()) return p;
   const std::array<long, 3> center = cellOf(p);
   // Distance from p to the grid box, so that ring r's buckets are at least (r − 1)·cell away.
@@ -131,6 +141,7 @@ Vec3d SurfaceProjector::project(const Vec3d& p) const {
   outside = std::sqrt(outside);
   Vec3d best = p;
   double bestD = std::numeric_limits<double>::infinity();
+  const Triangle* bestTriangle = nullptr;
   const long maxRing = std::max({cells_[0], cells_[1], cells_[2]});
   for (long r = 0; r <= maxRing; ++r) {
     for (long z = center[2] - r; z <= center[2] + r; ++z)
@@ -148,6 +159,7 @@ Vec3d SurfaceProjector::project(const Vec3d& p) const {
             if (d < bestD) {
               bestD = d;
               best = c;
+              bestTriangle = &triangles_[items_[k]];
             }
           }
         }
@@ -155,6 +167,10 @@ Vec3d SurfaceProjector::project(const Vec3d& p) const {
     const double ring = static_cast<double>(r) * cell_;
     if (bestD < std::numeric_limits<double>::infinity() && outside * outside + ring * ring >= bestD)
       break;
+  }
+  if (normal && bestTriangle) {
+    const Triangle& t = *bestTriangle;
+    *normal = unit(core::cross(t[1] - t[0], t[2] - t[0]));
   }
   return best;
 }
@@ -185,18 +201,19 @@ FeatureProjectors::FeatureProjectors(const mesh::SeamlessMap& map, const tmesh::
   boundary_ = SurfaceProjector(std::move(boundary));
 }
 
-Vec3d FeatureProjectors::onCurve(core::FeatureCurveId c, const Vec3d& p) const {
+Vec3d FeatureProjectors::onCurve(core::FeatureCurveId c, const Vec3d& p, Vec3d* tangent) const {
+  if (tangent) *tangent = Vec3d();
   if (!c.isValid()) return p;
   const auto it = curves_.find(static_cast<std::uint32_t>(c.index()));
-  return it == curves_.end() ? p : it->second.project(p);
+  return it == curves_.end() ? p : it->second.project(p, tangent);
 }
 
-Vec3d FeatureProjectors::onSurface(core::FeatureSurfaceId s, const Vec3d& p) const {
+Vec3d FeatureProjectors::onSurface(core::FeatureSurfaceId s, const Vec3d& p, Vec3d* normal) const {
   if (s.isValid()) {
     const auto it = surfaces_.find(static_cast<std::uint32_t>(s.index()));
-    if (it != surfaces_.end()) return it->second.project(p);
+    if (it != surfaces_.end()) return it->second.project(p, normal);
   }
-  return boundary_.project(p);
+  return boundary_.project(p, normal);
 }
 
 }  // namespace flexhex::hex

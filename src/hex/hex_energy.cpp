@@ -21,11 +21,11 @@ double axisSign(std::size_t k, std::size_t a) {
 }
 
 /// f(J) and, if wanted, ∂f/∂(columns of J).
-double pointEnergy(const Columns& j, double eps, Columns* g) {
+double pointEnergy(const Columns& j, double eps, Columns* g, double& det) {
   const Vec3d& a = j[0];
   const Vec3d& b = j[1];
   const Vec3d& d = j[2];
-  const double det = core::tripleProduct(a, b, d);
+  det = core::tripleProduct(a, b, d);
   const double frob = core::dot(a, a) + core::dot(b, b) + core::dot(d, d);
   const double r = std::sqrt(det * det + 4 * eps * eps);
   const double chi = 0.5 * (det + r);
@@ -49,16 +49,19 @@ double pointEnergy(const Columns& j, double eps, Columns* g) {
 }  // namespace
 
 double hexEnergy(const std::array<Vec3d, 8>& corners, double size, double eps,
-                 std::array<Vec3d, 8>* gradient) {
+                 std::array<Vec3d, 8>* gradient, double* minDet) {
   const double inv = 1.0 / size;
   HexJacobians j = hexJacobians(corners);
   for (std::size_t i = 0; i < 3; ++i) j[8][i] *= 0.25;  // principal axes → derivatives
   if (gradient) gradient->fill(Vec3d(0, 0, 0));
   double e = 0;
+  double smallest = std::numeric_limits<double>::infinity();
   Columns g;
   for (std::size_t p = 0; p < 9; ++p) {
     for (Vec3d& col : j[p]) col *= inv;
-    e += pointEnergy(j[p], eps, gradient ? &g : nullptr);
+    double det = 0;
+    e += pointEnergy(j[p], eps, gradient ? &g : nullptr, det);
+    smallest = std::min(smallest, det);
     if (!gradient) continue;
     if (p < 8) {
       // Column a = −sign(p, a) · (x_{n_a} − x_p) / size, pointing along local +a.
@@ -73,7 +76,24 @@ double hexEnergy(const std::array<Vec3d, 8>& corners, double size, double eps,
         for (std::size_t k = 0; k < 8; ++k) (*gradient)[k] += g[a] * (axisSign(k, a) * 0.25 * inv);
     }
   }
+  if (minDet) *minDet = smallest;
   return e;
+}
+
+std::vector<double> hexReferenceSizes(const PlacedHexMesh& placed, const mesh::SeamlessMap& map,
+                                      const tmesh::TMesh& tm) {
+  std::vector<double> volume(tm.blocks.size(), 0.0);
+  std::vector<double> hexesInBlock(tm.blocks.size(), 0.0);
+  for (core::BlockId b : tm.blocks.ids())
+    for (core::TetId t : tm.blocks[b].tets)
+      volume[b.index()] += std::abs(map.mesh.signedVolume6(t)) / 6.0;
+  for (std::int32_t tag : placed.mesh.hexTag) hexesInBlock[static_cast<std::size_t>(tag)] += 1;
+  std::vector<double> size(placed.mesh.hexes.size());
+  for (std::size_t h = 0; h < size.size(); ++h) {
+    const auto b = static_cast<std::size_t>(placed.mesh.hexTag[h]);
+    size[h] = std::cbrt(std::max(volume[b], 1e-300) / hexesInBlock[b]);
+  }
+  return size;
 }
 
 double hexMinNormalizedDet(const std::array<Vec3d, 8>& corners, double size) {

@@ -1,13 +1,16 @@
-// Untangling and smoothing with feature projection (see untangle.hpp for the energy).
+// Untangling and smoothing with feature projection (see untangle.hpp for the energy): the
+// driver, and the local Gauss–Seidel minimiser (the global one is in global_untangle.cpp).
 #include "flexhex/hex/untangle.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "flexhex/core/stopwatch.hpp"
 #include "flexhex/hex/feature_projection.hpp"
+#include "flexhex/hex/global_untangle.hpp"
 #include "flexhex/hex/hex_energy.hpp"
 #include "flexhex/hex/quality.hpp"
 
@@ -18,21 +21,14 @@ using core::Vec3d;
 
 class Improver {
  public:
-  Improver(PlacedHexMesh& placed, const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
-           const ImproveOptions& o)
-      : p_(placed), x_(placed.mesh.positions), o_(o), features_(map, tm) {
+  Improver(PlacedHexMesh& placed, const FeatureProjectors& features,
+           const std::vector<double>& sizes, const ImproveOptions& o)
+      : p_(placed), x_(placed.mesh.positions), o_(o), size_(sizes), features_(features) {
     buildAdjacency();
-    buildReferenceSizes(map, tm);
   }
 
-  ImproveReport run() {
-    core::Stopwatch clock;
-    ImproveReport r;
+  void run(ImproveReport& r) {
     std::vector<double> sj = qualities();
-    r.minScaledJacobianBefore = minOf(sj);
-    r.invertedBefore = countNonPositive(sj);
-    for (std::size_t v = 0; v < x_.size(); ++v)
-      if (p_.constraint[v] != VertexConstraint::kFeatureNode) ++r.movableVertices;
     double eps = epsilonFor(minNormalizedDet());
     // The energy is not the minimum scaled Jacobian: keep the best state seen (fewest
     // non-positive hexes, then the largest minimum), never return a worse mesh.
@@ -60,13 +56,13 @@ class Improver {
       }
       if (!inverted && now.second >= o_.goodScaledJacobian) break;
       if (stalled >= 10) break;
+      if (sweep + 1 == o_.maxSweeps) {
+        r.hitCap = true;
+        r.notes.push_back("Gauss–Seidel stopped by the sweep cap (" + std::to_string(o_.maxSweeps) +
+                          ")");
+      }
     }
     x_ = best;
-    sj = qualities();
-    r.minScaledJacobianAfter = minOf(sj);
-    r.invertedAfter = countNonPositive(sj);
-    r.seconds = clock.seconds();
-    return r;
   }
 
  private:
@@ -88,21 +84,6 @@ class Improver {
       }
     count_.resize(x_.size());
     for (std::size_t v = 0; v < x_.size(); ++v) count_[v] = fill[v] - offsets_[v];
-  }
-
-  /// s_h = ∛(object volume of the hex's block / hexes of the block).
-  void buildReferenceSizes(const mesh::SeamlessMap& map, const tmesh::TMesh& tm) {
-    std::vector<double> volume(tm.blocks.size(), 0.0);
-    std::vector<double> hexesInBlock(tm.blocks.size(), 0.0);
-    for (core::BlockId b : tm.blocks.ids())
-      for (core::TetId t : tm.blocks[b].tets)
-        volume[b.index()] += std::abs(map.mesh.signedVolume6(t)) / 6.0;
-    for (std::int32_t tag : p_.mesh.hexTag) hexesInBlock[static_cast<std::size_t>(tag)] += 1;
-    size_.resize(p_.mesh.hexes.size());
-    for (std::size_t h = 0; h < size_.size(); ++h) {
-      const auto b = static_cast<std::size_t>(p_.mesh.hexTag[h]);
-      size_[h] = std::cbrt(std::max(volume[b], 1e-300) / hexesInBlock[b]);
-    }
   }
 
   [[nodiscard]] std::array<Vec3d, 8> cornersOf(std::size_t h) const {
@@ -200,6 +181,7 @@ class Improver {
     return out;
   }
 
+ public:
   static double minOf(const std::vector<double>& v) {
     return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end());
   }
@@ -208,19 +190,76 @@ class Improver {
         std::count_if(v.begin(), v.end(), [](double s) { return s <= 0; }));
   }
 
+ private:
   PlacedHexMesh& p_;
   std::vector<Vec3d>& x_;
   ImproveOptions o_;
   std::vector<std::uint32_t> offsets_, incident_, count_;
-  std::vector<double> size_;
-  FeatureProjectors features_;
+  const std::vector<double>& size_;
+  const FeatureProjectors& features_;
 };
+
+std::vector<double> qualitiesOf(const PlacedHexMesh& p) {
+  std::vector<double> q(p.mesh.hexes.size());
+  for (std::size_t h = 0; h < q.size(); ++h) {
+    std::array<Vec3d, 8> c;
+    for (std::size_t k = 0; k < 8; ++k) c[k] = p.mesh.positions[p.mesh.hexes[h][k]];
+    q[h] = scaledJacobian(c);
+  }
+  return q;
+}
+
+double meanOf(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
+}
 
 }  // namespace
 
+const char* untangleMethodName(UntangleMethod m) {
+  return m == UntangleMethod::kGlobal ? "global" : "local";
+}
+
 ImproveReport improveHexMesh(PlacedHexMesh& placed, const mesh::SeamlessMap& map,
                              const tmesh::TMesh& tm, const ImproveOptions& options) {
-  return Improver(placed, map, tm, options).run();
+  core::Stopwatch clock;
+  ImproveReport r;
+  r.method = options.method;
+  const std::vector<Vec3d> start = placed.mesh.positions;
+  std::vector<double> sj = qualitiesOf(placed);
+  r.minScaledJacobianBefore = Improver::minOf(sj);
+  r.meanScaledJacobianBefore = meanOf(sj);
+  r.invertedBefore = Improver::countNonPositive(sj);
+  for (std::size_t v = 0; v < placed.mesh.positions.size(); ++v)
+    if (placed.constraint[v] != VertexConstraint::kFeatureNode) ++r.movableVertices;
+  const FeatureProjectors features(map, tm);
+  const std::vector<double> sizes = hexReferenceSizes(placed, map, tm);
+  if (options.method == UntangleMethod::kGlobal)
+    globalUntangle(placed, features, sizes, options, r);
+  else
+    Improver(placed, features, sizes, options).run(r);
+  sj = qualitiesOf(placed);
+  // Never return a worse mesh than the placement (fewer inverted hexes, then a larger minimum).
+  const auto inverted = Improver::countNonPositive(sj);
+  if (inverted > r.invertedBefore ||
+      (inverted == r.invertedBefore && Improver::minOf(sj) < r.minScaledJacobianBefore)) {
+    placed.mesh.positions = start;
+    sj = qualitiesOf(placed);
+    r.notes.push_back("no improvement on the placement: kept it");
+  }
+  r.minScaledJacobianAfter = Improver::minOf(sj);
+  r.meanScaledJacobianAfter = meanOf(sj);
+  r.invertedAfter = Improver::countNonPositive(sj);
+  for (std::size_t h = 0; h < sj.size(); ++h) {
+    if (sj[h] > 0) continue;
+    bool fixed = true;
+    for (auto v : placed.mesh.hexes[h])
+      fixed = fixed && placed.constraint[v] == VertexConstraint::kFeatureNode;
+    if (fixed) ++r.unrepairable;
+  }
+  r.seconds = clock.seconds();
+  return r;
 }
 
 }  // namespace flexhex::hex

@@ -25,7 +25,9 @@ core::Vec3d closestOnTriangle(const Triangle& t, const core::Vec3d& p);
 class PolylineProjector {
  public:
   explicit PolylineProjector(std::vector<Segment> segments = {});
-  [[nodiscard]] core::Vec3d project(const core::Vec3d& p) const;
+  /// Nearest point; if `tangent` is given, it receives the unit direction of the nearest
+  /// segment (the tangent space a vertex sliding on the curve moves in).
+  [[nodiscard]] core::Vec3d project(const core::Vec3d& p, core::Vec3d* tangent = nullptr) const;
   [[nodiscard]] bool empty() const { return segments_.empty(); }
 
  private:
@@ -37,7 +39,8 @@ class PolylineProjector {
 class SurfaceProjector {
  public:
   explicit SurfaceProjector(std::vector<Triangle> triangles = {});
-  [[nodiscard]] core::Vec3d project(const core::Vec3d& p) const;
+  /// Nearest point; if `normal` is given, it receives the unit normal of the nearest triangle.
+  [[nodiscard]] core::Vec3d project(const core::Vec3d& p, core::Vec3d* normal = nullptr) const;
   [[nodiscard]] bool empty() const { return triangles_.empty(); }
 
  private:
@@ -55,9 +58,13 @@ class SurfaceProjector {
 class FeatureProjectors {
  public:
   FeatureProjectors(const mesh::SeamlessMap& map, const tmesh::TMesh& tm);
-  /// Nearest point on the curve / surface; p itself if the id has no projector.
-  [[nodiscard]] core::Vec3d onCurve(core::FeatureCurveId c, const core::Vec3d& p) const;
-  [[nodiscard]] core::Vec3d onSurface(core::FeatureSurfaceId s, const core::Vec3d& p) const;
+  /// Nearest point on the curve / surface; p itself if the id has no projector. The optional
+  /// outputs receive the curve's unit tangent / the surface's unit normal there (zero if there
+  /// is no projector), for optimisers that move vertices in the tangent space.
+  [[nodiscard]] core::Vec3d onCurve(core::FeatureCurveId c, const core::Vec3d& p,
+                                    core::Vec3d* tangent = nullptr) const;
+  [[nodiscard]] core::Vec3d onSurface(core::FeatureSurfaceId s, const core::Vec3d& p,
+                                      core::Vec3d* normal = nullptr) const;
 
  private:
   std::map<std::uint32_t, PolylineProjector> curves_;

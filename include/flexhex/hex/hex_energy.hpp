@@ -6,15 +6,26 @@
 /// with J divided by the hex's reference size.
 
 #include <array>
+#include <vector>
 
 #include "flexhex/core/vec3.hpp"
+#include "flexhex/hex/placement.hpp"
+#include "flexhex/mesh/seamless_map.hpp"
+#include "flexhex/tmesh/tmesh.hpp"
 
 namespace flexhex::hex {
 
 /// Energy of a hex with the given corners (VTK order), reference size and ε; if `gradient` is
-/// given, it receives ∂E/∂corner for each of the 8 corners.
+/// given, it receives ∂E/∂corner for each of the 8 corners; if `minDet` is given, the smallest
+/// of the nine normalised determinants (as hexMinNormalizedDet, without a second pass).
 double hexEnergy(const std::array<core::Vec3d, 8>& corners, double size, double eps,
-                 std::array<core::Vec3d, 8>* gradient = nullptr);
+                 std::array<core::Vec3d, 8>* gradient = nullptr, double* minDet = nullptr);
+
+/// Reference size of every hex: s_h = ∛(object volume of the hex's block / hexes of the block),
+/// so that the volume term asks each block's hexes to share its volume equally.
+[[nodiscard]] std::vector<double> hexReferenceSizes(const PlacedHexMesh& placed,
+                                                    const mesh::SeamlessMap& map,
+                                                    const tmesh::TMesh& tm);
 
 /// The smallest determinant among the nine normalised Jacobians.
 double hexMinNormalizedDet(const std::array<core::Vec3d, 8>& corners, double size);

@@ -11,14 +11,22 @@
 /// a shape term (1 for a cube corner) and a volume term (1 at the reference volume). χ keeps f
 /// finite for inverted corners, so an inverted start can be optimised; ε shrinks as the mesh
 /// untangles, and f grows without bound as a corner approaches inversion once ε is small.
-/// Minimisation is Gauss–Seidel over the vertices of poor hexes and their neighbours: a
-/// gradient step (exact gradient, hex_energy.hpp) with backtracking, projected onto the
-/// vertex's feature. The energy is evaluated at the 8 corners and the centre of each hex.
+///
+/// Two minimisers of that energy (ImproveOptions::method):
+///  - kGlobal (default, hex/global_untangle.hpp): L-BFGS over all movable vertices at once,
+///    with Garanzha et al.'s ε continuation until no hex is inverted, then a quality phase at
+///    small ε whose line search never lets a hex invert, then a max-min phase that reweights
+///    the worst hexes (raises the minimum scaled Jacobian, not only the energy).
+///  - kLocal: the older Gauss–Seidel pass over the vertices of poor hexes and their
+///    neighbours: a gradient step per vertex with backtracking, projected onto its feature.
 ///
 /// No guarantee: a mesh whose bad hexes have only fixed corners (e.g. a one-hex triangular
-/// prism, whose layout forces a flat corner) cannot be repaired; the report says so.
+/// prism, whose layout forces a flat corner) cannot be repaired; the report counts them.
+/// Every cap that stops a phase before it converged is recorded in the report (hitCap, notes).
 
 #include <cstddef>
+#include <string>
+#include <vector>
 
 #include "flexhex/hex/placement.hpp"
 #include "flexhex/mesh/seamless_map.hpp"
@@ -26,19 +34,45 @@
 
 namespace flexhex::hex {
 
+enum class UntangleMethod { kGlobal, kLocal };
+
 struct ImproveOptions {
+  UntangleMethod method = UntangleMethod::kGlobal;
+  /// kLocal: Gauss–Seidel sweeps at most.
   int maxSweeps = 200;
-  /// Hexes whose scaled Jacobian is below this are worked on, with their neighbourhood.
+  /// kLocal: hexes whose scaled Jacobian is below this are worked on, with their neighbourhood.
   double goodScaledJacobian = 0.3;
+  /// kGlobal: L-BFGS iterations at most over all phases (untangling, quality, max-min).
+  int maxIterations = 3000;
+  /// kGlobal: ε updates at most in the untangling phase.
+  int maxEpsilonUpdates = 60;
+  /// kGlobal: run the quality phases after untangling (off: stop as soon as nothing is
+  /// inverted).
+  bool optimizeQuality = true;
 };
 
 struct ImproveReport {
   double minScaledJacobianBefore = 0, minScaledJacobianAfter = 0;
+  double meanScaledJacobianBefore = 0, meanScaledJacobianAfter = 0;
   std::size_t invertedBefore = 0, invertedAfter = 0;  ///< hexes with scaled Jacobian ≤ 0
-  int sweeps = 0;
+  /// Inverted or degenerate hexes at the end all of whose corners are fixed feature nodes: no
+  /// vertex motion can repair them (the layout forces them).
+  std::size_t unrepairable = 0;
+  UntangleMethod method = UntangleMethod::kGlobal;
+  int sweeps = 0;          ///< kLocal: Gauss–Seidel sweeps
+  int iterations = 0;      ///< kGlobal: L-BFGS iterations, all phases
+  int epsilonUpdates = 0;  ///< kGlobal: ε continuation steps
+  /// A sweep or iteration cap stopped a phase before it converged; `notes` says which.
+  bool hitCap = false;
+  std::vector<std::string> notes;
+  /// kGlobal: one line per phase run (iterations, how it stopped, quality after it).
+  std::vector<std::string> phases;
   std::size_t movableVertices = 0;
   double seconds = 0;
 };
+
+/// "global" / "local".
+[[nodiscard]] const char* untangleMethodName(UntangleMethod m);
 
 ImproveReport improveHexMesh(PlacedHexMesh& placed, const mesh::SeamlessMap& map,
                              const tmesh::TMesh& tm, const ImproveOptions& options = {});

@@ -1,0 +1,32 @@
+#pragma once
+/// Whole-mesh minimisation of the untangling energy (untangle.hpp, hex_energy.hpp) by L-BFGS
+/// (lbfgs.hpp) over all movable vertices at once. Feature-curve vertices move along the
+/// curve's tangent and surface vertices in the surface's tangent plane, and every step is
+/// projected back onto the curve / surface (a retraction); feature nodes stay fixed.
+///
+/// Phases:
+///  1. Untangling (only if a hex is inverted): Garanzha et al.'s ε continuation — minimise at ε,
+///     then σ = max(1 − E/E_prev, 0.1), μ = (1 − σ) χ(D⁻, ε) and ε ← 2√(μ(μ − D⁻)) if the
+///     smallest normalised determinant D⁻ < μ, else a tiny ε — until D⁻ > 0.
+///  2. Quality: minimise at a tiny ε (a barrier); the line search rejects any step that makes a
+///     non-inverted hex inverted (at any of its 9 Jacobian points), so phase 2 never inverts.
+///  3. Max-min: the energy optimum is not the best worst hex; the hexes below a quality
+///     threshold get larger weights and phase 2 runs again, a few rounds, keeping the state
+///     with the best (fewest inverted, largest minimum, largest mean) scaled Jacobian.
+/// Hexes whose 8 corners are all fixed are left out: nothing can move them.
+
+#include <vector>
+
+#include "flexhex/hex/feature_projection.hpp"
+#include "flexhex/hex/placement.hpp"
+#include "flexhex/hex/untangle.hpp"
+
+namespace flexhex::hex {
+
+/// Runs the phases on `placed` (positions updated in place, never to a state worse than the
+/// start by the order above) and fills report.iterations, epsilonUpdates, hitCap and notes.
+void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
+                    const std::vector<double>& referenceSizes, const ImproveOptions& options,
+                    ImproveReport& report);
+
+}  // namespace flexhex::hex

@@ -1,0 +1,371 @@
+// Whole-mesh L-BFGS untangling and quality optimisation (see global_untangle.hpp).
+#include "flexhex/hex/global_untangle.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <limits>
+#include <string>
+
+#include "flexhex/hex/hex_energy.hpp"
+#include "flexhex/hex/lbfgs.hpp"
+#include "flexhex/hex/quality.hpp"
+
+namespace flexhex::hex {
+namespace {
+
+using core::Vec3d;
+using Eigen::VectorXd;
+
+/// ε once nothing is inverted: small against the determinant of a good corner (≈ 1), so the
+/// energy is a barrier, large enough to keep χ away from underflow.
+constexpr double kTinyEpsilon = 1e-10;
+
+double chi(double d, double eps) {
+  return 0.5 * (d + std::sqrt(d * d + 4 * eps * eps));
+}
+
+Vec3d block(const VectorXd& x, std::size_t i) {
+  return {x[static_cast<Eigen::Index>(3 * i)], x[static_cast<Eigen::Index>(3 * i + 1)],
+          x[static_cast<Eigen::Index>(3 * i + 2)]};
+}
+
+void setBlock(VectorXd& x, std::size_t i, const Vec3d& v) {
+  for (std::size_t a = 0; a < 3; ++a) x[static_cast<Eigen::Index>(3 * i + a)] = v[a];
+}
+
+/// The energy over all hexes with a movable corner, as a function of the movable vertices.
+class MeshProblem final : public LbfgsProblem {
+ public:
+  MeshProblem(PlacedHexMesh& placed, const FeatureProjectors& features,
+              const std::vector<double>& sizes)
+      : p_(placed), features_(features), size_(sizes) {
+    const auto& hexes = p_.mesh.hexes;
+    const std::size_t n = p_.mesh.positions.size();
+    std::vector<std::uint8_t> used(n, 0);
+    for (const auto& h : hexes)
+      for (auto v : h) used[v] = 1;
+    varOf_.assign(n, -1);
+    for (std::uint32_t v = 0; v < n; ++v)
+      if (used[v] && p_.constraint[v] != VertexConstraint::kFeatureNode) {
+        varOf_[v] = static_cast<std::int64_t>(vars_.size());
+        vars_.push_back(v);
+      }
+    vertexSize_.assign(vars_.size(), std::numeric_limits<double>::infinity());
+    for (std::uint32_t h = 0; h < hexes.size(); ++h) {
+      bool movable = false;
+      for (auto v : hexes[h])
+        if (varOf_[v] >= 0) {
+          movable = true;
+          auto& s = vertexSize_[static_cast<std::size_t>(varOf_[v])];
+          s = std::min(s, size_[h]);
+        }
+      if (movable) active_.push_back(h);
+    }
+    weight_.assign(hexes.size(), 1.0);
+    positive_.assign(hexes.size(), 0);
+    frame_.resize(vars_.size());
+    for (std::size_t i = 0; i < vars_.size(); ++i)
+      (void)project(vars_[i], p_.mesh.positions[vars_[i]], frame_[i]);
+    trialFrame_ = frame_;
+    gradient_.resize(vars_.size());
+    minDet_ = computeMinDet();
+  }
+
+  [[nodiscard]] std::size_t numVars() const { return vars_.size(); }
+
+  [[nodiscard]] VectorXd current() const {
+    VectorXd x(static_cast<Eigen::Index>(3 * vars_.size()));
+    for (std::size_t i = 0; i < vars_.size(); ++i) setBlock(x, i, p_.mesh.positions[vars_[i]]);
+    return x;
+  }
+
+  void store(const VectorXd& x) {
+    for (std::size_t i = 0; i < vars_.size(); ++i) p_.mesh.positions[vars_[i]] = block(x, i);
+  }
+
+  void setEpsilon(double eps) { eps_ = eps; }
+  /// From now on a step may not make a hex that is not inverted now inverted.
+  void setGuard(bool on) {
+    guard_ = on;
+    for (std::uint32_t h : active_) positive_[h] = hexMinNormalizedDet(corners(h), size_[h]) > 0;
+  }
+  std::vector<double>& weights() { return weight_; }
+
+  /// D⁻ at the last accepted point: the smallest normalised determinant over the hexes with a
+  /// movable corner (+∞ if there are none).
+  [[nodiscard]] double minDet() const { return minDet_; }
+
+  [[nodiscard]] double computeMinDet() const {
+    double m = std::numeric_limits<double>::infinity();
+    for (std::uint32_t h : active_) m = std::min(m, hexMinNormalizedDet(corners(h), size_[h]));
+    return m;
+  }
+
+  void retract(const VectorXd& x, const VectorXd& d, VectorXd& trial) override {
+    for (std::size_t i = 0; i < vars_.size(); ++i) {
+      const Vec3d step = block(d, i);
+      if (step == Vec3d(0, 0, 0)) {
+        setBlock(trial, i, block(x, i));
+        trialFrame_[i] = frame_[i];
+        continue;
+      }
+      setBlock(trial, i, project(vars_[i], block(x, i) + step, trialFrame_[i]));
+    }
+  }
+
+  double evaluate(const VectorXd& trial, VectorXd& g) override {
+    store(trial);
+    std::fill(gradient_.begin(), gradient_.end(), Vec3d(0, 0, 0));
+    double e = 0;
+    double dmin = std::numeric_limits<double>::infinity();
+    std::array<Vec3d, 8> hg;
+    for (std::uint32_t h : active_) {
+      double md = 0;
+      const double eh = hexEnergy(corners(h), size_[h], eps_, &hg, &md);
+      if (guard_ && positive_[h] && !(md > 0)) return std::numeric_limits<double>::infinity();
+      dmin = std::min(dmin, md);
+      const double w = weight_[h];
+      e += w * eh;
+      for (std::size_t k = 0; k < 8; ++k) {
+        const std::int64_t i = varOf_[p_.mesh.hexes[h][k]];
+        if (i >= 0) gradient_[static_cast<std::size_t>(i)] += hg[k] * w;
+      }
+    }
+    if (!std::isfinite(e)) return std::numeric_limits<double>::infinity();
+    trialMinDet_ = dmin;
+    for (std::size_t i = 0; i < vars_.size(); ++i)
+      setBlock(g, i, tangential(vars_[i], gradient_[i], trialFrame_[i]));
+    return e;
+  }
+
+  void accept() override {
+    frame_ = trialFrame_;
+    minDet_ = trialMinDet_;
+  }
+
+  void tangent(VectorXd& d) const override {
+    for (std::size_t i = 0; i < vars_.size(); ++i)
+      setBlock(d, i, tangential(vars_[i], block(d, i), frame_[i]));
+  }
+
+  /// No vertex moves by more than a quarter of its smallest hex's reference size: a longer
+  /// step is not trusted (the projection onto a curved feature could jump).
+  [[nodiscard]] double maxStep(const VectorXd& /*x*/, const VectorXd& d) const override {
+    double t = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < vars_.size(); ++i) {
+      const Vec3d s = block(d, i);
+      const double len = std::sqrt(core::dot(s, s));
+      if (len > 0) t = std::min(t, 0.25 * vertexSize_[i] / len);
+    }
+    return t;
+  }
+
+  [[nodiscard]] std::vector<double> qualities() const {
+    std::vector<double> q(p_.mesh.hexes.size());
+    for (std::size_t h = 0; h < q.size(); ++h) q[h] = scaledJacobian(corners(h));
+    return q;
+  }
+
+ private:
+  [[nodiscard]] std::array<Vec3d, 8> corners(std::size_t h) const {
+    std::array<Vec3d, 8> c;
+    for (std::size_t k = 0; k < 8; ++k) c[k] = p_.mesh.positions[p_.mesh.hexes[h][k]];
+    return c;
+  }
+
+  /// The nearest point of v's feature to p, and the feature's tangent (curve) or normal
+  /// (surface) there.
+  [[nodiscard]] Vec3d project(std::uint32_t v, const Vec3d& p, Vec3d& frame) const {
+    switch (p_.constraint[v]) {
+      case VertexConstraint::kFeatureCurve:
+        return features_.onCurve(p_.curve[v], p, &frame);
+      case VertexConstraint::kSurface:
+        return features_.onSurface(p_.surface[v], p, &frame);
+      case VertexConstraint::kFeatureNode:
+      case VertexConstraint::kFree:
+        break;
+    }
+    return p;
+  }
+
+  /// The part of g in v's tangent space: along the curve's tangent, or in the surface's tangent
+  /// plane. A curve without a projector (zero tangent) keeps the vertex where it is.
+  [[nodiscard]] Vec3d tangential(std::uint32_t v, const Vec3d& g, const Vec3d& frame) const {
+    switch (p_.constraint[v]) {
+      case VertexConstraint::kFeatureCurve:
+        return frame * core::dot(g, frame);
+      case VertexConstraint::kSurface:
+        return g - frame * core::dot(g, frame);
+      case VertexConstraint::kFeatureNode:
+        return Vec3d(0, 0, 0);
+      case VertexConstraint::kFree:
+        break;
+    }
+    return g;
+  }
+
+  PlacedHexMesh& p_;
+  const FeatureProjectors& features_;
+  const std::vector<double>& size_;
+  std::vector<std::int64_t> varOf_;
+  std::vector<std::uint32_t> vars_, active_;
+  std::vector<double> vertexSize_, weight_;
+  std::vector<std::uint8_t> positive_;
+  std::vector<Vec3d> frame_, trialFrame_, gradient_;
+  double eps_ = kTinyEpsilon;
+  bool guard_ = false;
+  double minDet_ = 0, trialMinDet_ = 0;
+};
+
+/// Ordering of mesh states: fewer inverted hexes, then a larger minimum scaled Jacobian, then
+/// a larger mean.
+struct Score {
+  std::size_t inverted = 0;
+  double min = 0, mean = 0;
+
+  static Score of(const std::vector<double>& q) {
+    Score s;
+    double sum = 0;
+    s.min = q.empty() ? 0 : std::numeric_limits<double>::infinity();
+    for (double v : q) {
+      if (v <= 0) ++s.inverted;
+      s.min = std::min(s.min, v);
+      sum += v;
+    }
+    s.mean = q.empty() ? 0 : sum / static_cast<double>(q.size());
+    return s;
+  }
+  [[nodiscard]] bool betterThan(const Score& o) const {
+    if (inverted != o.inverted) return inverted < o.inverted;
+    if (std::abs(min - o.min) > 1e-9) return min > o.min;
+    return mean > o.mean + 1e-12;
+  }
+};
+
+std::string shortNumber(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g", v);
+  return buffer;
+}
+
+const char* stopName(LbfgsStop s) {
+  switch (s) {
+    case LbfgsStop::kConverged:
+      return "converged";
+    case LbfgsStop::kIterationCap:
+      return "iteration cap";
+    case LbfgsStop::kLineSearchFailed:
+      return "no further descent";
+    case LbfgsStop::kInadmissibleStart:
+      return "inadmissible start";
+  }
+  return "?";
+}
+
+}  // namespace
+
+void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
+                    const std::vector<double>& referenceSizes, const ImproveOptions& o,
+                    ImproveReport& report) {
+  MeshProblem problem(placed, features, referenceSizes);
+  if (problem.numVars() == 0) return;
+  VectorXd x = problem.current();
+  int budget = o.maxIterations;
+  auto run = [&](int cap, double tolerance) {
+    LbfgsOptions lo;
+    lo.maxIterations = std::min(cap, budget);
+    lo.relativeTolerance = tolerance;
+    const LbfgsResult r = minimizeLbfgs(problem, x, lo);
+    budget -= r.iterations;
+    report.iterations += r.iterations;
+    return r;
+  };
+  auto budgetNote = [&](const char* phase) {
+    report.hitCap = true;
+    report.notes.push_back(std::string(phase) + " phase stopped by the L-BFGS iteration cap (" +
+                           std::to_string(o.maxIterations) + ")");
+  };
+
+  // Phase 1: ε continuation until no hex with a movable corner is inverted.
+  double dmin = problem.minDet();
+  if (!(dmin > 0)) {
+    double eps = std::sqrt(1e-8 + 0.04 * dmin * dmin);
+    for (;;) {
+      if (report.epsilonUpdates >= o.maxEpsilonUpdates) {
+        report.hitCap = true;
+        report.notes.push_back("untangling stopped by the ε-update cap (" +
+                               std::to_string(o.maxEpsilonUpdates) +
+                               ") with smallest normalised determinant " + shortNumber(dmin));
+        break;
+      }
+      if (budget <= 0) {
+        budgetNote("untangling");
+        break;
+      }
+      problem.setEpsilon(eps);
+      const LbfgsResult r = run(200, 1e-6);
+      ++report.epsilonUpdates;
+      dmin = problem.minDet();
+      report.phases.push_back("untangle ε=" + shortNumber(eps) + ": " +
+                              std::to_string(r.iterations) + " it, " + stopName(r.stop) + ", D⁻ " +
+                              shortNumber(dmin));
+      if (dmin > 0) break;
+      const double sigma = std::max(1 - r.energy / r.initialEnergy, 0.1);
+      const double mu = (1 - sigma) * chi(dmin, eps);
+      eps = dmin < mu ? 2 * std::sqrt(mu * (mu - dmin)) : kTinyEpsilon;
+    }
+  }
+  problem.store(x);
+  if (!(dmin > 0) || !o.optimizeQuality) return;
+
+  // Phase 2: barrier minimisation, no hex may invert.
+  problem.setEpsilon(kTinyEpsilon);
+  problem.setGuard(true);
+  VectorXd best = x;
+  Score bestScore = Score::of(problem.qualities());
+  {
+    const LbfgsResult r = run(1000, 1e-7);
+    if (r.stop == LbfgsStop::kIterationCap) budgetNote("quality");
+    problem.store(x);
+    const Score s = Score::of(problem.qualities());
+    report.phases.push_back("quality: " + std::to_string(r.iterations) + " it, " +
+                            stopName(r.stop) + ", SJ min " + shortNumber(s.min) + " mean " +
+                            shortNumber(s.mean));
+    if (s.betterThan(bestScore)) {
+      bestScore = s;
+      best = x;
+    }
+  }
+
+  // Phase 3: reweight the hexes below the mean quality, a few rounds, keep the best state.
+  for (int round = 0; round < 4 && budget > 0; ++round) {
+    const std::vector<double> q = problem.qualities();
+    const Score now = Score::of(q);
+    const double tau = now.mean;
+    std::vector<double>& w = problem.weights();
+    for (std::size_t h = 0; h < q.size(); ++h)
+      if (q[h] < tau) {
+        const double r = (tau - q[h]) / tau;
+        w[h] *= 1 + 9 * r * r;
+      }
+    problem.setGuard(true);
+    const LbfgsResult r = run(500, 1e-7);
+    problem.store(x);
+    const Score s = Score::of(problem.qualities());
+    report.phases.push_back("max-min " + std::to_string(round + 1) + ": " +
+                            std::to_string(r.iterations) + " it, " + stopName(r.stop) +
+                            ", SJ min " + shortNumber(s.min) + " mean " + shortNumber(s.mean));
+    if (s.betterThan(bestScore)) {
+      bestScore = s;
+      best = x;
+    }
+  }
+  if (budget <= 0) budgetNote("max-min");
+  x = best;
+  problem.store(x);
+}
+
+}  // namespace flexhex::hex
