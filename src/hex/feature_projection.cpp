@@ -53,26 +53,6 @@ Vec3d closestOnTriangle(const Triangle& t, const Vec3d& p) {
   return best;
 }
 
-PolylineProjector::PolylineProjector(std::vector<Segment> segments)
-    : segments_(std::move(segments)) {}
-
-Vec3d PolylineProjector::project(const Vec3d& p, Vec3d* tangent) const {
-  Vec3d best = p;
-  double bestD = std::numeric_limits<double>::infinity();
-  const Segment* bestSegment = nullptr;
-  for (const Segment& s : segments_) {
-    const Vec3d c = closestOnSegment(s, p);
-    const double d = norm2(c - p);
-    if (d < bestD) {
-      bestD = d;
-      best = c;
-      bestSegment = &s;
-    }
-  }
-  if (tangent) *tangent = bestSegment ? unit((*bestSegment)[1] - (*bestSegment)[0]) : Vec3d();
-  return best;
-}
-
 SurfaceProjector::SurfaceProjector(std::vector<Triangle> triangles)
     : triangles_(std::move(triangles)) {
   if (triangles_.empty()) return;
@@ -131,6 +111,18 @@ std::array<long, 3> SurfaceProjector::cellOf(const Vec3d& p) const {
 Vec3d SurfaceProjector::project(const Vec3d& p, Vec3d* normal) const {
   if (normal) *normal = Vec3d();
   if (triangles_.empty()) return p;
+  Vec3d best;
+  const std::size_t k = nearest(p, best);
+  if (normal) {
+    const Triangle& t = triangles_[k];
+    *normal = unit(core::cross(t[1] - t[0], t[2] - t[0]));
+  }
+  return best;
+}
+
+std::size_t SurfaceProjector::nearest(const Vec3d& p, Vec3d& point) const {
+  point = p;
+  if (triangles_.empty()) return 0;
   const std::array<long, 3> center = cellOf(p);
   // Distance from p to the grid box, so that ring r's buckets are at least (r − 1)·cell away.
   double outside = 0;
@@ -141,7 +133,7 @@ Vec3d SurfaceProjector::project(const Vec3d& p, Vec3d* normal) const {
   outside = std::sqrt(outside);
   Vec3d best = p;
   double bestD = std::numeric_limits<double>::infinity();
-  const Triangle* bestTriangle = nullptr;
+  std::size_t bestTriangle = 0;
   const long maxRing = std::max({cells_[0], cells_[1], cells_[2]});
   for (long r = 0; r <= maxRing; ++r) {
     for (long z = center[2] - r; z <= center[2] + r; ++z)
@@ -159,19 +151,48 @@ Vec3d SurfaceProjector::project(const Vec3d& p, Vec3d* normal) const {
             if (d < bestD) {
               bestD = d;
               best = c;
-              bestTriangle = &triangles_[items_[k]];
+              bestTriangle = items_[k];
             }
           }
         }
-    // Anything in ring r + 1 or beyond is at least √(outside² + (r·cell)²) away.
+    // Anything in ring r + 1 or beyond is at least √(outside² + (r·cell)²) away, and at least
+    // as far as the nearest wall of the box of rings 0…r (when p is inside that box).
     const double ring = static_cast<double>(r) * cell_;
-    if (bestD < std::numeric_limits<double>::infinity() && outside * outside + ring * ring >= bestD)
-      break;
+    if (bestD < std::numeric_limits<double>::infinity()) {
+      if (outside * outside + ring * ring >= bestD) break;
+      double wall = std::numeric_limits<double>::infinity();
+      for (std::size_t a = 0; a < 3; ++a) {
+        const double low = lo_[a] + static_cast<double>(center[a] - r) * cell_;
+        const double high = lo_[a] + static_cast<double>(center[a] + r + 1) * cell_;
+        wall = std::min({wall, p[a] - low, high - p[a]});
+      }
+      if (wall > 0 && wall * wall >= bestD) break;
+    }
   }
-  if (normal && bestTriangle) {
-    const Triangle& t = *bestTriangle;
-    *normal = unit(core::cross(t[1] - t[0], t[2] - t[0]));
-  }
+  point = best;
+  return bestTriangle;
+}
+
+namespace {
+
+std::vector<Triangle> asTriangles(const std::vector<Segment>& segments) {
+  std::vector<Triangle> t;
+  t.reserve(segments.size());
+  for (const Segment& s : segments) t.push_back({s[0], s[1], s[1]});
+  return t;
+}
+
+}  // namespace
+
+PolylineProjector::PolylineProjector(std::vector<Segment> segments)
+    : grid_(asTriangles(segments)) {}
+
+Vec3d PolylineProjector::project(const Vec3d& p, Vec3d* tangent) const {
+  if (tangent) *tangent = Vec3d();
+  if (grid_.empty()) return p;
+  Vec3d best;
+  const Triangle& t = grid_.triangle(grid_.nearest(p, best));
+  if (tangent) *tangent = unit(t[1] - t[0]);
   return best;
 }
 

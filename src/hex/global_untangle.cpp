@@ -39,8 +39,9 @@ void setBlock(VectorXd& x, std::size_t i, const Vec3d& v) {
 /// The energy over all hexes with a movable corner, as a function of the movable vertices.
 class MeshProblem final : public LbfgsProblem {
  public:
+  /// The variables are the movable vertices in `region` (one flag per vertex).
   MeshProblem(PlacedHexMesh& placed, const FeatureProjectors& features,
-              const std::vector<double>& sizes)
+              const std::vector<double>& sizes, const std::vector<std::uint8_t>& region)
       : p_(placed), features_(features), size_(sizes) {
     const auto& hexes = p_.mesh.hexes;
     const std::size_t n = p_.mesh.positions.size();
@@ -49,7 +50,7 @@ class MeshProblem final : public LbfgsProblem {
       for (auto v : h) used[v] = 1;
     varOf_.assign(n, -1);
     for (std::uint32_t v = 0; v < n; ++v)
-      if (used[v] && p_.constraint[v] != VertexConstraint::kFeatureNode) {
+      if (used[v] && region[v] && p_.constraint[v] != VertexConstraint::kFeatureNode) {
         varOf_[v] = static_cast<std::int64_t>(vars_.size());
         vars_.push_back(v);
       }
@@ -220,6 +221,27 @@ class MeshProblem final : public LbfgsProblem {
   double minDet_ = 0, trialMinDet_ = 0;
 };
 
+/// The vertices of the hexes whose scaled Jacobian is below `threshold`, grown by `rings`
+/// layers of hexes (through shared vertices).
+std::vector<std::uint8_t> regionAround(const PlacedHexMesh& p, const std::vector<double>& q,
+                                       double threshold, int rings) {
+  std::vector<std::uint8_t> mark(p.mesh.positions.size(), 0);
+  for (std::size_t h = 0; h < q.size(); ++h)
+    if (q[h] < threshold)
+      for (auto v : p.mesh.hexes[h]) mark[v] = 1;
+  for (int r = 0; r < rings; ++r) {
+    std::vector<std::uint8_t> next = mark;
+    for (const auto& hex : p.mesh.hexes) {
+      bool touches = false;
+      for (auto v : hex) touches = touches || mark[v];
+      if (touches)
+        for (auto v : hex) next[v] = 1;
+    }
+    mark.swap(next);
+  }
+  return mark;
+}
+
 /// Ordering of mesh states: fewer inverted hexes, then a larger minimum scaled Jacobian, then
 /// a larger mean.
 struct Score {
@@ -238,10 +260,12 @@ struct Score {
     s.mean = q.empty() ? 0 : sum / static_cast<double>(q.size());
     return s;
   }
+  /// A minimum within 1e-3 counts as equal, so that a negligible gain in the worst hex does
+  /// not buy a loss in the mean.
   [[nodiscard]] bool betterThan(const Score& o) const {
     if (inverted != o.inverted) return inverted < o.inverted;
-    if (std::abs(min - o.min) > 1e-9) return min > o.min;
-    return mean > o.mean + 1e-12;
+    if (std::abs(min - o.min) > 1e-3) return min > o.min;
+    return mean > o.mean + 1e-9;
   }
 };
 
@@ -270,7 +294,18 @@ const char* stopName(LbfgsStop s) {
 void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
                     const std::vector<double>& referenceSizes, const ImproveOptions& o,
                     ImproveReport& report) {
-  MeshProblem problem(placed, features, referenceSizes);
+  std::vector<double> q0(placed.mesh.hexes.size());
+  for (std::size_t h = 0; h < q0.size(); ++h) {
+    std::array<Vec3d, 8> c;
+    for (std::size_t k = 0; k < 8; ++k) c[k] = placed.mesh.positions[placed.mesh.hexes[h][k]];
+    q0[h] = scaledJacobian(c);
+  }
+  const Score start = Score::of(q0);
+  // Nothing to untangle and quality not wanted, or every hex already good: leave the mesh.
+  if (start.inverted == 0 && (!o.optimizeQuality || start.min >= o.qualityThreshold)) return;
+  const std::vector<std::uint8_t> region =
+      regionAround(placed, q0, o.qualityThreshold, o.regionRings);
+  MeshProblem problem(placed, features, referenceSizes, region);
   if (problem.numVars() == 0) return;
   VectorXd x = problem.current();
   int budget = o.maxIterations;
@@ -283,10 +318,10 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
     report.iterations += r.iterations;
     return r;
   };
-  auto budgetNote = [&](const char* phase) {
+  auto capNote = [&](const std::string& phase, int cap) {
     report.hitCap = true;
-    report.notes.push_back(std::string(phase) + " phase stopped by the L-BFGS iteration cap (" +
-                           std::to_string(o.maxIterations) + ")");
+    report.notes.push_back(phase + " stopped by an iteration cap (" + std::to_string(cap) +
+                           (budget <= 0 ? ", the whole budget --max-iterations" : "") + ")");
   };
 
   // Phase 1: ε continuation until no hex with a movable corner is inverted.
@@ -302,20 +337,22 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
         break;
       }
       if (budget <= 0) {
-        budgetNote("untangling");
+        capNote("untangling", o.maxIterations);
         break;
       }
       problem.setEpsilon(eps);
-      const LbfgsResult r = run(200, 1e-6);
+      const LbfgsResult r = run(o.untangleIterations, 1e-6);
       ++report.epsilonUpdates;
       dmin = problem.minDet();
       report.phases.push_back("untangle ε=" + shortNumber(eps) + ": " +
-                              std::to_string(r.iterations) + " it, " + stopName(r.stop) + ", D⁻ " +
-                              shortNumber(dmin));
+                              std::to_string(r.iterations) + " it, " + stopName(r.stop) +
+                              ", D⁻ " + shortNumber(dmin));
       if (dmin > 0) break;
       const double sigma = std::max(1 - r.energy / r.initialEnergy, 0.1);
       const double mu = (1 - sigma) * chi(dmin, eps);
-      eps = dmin < mu ? 2 * std::sqrt(mu * (mu - dmin)) : kTinyEpsilon;
+      // The ε with χ(D⁻, ε) = μ: χ at the worst corner shrinks by (1 − σ) per update.
+      // (Garanzha et al. write χ with ε² where ours has 4ε², hence no factor 2 here.)
+      eps = dmin < mu ? std::sqrt(mu * (mu - dmin)) : kTinyEpsilon;
     }
   }
   problem.store(x);
@@ -327,24 +364,24 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
   VectorXd best = x;
   Score bestScore = Score::of(problem.qualities());
   {
-    const LbfgsResult r = run(1000, 1e-7);
-    if (r.stop == LbfgsStop::kIterationCap) budgetNote("quality");
+    const LbfgsResult r = run(o.qualityIterations, 1e-7);
     problem.store(x);
     const Score s = Score::of(problem.qualities());
     report.phases.push_back("quality: " + std::to_string(r.iterations) + " it, " +
                             stopName(r.stop) + ", SJ min " + shortNumber(s.min) + " mean " +
                             shortNumber(s.mean));
+    if (r.stop == LbfgsStop::kIterationCap) capNote("quality phase", o.qualityIterations);
     if (s.betterThan(bestScore)) {
       bestScore = s;
       best = x;
     }
   }
 
-  // Phase 3: reweight the hexes below the mean quality, a few rounds, keep the best state.
-  for (int round = 0; round < 4 && budget > 0; ++round) {
+  // Phase 3: reweight the hexes below the mean quality and minimise again, while that raises
+  // the minimum scaled Jacobian; keep the best state.
+  for (int round = 0; round < o.maxMinRounds && budget > 0; ++round) {
     const std::vector<double> q = problem.qualities();
-    const Score now = Score::of(q);
-    const double tau = now.mean;
+    const double tau = Score::of(q).mean;
     std::vector<double>& w = problem.weights();
     for (std::size_t h = 0; h < q.size(); ++h)
       if (q[h] < tau) {
@@ -352,18 +389,18 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
         w[h] *= 1 + 9 * r * r;
       }
     problem.setGuard(true);
-    const LbfgsResult r = run(500, 1e-7);
+    const LbfgsResult r = run(o.qualityIterations, 1e-7);
     problem.store(x);
     const Score s = Score::of(problem.qualities());
     report.phases.push_back("max-min " + std::to_string(round + 1) + ": " +
                             std::to_string(r.iterations) + " it, " + stopName(r.stop) +
                             ", SJ min " + shortNumber(s.min) + " mean " + shortNumber(s.mean));
-    if (s.betterThan(bestScore)) {
-      bestScore = s;
-      best = x;
-    }
+    if (r.stop == LbfgsStop::kIterationCap)
+      capNote("max-min round " + std::to_string(round + 1), o.qualityIterations);
+    if (!s.betterThan(bestScore)) break;
+    bestScore = s;
+    best = x;
   }
-  if (budget <= 0) budgetNote("max-min");
   x = best;
   problem.store(x);
 }

@@ -22,26 +22,19 @@ using Triangle = std::array<core::Vec3d, 3>;
 core::Vec3d closestOnSegment(const Segment& s, const core::Vec3d& p);
 core::Vec3d closestOnTriangle(const Triangle& t, const core::Vec3d& p);
 
-class PolylineProjector {
- public:
-  explicit PolylineProjector(std::vector<Segment> segments = {});
-  /// Nearest point; if `tangent` is given, it receives the unit direction of the nearest
-  /// segment (the tangent space a vertex sliding on the curve moves in).
-  [[nodiscard]] core::Vec3d project(const core::Vec3d& p, core::Vec3d* tangent = nullptr) const;
-  [[nodiscard]] bool empty() const { return segments_.empty(); }
-
- private:
-  std::vector<Segment> segments_;
-};
-
 /// Triangles bucketed in a uniform grid; project() searches rings of buckets around p until
-/// no closer triangle can exist.
+/// no closer triangle can exist (a triangle in no searched bucket lies outside the searched
+/// box, so it is at least as far as the box's nearest wall).
 class SurfaceProjector {
  public:
   explicit SurfaceProjector(std::vector<Triangle> triangles = {});
   /// Nearest point; if `normal` is given, it receives the unit normal of the nearest triangle.
   [[nodiscard]] core::Vec3d project(const core::Vec3d& p, core::Vec3d* normal = nullptr) const;
   [[nodiscard]] bool empty() const { return triangles_.empty(); }
+  /// The nearest triangle (index into the constructor's list; none if empty) and the nearest
+  /// point on it.
+  [[nodiscard]] std::size_t nearest(const core::Vec3d& p, core::Vec3d& point) const;
+  [[nodiscard]] const Triangle& triangle(std::size_t k) const { return triangles_[k]; }
 
  private:
   [[nodiscard]] std::array<long, 3> cellOf(const core::Vec3d& p) const;
@@ -51,6 +44,19 @@ class SurfaceProjector {
   double cell_ = 1;
   std::array<long, 3> cells_{1, 1, 1};
   std::vector<std::uint32_t> offsets_, items_;
+};
+
+class PolylineProjector {
+ public:
+  explicit PolylineProjector(std::vector<Segment> segments = {});
+  /// Nearest point; if `tangent` is given, it receives the unit direction of the nearest
+  /// segment (the tangent space a vertex sliding on the curve moves in).
+  [[nodiscard]] core::Vec3d project(const core::Vec3d& p, core::Vec3d* tangent = nullptr) const;
+  [[nodiscard]] bool empty() const { return grid_.empty(); }
+
+ private:
+  /// The segments as degenerate triangles (a, b, b), bucketed like a surface's triangles.
+  SurfaceProjector grid_;
 };
 
 /// Projectors for every feature curve and feature surface of a T-mesh (from its arcs and

@@ -6,8 +6,9 @@
 ///
 /// Phases:
 ///  1. Untangling (only if a hex is inverted): Garanzha et al.'s ε continuation — minimise at ε,
-///     then σ = max(1 − E/E_prev, 0.1), μ = (1 − σ) χ(D⁻, ε) and ε ← 2√(μ(μ − D⁻)) if the
-///     smallest normalised determinant D⁻ < μ, else a tiny ε — until D⁻ > 0.
+///     then σ = max(1 − E/E_prev, 0.1), μ = (1 − σ) χ(D⁻, ε) and ε ← √(μ(μ − D⁻)) (so that
+///     χ(D⁻, ε) = μ; their 2√… is for χ written with ε² instead of our 4ε²) if the smallest
+///     normalised determinant D⁻ < μ, else a tiny ε — until D⁻ > 0.
 ///  2. Quality: minimise at a tiny ε (a barrier); the line search rejects any step that makes a
 ///     non-inverted hex inverted (at any of its 9 Jacobian points), so phase 2 never inverts.
 ///  3. Max-min: the energy optimum is not the best worst hex; the hexes below a quality

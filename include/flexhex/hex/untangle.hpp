@@ -42,10 +42,21 @@ struct ImproveOptions {
   int maxSweeps = 200;
   /// kLocal: hexes whose scaled Jacobian is below this are worked on, with their neighbourhood.
   double goodScaledJacobian = 0.3;
+  /// kGlobal: the vertices optimised are those of the hexes below this scaled Jacobian, and
+  /// `regionRings` layers of hexes around them (the rest of the mesh is already good and
+  /// optimising it all would make large meshes slow).
+  double qualityThreshold = 0.5;
+  int regionRings = 3;
   /// kGlobal: L-BFGS iterations at most over all phases (untangling, quality, max-min).
-  int maxIterations = 3000;
-  /// kGlobal: ε updates at most in the untangling phase.
-  int maxEpsilonUpdates = 60;
+  int maxIterations = 5000;
+  /// kGlobal: ε updates at most in the untangling phase, L-BFGS iterations per update.
+  int maxEpsilonUpdates = 100;
+  int untangleIterations = 200;
+  /// kGlobal: L-BFGS iterations at most per quality / max-min run.
+  int qualityIterations = 1000;
+  /// kGlobal: reweighting rounds at most of the max-min phase (it stops at the first round
+  /// that does not raise the minimum scaled Jacobian by 1e-3).
+  int maxMinRounds = 4;
   /// kGlobal: run the quality phases after untangling (off: stop as soon as nothing is
   /// inverted).
   bool optimizeQuality = true;
