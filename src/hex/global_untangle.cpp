@@ -6,7 +6,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <map>
 #include <limits>
+#include <memory>
 #include <string>
 
 #include "flexhex/hex/hex_energy.hpp"
@@ -289,6 +291,32 @@ const char* stopName(LbfgsStop s) {
   return "?";
 }
 
+/// "hex 289 (SJ -0.0132; corners: 2 on curve 5, 2 on surface 4, …)" for the report.
+std::string describeHex(const PlacedHexMesh& p, std::size_t h, double q) {
+  std::map<std::string, int> kinds;
+  for (auto v : p.mesh.hexes[h]) {
+    switch (p.constraint[v]) {
+      case VertexConstraint::kFeatureNode:
+        ++kinds["fixed"];
+        break;
+      case VertexConstraint::kFeatureCurve:
+        ++kinds["on curve " + std::to_string(p.curve[v].isValid() ? p.curve[v].index() : -1)];
+        break;
+      case VertexConstraint::kSurface:
+        ++kinds[p.surface[v].isValid() ? "on surface " + std::to_string(p.surface[v].index())
+                                       : std::string("on the boundary")];
+        break;
+      case VertexConstraint::kFree:
+        ++kinds["free"];
+        break;
+    }
+  }
+  std::string s = "hex " + std::to_string(h) + " (SJ " + shortNumber(q) + "; corners:";
+  for (const auto& [kind, n] : kinds) s += " " + std::to_string(n) + " " + kind + ",";
+  s.back() = ')';
+  return s;
+}
+
 }  // namespace
 
 void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
@@ -303,17 +331,20 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
   const Score start = Score::of(q0);
   // Nothing to untangle and quality not wanted, or every hex already good: leave the mesh.
   if (start.inverted == 0 && (!o.optimizeQuality || start.min >= o.qualityThreshold)) return;
-  const std::vector<std::uint8_t> region =
-      regionAround(placed, q0, o.qualityThreshold, o.regionRings);
-  MeshProblem problem(placed, features, referenceSizes, region);
-  if (problem.numVars() == 0) return;
-  VectorXd x = problem.current();
+  // Phase 1 works on the inverted hexes and their surroundings only: with the whole quality
+  // region in the energy, the inverted corners' share of it is too small for σ (the relative
+  // energy decrease) to drive ε down.
+  std::unique_ptr<MeshProblem> problem = std::make_unique<MeshProblem>(
+      placed, features, referenceSizes,
+      regionAround(placed, q0, start.inverted > 0 ? 1e-12 : o.qualityThreshold, o.regionRings));
+  if (problem->numVars() == 0) return;
+  VectorXd x = problem->current();
   int budget = o.maxIterations;
   auto run = [&](int cap, double tolerance) {
     LbfgsOptions lo;
     lo.maxIterations = std::min(cap, budget);
     lo.relativeTolerance = tolerance;
-    const LbfgsResult r = minimizeLbfgs(problem, x, lo);
+    const LbfgsResult r = minimizeLbfgs(*problem, x, lo);
     budget -= r.iterations;
     report.iterations += r.iterations;
     return r;
@@ -325,9 +356,10 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
   };
 
   // Phase 1: ε continuation until no hex with a movable corner is inverted.
-  double dmin = problem.minDet();
+  double dmin = problem->minDet();
   if (!(dmin > 0)) {
     double eps = std::sqrt(1e-8 + 0.04 * dmin * dmin);
+    int creeping = 0;
     for (;;) {
       if (report.epsilonUpdates >= o.maxEpsilonUpdates) {
         report.hitCap = true;
@@ -340,14 +372,24 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
         capNote("untangling", o.maxIterations);
         break;
       }
-      problem.setEpsilon(eps);
-      const LbfgsResult r = run(o.untangleIterations, 1e-6);
+      problem->setEpsilon(eps);
+      const LbfgsResult r = run(o.untangleIterations, 1e-8);
       ++report.epsilonUpdates;
-      dmin = problem.minDet();
+      dmin = problem->minDet();
       report.phases.push_back("untangle ε=" + shortNumber(eps) + ": " +
                               std::to_string(r.iterations) + " it, " + stopName(r.stop) +
                               ", D⁻ " + shortNumber(dmin));
       if (dmin > 0) break;
+      // D⁻ creeping up to 0 from below over many updates: the hexes are being squeezed flat
+      // (a corner whose feature constraints force its edges into a plane), not untangled.
+      creeping = dmin > -1e-5 ? creeping + 1 : 0;
+      if (creeping >= 10) {
+        report.notes.push_back(
+            "untangling gave up: the smallest normalised determinant tends to 0 from below (" +
+            shortNumber(dmin) + " after " + std::to_string(report.epsilonUpdates) +
+            " ε updates), i.e. hexes are squeezed flat rather than untangled");
+        break;
+      }
       const double sigma = std::max(1 - r.energy / r.initialEnergy, 0.1);
       const double mu = (1 - sigma) * chi(dmin, eps);
       // The ε with χ(D⁻, ε) = μ: χ at the worst corner shrinks by (1 − σ) per update.
@@ -355,43 +397,66 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
       eps = dmin < mu ? std::sqrt(mu * (mu - dmin)) : kTinyEpsilon;
     }
   }
-  problem.store(x);
+  problem->store(x);
+  if (!(dmin > 0)) {
+    const std::vector<double> q = problem->qualities();
+    int listed = 0;
+    for (std::size_t h = 0; h < q.size() && listed < 3; ++h)
+      if (q[h] <= 0) {
+        report.notes.push_back("still inverted: " + describeHex(placed, h, q[h]));
+        ++listed;
+      }
+  }
   if (!(dmin > 0) || !o.optimizeQuality) return;
 
-  // Phase 2: barrier minimisation, no hex may invert.
-  problem.setEpsilon(kTinyEpsilon);
-  problem.setGuard(true);
-  VectorXd best = x;
-  Score bestScore = Score::of(problem.qualities());
+  // Phase 2: barrier minimisation over the quality region, no hex may invert.
+  if (start.inverted > 0) {
+    problem = std::make_unique<MeshProblem>(
+        placed, features, referenceSizes,
+        regionAround(placed, problem->qualities(), o.qualityThreshold, o.regionRings));
+    x = problem->current();
+  }
+  problem->setEpsilon(kTinyEpsilon);
+  problem->setGuard(true);
+  // Best state as full positions: the phases below work on different variable sets.
+  std::vector<Vec3d> best = placed.mesh.positions;
+  Score bestScore = Score::of(problem->qualities());
   {
     const LbfgsResult r = run(o.qualityIterations, 1e-7);
-    problem.store(x);
-    const Score s = Score::of(problem.qualities());
+    problem->store(x);
+    const Score s = Score::of(problem->qualities());
     report.phases.push_back("quality: " + std::to_string(r.iterations) + " it, " +
                             stopName(r.stop) + ", SJ min " + shortNumber(s.min) + " mean " +
                             shortNumber(s.mean));
     if (r.stop == LbfgsStop::kIterationCap) capNote("quality phase", o.qualityIterations);
     if (s.betterThan(bestScore)) {
       bestScore = s;
-      best = x;
+      best = placed.mesh.positions;
     }
   }
 
-  // Phase 3: reweight the hexes below the mean quality and minimise again, while that raises
-  // the minimum scaled Jacobian; keep the best state.
+  // Phase 3 (max-min): the hexes near the worst get larger weights and the region around them
+  // is minimised again, while that raises the minimum scaled Jacobian by 1e-3; keep the best.
+  std::vector<double> weight(placed.mesh.hexes.size(), 1.0);
+  placed.mesh.positions = best;
   for (int round = 0; round < o.maxMinRounds && budget > 0; ++round) {
-    const std::vector<double> q = problem.qualities();
-    const double tau = Score::of(q).mean;
-    std::vector<double>& w = problem.weights();
+    const std::vector<double> q = problem->qualities();
+    const double tau = std::min(bestScore.min + 0.15, 0.9);
     for (std::size_t h = 0; h < q.size(); ++h)
       if (q[h] < tau) {
         const double r = (tau - q[h]) / tau;
-        w[h] *= 1 + 9 * r * r;
+        weight[h] *= 1 + 9 * r;
       }
-    problem.setGuard(true);
+    problem = std::make_unique<MeshProblem>(placed, features, referenceSizes,
+                                            regionAround(placed, q, tau, 2));
+    if (problem->numVars() == 0) break;
+    problem->weights() = weight;
+    problem->setEpsilon(kTinyEpsilon);
+    problem->setGuard(true);
+    x = problem->current();
     const LbfgsResult r = run(o.qualityIterations, 1e-7);
-    problem.store(x);
-    const Score s = Score::of(problem.qualities());
+    problem->store(x);
+    const Score s = Score::of(problem->qualities());
     report.phases.push_back("max-min " + std::to_string(round + 1) + ": " +
                             std::to_string(r.iterations) + " it, " + stopName(r.stop) +
                             ", SJ min " + shortNumber(s.min) + " mean " + shortNumber(s.mean));
@@ -399,10 +464,11 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
       capNote("max-min round " + std::to_string(round + 1), o.qualityIterations);
     if (!s.betterThan(bestScore)) break;
     bestScore = s;
-    best = x;
+    best = placed.mesh.positions;
   }
-  x = best;
-  problem.store(x);
+  placed.mesh.positions = best;
 }
+
+
 
 }  // namespace flexhex::hex
