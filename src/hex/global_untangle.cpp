@@ -334,9 +334,16 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
   // Phase 1 works on the inverted hexes and their surroundings only: with the whole quality
   // region in the energy, the inverted corners' share of it is too small for σ (the relative
   // energy decrease) to drive ε down.
+  // Phase 2 takes every movable vertex on meshes of at most wholeMeshHexes hexes (the
+  // optimum over the whole mesh is clearly better there), the region of poor hexes beyond.
+  const bool whole = placed.mesh.hexes.size() <= o.wholeMeshHexes;
+  auto qualityRegion = [&](const std::vector<double>& q) {
+    return whole ? std::vector<std::uint8_t>(placed.mesh.positions.size(), 1)
+                 : regionAround(placed, q, o.qualityThreshold, o.regionRings);
+  };
   std::unique_ptr<MeshProblem> problem = std::make_unique<MeshProblem>(
       placed, features, referenceSizes,
-      regionAround(placed, q0, start.inverted > 0 ? 1e-12 : o.qualityThreshold, o.regionRings));
+      start.inverted > 0 ? regionAround(placed, q0, 1e-12, o.regionRings) : qualityRegion(q0));
   if (problem->numVars() == 0) return;
   VectorXd x = problem->current();
   int budget = o.maxIterations;
@@ -411,9 +418,8 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
 
   // Phase 2: barrier minimisation over the quality region, no hex may invert.
   if (start.inverted > 0) {
-    problem = std::make_unique<MeshProblem>(
-        placed, features, referenceSizes,
-        regionAround(placed, problem->qualities(), o.qualityThreshold, o.regionRings));
+    problem = std::make_unique<MeshProblem>(placed, features, referenceSizes,
+                                            qualityRegion(problem->qualities()));
     x = problem->current();
   }
   problem->setEpsilon(kTinyEpsilon);

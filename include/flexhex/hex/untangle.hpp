@@ -47,6 +47,8 @@ struct ImproveOptions {
   /// optimising it all would make large meshes slow).
   double qualityThreshold = 0.5;
   int regionRings = 3;
+  /// kGlobal: meshes of at most this many hexes are optimised whole in the quality phase.
+  std::size_t wholeMeshHexes = 20000;
   /// kGlobal: L-BFGS iterations at most over all phases (untangling, quality, max-min).
   int maxIterations = 5000;
   /// kGlobal: ε updates at most in the untangling phase, L-BFGS iterations per update.
