@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <map>
 #include <limits>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -384,8 +384,8 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
       ++report.epsilonUpdates;
       dmin = problem->minDet();
       report.phases.push_back("untangle ε=" + shortNumber(eps) + ": " +
-                              std::to_string(r.iterations) + " it, " + stopName(r.stop) +
-                              ", D⁻ " + shortNumber(dmin));
+                              std::to_string(r.iterations) + " it, " + stopName(r.stop) + ", D⁻ " +
+                              shortNumber(dmin));
       if (dmin > 0) break;
       // D⁻ creeping up to 0 from below over many updates: the hexes are being squeezed flat
       // (a corner whose feature constraints force its edges into a plane), not untangled.
@@ -474,7 +474,5 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
   }
   placed.mesh.positions = best;
 }
-
-
 
 }  // namespace flexhex::hex
