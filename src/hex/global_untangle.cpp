@@ -380,7 +380,7 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
         break;
       }
       problem->setEpsilon(eps);
-      const LbfgsResult r = run(o.untangleIterations, 1e-8);
+      const LbfgsResult r = run(o.untangleIterations, 1e-6);
       ++report.epsilonUpdates;
       dmin = problem->minDet();
       report.phases.push_back("untangle ε=" + shortNumber(eps) + ": " +
@@ -428,7 +428,7 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
   std::vector<Vec3d> best = placed.mesh.positions;
   Score bestScore = Score::of(problem->qualities());
   {
-    const LbfgsResult r = run(o.qualityIterations, 1e-7);
+    const LbfgsResult r = run(o.qualityIterations, 1e-6);
     problem->store(x);
     const Score s = Score::of(problem->qualities());
     report.phases.push_back("quality: " + std::to_string(r.iterations) + " it, " +
@@ -460,7 +460,7 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
     problem->setEpsilon(kTinyEpsilon);
     problem->setGuard(true);
     x = problem->current();
-    const LbfgsResult r = run(o.qualityIterations, 1e-7);
+    const LbfgsResult r = run(o.qualityIterations, 1e-6);
     problem->store(x);
     const Score s = Score::of(problem->qualities());
     report.phases.push_back("max-min " + std::to_string(round + 1) + ": " +
