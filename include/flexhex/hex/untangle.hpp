@@ -53,7 +53,7 @@ struct ImproveOptions {
   int maxIterations = 5000;
   /// kGlobal: ε updates at most in the untangling phase, L-BFGS iterations per update.
   int maxEpsilonUpdates = 100;
-  int untangleIterations = 200;
+  int untangleIterations = 50;
   /// kGlobal: L-BFGS iterations at most per quality / max-min run.
   int qualityIterations = 1000;
   /// kGlobal: reweighting rounds at most of the max-min phase (it stops at the first round
