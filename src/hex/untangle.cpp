@@ -235,10 +235,19 @@ ImproveReport improveHexMesh(PlacedHexMesh& placed, const mesh::SeamlessMap& map
     if (placed.constraint[v] != VertexConstraint::kFeatureNode) ++r.movableVertices;
   const FeatureProjectors features(map, tm);
   const std::vector<double> sizes = hexReferenceSizes(placed, map, tm);
-  if (options.method == UntangleMethod::kGlobal)
+  if (options.method == UntangleMethod::kGlobal) {
     globalUntangle(placed, features, sizes, options, r);
-  else
+    // The Gauss–Seidel pass as a polish where the global result is valid but still has poor
+    // hexes (not where hexes stay inverted: there it has never helped, and is slow): it
+    // works on them alone and keeps its best state, so it can only help (on
+    // 2012_ellipsoid-c @ 10⁴ the global phases end at min SJ 0.20, Gauss–Seidel alone at 0.30).
+    const std::vector<double> q = qualitiesOf(placed);
+    const double worst = Improver::minOf(q);
+    if (options.polishLocally && worst > 0 && worst < options.goodScaledJacobian)
+      Improver(placed, features, sizes, options).run(r);
+  } else {
     Improver(placed, features, sizes, options).run(r);
+  }
   sj = qualitiesOf(placed);
   // Never return a worse mesh than the placement (fewer inverted hexes, then a larger minimum).
   const auto inverted = Improver::countNonPositive(sj);

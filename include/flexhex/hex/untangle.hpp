@@ -59,6 +59,9 @@ struct ImproveOptions {
   /// kGlobal: reweighting rounds at most of the max-min phase (it stops at the first round
   /// that does not raise the minimum scaled Jacobian by 1e-3).
   int maxMinRounds = 4;
+  /// kGlobal: afterwards, run the kLocal pass too if no hex is inverted but one is still below
+  /// goodScaledJacobian.
+  bool polishLocally = true;
   /// kGlobal: run the quality phases after untangling (off: stop as soon as nothing is
   /// inverted).
   bool optimizeQuality = true;
