@@ -22,23 +22,19 @@ using Triangle = std::array<core::Vec3d, 3>;
 core::Vec3d closestOnSegment(const Segment& s, const core::Vec3d& p);
 core::Vec3d closestOnTriangle(const Triangle& t, const core::Vec3d& p);
 
-class PolylineProjector {
- public:
-  explicit PolylineProjector(std::vector<Segment> segments = {});
-  [[nodiscard]] core::Vec3d project(const core::Vec3d& p) const;
-  [[nodiscard]] bool empty() const { return segments_.empty(); }
-
- private:
-  std::vector<Segment> segments_;
-};
-
 /// Triangles bucketed in a uniform grid; project() searches rings of buckets around p until
-/// no closer triangle can exist.
+/// no closer triangle can exist (a triangle in no searched bucket lies outside the searched
+/// box, so it is at least as far as the box's nearest wall).
 class SurfaceProjector {
  public:
   explicit SurfaceProjector(std::vector<Triangle> triangles = {});
-  [[nodiscard]] core::Vec3d project(const core::Vec3d& p) const;
+  /// Nearest point; if `normal` is given, it receives the unit normal of the nearest triangle.
+  [[nodiscard]] core::Vec3d project(const core::Vec3d& p, core::Vec3d* normal = nullptr) const;
   [[nodiscard]] bool empty() const { return triangles_.empty(); }
+  /// The nearest triangle (index into the constructor's list; none if empty) and the nearest
+  /// point on it.
+  [[nodiscard]] std::size_t nearest(const core::Vec3d& p, core::Vec3d& point) const;
+  [[nodiscard]] const Triangle& triangle(std::size_t k) const { return triangles_[k]; }
 
  private:
   [[nodiscard]] std::array<long, 3> cellOf(const core::Vec3d& p) const;
@@ -50,14 +46,31 @@ class SurfaceProjector {
   std::vector<std::uint32_t> offsets_, items_;
 };
 
+class PolylineProjector {
+ public:
+  explicit PolylineProjector(std::vector<Segment> segments = {});
+  /// Nearest point; if `tangent` is given, it receives the unit direction of the nearest
+  /// segment (the tangent space a vertex sliding on the curve moves in).
+  [[nodiscard]] core::Vec3d project(const core::Vec3d& p, core::Vec3d* tangent = nullptr) const;
+  [[nodiscard]] bool empty() const { return grid_.empty(); }
+
+ private:
+  /// The segments as degenerate triangles (a, b, b), bucketed like a surface's triangles.
+  SurfaceProjector grid_;
+};
+
 /// Projectors for every feature curve and feature surface of a T-mesh (from its arcs and
 /// patches), and one for the whole boundary (surface vertices without a feature surface).
 class FeatureProjectors {
  public:
   FeatureProjectors(const mesh::SeamlessMap& map, const tmesh::TMesh& tm);
-  /// Nearest point on the curve / surface; p itself if the id has no projector.
-  [[nodiscard]] core::Vec3d onCurve(core::FeatureCurveId c, const core::Vec3d& p) const;
-  [[nodiscard]] core::Vec3d onSurface(core::FeatureSurfaceId s, const core::Vec3d& p) const;
+  /// Nearest point on the curve / surface; p itself if the id has no projector. The optional
+  /// outputs receive the curve's unit tangent / the surface's unit normal there (zero if there
+  /// is no projector), for optimisers that move vertices in the tangent space.
+  [[nodiscard]] core::Vec3d onCurve(core::FeatureCurveId c, const core::Vec3d& p,
+                                    core::Vec3d* tangent = nullptr) const;
+  [[nodiscard]] core::Vec3d onSurface(core::FeatureSurfaceId s, const core::Vec3d& p,
+                                      core::Vec3d* normal = nullptr) const;
 
  private:
   std::map<std::uint32_t, PolylineProjector> curves_;
