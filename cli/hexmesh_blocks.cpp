@@ -125,6 +125,9 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
     j["improve_sweeps"] = job.improve.sweeps;
     j["min_quality"] = o.minQuality;
     j["below_min_quality"] = job.belowMinQuality;
+    j["jacobian_certificate"] = {{"certified", job.certificate.certified},
+                                 {"uncertified", job.certificate.uncertified},
+                                 {"negative", job.certificate.negative}};
     j["valid"] = valid;
     j["seconds"] = {{"prepare", prepareSeconds},
                     {"layout", job.seconds.layout},
@@ -177,8 +180,9 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
   if (!valid) {
     std::cerr << fmt::format(
                      "flexhex: {} hex(es) of the block-structured mesh have a scaled Jacobian "
-                     "below {:g} (min {:.3g}); {}",
+                     "below {:g} (min {:.3g}), {} are not certified positive on the whole hex; {}",
                      job.belowMinQuality, o.minQuality, job.quality.minScaledJacobian,
+                     job.certificate.verdict.size() - job.certificate.certified,
                      written ? "written anyway (--allow-invalid)" : suffix)
               << std::endl;
   }

@@ -49,6 +49,9 @@ BlockStructuredResult makeBlockStructuredMesh(const Prepared& input,
     r.quality = r.placedQuality;
   }
   r.belowMinQuality = r.quality.below(options.layout.minQuality);
+  r.certificate = hex::certifyMeshJacobians(r.mesh.mesh, options.layout.certificate);
+  r.seconds.certify = r.certificate.seconds;
+  r.certificateRequired = options.layout.minQuality > 0;
   return r;
 }
 

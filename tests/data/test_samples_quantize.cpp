@@ -95,6 +95,7 @@ TEST(QuantizeTetrahedron, VertexRuleKeepsTheNodeInside) {
   hex::VerifyOptions vo;
   vo.mode = o.mode;
   o.vertexRule = false;
+  o.geometryRules = false;  // the paper's rule set alone (the geometry rules forbid it too)
   const quant::QuantizationResult paperRules = quant::quantize(map, tm, o);
   EXPECT_EQ(paperRules.hexes, 1);
   const hex::HexVerification bad = hex::verifyQuantization(map, tm, paperRules.q, vo);

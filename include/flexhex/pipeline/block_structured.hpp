@@ -41,10 +41,16 @@ struct BlockStructuredResult {
   hex::HexQuality placedQuality, quality;  ///< of the fine mesh
   hex::ImproveReport improve;              ///< of the fine mesh
   std::size_t belowMinQuality = 0;         ///< fine hexes below minQuality
+  /// det J > 0 on the whole of every fine hex (as for HexMeshResult), required when
+  /// minQuality > 0.
+  hex::MeshJacobianCertificate certificate;
+  bool certificateRequired = true;
   struct Seconds {
-    double layout = 0, refine = 0, verify = 0, place = 0, improve = 0;
+    double layout = 0, refine = 0, verify = 0, place = 0, improve = 0, certify = 0;
   } seconds;
-  [[nodiscard]] bool valid() const { return belowMinQuality == 0; }
+  [[nodiscard]] bool valid() const {
+    return belowMinQuality == 0 && (!certificateRequired || certificate.allCertified());
+  }
   [[nodiscard]] bool layoutValid() const { return layout.valid(); }
   [[nodiscard]] std::size_t layoutBlocks() const { return layout.mesh.mesh.numHexes(); }
 };
