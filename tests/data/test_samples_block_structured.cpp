@@ -17,7 +17,10 @@ using namespace flexhex;
 
 /// Valid meshes out of 47 at --block-structured 1 --target 10000, flexible, when measured
 /// (docs/results/block-structured.md): a floor against regressions, not the goal (95%).
-constexpr std::size_t kMeasuredValid = 40;
+// Measured on main after the global untangler and the certificate were merged (2026-12-16):
+// 35 of 47; 40 by the corner-and-centre scaled Jacobian alone — the certificate finds hexes
+// inverted inside on n08c, s06c, s17c, 2012_ellipsoid-c and 2017_femur-shell1.
+constexpr std::size_t kMeasuredValid = 35;
 
 pipeline::BlockStructuredResult run(const std::string& file, double fineTarget) {
   const pipeline::Prepared p = pipeline::prepare(testdata::dataDir() / "samples" / file);
