@@ -3,7 +3,10 @@
 /// angles there (vertex rule, dihedral rule). Internal to quant/.
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
+#include <set>
+#include <string>
 #include <vector>
 
 #include "flexhex/quant/arc_path.hpp"
@@ -46,6 +49,46 @@ inline bool isLinked(const IntegerGridGraph& g, ElementIndex e, const LocalBox& 
       if (!intersect(p, l.overlap).isEmpty()) return true;
   }
   return false;
+}
+
+/// The distinct (block, block coordinates) at which the points settled by `search` lie.
+using BlockPositions = std::set<std::pair<std::uint32_t, std::array<long, 3>>>;
+inline BlockPositions blockPositions(const IntegerGridGraph& g, const BundleSearch& search) {
+  BlockPositions positions;
+  for (std::size_t k = 0; k < search.numStates(); ++k) {
+    const SearchState& s = search.state(static_cast<std::int32_t>(k));
+    for (std::uint32_t i : g.incidencesOf(s.element)) {
+      const Box3 p = g.incidence(i).placement.toBlock(s.box);
+      positions.insert({g.incidence(i).block.index(), {p.lo[0], p.lo[1], p.lo[2]}});
+    }
+  }
+  return positions;
+}
+
+/// The remedy of the angle rules: re-root a search at the most constrained merged point
+/// `root` (value `rootValue`) and constrain the link paths from it to the points whose value
+/// exceeds rootValue + tolerance — or, if none does, to every other element.
+template <class ValueOf>
+void separateFromRoot(const tmesh::TMesh& tm, const IntegerGridGraph& g, const SearchState& root,
+                      double rootValue, ValueOf valueOf, double tolerance,
+                      const std::string& description, std::vector<StructureViolation>& out) {
+  BundleSearch rooted(g);
+  rooted.addStart(root.element, root.box);
+  rooted.run([](ElementIndex) { return true; }, [](std::int32_t) { return true; });
+  bool anyLarger = false;
+  for (std::size_t k = 1; k < rooted.numStates(); ++k)
+    anyLarger = anyLarger ||
+                valueOf(rooted.state(static_cast<std::int32_t>(k)).element) > rootValue + tolerance;
+  for (std::size_t k = 1; k < rooted.numStates(); ++k) {
+    const SearchState& s = rooted.state(static_cast<std::int32_t>(k));
+    if (s.element == root.element) continue;
+    if (anyLarger && valueOf(s.element) <= rootValue + tolerance) continue;
+    StructureViolation v;
+    v.kind = ConstraintKind::kSingularIndex;
+    v.description = description;
+    finishViolation(v, tm, g, rooted, rooted.pathTo(static_cast<std::int32_t>(k)));
+    if (!v.zeroArcs.empty()) out.push_back(std::move(v));
+  }
 }
 
 }  // namespace flexhex::quant::detail

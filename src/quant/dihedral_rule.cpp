@@ -25,14 +25,7 @@ double edgeDemand(const IntegerGridGraph& g, const ObjectAngles& angles, Element
 }  // namespace
 
 int hexesAroundEdge(const tmesh::TMesh& tm, const IntegerGridGraph& g, const BundleSearch& search) {
-  std::set<std::pair<std::uint32_t, std::array<long, 3>>> positions;
-  for (std::size_t k = 0; k < search.numStates(); ++k) {
-    const SearchState& s = search.state(static_cast<std::int32_t>(k));
-    for (std::uint32_t i : g.incidencesOf(s.element)) {
-      const Box3 p = g.incidence(i).placement.toBlock(s.box);
-      positions.insert({g.incidence(i).block.index(), {p.lo[0], p.lo[1], p.lo[2]}});
-    }
-  }
+  const detail::BlockPositions positions = detail::blockPositions(g, search);
   int hexes = 0;
   for (const auto& [b, p] : positions) {
     const Vec3i e = blockExtent(tm, BlockId(b), g.q()) * g.resolution();
@@ -72,27 +65,13 @@ std::vector<StructureViolation> findDihedralViolations(const tmesh::TMesh& tm,
     const int hexes = hexesAroundEdge(tm, g, search);
     const int needed = minimumHexesAroundEdge(demand);
     if (hexes == 0 || hexes >= needed) return;
-    const SearchState& root = search.state(tightest);
-    BundleSearch rooted(g);
-    rooted.addStart(root.element, root.box);
-    rooted.run([](ElementIndex) { return true; }, [](std::int32_t) { return true; });
-    bool anyLarger = false;
-    for (std::size_t k = 1; k < rooted.numStates(); ++k)
-      anyLarger =
-          anyLarger ||
-          edgeDemand(g, angles, rooted.state(static_cast<std::int32_t>(k)).element) > demand + 1e-9;
-    for (std::size_t k = 1; k < rooted.numStates(); ++k) {
-      const SearchState& s = rooted.state(static_cast<std::int32_t>(k));
-      if (s.element == root.element) continue;
-      if (anyLarger && edgeDemand(g, angles, s.element) <= demand + 1e-9) continue;
-      StructureViolation v;
-      v.kind = ConstraintKind::kSingularIndex;
-      v.description = "a hex edge keeps " + std::to_string(hexes) +
-                      " hex(es) around it for a dihedral angle of " + std::to_string(demand) +
-                      " (needs " + std::to_string(needed) + ")";
-      detail::finishViolation(v, tm, g, rooted, rooted.pathTo(static_cast<std::int32_t>(k)));
-      if (!v.zeroArcs.empty()) out.push_back(std::move(v));
-    }
+    detail::separateFromRoot(
+        tm, g, search.state(tightest), demand,
+        [&](ElementIndex el) { return edgeDemand(g, angles, el); }, 1e-9,
+        "a hex edge keeps " + std::to_string(hexes) +
+            " hex(es) around it for a dihedral angle of " + std::to_string(demand) + " (needs " +
+            std::to_string(needed) + ")",
+        out);
   };
   // Only points some link touches can merge: enumerate the hex-edge midpoints (exactly one
   // odd coordinate at resolution 2; local parity equals block parity) of the link overlaps.

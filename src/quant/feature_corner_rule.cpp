@@ -168,15 +168,7 @@ class Rule {
     for (std::size_t k = 0; k < mv.search->numStates(); ++k)
       analysed_.insert({mv.search->state(static_cast<std::int32_t>(k)).element,
                         mv.search->state(static_cast<std::int32_t>(k)).box.lo});
-    std::set<std::pair<std::uint32_t, std::array<long, 3>>> positions;
-    for (std::size_t k = 0; k < mv.search->numStates(); ++k) {
-      const SearchState& s = mv.search->state(static_cast<std::int32_t>(k));
-      for (std::uint32_t i : g_.incidencesOf(s.element)) {
-        const Box3 p = g_.incidence(i).placement.toBlock(s.box);
-        positions.insert({g_.incidence(i).block.index(), {p.lo[0], p.lo[1], p.lo[2]}});
-      }
-    }
-    for (const auto& [bi, pa] : positions) {
+    for (const auto& [bi, pa] : detail::blockPositions(g_, *mv.search)) {
       const BlockId b(bi);
       const Vec3i p{pa[0], pa[1], pa[2]};
       const Vec3i e = blockExtent(tm_, b, g_.q()) * g_.resolution();

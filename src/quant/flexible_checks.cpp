@@ -200,14 +200,7 @@ namespace {
 /// Hex corners at a vertex point: octants of positive-volume blocks around its distinct block
 /// positions.
 int hexCornersAt(const tmesh::TMesh& tm, const IntegerGridGraph& g, const BundleSearch& search) {
-  std::set<std::pair<std::uint32_t, std::array<long, 3>>> positions;
-  for (std::size_t k = 0; k < search.numStates(); ++k) {
-    const SearchState& s = search.state(static_cast<std::int32_t>(k));
-    for (std::uint32_t i : g.incidencesOf(s.element)) {
-      const Box3 p = g.incidence(i).placement.toBlock(s.box);
-      positions.insert({g.incidence(i).block.index(), {p.lo[0], p.lo[1], p.lo[2]}});
-    }
-  }
+  const detail::BlockPositions positions = detail::blockPositions(g, search);
   int corners = 0;
   for (const auto& [b, p] : positions) {
     const Vec3i e = blockExtent(tm, BlockId(b), g.q()) * g.resolution();
@@ -249,29 +242,13 @@ std::vector<StructureViolation> findVertexViolations(const tmesh::TMesh& tm,
     const int corners = hexCornersAt(tm, g, search);
     const int needed = minimumHexCorners(omegaMin);
     if (corners == 0 || corners >= needed) return;
-    // Re-root at the most constrained point and separate it from the points of larger
-    // solid angle (or, if all are equal, from every other element).
-    const SearchState& root = search.state(tightest);
-    BundleSearch rooted(g);
-    rooted.addStart(root.element, root.box);
-    rooted.run([](ElementIndex) { return true; }, [](std::int32_t) { return true; });
-    bool anyLarger = false;
-    for (std::size_t k = 1; k < rooted.numStates(); ++k)
-      anyLarger = anyLarger || detail::elementSolidAngle(
-                                   g, angles, rooted.state(static_cast<std::int32_t>(k)).element) >
-                                   omegaMin + 1e-6;
-    for (std::size_t k = 1; k < rooted.numStates(); ++k) {
-      const SearchState& s = rooted.state(static_cast<std::int32_t>(k));
-      if (s.element == root.element) continue;
-      if (anyLarger && detail::elementSolidAngle(g, angles, s.element) <= omegaMin + 1e-6) continue;
-      StructureViolation v;
-      v.kind = ConstraintKind::kSingularIndex;
-      v.description = "a hex vertex keeps " + std::to_string(corners) +
-                      " hex corner(s) for solid angle " + std::to_string(omegaMin) + " (needs " +
-                      std::to_string(needed) + ")";
-      finishViolation(v, tm, g, rooted, rooted.pathTo(static_cast<std::int32_t>(k)));
-      if (!v.zeroArcs.empty()) out.push_back(std::move(v));
-    }
+    // Separate the most constrained point from the points of larger solid angle.
+    detail::separateFromRoot(
+        tm, g, search.state(tightest), omegaMin,
+        [&](ElementIndex el) { return detail::elementSolidAngle(g, angles, el); }, 1e-6,
+        "a hex vertex keeps " + std::to_string(corners) + " hex corner(s) for solid angle " +
+            std::to_string(omegaMin) + " (needs " + std::to_string(needed) + ")",
+        out);
   };
   // Only grid points that some link touches can merge: enumerate the vertex points (all
   // block coordinates even) of the link overlaps.
