@@ -51,6 +51,28 @@ inline bool isLinked(const IntegerGridGraph& g, ElementIndex e, const LocalBox& 
   return false;
 }
 
+/// Grid points already judged as part of a merged point (element, local coordinates).
+using SettledPoints = std::set<std::pair<ElementIndex, std::array<long, 2>>>;
+
+/// Marks every point `search` settled and returns the state with the smallest valueOf(element)
+/// and that value: the most constrained of the merged points.
+template <class ValueOf>
+std::pair<std::int32_t, double> settleAndFindTightest(const BundleSearch& search,
+                                                      SettledPoints& settled, ValueOf valueOf) {
+  double best = 1e300;
+  std::int32_t tightest = 0;
+  for (std::size_t k = 0; k < search.numStates(); ++k) {
+    const SearchState& s = search.state(static_cast<std::int32_t>(k));
+    settled.insert({s.element, s.box.lo});
+    const double v = valueOf(s.element);
+    if (v < best) {
+      best = v;
+      tightest = static_cast<std::int32_t>(k);
+    }
+  }
+  return {tightest, best};
+}
+
 /// The distinct (block, block coordinates) at which the points settled by `search` lie.
 using BlockPositions = std::set<std::pair<std::uint32_t, std::array<long, 3>>>;
 inline BlockPositions blockPositions(const IntegerGridGraph& g, const BundleSearch& search) {

@@ -45,33 +45,22 @@ std::vector<StructureViolation> findDihedralViolations(const tmesh::TMesh& tm,
                                                        const IntegerGridGraph& g,
                                                        const ObjectAngles& angles) {
   std::vector<StructureViolation> out;
-  std::set<std::pair<ElementIndex, std::array<long, 2>>> done;
+  detail::SettledPoints done;
+  auto demandOf = [&](ElementIndex el) { return edgeDemand(g, angles, el); };
   auto analyse = [&](ElementIndex e, const LocalBox& point) {
     if (done.contains({e, point.lo}) || !detail::isLinked(g, e, point)) return;
     BundleSearch search(g);
     search.addStart(e, point);
     search.run([](ElementIndex) { return true; }, [](std::int32_t) { return true; });
-    double demand = 1e300;
-    std::int32_t tightest = 0;
-    for (std::size_t k = 0; k < search.numStates(); ++k) {
-      const SearchState& s = search.state(static_cast<std::int32_t>(k));
-      done.insert({s.element, s.box.lo});
-      const double d = edgeDemand(g, angles, s.element);
-      if (d < demand) {
-        demand = d;
-        tightest = static_cast<std::int32_t>(k);
-      }
-    }
+    const auto [tightest, demand] = detail::settleAndFindTightest(search, done, demandOf);
     const int hexes = hexesAroundEdge(tm, g, search);
     const int needed = minimumHexesAroundEdge(demand);
     if (hexes == 0 || hexes >= needed) return;
-    detail::separateFromRoot(
-        tm, g, search.state(tightest), demand,
-        [&](ElementIndex el) { return edgeDemand(g, angles, el); }, 1e-9,
-        "a hex edge keeps " + std::to_string(hexes) +
-            " hex(es) around it for a dihedral angle of " + std::to_string(demand) + " (needs " +
-            std::to_string(needed) + ")",
-        out);
+    detail::separateFromRoot(tm, g, search.state(tightest), demand, demandOf, 1e-9,
+                             "a hex edge keeps " + std::to_string(hexes) +
+                                 " hex(es) around it for a dihedral angle of " +
+                                 std::to_string(demand) + " (needs " + std::to_string(needed) + ")",
+                             out);
   };
   // Only points some link touches can merge: enumerate the hex-edge midpoints (exactly one
   // odd coordinate at resolution 2; local parity equals block parity) of the link overlaps.

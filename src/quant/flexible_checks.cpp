@@ -222,33 +222,23 @@ std::vector<StructureViolation> findVertexViolations(const tmesh::TMesh& tm,
                                                      const IntegerGridGraph& g,
                                                      const ObjectAngles& angles) {
   std::vector<StructureViolation> out;
-  std::set<std::pair<ElementIndex, std::array<long, 2>>> done;
+  detail::SettledPoints done;
+  auto omegaOf = [&](ElementIndex el) { return detail::elementSolidAngle(g, angles, el); };
   auto analyse = [&](ElementIndex e, const LocalBox& point) {
     if (done.contains({e, point.lo}) || !detail::isLinked(g, e, point)) return;
     BundleSearch search(g);
     search.addStart(e, point);
     search.run([](ElementIndex) { return true; }, [](std::int32_t) { return true; });
-    double omegaMin = 1e300;
-    std::int32_t tightest = 0;
-    for (std::size_t k = 0; k < search.numStates(); ++k) {
-      const SearchState& s = search.state(static_cast<std::int32_t>(k));
-      done.insert({s.element, s.box.lo});
-      const double w = detail::elementSolidAngle(g, angles, s.element);
-      if (w < omegaMin) {
-        omegaMin = w;
-        tightest = static_cast<std::int32_t>(k);
-      }
-    }
+    const auto [tightest, omegaMin] = detail::settleAndFindTightest(search, done, omegaOf);
     const int corners = hexCornersAt(tm, g, search);
     const int needed = minimumHexCorners(omegaMin);
     if (corners == 0 || corners >= needed) return;
     // Separate the most constrained point from the points of larger solid angle.
-    detail::separateFromRoot(
-        tm, g, search.state(tightest), omegaMin,
-        [&](ElementIndex el) { return detail::elementSolidAngle(g, angles, el); }, 1e-6,
-        "a hex vertex keeps " + std::to_string(corners) + " hex corner(s) for solid angle " +
-            std::to_string(omegaMin) + " (needs " + std::to_string(needed) + ")",
-        out);
+    detail::separateFromRoot(tm, g, search.state(tightest), omegaMin, omegaOf, 1e-6,
+                             "a hex vertex keeps " + std::to_string(corners) +
+                                 " hex corner(s) for solid angle " + std::to_string(omegaMin) +
+                                 " (needs " + std::to_string(needed) + ")",
+                             out);
   };
   // Only grid points that some link touches can merge: enumerate the vertex points (all
   // block coordinates even) of the link overlaps.
