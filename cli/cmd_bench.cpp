@@ -79,7 +79,7 @@ std::string csvField(const std::string& s) {
 struct RunOutcome {
   int exitCode = -1;
   std::string stdoutText, stderrText;
-  double seconds = 0;
+  double seconds = 0, cpuSeconds = 0;  ///< wall; user + system of the child
   long peakKiB = 0;
   bool timedOut = false;
 };
@@ -118,6 +118,8 @@ RunOutcome runChild(const std::vector<std::string>& argv, double limitSeconds) {
   }
   r.seconds = watch.seconds();
   r.peakKiB = usage.ru_maxrss;
+  r.cpuSeconds = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+                 1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
   r.exitCode =
       WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
   auto slurp = [](const fs::path& f) {
@@ -148,7 +150,8 @@ ExitCode runBench(const BenchOptions& o, const std::string& self) {
          "solver_status,"
          "lazy_iterations,constraints,zero_arcs,arcs,verified,d_feature,d_arc,placed_min_sj,"
          "placed_non_positive,min_sj,mean_sj,below_min_quality,valid_mesh,improve_seconds,"
-         "certified_hexes,uncertified_hexes,negative_hexes,message\n";
+         "certified_hexes,uncertified_hexes,negative_hexes,cpu_seconds,singular_curves,"
+         "interior_singular_curves,input_singular_curves,message\n";
   const std::string meshPath =
       (fs::temp_directory_path() / fmt::format("flexhex-bench-{}.vtk", ::getpid())).string();
   std::size_t failures = 0, runs = 0;
@@ -223,7 +226,10 @@ ExitCode runBench(const BenchOptions& o, const std::string& self) {
               << ',' << field("valid") << ',' << nested("seconds", "improve") << ','
               << nested("jacobian_certificate", "certified") << ','
               << nested("jacobian_certificate", "uncertified") << ','
-              << nested("jacobian_certificate", "negative") << ',' << csvField(message) << '\n';
+              << nested("jacobian_certificate", "negative") << ','
+              << fmt::format("{:.3f}", r.cpuSeconds) << ',' << nested("singular_curves", "all")
+              << ',' << nested("singular_curves", "interior") << ','
+              << field("input_singular_curves") << ',' << csvField(message) << '\n';
           csv.flush();
           std::cerr << fmt::format("[{}] {} {} {} target {}: {} {} ({:.2f} s)\n", runs,
                                    input.filename().string(), mode, objective, target, status,

@@ -107,6 +107,7 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
     Json j;
     j["file"] = o.input;
     addPrepareJson(j, p.report);
+    j["input_singular_curves"] = p.analysis.singularities.curves.size();
     j["output"] = written ? Json(o.output) : Json(nullptr);
     j["mode"] = o.mode;
     j["objective_kind"] = o.objective;
@@ -132,6 +133,8 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
       boundary[std::to_string(valence)] = n;
     j["interior_edge_valence"] = interior;
     j["boundary_edge_valence"] = boundary;
+    j["singular_curves"] = {{"all", job.verification.singularCurves},
+                            {"interior", job.verification.interiorSingularCurves}};
     j["placed"] = qualityJson(placedQuality);
     j["quality"] = qualityJson(quality);
     j["improve_sweeps"] = improve.sweeps;

@@ -54,6 +54,7 @@ ExitCode runQuantize(const QuantizeCommandOptions& o) {
     Json j;
     j["file"] = o.input;
     addPrepareJson(j, prepared.report);
+    j["input_singular_curves"] = prepared.analysis.singularities.curves.size();
     j["mode"] = o.mode;
     j["index_bounds"] = o.indexBounds;
     j["vertex_rule"] = o.vertexRule;
@@ -93,6 +94,8 @@ ExitCode runQuantize(const QuantizeCommandOptions& o) {
       Json valence = Json::object();
       for (const auto& [v, n] : verification.interiorValence) valence[std::to_string(v)] = n;
       j["interior_edge_valence"] = valence;
+      j["singular_curves"] = {{"all", verification.singularCurves},
+                              {"interior", verification.interiorSingularCurves}};
       j["seconds_detail"]["verify"] = verifySeconds;
     } else {
       j["verified"] = nullptr;

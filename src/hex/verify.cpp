@@ -77,6 +77,7 @@ class Verifier {
     checkHexes();
     checkQuadsAndBoundary();
     checkEdges();
+    countSingularCurves();
     checkFeatures();
     checkEntitySeparation();
     checkVertexCorners();
@@ -239,6 +240,40 @@ class Verifier {
                   std::to_string(e[1]) + ") has index " + std::to_string(index) + ", its arcs " +
                   std::to_string(expected));
       }
+    }
+  }
+
+  void countSingularCurves() {
+    struct Irregular {
+      Edge e;
+      std::size_t valence;
+      bool boundary;
+    };
+    std::vector<Irregular> irregular;
+    for (const auto& [e, valence] : edges_) {
+      const bool onBoundary = countOf(boundaryEdges_, e) > 0;
+      if (valence != (onBoundary ? 2u : 4u)) irregular.push_back({e, valence, onBoundary});
+    }
+    // Edges join into one curve through a vertex with exactly two irregular edges of one kind.
+    std::unordered_map<std::uint32_t, std::vector<std::size_t>> incident;
+    for (std::size_t k = 0; k < irregular.size(); ++k)
+      for (HexVertexId v : irregular[k].e) incident[v].push_back(k);
+    std::vector<std::size_t> parent(irregular.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    std::function<std::size_t(std::size_t)> find = [&](std::size_t x) {
+      while (parent[x] != x) x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    for (const auto& [v, inc] : incident) {
+      if (inc.size() != 2) continue;
+      const Irregular& a = irregular[inc[0]];
+      const Irregular& b = irregular[inc[1]];
+      if (a.valence == b.valence && a.boundary == b.boundary) parent[find(inc[0])] = find(inc[1]);
+    }
+    for (std::size_t k = 0; k < irregular.size(); ++k) {
+      if (find(k) != k) continue;
+      ++r_.singularCurves;
+      r_.interiorSingularCurves += !irregular[k].boundary;
     }
   }
 

@@ -63,6 +63,9 @@ TEST(HexVerify, GridOfBoxesIsAValidHexMesh) {
   EXPECT_EQ(v.interiorValence, (std::map<int, std::size_t>{{4, 6}}));
   // Boundary: 12 box edges of 2 hex edges each are convex (valence 1), the rest flat.
   EXPECT_EQ(v.boundaryValence.at(1), 24u);
+  // The 12 box edges are the singular curves (chains of 2, broken at the 8 corners).
+  EXPECT_EQ(v.singularCurves, 12u);
+  EXPECT_EQ(v.interiorSingularCurves, 0u);
 }
 
 TEST(HexVerify, ZeroBlockCollapsesExactly) {
@@ -128,6 +131,10 @@ TEST(HexVerify, SingularPrismKeepsItsValence) {
     // The central chain (height 2) becomes 2 interior hex edges of valence k.
     EXPECT_EQ(v.interiorValence.at(k), 2u) << "valence " << k;
     EXPECT_EQ(v.hexes, static_cast<std::size_t>(k * 2 * 2 * 2));
+    // The seamless quantization keeps the singularity structure: the hex mesh has the input's
+    // curves, counted the same way, one of them interior.
+    EXPECT_EQ(v.interiorSingularCurves, 1u);
+    EXPECT_EQ(v.singularCurves, b.analysis.singularities.curves.size());
   }
 }
 

@@ -36,6 +36,10 @@ struct HexVerification {
   std::vector<long> boundaryEuler;  ///< sorted
   long volumeEuler = 0;
   std::map<int, std::size_t> interiorValence, boundaryValence;  ///< valence → hex edges
+  /// Singular curves of the hex mesh, counted as analysis::computeSingularities counts the
+  /// input's: maximal chains of irregular hex edges (interior valence ≠ 4, boundary ≠ 2), broken
+  /// where a vertex has other than two such edges or the two differ in valence or side.
+  std::size_t singularCurves = 0, interiorSingularCurves = 0;
   [[nodiscard]] bool ok() const { return count == 0; }
 };
 
