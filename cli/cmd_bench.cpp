@@ -34,6 +34,7 @@ struct BenchOptions {
   std::vector<std::string> objectives{"arc"};
   double timeLimit = 600;
   double maxHexes = quant::QuantizeOptions{}.maxHexes;
+  int relaxTrials = quant::QuantizeOptions{}.relaxTrials;
   bool verify = true;
   bool hexmesh = false;  ///< run `hexmesh` (the whole job) instead of `quantize`
   std::string csv;
@@ -165,7 +166,8 @@ ExitCode runBench(const BenchOptions& o, const std::string& self) {
                                         "--solver",     o.solver,
                                         "--objective",  objective,
                                         "--time-limit", fmt::format("{}", o.timeLimit),
-                                        "--max-hexes",  fmt::format("{}", o.maxHexes)};
+                                        "--max-hexes",  fmt::format("{}", o.maxHexes),
+                                        "--relax",      fmt::format("{}", o.relaxTrials)};
           if (o.hexmesh) {
             argv.insert(argv.end(), {"-o", meshPath});  // hexmesh always verifies
           } else {
@@ -262,6 +264,8 @@ void addBenchCommand(CLI::App& app, CommandBody& selected, const std::string& se
       ->check(CLI::IsMember({"auto", "isp", "exact", "brute"}));
   cmd->add_option("--objectives", o->objectives, "objectives: arc and/or feature")
       ->check(CLI::IsMember({"arc", "feature"}));
+  cmd->add_option("--relax", o->relaxTrials, "passed on: drop-and-rerun trials (quantize --relax)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--time-limit", o->timeLimit, "seconds per run for the solver")
       ->check(positiveNumber());
   cmd->add_option("--csv", o->csv, "output CSV file")->required();
