@@ -14,10 +14,10 @@ if(FLEXHEX_DATA_TESTS)
   target_include_directories(flexhex_data_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(flexhex_data_tests PRIVATE FLEXHEX_DATA_DIR="${FLEXHEX_DATA_DIR}")
   gtest_discover_tests(flexhex_data_tests PROPERTIES LABELS data DISCOVERY_TIMEOUT 60
-    TEST_FILTER "-*Fine*:*Coarse*")
+    TEST_FILTER "-*Fine*:*Coarse*:*Slow*")
   # The finest and the sub-1 quantization targets: dataset-wide and slower, ctest -L slow.
   gtest_discover_tests(flexhex_data_tests TEST_PREFIX "slow." PROPERTIES LABELS slow
-    DISCOVERY_TIMEOUT 60 TEST_FILTER "*Fine*:*Coarse*")
+    DISCOVERY_TIMEOUT 60 TEST_FILTER "*Fine*:*Coarse*:*Slow*")
 endif()
 
 # `flexhex info --json` against the independent Python checker, one test per shared file.

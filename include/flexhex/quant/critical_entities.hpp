@@ -23,6 +23,13 @@ enum class SingularityMode : std::uint8_t {
   kPadded,    ///< flexible, but interior singularities may not merge into the boundary
 };
 
+/// "fixed", "flexible" or "padded" (the CLI's names).
+constexpr const char* modeName(SingularityMode mode) {
+  return mode == SingularityMode::kFixed      ? "fixed"
+         : mode == SingularityMode::kFlexible ? "flexible"
+                                              : "padded";
+}
+
 enum class EntityKind : std::uint8_t {
   kFeatureNode,
   kFeatureCurve,
