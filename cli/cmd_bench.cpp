@@ -1,9 +1,10 @@
 // flexhex bench LIST... [--modes ...] [--targets ...] [--solver S] [--time-limit S] [--hexmesh]
-//               --csv OUT
+//               [--shard I/N] --csv OUT
+// flexhex bench --merge A.csv B.csv ... --csv ALL.csv
 //
-// Runs `flexhex quantize --json` (or `hexmesh --json`) once per input × mode × target in a child
-// process (so that a crash or timeout costs one row, and the peak memory is per run), and writes
-// one CSV row per run.
+// Runs `flexhex quantize --json` (or `hexmesh --json`) once per input × mode × objective × target
+// (the grid; --shard: one slice of it, bench_shards.hpp) in a child process (so that a crash or
+// timeout costs one row, and the peak memory is per run), and writes one CSV row per run.
 #include <fmt/format.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -15,6 +16,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "bench_shards.hpp"
 #include "cli_common.hpp"
 #include "flexhex/core/stopwatch.hpp"
 #include "flexhex/io/text_file.hpp"
@@ -37,6 +39,8 @@ struct BenchOptions {
   bool verify = true;
   bool hexmesh = false;  ///< run `hexmesh` (the whole job) instead of `quantize`
   std::string csv;
+  std::string shard;               ///< "I/N" or "slurm" (bench_shards.hpp); empty: the whole grid
+  std::vector<std::string> merge;  ///< CSVs to merge instead of running
 };
 
 /// Inputs from a list argument: a .hexex file, a directory (its .hexex files, recursively),
@@ -133,6 +137,42 @@ RunOutcome runChild(const std::vector<std::string>& argv, double limitSeconds) {
   return r;
 }
 
+/// One row of the grid: input × mode × objective × target, nested in that order.
+struct GridRow {
+  fs::path input;
+  std::string mode, objective, target;
+};
+
+/// The CSV columns: name and value from a run's JSON (`field`: a top-level key; `nested`: a key
+/// of an object; `stage`: a stage's seconds, from `seconds` (hexmesh) or `seconds_detail`
+/// (quantize)). The timing columns are seconds, peak_memory_mb and *_seconds.
+struct RunJson {
+  const Json& j;
+  [[nodiscard]] std::string field(const char* key) const {
+    if (!j.is_object() || !j.contains(key) || j[key].is_null()) return "";
+    return j[key].is_string() ? j[key].get<std::string>() : j[key].dump();
+  }
+  [[nodiscard]] std::string nested(const char* outer, const char* key) const {
+    if (!j.is_object() || !j.contains(outer) || !j[outer].is_object() || !j[outer].contains(key))
+      return "";
+    return j[outer][key].dump();
+  }
+  [[nodiscard]] std::string stage(const char* key) const {
+    if (!j.is_object() || !j.contains("seconds")) return "";
+    if (j["seconds"].is_object()) return nested("seconds", key);
+    // quantize: `seconds` is the quantization itself, the rest in seconds_detail.
+    if (std::string_view(key) == "quantize") return j["seconds"].dump();
+    return nested("seconds_detail", key);
+  }
+};
+
+constexpr const char* kCsvHeader =
+    "row,grid_rows,file,mode,objective,target,hexes,objective_value,seconds,peak_memory_mb,"
+    "status,solver,solver_status,lazy_iterations,constraints,zero_arcs,arcs,verified,d_feature,"
+    "d_arc,placed_min_sj,placed_non_positive,min_sj,mean_sj,below_min_quality,valid_mesh,"
+    "improve_seconds,certified_hexes,uncertified_hexes,negative_hexes,prepare_seconds,"
+    "quantize_seconds,verify_seconds,place_seconds,certify_seconds,write_seconds,message\n";
+
 ExitCode runBench(const BenchOptions& o, const std::string& self) {
   std::vector<fs::path> inputs;
   for (const std::string& l : o.lists) {
@@ -140,102 +180,106 @@ ExitCode runBench(const BenchOptions& o, const std::string& self) {
     inputs.insert(inputs.end(), more.begin(), more.end());
   }
   if (inputs.empty()) throw core::Error(core::ErrorCode::kInvalidArgument, "no inputs");
+  std::vector<GridRow> grid;
+  for (const fs::path& input : inputs)
+    for (const std::string& mode : o.modes)
+      for (const std::string& objective : o.objectives)
+        for (const std::string& target : o.targets)
+          grid.push_back({input, mode, objective, target});
+  const BenchShard shard = o.shard.empty() ? BenchShard{} : parseBenchShard(o.shard);
   // Rows go to a temporary file beside the CSV (flushed per row, so an interrupted run leaves
   // its rows in ".NAME.tmp-*"); the CSV itself is replaced only when the run is complete.
   io::AtomicFile csvFile(o.csv);
   std::ostream& csv = csvFile.stream();
-  csv << "file,mode,objective,target,hexes,objective_value,seconds,peak_memory_mb,status,solver,"
-         "solver_status,"
-         "lazy_iterations,constraints,zero_arcs,arcs,verified,d_feature,d_arc,placed_min_sj,"
-         "placed_non_positive,min_sj,mean_sj,below_min_quality,valid_mesh,improve_seconds,"
-         "certified_hexes,uncertified_hexes,negative_hexes,message\n";
+  csv << kCsvHeader;
   const std::string meshPath =
       (fs::temp_directory_path() / fmt::format("flexhex-bench-{}.vtk", ::getpid())).string();
   std::size_t failures = 0, runs = 0;
-  for (const fs::path& input : inputs) {
-    for (const std::string& mode : o.modes) {
-      for (const std::string& objective : o.objectives) {
-        for (const std::string& target : o.targets) {
-          std::vector<std::string> argv{self,           o.hexmesh ? "hexmesh" : "quantize",
-                                        input.string(), "--json",
-                                        "--mode",       mode,
-                                        "--solver",     o.solver,
-                                        "--objective",  objective,
-                                        "--time-limit", fmt::format("{}", o.timeLimit),
-                                        "--max-hexes",  fmt::format("{}", o.maxHexes)};
-          if (o.hexmesh) {
-            argv.insert(argv.end(), {"-o", meshPath});  // hexmesh always verifies
-          } else {
-            argv.push_back(o.verify ? "--verify" : "--no-verify");
-          }
-          if (target == "coarsest") {
-            argv.push_back("--coarsest");
-          } else {
-            argv.push_back("--target");
-            argv.push_back(target);
-          }
-          const RunOutcome r = runChild(argv, 2 * o.timeLimit + 60);
-          ++runs;
-          std::string status = "ok", message;
-          Json j;
-          if (r.timedOut) {
-            status = "timeout";
-          } else if (r.exitCode != 0 && r.exitCode != 5) {
-            status = r.exitCode == static_cast<int>(ExitCode::kOutOfMemory)
-                         ? std::string("out of memory")
-                         : fmt::format("exit {}", r.exitCode);
-            message = r.stderrText.substr(0, 300);
-          } else {
-            if (r.exitCode == 5) {
-              status = "verification failed";
-              message = r.stderrText.substr(0, 300);
-            }
-            try {
-              j = Json::parse(r.stdoutText);
-              if (r.exitCode == 5 && j.contains("valid") && !j["valid"].get<bool>())
-                status = "invalid mesh";
-            } catch (const std::exception&) {
-              if (status == "ok") status = "bad output";
-            }
-          }
-          if (status != "ok") ++failures;
-          auto field = [&](const char* key) -> std::string {
-            if (!j.is_object() || !j.contains(key) || j[key].is_null()) return "";
-            return j[key].is_string() ? j[key].get<std::string>() : j[key].dump();
-          };
-          auto nested = [&](const char* outer, const char* key) -> std::string {
-            if (!j.is_object() || !j.contains(outer) || !j[outer].contains(key)) return "";
-            return j[outer][key].dump();
-          };
-          for (char& c : message)
-            if (c == '\n') c = ' ';
-          csv << csvField(input.string()) << ',' << mode << ',' << objective << ',' << target << ','
-              << field("hexes") << ',' << field("objective") << ','
-              << fmt::format("{:.3f}", r.seconds) << ','
-              << fmt::format("{:.1f}", static_cast<double>(r.peakKiB) / 1024) << ','
-              << csvField(status) << ',' << field("solver") << ',' << field("solver_status") << ','
-              << field("lazy_iterations") << ',' << field("constraints") << ','
-              << field("zero_arcs") << ',' << field("arcs") << ',' << field("verified") << ','
-              << field("d_feature") << ',' << field("d_arc") << ','
-              << nested("placed", "min_scaled_jacobian") << ',' << nested("placed", "non_positive")
-              << ',' << nested("quality", "min_scaled_jacobian") << ','
-              << nested("quality", "mean_scaled_jacobian") << ',' << field("below_min_quality")
-              << ',' << field("valid") << ',' << nested("seconds", "improve") << ','
-              << nested("jacobian_certificate", "certified") << ','
-              << nested("jacobian_certificate", "uncertified") << ','
-              << nested("jacobian_certificate", "negative") << ',' << csvField(message) << '\n';
-          csv.flush();
-          std::cerr << fmt::format("[{}] {} {} {} target {}: {} {} ({:.2f} s)\n", runs,
-                                   input.filename().string(), mode, objective, target, status,
-                                   field("hexes"), r.seconds);
-        }
+  for (std::size_t row = 0; row < grid.size(); ++row) {
+    if (!shard.contains(row)) continue;
+    const auto& [input, mode, objective, target] = grid[row];
+    std::vector<std::string> argv{self,           o.hexmesh ? "hexmesh" : "quantize",
+                                  input.string(), "--json",
+                                  "--mode",       mode,
+                                  "--solver",     o.solver,
+                                  "--objective",  objective,
+                                  "--time-limit", fmt::format("{}", o.timeLimit),
+                                  "--max-hexes",  fmt::format("{}", o.maxHexes)};
+    if (o.hexmesh) {
+      argv.insert(argv.end(), {"-o", meshPath});  // hexmesh always verifies
+    } else {
+      argv.push_back(o.verify ? "--verify" : "--no-verify");
+    }
+    if (target == "coarsest") {
+      argv.push_back("--coarsest");
+    } else {
+      argv.push_back("--target");
+      argv.push_back(target);
+    }
+    const RunOutcome r = runChild(argv, 2 * o.timeLimit + 60);
+    ++runs;
+    std::string status = "ok", message;
+    Json j;
+    if (r.timedOut) {
+      status = "timeout";
+    } else if (r.exitCode != 0 && r.exitCode != 5) {
+      status = r.exitCode == static_cast<int>(ExitCode::kOutOfMemory)
+                   ? std::string("out of memory")
+                   : fmt::format("exit {}", r.exitCode);
+      message = r.stderrText.substr(0, 300);
+    } else {
+      if (r.exitCode == 5) {
+        status = "verification failed";
+        message = r.stderrText.substr(0, 300);
+      }
+      try {
+        j = Json::parse(r.stdoutText);
+        if (r.exitCode == 5 && j.contains("valid") && !j["valid"].get<bool>())
+          status = "invalid mesh";
+      } catch (const std::exception&) {
+        if (status == "ok") status = "bad output";
       }
     }
+    if (status != "ok") ++failures;
+    const RunJson v{j};
+    for (char& c : message)
+      if (c == '\n') c = ' ';
+    csv << row << ',' << grid.size() << ',' << csvField(input.string()) << ',' << mode << ','
+        << objective << ',' << target << ',' << v.field("hexes") << ',' << v.field("objective")
+        << ',' << fmt::format("{:.3f}", r.seconds) << ','
+        << fmt::format("{:.1f}", static_cast<double>(r.peakKiB) / 1024) << ',' << csvField(status)
+        << ',' << v.field("solver") << ',' << v.field("solver_status") << ','
+        << v.field("lazy_iterations") << ',' << v.field("constraints") << ','
+        << v.field("zero_arcs") << ',' << v.field("arcs") << ',' << v.field("verified") << ','
+        << v.field("d_feature") << ',' << v.field("d_arc") << ','
+        << v.nested("placed", "min_scaled_jacobian") << ',' << v.nested("placed", "non_positive")
+        << ',' << v.nested("quality", "min_scaled_jacobian") << ','
+        << v.nested("quality", "mean_scaled_jacobian") << ',' << v.field("below_min_quality") << ','
+        << v.field("valid") << ',' << v.nested("seconds", "improve") << ','
+        << v.nested("jacobian_certificate", "certified") << ','
+        << v.nested("jacobian_certificate", "uncertified") << ','
+        << v.nested("jacobian_certificate", "negative") << ',' << v.stage("prepare") << ','
+        << v.stage("quantize") << ',' << v.stage("verify") << ',' << v.stage("place") << ','
+        << v.stage("certify") << ',' << v.stage("write") << ',' << csvField(message) << '\n';
+    csv.flush();
+    std::cerr << fmt::format("[row {}/{}] {} {} {} target {}: {} {} ({:.2f} s)\n", row + 1,
+                             grid.size(), input.filename().string(), mode, objective, target,
+                             status, v.field("hexes"), r.seconds);
   }
   csvFile.commit();
   if (o.hexmesh) fs::remove(meshPath);
-  std::cout << fmt::format("{} runs, {} failed; wrote {}\n", runs, failures, o.csv);
+  const std::string slice = o.shard.empty() ? std::string()
+                                            : fmt::format(" (shard {}/{} of {} rows)", shard.index,
+                                                          shard.count, grid.size());
+  std::cout << fmt::format("{} runs{}, {} failed; wrote {}\n", runs, slice, failures, o.csv);
   return failures == 0 ? ExitCode::kOk : ExitCode::kValidation;
+}
+
+ExitCode runMerge(const BenchOptions& o) {
+  std::vector<fs::path> inputs(o.merge.begin(), o.merge.end());
+  const std::size_t rows = mergeBenchCsvs(inputs, o.csv);
+  std::cout << fmt::format("merged {} rows from {} files; wrote {}\n", rows, inputs.size(), o.csv);
+  return ExitCode::kOk;
 }
 
 }  // namespace
@@ -244,8 +288,8 @@ void addBenchCommand(CLI::App& app, CommandBody& selected, const std::string& se
   auto o = std::make_shared<BenchOptions>();
   CLI::App* cmd =
       app.add_subcommand("bench", "Quantize many inputs × modes × targets, one CSV row per run");
-  cmd->add_option("lists", o->lists, ".hexex files, directories, index.tsv or list files")
-      ->required();
+  CLI::Option* lists =
+      cmd->add_option("lists", o->lists, ".hexex files, directories, index.tsv or list files");
   cmd->add_option("--modes", o->modes, "singularity modes (fixed flexible padded)")
       ->check(CLI::IsMember({"fixed", "flexible", "padded"}));
   cmd->add_option("--targets", o->targets, "target hex counts, or 'coarsest' (quantize --coarsest)")
@@ -262,7 +306,20 @@ void addBenchCommand(CLI::App& app, CommandBody& selected, const std::string& se
   cmd->add_flag("!--no-verify", o->verify, "skip the independent hex-connectivity verification");
   cmd->add_flag("--hexmesh", o->hexmesh,
                 "run the whole job (`hexmesh`: quantize, place, untangle) and record mesh quality");
-  cmd->callback([o, &selected, self] { selected = [o, self] { return runBench(*o, self); }; });
+  CLI::Option* shard = cmd->add_option(
+      "--shard", o->shard,
+      "run only shard I/N of the grid (rows r with r mod N = I, I 0-based), or 'slurm' (from the "
+      "SLURM_ARRAY_TASK_* variables)");
+  cmd->add_option("--merge", o->merge,
+                  "merge bench CSVs (shards) into --csv in the order of the whole grid, refusing "
+                  "mismatched headers, duplicate and missing rows")
+      ->excludes(lists)
+      ->excludes(shard);
+  cmd->callback([o, &selected, self] {
+    if (o->merge.empty() && o->lists.empty())
+      throw CLI::RequiredError("lists (inputs to run) or --merge CSV...");
+    selected = [o, self] { return o->merge.empty() ? runBench(*o, self) : runMerge(*o); };
+  });
 }
 
 }  // namespace flexhex::cli

@@ -5,7 +5,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(
-  build-essential cmake ninja-build pkg-config git python3 python3-meshio
+  build-essential cmake ninja-build pkg-config git python3 python3-meshio python3-matplotlib
+  parallel
   libgmp-dev libeigen3-dev coinor-libclp-dev coinor-libcbc-dev
   libcli11-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev

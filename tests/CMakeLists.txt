@@ -82,6 +82,10 @@ if(FLEXHEX_BUILD_CLI)
   add_test(NAME cli.exit_codes
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_exit_codes.sh $<TARGET_FILE:flexhex_cli>)
   set_tests_properties(cli.exit_codes PROPERTIES LABELS unit TIMEOUT 300)
+  # bench --shard through GNU parallel and --merge against the whole grid (generated inputs).
+  add_test(NAME cli.bench_shards
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_shards.sh $<TARGET_FILE:flexhex_cli>)
+  set_tests_properties(cli.bench_shards PROPERTIES LABELS unit TIMEOUT 120)
   if(Python3_FOUND)
     # hexmesh --block-structured on a generated prism, checked from the written files.
     add_test(NAME cli.block_structured
