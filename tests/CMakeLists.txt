@@ -67,6 +67,25 @@ if(FLEXHEX_BUILD_CLI)
   endif()
 endif()
 
+# scripts/plot_results.py on a tiny CSV it writes (python3-matplotlib, scripts/setup.sh); as for
+# meshio, the interpreter found first may lack it, so the system one is tried too.
+set(FLEXHEX_PLOT_PYTHON "")
+foreach(py ${Python3_EXECUTABLE} /usr/bin/python3)
+  if(NOT FLEXHEX_PLOT_PYTHON AND EXISTS ${py})
+    execute_process(COMMAND ${py} -c "import matplotlib" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+    if(rc EQUAL 0)
+      set(FLEXHEX_PLOT_PYTHON ${py})
+    endif()
+  endif()
+endforeach()
+if(FLEXHEX_PLOT_PYTHON)
+  add_test(NAME scripts.plot_results
+    COMMAND ${FLEXHEX_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_plot_results.py)
+  set_tests_properties(scripts.plot_results PROPERTIES LABELS unit TIMEOUT 300 SKIP_RETURN_CODE 77)
+else()
+  message(STATUS "matplotlib not found: scripts.plot_results not added (apt install python3-matplotlib)")
+endif()
+
 # Compile-fail test: indexing an id-indexed array with the wrong id kind must not compile.
 try_compile(FLEXHEX_WRONG_ID_COMPILES
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/wrong_id_kind.cpp
