@@ -16,6 +16,9 @@ KIND:
               older CSVs: the run's total and improve) per mode  -> STEM-stages
   quality     histograms of the per-run minimum and mean scaled Jacobian of the final meshes
               (`bench --hexmesh` rows; per run, not per hex)     -> STEM-quality
+  objectives  the feature objective against the arc objective on the same file, mode and target
+              (paper §6.4 "Feature-based objective"): d_feature(feature) / d_feature(arc) and the
+              hex counts, per target                              -> STEM-objectives
   all         every kind the rows support (the others are skipped with a note)
 
 Several CSVs are read as one table (e.g. fixed and flexible sweeps run separately). Only rows
@@ -41,6 +44,9 @@ except ImportError:
     sys.exit("plot_results: matplotlib is missing (apt install python3-matplotlib)")
 
 matplotlib.use("Agg")
+# Text stays text in the SVGs (smaller, searchable) and reruns give identical files.
+matplotlib.rcParams["svg.fonttype"] = "none"
+matplotlib.rcParams["svg.hashsalt"] = "flexhex"
 import matplotlib.pyplot as plt  # noqa: E402
 
 MODES = ["fixed", "flexible", "padded"]
@@ -80,7 +86,8 @@ def save(fig, out, stem, written):
     os.makedirs(out, exist_ok=True)
     for ext in ("png", "svg"):
         path = os.path.join(out, f"{stem}.{ext}")
-        fig.savefig(path, dpi=110 if ext == "png" else None, bbox_inches="tight")
+        fig.savefig(path, dpi=110 if ext == "png" else None, bbox_inches="tight",
+                    metadata={"Date": None} if ext == "svg" else None)
         written.append(path)
     plt.close(fig)
 
@@ -354,12 +361,59 @@ def plot_quality(rows, out, stem, written):
     return None
 
 
+# ---- feature vs arc objective ---------------------------------------------------------------
+
+def plot_objectives(rows, out, stem, written):
+    rows = ok_rows(rows)
+    by = {}
+    for r in rows:
+        by[(r["file"], r["mode"], r["target"], r.get("objective", "arc"))] = r
+    pairs = [(a, by[(f, m, t, "feature")]) for (f, m, t, o), a in by.items()
+             if o == "arc" and (f, m, t, "feature") in by]
+    pairs = [(a, b) for a, b in pairs if number(a.get("d_feature")) is not None and number(b.get("d_feature")) is not None]
+    if not pairs:
+        return "no file × mode × target run with both the arc and the feature objective"
+    fig, (ax, ax2) = plt.subplots(1, 2, figsize=(11, 4.5))
+    targets = sorted({a["target"] for a, _ in pairs}, key=lambda t: number(t) or 0)
+    marks = "osD^v<>p*"
+    for k, t in enumerate(targets):
+        tp = [(a, b) for a, b in pairs if a["target"] == t]
+        xs = [number(a["d_feature"]) for a, _ in tp]
+        ys = [number(b["d_feature"]) for _, b in tp]
+        lower = sum(y < x for x, y in zip(xs, ys))
+        same = sum(y == x for x, y in zip(xs, ys))
+        ax.scatter([max(x, 1e-4) for x in xs], [max(y, 1e-4) for y in ys], s=18, marker=marks[k % len(marks)],
+                   label=f"target {t}: {len(tp)} runs, lower {lower}, same {same}, higher {len(tp) - lower - same}")
+        ratio = [y / x for x, y in zip(xs, ys) if x > 0]
+        ax2.hist(ratio, bins=30, histtype="step", lw=1.5, label=f"target {t}")
+    lo = min(max(number(a["d_feature"]), 1e-4) for a, _ in pairs) / 1.5
+    hi = max(max(number(a["d_feature"]), number(b["d_feature"])) for a, b in pairs) * 1.5
+    ax.plot([lo, hi], [lo, hi], color="0.6", lw=1)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("d_feature with the arc objective")
+    ax.set_ylabel("d_feature with the feature objective")
+    ax.set_title("Feature distortion: feature vs arc objective\n(below the diagonal: the feature objective helps)",
+                 fontsize=10)
+    ax.legend(fontsize=7)
+    ax.grid(True, which="both", alpha=0.2)
+    ax2.axvline(1, color="k", lw=0.8)
+    ax2.set_xlabel("d_feature(feature) / d_feature(arc)  (< 1: better)")
+    ax2.set_ylabel("runs")
+    ax2.legend(fontsize=8)
+    ax2.set_title(f"{len(pairs)} paired runs, modes {', '.join(sorted({a['mode'] for a, _ in pairs}))}",
+                  fontsize=10)
+    save(fig, out, f"{stem}-objectives", written)
+    return None
+
+
 KINDS = {
     "coarsest": lambda rows, a, w: plot_coarsest(rows, a.index, a.out, a.name, w),
     "accuracy": lambda rows, a, w: plot_accuracy(rows, a.out, a.name, w),
     "distortion": lambda rows, a, w: plot_distortion(rows, a.out, a.name, w),
     "stages": lambda rows, a, w: plot_stages(rows, a.out, a.name, w),
     "quality": lambda rows, a, w: plot_quality(rows, a.out, a.name, w),
+    "objectives": lambda rows, a, w: plot_objectives(rows, a.out, a.name, w),
 }
 
 
@@ -373,7 +427,11 @@ def main(argv=None):
     a = p.parse_args(argv)
     if not a.name:
         a.name = os.path.splitext(os.path.basename(a.csv[0]))[0]
-    rows = read_rows(a.csv)
+    try:
+        rows = read_rows(a.csv)
+    except (OSError, csv.Error) as e:
+        print(f"plot_results: cannot read the CSVs: {e}", file=sys.stderr)
+        return 2
     if not rows:
         print("plot_results: no rows", file=sys.stderr)
         return 1
