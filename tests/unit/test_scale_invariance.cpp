@@ -1,0 +1,103 @@
+// Object-space scale (issue #14 item 11): the generated prism with its coordinates multiplied
+// by 10^±150 is refused at read time with a message that names the problem (it used to fail
+// `quantize` verification with "solid angle of 12.566371", overflow to NaN), and within the
+// documented bounds (|x| ≤ 1e50, extent ≥ 1e-50) a scaled copy gives the same layout, the same
+// hex mesh connectivity and the same quality as the unscaled prism.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <sstream>
+#include <string>
+
+#include "flexhex/core/error.hpp"
+#include "flexhex/generate/shapes.hpp"
+#include "flexhex/io/hexex_reader.hpp"
+#include "flexhex/io/hexex_writer.hpp"
+#include "flexhex/pipeline/hex_mesh_job.hpp"
+
+namespace {
+
+using namespace flexhex;
+
+std::string prismText() {
+  generate::PrismOptions o;
+  o.valence = 5;
+  o.withWalls = true;
+  o.withFeatures = true;
+  return io::formatHexex(generate::singularPrism(o));
+}
+
+/// The .hexex text with every coordinate multiplied by 10^exponent, exactly in decimal (the
+/// exponent of each number's %.17e form is shifted), parameters untouched.
+std::string scaled(const std::string& text, int exponent) {
+  std::istringstream in(text);
+  std::ostringstream out;
+  std::string line;
+  std::getline(in, line);
+  out << line << '\n';
+  const std::size_t n = std::stoul(line);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::getline(in, line);
+    std::istringstream coords(line);
+    double x = 0;
+    for (int k = 0; k < 3; ++k) {
+      coords >> x;
+      char buffer[64];
+      std::snprintf(buffer, sizeof buffer, "%.17e", x);
+      const std::string s(buffer);
+      const std::size_t e = s.find('e');
+      out << (k ? " " : "") << s.substr(0, e) << 'e' << std::stoi(s.substr(e + 1)) + exponent;
+    }
+    out << '\n';
+  }
+  out << in.rdbuf();
+  return out.str();
+}
+
+core::Error errorOf(const std::string& text) {
+  try {
+    (void)io::parseHexex(text, "scaled.hexex");
+  } catch (const core::Error& e) {
+    return e;
+  }
+  return core::Error(core::ErrorCode::kInternal, "no error");
+}
+
+pipeline::HexMeshResult meshOf(const std::string& text) {
+  pipeline::HexMeshOptions o;
+  o.quantize.mode = quant::SingularityMode::kFlexible;
+  o.quantize.targetHexes = 200;
+  return pipeline::makeHexMesh(pipeline::prepare(io::parseHexex(text, "scaled.hexex")), o);
+}
+
+TEST(ScaleInvariance, PrismScaledBy1e150Or1eMinus150IsRefusedAtReadTime) {
+  const std::string text = prismText();
+  const core::Error huge = errorOf(scaled(text, 150));
+  EXPECT_EQ(huge.code(), core::ErrorCode::kInvalidInput) << huge.what();
+  EXPECT_NE(huge.message().find("coordinate of magnitude"), std::string::npos) << huge.what();
+  EXPECT_EQ(huge.message().find("solid angle"), std::string::npos) << huge.what();
+  const core::Error tiny = errorOf(scaled(text, -150));
+  EXPECT_EQ(tiny.code(), core::ErrorCode::kInvalidInput) << tiny.what();
+  EXPECT_NE(tiny.message().find("bounding box is only"), std::string::npos) << tiny.what();
+  // The unscaled text and a shift by 0 read.
+  EXPECT_NO_THROW((void)io::parseHexex(scaled(text, 0), "scaled.hexex"));
+}
+
+TEST(ScaleInvariance, PrismScaledWithinTheBoundsGivesTheSameMesh) {
+  const std::string text = prismText();
+  const pipeline::HexMeshResult base = meshOf(text);
+  ASSERT_TRUE(base.valid());
+  ASSERT_GT(base.quantization.hexes, 1);
+  for (int exponent : {40, -40}) {
+    SCOPED_TRACE(exponent);
+    const pipeline::HexMeshResult r = meshOf(scaled(text, exponent));
+    EXPECT_EQ(r.quantization.q, base.quantization.q);
+    EXPECT_EQ(r.quantization.hexes, base.quantization.hexes);
+    EXPECT_EQ(r.mesh.mesh.numHexes(), base.mesh.mesh.numHexes());
+    EXPECT_TRUE(r.valid());
+    EXPECT_NEAR(r.quality.minScaledJacobian, base.quality.minScaledJacobian, 1e-6);
+    EXPECT_NEAR(r.quality.meanScaledJacobian, base.quality.meanScaledJacobian, 1e-6);
+  }
+}
+
+}  // namespace
