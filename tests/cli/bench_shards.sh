@@ -18,6 +18,8 @@ command -v parallel >/dev/null || { echo "FAIL: GNU parallel is not installed (s
 OUT=--csv
 "$FLEXHEX" bench --help | grep -qF -- "--csv" || OUT=--output
 
+# Run as if outside a Slurm job, whatever the environment.
+unset SLURM_ARRAY_TASK_ID SLURM_ARRAY_TASK_COUNT SLURM_ARRAY_TASK_MIN SLURM_ARRAY_TASK_STEP
 cd "$WORK" || exit 1
 for k in 3 5; do
   "$FLEXHEX" generate prism --valence "$k" --walls --features -o "prism$k.hexex" >/dev/null || exit 1
@@ -82,6 +84,16 @@ sed '1s/,hexes,/,hex_count,/' quantize-part1.csv >renamed.csv
 expect 3 "the header differs" bench --merge quantize-part0.csv renamed.csv quantize-part2.csv "$OUT" m.csv
 expect 3 "different runs" bench --merge quantize-part0.csv hexmesh-part1.csv "$OUT" m.csv
 [[ -e m.csv ]] && fail "a refused merge wrote m.csv"
+# Quoted fields (a path with a comma, a message with a comma, quotes and a line break) survive
+# the merge verbatim and do not shift the row columns.
+printf 'row,grid_rows,file,message\n1,3,"b,c.hexex",\n' >q1.csv
+printf 'row,grid_rows,file,message\n2,3,c.hexex,"exit 3: x, ""y""\nz"\n0,3,a.hexex,\n' >q0.csv
+printf 'row,grid_rows,file,message\n0,3,a.hexex,\n1,3,"b,c.hexex",\n2,3,c.hexex,"exit 3: x, ""y""\nz"\n' >q-want.csv
+if "$FLEXHEX" bench --merge q0.csv q1.csv "$OUT" q.csv >/dev/null && cmp -s q.csv q-want.csv; then
+  ok "quoted fields merged verbatim"
+else
+  fail "quoted fields: merged $(cat q.csv 2>/dev/null)"
+fi
 expect 1 "0-based" bench index.tsv --shard 3/3 "$OUT" x.csv
 expect 1 "expected I/N" bench index.tsv --shard 2 "$OUT" x.csv
 
