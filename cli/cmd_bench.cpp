@@ -287,7 +287,9 @@ ExitCode runMerge(const BenchOptions& o) {
 void addBenchCommand(CLI::App& app, CommandBody& selected, const std::string& self) {
   auto o = std::make_shared<BenchOptions>();
   CLI::App* cmd =
-      app.add_subcommand("bench", "Quantize many inputs × modes × targets, one CSV row per run");
+      app.add_subcommand("bench",
+                         "Quantize (or mesh) many inputs × modes × targets, one CSV row per run; "
+                         "--shard and --merge split the grid and join it again");
   CLI::Option* lists =
       cmd->add_option("lists", o->lists, ".hexex files, directories, index.tsv or list files");
   cmd->add_option("--modes", o->modes, "singularity modes (fixed flexible padded)")
