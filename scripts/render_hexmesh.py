@@ -56,7 +56,7 @@ def draw(ax, path, title, elev, azim):
     centre, half = (lo + hi) / 2, (hi - lo).max() / 2
     for set_lim, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), centre):
         set_lim(c - half, c + half)
-    ax.set_box_aspect((1, 1, 1), zoom=1.45)
+    ax.set_box_aspect((1, 1, 1), zoom=1.1)
     ax.view_init(elev=elev, azim=azim)
     ax.set_axis_off()
     ax.set_title(f"{title}\n{len(hexes)} hexes", fontsize=10)
