@@ -118,7 +118,6 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
     j["d_feature"] = r.featureDistortion;
     j["d_arc"] = r.arcDistortion;
     j["lazy_iterations"] = r.lazyIterations;
-    j["solved_in_mode"] = quant::modeName(r.solvedInMode);
     j["constraints"] = r.constraints;
     j["arcs"] = r.q.size();
     j["zero_arcs"] = r.zeroArcs;

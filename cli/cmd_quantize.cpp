@@ -78,7 +78,6 @@ ExitCode runQuantize(const QuantizeCommandOptions& o) {
     j["lazy_iterations"] = r.lazyIterations;
     j["relax_trials"] = r.relaxTrials;
     j["relax_dropped"] = r.relaxDropped;
-    j["solved_in_mode"] = quant::modeName(r.solvedInMode);
     j["objective_before_relax"] = r.objectiveBeforeRelax;
     j["constraints"] = r.constraints;
     j["constraints_by_kind"] = byKind;

@@ -48,9 +48,6 @@ void addQuantizeOptions(CLI::App* cmd, QuantizeCliOptions& o) {
                   "after the lazy loop: try dropping up to N of its rows (newest first) and keep "
                   "a drop whose re-run converges to a lower objective (default 0: off)")
       ->check(CLI::Range(0, 10000));
-  cmd->add_flag("!--no-stricter-modes", o.stricterModes,
-                "flexible/padded: do not also run the loop in the stricter modes (padded, fixed) "
-                "and take their layout when its objective is lower");
   addPrepareOptions(cmd, o.retrace, o.sanitize);
 }
 
@@ -117,7 +114,6 @@ quant::QuantizeOptions toQuantizeOptions(const QuantizeCliOptions& o, double byt
   qo.vertexRule = o.vertexRule;
   qo.geometryRules = o.geometryRules;
   qo.relaxTrials = o.relaxTrials;
-  qo.stricterModes = o.stricterModes;
   qo.maxHexes = o.maxHexes;
   // The command's own estimate first (hexmesh needs more than quantize), then the library's.
   quant::checkTarget(qo.targetHexes, qo.maxHexes, bytesPerHex, core::availableMemoryBytes(), job);

@@ -25,14 +25,12 @@ struct QuantizeCliOptions {
   bool vertexRule = true;
   bool geometryRules = true;
   int relaxTrials = 0;
-  bool stricterModes = true;
   bool retrace = false;
   bool sanitize = true;
 };
 
 /// Registers FILE, --target/--coarsest, --max-hexes, --mode, --objective, --solver,
-/// --time-limit, --index-bounds, --no-vertex-rule, --no-geometry-rules, --relax,
-/// --no-stricter-modes, --retrace and
+/// --time-limit, --index-bounds, --no-vertex-rule, --no-geometry-rules, --relax, --retrace and
 /// --no-sanitize on `cmd`.
 void addQuantizeOptions(CLI::App* cmd, QuantizeCliOptions& o);
 

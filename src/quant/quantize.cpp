@@ -148,58 +148,6 @@ QuantizationResult quantizeRelaxed(const mesh::SeamlessMap& map, const tmesh::TM
   return best;
 }
 
-/// The stricter modes whose layouts are layouts of `mode` too, strictest last.
-std::vector<SingularityMode> stricterThan(SingularityMode mode) {
-  if (mode == SingularityMode::kFlexible)
-    return {SingularityMode::kPadded, SingularityMode::kFixed};
-  if (mode == SingularityMode::kPadded) return {SingularityMode::kFixed};
-  return {};
-}
-
-/// One target: the loop in the requested mode, then (options.stricterModes) in each stricter
-/// mode; a stricter result replaces it if its objective is lower and this mode's checks accept
-/// it. Times and iterations add up over all loops run.
-QuantizationResult quantizeTarget(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
-                                  const QuantizeOptions& options) {
-  core::Stopwatch total;
-  QuantizationResult best = quantizeRelaxed(map, tm, options);
-  best.solvedInMode = options.mode;
-  const std::vector<SingularityMode> stricter =
-      options.stricterModes ? stricterThan(options.mode) : std::vector<SingularityMode>{};
-  if (stricter.empty()) return best;
-  const CriticalEntities entities = findCriticalEntities(tm, options.mode);
-  const ObjectAngles angles = computeObjectAngles(map, tm);
-  double solveSeconds = best.solveSeconds, checkSeconds = best.checkSeconds;
-  int iterations = best.lazyIterations;
-  for (SingularityMode mode : stricter) {
-    QuantizeOptions o = options;
-    o.mode = mode;
-    o.stricterModes = false;
-    o.timeLimitSeconds = std::max(1.0, options.timeLimitSeconds - total.seconds());
-    QuantizationResult r;
-    try {
-      r = quantizeRelaxed(map, tm, o);
-    } catch (const Error& e) {
-      if (e.code() == ErrorCode::kInvalidArgument) throw;
-      continue;  // no layout in that mode: nothing to compare
-    }
-    solveSeconds += r.solveSeconds;
-    checkSeconds += r.checkSeconds;
-    iterations += r.lazyIterations;
-    const double tolerance = 1e-9 * std::max(1.0, std::abs(best.objective));
-    if (r.objective < best.objective - tolerance &&
-        findViolations(map, tm, entities, angles, options, r.q).empty()) {
-      r.solvedInMode = mode;
-      best = std::move(r);
-    }
-  }
-  best.solveSeconds = solveSeconds;
-  best.checkSeconds = checkSeconds;
-  best.lazyIterations = iterations;
-  best.seconds = total.seconds();
-  return best;
-}
-
 /// Coarsest mode: the fewest accepted hexes over kCoarsestTargets (ties: the larger target).
 /// A target whose run throws is skipped; if none succeeds, the first error is rethrown.
 QuantizationResult quantizeCoarsest(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
@@ -219,7 +167,7 @@ QuantizationResult quantizeCoarsest(const mesh::SeamlessMap& map, const tmesh::T
       // (valid structure rows for every target) was tried and cuts iterations, but changes the
       // lazy path and so the result, for better and worse (s05c_cube_sphere flexible 2 → 3,
       // femur-shell1 13 → 6); independent runs keep each count equal to `--target T`'s.
-      QuantizationResult r = quantizeTarget(map, tm, o);
+      QuantizationResult r = quantizeRelaxed(map, tm, o);
       solveSeconds += r.solveSeconds;
       checkSeconds += r.checkSeconds;
       const bool accepted = !options.accept || options.accept(map, tm, r.q);
@@ -361,7 +309,7 @@ QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh
 QuantizationResult quantize(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
                             const QuantizeOptions& options) {
   if (options.coarsest) return quantizeCoarsest(map, tm, options);
-  return quantizeTarget(map, tm, options);
+  return quantizeRelaxed(map, tm, options);
 }
 
 }  // namespace flexhex::quant

@@ -1,8 +1,9 @@
 // Issue #13: no mode's result is worse, in its own objective, than a verified layout of a
 // stricter mode (a padded or fixed layout is a flexible one; a fixed layout is a padded one).
-// Every sample at V_ℓ = 1 and 10, feature objective (where the loop's rows over-cut most),
-// quantized in all three modes and verified. Labelled `slow` (the name carries "Slow"; about
-// 3 loops per flexible run).
+// Every sample at V_ℓ = 1 and 10, feature objective (where the issue found the loop's rows
+// over-cutting: n08c_pentapyr, flexible 20 hexes at 11.3 vs padded 6 at 4.4, before the
+// λ change), quantized in all three modes and verified. Labelled `slow` (the name carries
+// "Slow"; ≈ 20 min on the loaded 2-core machine).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -55,10 +56,6 @@ TEST_P(SlowStricterModes, NoModeLosesToAStricterOne) {
         << "flexible vs padded at " << target;
     EXPECT_LE(objective(SingularityMode::kFlexible), objective(SingularityMode::kFixed) + tol)
         << "flexible vs fixed at " << target;
-    for (const auto& [mode, r] : results)
-      if (r.solvedInMode != mode)
-        std::cout << "[ stricter ] " << GetParam() << " " << quant::modeName(mode) << " @" << target
-                  << ": layout of " << quant::modeName(r.solvedInMode) << "\n";
   }
 }
 

@@ -54,13 +54,6 @@ struct QuantizeOptions {
   /// row can cut off a better layout that a later one would have handled differently.
   /// Deterministic (a trial count, not a time budget). 0: off.
   int relaxTrials = 0;
-  /// A layout of a stricter mode is a layout of this one (issue #13): in flexible mode the
-  /// loop also runs in padded and in fixed mode, in padded mode also in fixed mode, and a
-  /// stricter result is taken if its objective (the same function) is lower and this mode's
-  /// checks accept it. The lazy rows a loop collects are sufficient, not necessary, so a loop
-  /// can end above a stricter mode's optimum (n08c_pentapyr, feature objective, V_ℓ = 1:
-  /// flexible 20 hexes at 11.3, padded 6 hexes at 4.4). Costs up to three loops per target.
-  bool stricterModes = true;
   /// Coarsest mode (`--coarsest`): instead of one target, run the lazy loop at every target of
   /// kCoarsestTargets and return the result with the fewest hexes that `accept` (if set, e.g.
   /// the independent verifier) takes; ties go to the largest target, whose arc (or feature)
@@ -98,8 +91,6 @@ struct QuantizationResult {
   /// Relaxation: trials run, rows dropped, and the objective before it.
   int relaxTrials = 0, relaxDropped = 0;
   double objectiveBeforeRelax = 0;
-  /// The mode whose loop found q: the requested one, or a stricter one (stricterModes).
-  SingularityMode solvedInMode = SingularityMode::kFixed;
 };
 
 /// Runs the lazy loop (or, with options.coarsest, one per kCoarsestTargets). Throws
