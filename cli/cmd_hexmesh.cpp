@@ -11,6 +11,7 @@
 #include "flexhex/core/stopwatch.hpp"
 #include "flexhex/io/hex_mesh_writer.hpp"
 #include "flexhex/pipeline/hex_mesh_job.hpp"
+#include "flexhex/pipeline/report.hpp"
 #include "hexmesh_blocks.hpp"
 #include "option_checks.hpp"
 #include "quantize_options.hpp"
@@ -33,21 +34,6 @@ struct HexMeshCliOptions : QuantizeCliOptions {
   /// --block-structured LAYOUT_TARGET (a number or "coarsest"; empty: off) and --layout-out.
   std::string blockStructured, layoutOut;
 };
-
-Json qualityJson(const hex::HexQuality& q) {
-  return {{"min_scaled_jacobian", q.minScaledJacobian},
-          {"mean_scaled_jacobian", q.meanScaledJacobian},
-          {"non_positive", q.nonPositive},
-          {"below_0.3", q.below(0.3)}};
-}
-
-Json certificateJson(const hex::MeshJacobianCertificate& c) {
-  return {{"certified", c.certified},
-          {"uncertified", c.uncertified},
-          {"negative", c.negative},
-          {"subdivided", c.subdivided},
-          {"max_depth", c.maxDepth}};
-}
 
 ExitCode runHexMesh(const HexMeshCliOptions& o) {
   if (!o.blockStructured.empty()) {
@@ -75,7 +61,7 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
   options.quantize = toQuantizeOptions(o, quant::kHexMeshBytesPerHex, "hex meshing");
   const pipeline::Prepared p =
       pipeline::prepare(std::filesystem::path(o.input), toPrepareOptions(o));
-  const double prepareSeconds = watch.seconds();
+  const double prepareSeconds = p.seconds;
 
   options.improve = o.improve;
   options.improveOptions.maxSweeps = o.maxSweeps;
@@ -104,59 +90,10 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
   }
 
   if (o.json) {
-    Json j;
-    j["file"] = o.input;
-    addPrepareJson(j, p.report);
-    j["input_singular_curves"] = p.analysis.singularities.curves.size();
-    j["output"] = written ? Json(o.output) : Json(nullptr);
-    j["mode"] = o.mode;
-    j["objective_kind"] = o.objective;
-    j["target"] = r.target;
-    j["solver"] = r.solver;
-    j["solver_status"] = r.solverStatus;
-    j["objective"] = r.objective;
-    j["d_feature"] = r.featureDistortion;
-    j["d_arc"] = r.arcDistortion;
-    j["lazy_iterations"] = r.lazyIterations;
-    j["solved_in_mode"] = quant::modeName(r.solvedInMode);
-    j["constraints"] = r.constraints;
-    j["arcs"] = r.q.size();
-    j["zero_arcs"] = r.zeroArcs;
-    j["hexes"] = placed.mesh.numHexes();
-    j["vertices"] = placed.mesh.numVertices();
-    j["verified"] = job.verification.ok();
-    // The singularity structure of the result: hex edges by valence (interior 4 and boundary
-    // 2 are regular).
-    Json interior = Json::object(), boundary = Json::object();
-    for (const auto& [valence, n] : job.verification.interiorValence)
-      interior[std::to_string(valence)] = n;
-    for (const auto& [valence, n] : job.verification.boundaryValence)
-      boundary[std::to_string(valence)] = n;
-    j["interior_edge_valence"] = interior;
-    j["boundary_edge_valence"] = boundary;
-    j["singular_curves"] = {{"all", job.verification.singularCurves},
-                            {"interior", job.verification.interiorSingularCurves}};
-    j["placed"] = qualityJson(placedQuality);
-    j["quality"] = qualityJson(quality);
-    j["improve_sweeps"] = improve.sweeps;
-    j["improve"] = {{"method", hex::untangleMethodName(improve.method)},
-                    {"sweeps", improve.sweeps},
-                    {"iterations", improve.iterations},
-                    {"epsilon_updates", improve.epsilonUpdates},
-                    {"hit_cap", improve.hitCap},
-                    {"unrepairable", improve.unrepairable},
-                    {"notes", improve.notes},
-                    {"phases", improve.phases}};
-    j["min_quality"] = o.minQuality;
-    j["below_min_quality"] = bad;
-    j["jacobian_certificate"] = certificateJson(job.certificate);
-    j["valid"] = valid;
-    j["seconds"] = {{"prepare", prepareSeconds},      {"quantize", quantizeSeconds},
-                    {"place", placeSeconds},          {"improve", improve.seconds},
-                    {"certify", job.seconds.certify}, {"write", writeSeconds},
-                    {"total", total.seconds()}};
-    j["peak_memory_bytes"] = core::peakMemoryBytes();
-    printJson(j);
+    printJson(pipeline::hexMeshReport(
+        p, options, job,
+        {o.input, written ? std::optional<std::string>(o.output) : std::nullopt, writeSeconds,
+         total.seconds()}));
   } else {
     std::cout << prepareText(p.report);
     std::cout << fmt::format("hex mesh       {} hexes, {} vertices ({} mode, target {})\n",

@@ -4,10 +4,9 @@
 #include <iostream>
 
 #include "cli_common.hpp"
-#include "flexhex/analysis/map_summary.hpp"
 #include "flexhex/core/stopwatch.hpp"
 #include "flexhex/io/analysis_vtk.hpp"
-#include "flexhex/io/hexex_reader.hpp"
+#include "flexhex/pipeline/map_info.hpp"
 #include "option_checks.hpp"
 
 namespace flexhex::cli {
@@ -20,87 +19,28 @@ struct InfoOptions {
   double tolerance = -1;
 };
 
-std::string indexKey(int index) {
-  return index > 0 ? "+" + std::to_string(index) : std::to_string(index);
-}
-
-Json indexCounts(const std::map<int, std::size_t>& counts) {
-  Json j = Json::object();
-  for (const auto& [index, n] : counts) j[indexKey(index)] = n;
-  return j;
-}
-
 std::string indexText(const std::map<int, std::size_t>& counts) {
   if (counts.empty()) return "none";
   std::string s;
   for (const auto& [index, n] : counts)
-    s += fmt::format("{}{} index {}", s.empty() ? "" : ", ", n, indexKey(index));
+    s += fmt::format("{}{} index {}", s.empty() ? "" : ", ", n, pipeline::indexKey(index));
   return s;
 }
 
 ExitCode runInfo(const InfoOptions& o) {
   core::Stopwatch total;
-  core::Stopwatch watch;
-  io::HexexReadReport readReport;
-  const mesh::SeamlessMap map = io::readHexex(o.input, {}, &readReport);
-  const double readSeconds = watch.seconds();
-
-  analysis::AnalysisOptions ao;
-  ao.requireAligned = false;  // info reports alignment problems instead of failing on them
-  if (o.tolerance >= 0) ao.transitions.tolerance = o.tolerance;
-  const analysis::MapAnalysis analysis = analysis::analyzeMap(map, ao);
-  watch.restart();
-  const analysis::MapSummary s = analysis::summarize(map, analysis);
-  const double summarySeconds = watch.seconds();
-  const std::vector<std::string> alignment = analysis::alignmentProblems(map, analysis);
+  const pipeline::MapInfo info = pipeline::describeMap(o.input, {o.tolerance});
+  const mesh::SeamlessMap& map = info.map;
+  const analysis::MapAnalysis& analysis = info.analysis;
+  const analysis::MapSummary& s = info.summary;
+  const std::vector<std::string>& alignment = info.alignment;
+  const double readSeconds = info.seconds.read;
 
   if (!o.vtkPrefix.empty()) io::writeAnalysisVtk(map, analysis, o.vtkPrefix);
   const double totalSeconds = total.seconds();
 
   if (o.json) {
-    Json j;
-    j["file"] = o.input;
-    j["exact_syntax"] = map.exactSyntax;
-    j["vertices"] = s.vertices;
-    j["tets"] = s.tets;
-    j["faces"] = s.faces;
-    j["edges"] = s.edges;
-    j["boundary_faces"] = s.boundaryFaces;
-    j["mesh_components"] = s.meshComponents;
-    j["boundary_euler_characteristics"] = s.boundaryEuler;
-    j["param_volume"] = s.paramVolume.get_d();
-    j["param_volume_exact"] = s.paramVolume.get_str();
-    j["wall_facets"] = s.wallFacets;
-    j["blocks_from_walls"] = s.blocksFromWalls;
-    j["nonidentity_transitions"] = s.nonIdentityTransitions;
-    j["exactly_seamless"] = analysis.transitions.isExact();
-    j["max_residual"] = s.maxSeamResidual;
-    j["singular_edges"] = {{"interior", indexCounts(s.singularInterior)},
-                           {"boundary", indexCounts(s.singularBoundary)}};
-    j["singular_curves"] = s.singularCurves;
-    j["singular_nodes"] = s.singularNodes;
-    j["feature_vertices"] = s.featureVertices;
-    j["feature_edges"] = s.featureEdges;
-    j["feature_faces"] = s.featureFaces;
-    j["explicit_feature_vertices"] = s.explicitFeatureVertices;
-    j["explicit_feature_edges"] = s.explicitFeatureEdges;
-    j["explicit_feature_faces"] = s.explicitFeatureFaces;
-    j["feature_curve_breaks"] = s.featureCurveBreaks;
-    j["feature_curves"] = s.featureCurves;
-    j["feature_surfaces"] = s.featureSurfaces;
-    j["unaligned_singular_edges"] = s.unalignedSingularEdges;
-    j["unaligned_feature_edges"] = s.unalignedFeatureEdges;
-    j["unaligned_feature_faces"] = s.unalignedFeatureFaces;
-    j["aligned"] = alignment.empty();
-    j["warnings"] = readReport.warnings;
-    j["seconds"] = {{"read", readSeconds},
-                    {"transitions", analysis.seconds.transitions},
-                    {"singularities", analysis.seconds.singularities},
-                    {"features", analysis.seconds.features},
-                    {"summary", summarySeconds},
-                    {"total", totalSeconds}};
-    j["peak_memory_bytes"] = core::peakMemoryBytes();
-    printJson(j);
+    printJson(pipeline::infoReport(info, o.input, totalSeconds));
     return ExitCode::kOk;
   }
 
@@ -141,7 +81,7 @@ ExitCode runInfo(const InfoOptions& o) {
     std::cout << "alignment      PROBLEMS (later stages will refuse this map):\n";
     for (const std::string& p : alignment) std::cout << "                 " << p << '\n';
   }
-  for (const std::string& w : readReport.warnings) std::cout << "warning        " << w << '\n';
+  for (const std::string& w : info.read.warnings) std::cout << "warning        " << w << '\n';
   std::cout << fmt::format(
       "time           read {:.3f} s, transitions {:.3f} s, singularities {:.3f} s, features {:.3f} "
       "s, "

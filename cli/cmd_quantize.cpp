@@ -9,6 +9,7 @@
 #include "flexhex/hex/verify.hpp"
 #include "flexhex/io/text_file.hpp"
 #include "flexhex/pipeline/hex_mesh_job.hpp"
+#include "flexhex/pipeline/report.hpp"
 #include "flexhex/quant/quantize.hpp"
 #include "quantize_options.hpp"
 
@@ -53,7 +54,7 @@ ExitCode runQuantize(const QuantizeCommandOptions& o) {
   if (o.json) {
     Json j;
     j["file"] = o.input;
-    addPrepareJson(j, prepared.report);
+    pipeline::addPrepareReport(j, prepared.report);
     j["input_singular_curves"] = prepared.analysis.singularities.curves.size();
     j["mode"] = o.mode;
     j["index_bounds"] = o.indexBounds;

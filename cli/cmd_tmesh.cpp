@@ -10,6 +10,7 @@
 #include "flexhex/io/hexex_reader.hpp"
 #include "flexhex/io/tmesh_vtk.hpp"
 #include "flexhex/pipeline/hex_mesh_job.hpp"
+#include "flexhex/pipeline/report.hpp"
 #include "flexhex/tmesh/build_from_walls.hpp"
 #include "flexhex/tmesh/tmesh_summary.hpp"
 #include "flexhex/tmesh/validate.hpp"
@@ -71,7 +72,7 @@ ExitCode runTMesh(const TMeshOptions& o) {
   if (o.json) {
     Json j;
     j["file"] = o.input;
-    addPrepareJson(j, pr);
+    pipeline::addPrepareReport(j, pr);
     if (blocksFromFile >= 0) j["file_blocks"] = blocksFromFile;
     j["nodes"] = s.nodes;
     j["arcs"] = s.arcs;

@@ -12,6 +12,7 @@
 #include "flexhex/core/stopwatch.hpp"
 #include "flexhex/io/hex_mesh_writer.hpp"
 #include "flexhex/pipeline/block_structured.hpp"
+#include "flexhex/pipeline/report.hpp"
 
 namespace flexhex::cli {
 namespace {
@@ -31,13 +32,6 @@ io::HexMeshFormat checkedOutput(const std::string& path, bool ascii) {
     throw core::Error(core::ErrorCode::kIo, "cannot write into directory " + dir.string(),
                       {path, 0});
   return *format;
-}
-
-Json qualityJson(const hex::HexQuality& q) {
-  return {{"min_scaled_jacobian", q.minScaledJacobian},
-          {"mean_scaled_jacobian", q.meanScaledJacobian},
-          {"non_positive", q.nonPositive},
-          {"below_0.3", q.below(0.3)}};
 }
 
 std::vector<double> asDoubles(const std::vector<std::uint32_t>& v) {
@@ -97,7 +91,7 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
   if (o.json) {
     Json j;
     j["file"] = qc.input;
-    addPrepareJson(j, p.report);
+    pipeline::addPrepareReport(j, p.report);
     j["output"] = written ? Json(o.output) : Json(nullptr);
     j["layout_output"] = layoutWritten ? Json(o.layoutOut) : Json(nullptr);
     j["mode"] = qc.mode;
@@ -110,7 +104,7 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
     j["layout_zero_arcs"] = layout.quantization.zeroArcs;
     j["layout_blocks"] = job.layoutBlocks();
     j["layout_verified"] = layout.verification.ok();
-    j["layout_quality"] = qualityJson(layout.quality);
+    j["layout_quality"] = pipeline::qualityReport(layout.quality);
     j["layout_valid"] = layoutValid;
     j["sheets"] = job.sheets.numSheets;
     j["sheet_scale"] = job.counts.scale;
@@ -120,14 +114,12 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
     j["hexes"] = job.mesh.mesh.numHexes();
     j["vertices"] = job.mesh.mesh.numVertices();
     j["verified"] = job.fineVerification.ok();
-    j["placed"] = qualityJson(job.placedQuality);
-    j["quality"] = qualityJson(job.quality);
+    j["placed"] = pipeline::qualityReport(job.placedQuality);
+    j["quality"] = pipeline::qualityReport(job.quality);
     j["improve_sweeps"] = job.improve.sweeps;
     j["min_quality"] = o.minQuality;
     j["below_min_quality"] = job.belowMinQuality;
-    j["jacobian_certificate"] = {{"certified", job.certificate.certified},
-                                 {"uncertified", job.certificate.uncertified},
-                                 {"negative", job.certificate.negative}};
+    j["jacobian_certificate"] = pipeline::certificateReport(job.certificate);
     j["valid"] = valid;
     j["seconds"] = {{"prepare", prepareSeconds},
                     {"layout", job.seconds.layout},

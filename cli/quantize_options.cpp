@@ -4,8 +4,8 @@
 #include <fmt/format.h>
 
 #include "flexhex/core/memory.hpp"
-#include "flexhex/hex/verify.hpp"
 #include "flexhex/pipeline/hex_mesh_job.hpp"
+#include "flexhex/quant/mode_names.hpp"
 #include "option_checks.hpp"
 
 namespace flexhex::cli {
@@ -63,19 +63,6 @@ void addPrepareOptions(CLI::App* cmd, bool& retrace, bool& sanitize) {
                 "(exit 4)");
 }
 
-void addPrepareJson(nlohmann::ordered_json& j, const pipeline::PrepareReport& report) {
-  j["sanitized"] = report.sanitized;
-  if (report.sanitized) {
-    j["sanitize_residual_before"] = report.sanitize.residualBefore;
-    j["sanitize_seconds"] = report.seconds.sanitize;
-  }
-  j["traced"] = report.traced;
-  j["trace_seconds"] = report.seconds.trace;
-  j["input_tets"] = report.inputTets;
-  j["refined_tets"] = report.refinedTets;
-  if (report.traced) j["toroidal_cuts"] = report.trace.toroidalCuts;
-}
-
 std::string prepareText(const pipeline::PrepareReport& report) {
   std::string s;
   if (report.sanitized) {
@@ -105,11 +92,9 @@ quant::QuantizeOptions toQuantizeOptions(const QuantizeCliOptions& o, double byt
                                          const char* job) {
   quant::QuantizeOptions qo;
   qo.targetHexes = o.coarsest || o.target <= 0 ? 1.0 : o.target;
-  qo.mode = o.mode == "fixed"      ? quant::SingularityMode::kFixed
-            : o.mode == "flexible" ? quant::SingularityMode::kFlexible
-                                   : quant::SingularityMode::kPadded;
-  qo.objective =
-      o.objective == "feature" ? quant::ObjectiveKind::kFeature : quant::ObjectiveKind::kArc;
+  // The option checks (CLI::IsMember) accept only names the library knows.
+  qo.mode = quant::parseSingularityMode(o.mode).value_or(quant::SingularityMode::kFixed);
+  qo.objective = quant::parseObjectiveKind(o.objective).value_or(quant::ObjectiveKind::kArc);
   qo.solver = o.solver;
   qo.timeLimitSeconds = o.timeLimit;
   qo.indexLow = o.indexBounds[0];
@@ -123,15 +108,9 @@ quant::QuantizeOptions toQuantizeOptions(const QuantizeCliOptions& o, double byt
   quant::checkTarget(qo.targetHexes, qo.maxHexes, bytesPerHex, core::availableMemoryBytes(), job);
   quant::checkQuantizeOptions(qo);
   qo.coarsest = o.coarsest;
-  if (o.coarsest) {
-    // Only layouts the independent verifier accepts count as coarsest (the same check that
-    // `quantize --verify` and `hexmesh` run on the result).
-    const hex::VerifyOptions vo = pipeline::verifyOptionsFor(qo);
-    qo.accept = [vo](const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
-                     const std::vector<long>& q) {
-      return hex::verifyQuantization(map, tm, q, vo).count == 0;
-    };
-  }
+  // Only layouts the independent verifier accepts count as coarsest (the same check that
+  // `quantize --verify` and `hexmesh` run on the result).
+  if (o.coarsest) pipeline::acceptVerifiedOnly(qo);
   return qo;
 }
 

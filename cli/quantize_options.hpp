@@ -2,7 +2,6 @@
 // Quantization options shared by `quantize` and `hexmesh`.
 
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -44,10 +43,6 @@ void addQuantizeOptions(CLI::App* cmd, QuantizeCliOptions& o);
 quant::QuantizeOptions toQuantizeOptions(const QuantizeCliOptions& o,
                                          double bytesPerHex = quant::kQuantizeBytesPerHex,
                                          const char* job = "quantizing");
-
-/// Adds what preparing the input did: sanitized, traced, trace_seconds, input_tets,
-/// refined_tets, toroidal_cuts, sanitize_residual_before.
-void addPrepareJson(nlohmann::ordered_json& j, const pipeline::PrepareReport& report);
 
 /// One text line per thing preparing did ("input  sanitized …", "input  walls traced …"), or
 /// nothing if the input was used as given.

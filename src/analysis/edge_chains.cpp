@@ -1,4 +1,4 @@
-#include "flexhex/analysis/edge_chains.hpp"
+#include "flexhex/analysis/detail/edge_chains.hpp"
 
 namespace flexhex::analysis {
 

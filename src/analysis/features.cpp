@@ -1,6 +1,6 @@
 #include "flexhex/analysis/features.hpp"
 
-#include "flexhex/analysis/edge_chains.hpp"
+#include "flexhex/analysis/detail/edge_chains.hpp"
 
 #include <algorithm>
 #include <numeric>

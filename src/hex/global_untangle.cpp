@@ -1,5 +1,5 @@
 // Whole-mesh L-BFGS untangling and quality optimisation (see global_untangle.hpp).
-#include "flexhex/hex/global_untangle.hpp"
+#include "flexhex/hex/detail/global_untangle.hpp"
 
 #include <algorithm>
 #include <array>
@@ -11,8 +11,8 @@
 #include <memory>
 #include <string>
 
-#include "flexhex/hex/hex_energy.hpp"
-#include "flexhex/hex/lbfgs.hpp"
+#include "flexhex/hex/detail/hex_energy.hpp"
+#include "flexhex/hex/detail/lbfgs.hpp"
 #include "flexhex/hex/quality.hpp"
 
 namespace flexhex::hex {

@@ -1,5 +1,5 @@
 // The untangling energy of a hex and its gradient (derivation in the comments).
-#include "flexhex/hex/hex_energy.hpp"
+#include "flexhex/hex/detail/hex_energy.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // Limited-memory BFGS with retraction and a backtracking line search (see lbfgs.hpp).
-#include "flexhex/hex/lbfgs.hpp"
+#include "flexhex/hex/detail/lbfgs.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -8,8 +8,8 @@
 #include <optional>
 
 #include "flexhex/core/error.hpp"
+#include "flexhex/hex/detail/simplex_locator.hpp"
 #include "flexhex/hex/feature_projection.hpp"
-#include "flexhex/hex/simplex_locator.hpp"
 #include "flexhex/quant/integer_grid_graph.hpp"
 
 namespace flexhex::hex {

@@ -1,5 +1,5 @@
 // Bucket-grid point location among tets or triangles.
-#include "flexhex/hex/simplex_locator.hpp"
+#include "flexhex/hex/detail/simplex_locator.hpp"
 
 #include <algorithm>
 #include <cmath>

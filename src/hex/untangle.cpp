@@ -9,9 +9,9 @@
 #include <string>
 
 #include "flexhex/core/stopwatch.hpp"
+#include "flexhex/hex/detail/global_untangle.hpp"
+#include "flexhex/hex/detail/hex_energy.hpp"
 #include "flexhex/hex/feature_projection.hpp"
-#include "flexhex/hex/global_untangle.hpp"
-#include "flexhex/hex/hex_energy.hpp"
 #include "flexhex/hex/quality.hpp"
 
 namespace flexhex::hex {

@@ -70,10 +70,21 @@ hex::VerifyOptions verifyOptionsFor(const quant::QuantizeOptions& options) {
   return vo;
 }
 
+void acceptVerifiedOnly(quant::QuantizeOptions& options) {
+  const hex::VerifyOptions vo = verifyOptionsFor(options);
+  options.accept = [vo](const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
+                        const std::vector<long>& q) {
+    return hex::verifyQuantization(map, tm, q, vo).count == 0;
+  };
+}
+
 HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options) {
   HexMeshResult r;
   core::Stopwatch watch;
-  r.quantization = quant::quantize(input.map, input.tm, options.quantize);
+  quant::QuantizeOptions qo = options.quantize;
+  // A layout the verifier refuses cannot become a mesh, so coarsest mode must not pick one.
+  if (qo.coarsest && !qo.accept) acceptVerifiedOnly(qo);
+  r.quantization = quant::quantize(input.map, input.tm, qo);
   r.seconds.quantize = watch.seconds();
   watch = core::Stopwatch();
   r.verification = hex::verifyQuantization(input.map, input.tm, r.quantization.q,

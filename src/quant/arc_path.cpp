@@ -1,4 +1,4 @@
-#include "flexhex/quant/arc_path.hpp"
+#include "flexhex/quant/detail/arc_path.hpp"
 
 #include <algorithm>
 #include <cmath>

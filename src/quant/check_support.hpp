@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "flexhex/quant/arc_path.hpp"
 #include "flexhex/quant/bundle_search.hpp"
+#include "flexhex/quant/detail/arc_path.hpp"
 #include "flexhex/quant/object_angles.hpp"
 #include "flexhex/quant/structure_check.hpp"
 

@@ -5,8 +5,8 @@
 #include <memory>
 #include <string>
 
-#include "flexhex/quant/arc_path.hpp"
 #include "flexhex/quant/bundle_search.hpp"
+#include "flexhex/quant/detail/arc_path.hpp"
 
 namespace flexhex::quant {
 namespace {

@@ -1,7 +1,7 @@
 #include <algorithm>
 #include <string>
 
-#include "flexhex/quant/arc_path.hpp"
+#include "flexhex/quant/detail/arc_path.hpp"
 #include "flexhex/quant/structure_check.hpp"
 
 namespace flexhex::quant {

@@ -9,7 +9,7 @@
 #include <unordered_map>
 
 #include "flexhex/core/error.hpp"
-#include "flexhex/quant/arc_path.hpp"
+#include "flexhex/quant/detail/arc_path.hpp"
 
 namespace flexhex::quant {
 namespace {

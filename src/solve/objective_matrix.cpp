@@ -1,4 +1,4 @@
-#include "flexhex/solve/objective_matrix.hpp"
+#include "flexhex/solve/detail/objective_matrix.hpp"
 
 #include <vector>
 

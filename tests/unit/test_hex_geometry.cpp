@@ -6,9 +6,9 @@
 
 #include "built_tmesh.hpp"
 #include "flexhex/generate/shapes.hpp"
+#include "flexhex/hex/detail/hex_energy.hpp"
 #include "flexhex/hex/feature_projection.hpp"
 #include "flexhex/hex/hex_connectivity.hpp"
-#include "flexhex/hex/hex_energy.hpp"
 #include "flexhex/hex/placement.hpp"
 #include "flexhex/hex/quality.hpp"
 #include "flexhex/hex/untangle.hpp"

@@ -6,8 +6,8 @@
 
 #include "built_tmesh.hpp"
 #include "flexhex/generate/shapes.hpp"
+#include "flexhex/hex/detail/lbfgs.hpp"
 #include "flexhex/hex/hex_connectivity.hpp"
-#include "flexhex/hex/lbfgs.hpp"
 #include "flexhex/hex/placement.hpp"
 #include "flexhex/hex/quality.hpp"
 #include "flexhex/hex/untangle.hpp"

@@ -12,7 +12,7 @@
 #if __has_include(<Eigen/SparseCore>)
 #include <Eigen/Eigenvalues>
 
-#include "flexhex/solve/objective_matrix.hpp"
+#include "flexhex/solve/detail/objective_matrix.hpp"
 #define FLEXHEX_TEST_HAS_EIGEN 1
 #endif
 

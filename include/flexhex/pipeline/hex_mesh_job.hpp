@@ -70,6 +70,11 @@ Prepared prepare(const std::filesystem::path& input, const PrepareOptions& optio
 /// The verifier's options matching a quantization's mode and index bounds.
 hex::VerifyOptions verifyOptionsFor(const quant::QuantizeOptions& options);
 
+/// Sets options.accept so that, in coarsest mode, only quantizations that pass the independent
+/// verification (hex::verifyQuantization with verifyOptionsFor(options)) count — the same
+/// check `quantize --verify` and makeHexMesh run on the result.
+void acceptVerifiedOnly(quant::QuantizeOptions& options);
+
 struct HexMeshOptions {
   quant::QuantizeOptions quantize;
   bool improve = true;
@@ -101,7 +106,8 @@ struct HexMeshResult {
   }
 };
 
-/// Quantizes, verifies and builds the hex mesh. Throws core::Error(kInvalidStructure) if the
+/// Quantizes, verifies and builds the hex mesh. In coarsest mode without an accept test, only
+/// verified quantizations count (acceptVerifiedOnly). Throws core::Error(kInvalidStructure) if the
 /// quantization fails the independent verification — no mesh is built from it. An invalid
 /// mesh (hexes below minQuality, or not certified positive) is returned with valid() false: the
 /// caller decides whether to write it.

@@ -1,0 +1,46 @@
+#pragma once
+/// The JSON reports of the whole job, built once in the library: `flexhex hexmesh --json`
+/// prints them, the Python bindings return them as dicts, and library users can log them.
+/// Keys are documented in README.md ("--json"); changing one changes all front ends alike.
+
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "flexhex/hex/jacobian_certificate.hpp"
+#include "flexhex/hex/quality.hpp"
+#include "flexhex/pipeline/hex_mesh_job.hpp"
+
+namespace flexhex::pipeline {
+
+/// Reports keep the order in which keys are added (the order README and the CLI print).
+using Json = nlohmann::ordered_json;
+
+/// Adds what preparing the input did: sanitized (with sanitize_residual_before and
+/// sanitize_seconds if so), traced, trace_seconds, input_tets, refined_tets (and
+/// toroidal_cuts if traced).
+void addPrepareReport(Json& j, const PrepareReport& report);
+
+/// min_scaled_jacobian, mean_scaled_jacobian, non_positive, below_0.3.
+[[nodiscard]] Json qualityReport(const hex::HexQuality& quality);
+
+/// certified, uncertified, negative, subdivided, max_depth.
+[[nodiscard]] Json certificateReport(const hex::MeshJacobianCertificate& certificate);
+
+/// What the job's caller knows and the job does not: where the input came from, whether and
+/// where the mesh was written, and the times outside makeHexMesh.
+struct HexMeshReportContext {
+  std::string input;                  ///< "file"
+  std::optional<std::string> output;  ///< "output": the file written, or null
+  double writeSeconds = 0;            ///< seconds.write
+  double totalSeconds = 0;            ///< seconds.total (the caller's whole run)
+};
+
+/// The report of one `makeHexMesh` run on `prepared` with `options` (the CLI's
+/// `hexmesh --json`): input and preparation, mode, quantization figures, hex counts, edge
+/// valences, placed and final quality, improvement, validity, certificate, times, peak memory.
+[[nodiscard]] Json hexMeshReport(const Prepared& prepared, const HexMeshOptions& options,
+                                 const HexMeshResult& result, const HexMeshReportContext& context);
+
+}  // namespace flexhex::pipeline

@@ -1,0 +1,98 @@
+// The whole job's JSON report, shared by the CLI and the Python bindings.
+#include "flexhex/pipeline/report.hpp"
+
+#include "flexhex/core/stopwatch.hpp"
+#include "flexhex/quant/mode_names.hpp"
+
+namespace flexhex::pipeline {
+
+void addPrepareReport(Json& j, const PrepareReport& report) {
+  j["sanitized"] = report.sanitized;
+  if (report.sanitized) {
+    j["sanitize_residual_before"] = report.sanitize.residualBefore;
+    j["sanitize_seconds"] = report.seconds.sanitize;
+  }
+  j["traced"] = report.traced;
+  j["trace_seconds"] = report.seconds.trace;
+  j["input_tets"] = report.inputTets;
+  j["refined_tets"] = report.refinedTets;
+  if (report.traced) j["toroidal_cuts"] = report.trace.toroidalCuts;
+}
+
+Json qualityReport(const hex::HexQuality& q) {
+  return {{"min_scaled_jacobian", q.minScaledJacobian},
+          {"mean_scaled_jacobian", q.meanScaledJacobian},
+          {"non_positive", q.nonPositive},
+          {"below_0.3", q.below(0.3)}};
+}
+
+Json certificateReport(const hex::MeshJacobianCertificate& c) {
+  return {{"certified", c.certified},
+          {"uncertified", c.uncertified},
+          {"negative", c.negative},
+          {"subdivided", c.subdivided},
+          {"max_depth", c.maxDepth}};
+}
+
+Json hexMeshReport(const Prepared& p, const HexMeshOptions& options, const HexMeshResult& job,
+                   const HexMeshReportContext& context) {
+  const quant::QuantizationResult& r = job.quantization;
+  const mesh::HexMesh& mesh = job.mesh.mesh;
+  const hex::ImproveReport& improve = job.improve;
+  Json j;
+  j["file"] = context.input;
+  addPrepareReport(j, p.report);
+  j["input_singular_curves"] = p.analysis.singularities.curves.size();
+  j["output"] = context.output ? Json(*context.output) : Json(nullptr);
+  j["mode"] = quant::modeName(options.quantize.mode);
+  j["objective_kind"] = quant::objectiveKindName(options.quantize.objective);
+  j["target"] = r.target;
+  j["solver"] = r.solver;
+  j["solver_status"] = r.solverStatus;
+  j["objective"] = r.objective;
+  j["d_feature"] = r.featureDistortion;
+  j["d_arc"] = r.arcDistortion;
+  j["lazy_iterations"] = r.lazyIterations;
+  j["solved_in_mode"] = quant::modeName(r.solvedInMode);
+  j["constraints"] = r.constraints;
+  j["arcs"] = r.q.size();
+  j["zero_arcs"] = r.zeroArcs;
+  j["hexes"] = mesh.numHexes();
+  j["vertices"] = mesh.numVertices();
+  j["verified"] = job.verification.ok();
+  // The singularity structure of the result: hex edges by valence (interior 4 and boundary
+  // 2 are regular).
+  Json interior = Json::object(), boundary = Json::object();
+  for (const auto& [valence, n] : job.verification.interiorValence)
+    interior[std::to_string(valence)] = n;
+  for (const auto& [valence, n] : job.verification.boundaryValence)
+    boundary[std::to_string(valence)] = n;
+  j["interior_edge_valence"] = interior;
+  j["boundary_edge_valence"] = boundary;
+  j["singular_curves"] = {{"all", job.verification.singularCurves},
+                          {"interior", job.verification.interiorSingularCurves}};
+  j["placed"] = qualityReport(job.placedQuality);
+  j["quality"] = qualityReport(job.quality);
+  j["improve_sweeps"] = improve.sweeps;
+  j["improve"] = {{"method", hex::untangleMethodName(improve.method)},
+                  {"sweeps", improve.sweeps},
+                  {"iterations", improve.iterations},
+                  {"epsilon_updates", improve.epsilonUpdates},
+                  {"hit_cap", improve.hitCap},
+                  {"unrepairable", improve.unrepairable},
+                  {"notes", improve.notes},
+                  {"phases", improve.phases}};
+  j["min_quality"] = options.minQuality;
+  j["below_min_quality"] = job.belowMinQuality;
+  j["jacobian_certificate"] = certificateReport(job.certificate);
+  j["valid"] = job.valid();
+  j["seconds"] = {
+      {"prepare", p.seconds},           {"quantize", job.seconds.quantize + job.seconds.verify},
+      {"place", job.seconds.place},     {"improve", improve.seconds},
+      {"certify", job.seconds.certify}, {"write", context.writeSeconds},
+      {"total", context.totalSeconds}};
+  j["peak_memory_bytes"] = core::peakMemoryBytes();
+  return j;
+}
+
+}  // namespace flexhex::pipeline
