@@ -10,6 +10,13 @@ endif()
 option(FLEXHEX_BUILD_CLI "Build the flexhex command-line tool" ${FLEXHEX_TOP_LEVEL})
 option(FLEXHEX_BUILD_TESTS "Build the test suite" ${FLEXHEX_TOP_LEVEL})
 option(FLEXHEX_BUILD_BENCH "Build the Google Benchmark programs" ${FLEXHEX_TOP_LEVEL})
+# Python bindings (python/): on when Debian's pybind11-dev is installed.
+find_path(FLEXHEX_PYBIND11_INCLUDE pybind11/pybind11.h)
+set(FLEXHEX_PYTHON_DEFAULT OFF)
+if(FLEXHEX_PYBIND11_INCLUDE)
+  set(FLEXHEX_PYTHON_DEFAULT ON)
+endif()
+option(FLEXHEX_BUILD_PYTHON "Build the Python module flexhex (pybind11)" ${FLEXHEX_PYTHON_DEFAULT})
 option(FLEXHEX_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(FLEXHEX_WERROR "Treat warnings as errors" OFF)
 option(FLEXHEX_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
@@ -35,6 +42,9 @@ endif()
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(FlexhexWarnings)
 include(FlexhexDependencies)
+# The same versions as find_dependency in cmake/flexhexConfig.cmake.in.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
 
 # ---- library ----------------------------------------------------------------
 file(GLOB_RECURSE FLEXHEX_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
@@ -43,13 +53,24 @@ add_library(flexhex::flexhex ALIAS flexhex)
 target_include_directories(flexhex PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                           $<INSTALL_INTERFACE:include>)
 target_compile_features(flexhex PUBLIC cxx_std_20)
+# nlohmann_json is public: the job's reports (pipeline/report.hpp) are JSON values.
 target_link_libraries(flexhex
-  PUBLIC flexhex::gmp Eigen3::Eigen
-  PRIVATE $<BUILD_INTERFACE:flexhex_warnings> flexhex::clp flexhex::cbc nlohmann_json::nlohmann_json)
+  PUBLIC flexhex::gmp Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE $<BUILD_INTERFACE:flexhex_warnings> flexhex::clp flexhex::cbc)
+
+# The Python module is a shared object that links the static library in.
+if(FLEXHEX_BUILD_PYTHON)
+  set_target_properties(flexhex PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()
 
 # ---- command line -------------------------------------------------------------
 if(FLEXHEX_BUILD_CLI)
   add_subdirectory(cli)
+endif()
+
+# ---- Python bindings -------------------------------------------------------------
+if(FLEXHEX_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # ---- tests / benchmarks / fuzzing -----------------------------------------------

@@ -1,4 +1,7 @@
-# Every dependency is a Debian package (scripts/setup.sh installs them).
+# The pkg-config dependencies as imported targets (flexhex::gmp, flexhex::clp, flexhex::cbc),
+# for the build (CMakeLists.txt) and for the installed flexhexConfig.cmake, which includes this
+# file after find_dependency(PkgConfig). Every dependency is a Debian package
+# (scripts/setup.sh installs them).
 find_package(PkgConfig REQUIRED)
 
 if(NOT TARGET flexhex::gmp)
@@ -18,6 +21,3 @@ if(NOT TARGET flexhex::cbc)
   add_library(flexhex::cbc INTERFACE IMPORTED)
   target_link_libraries(flexhex::cbc INTERFACE PkgConfig::FLEXHEX_CBC)
 endif()
-
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(nlohmann_json 3.10 REQUIRED)
