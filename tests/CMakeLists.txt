@@ -113,3 +113,23 @@ if(FLEXHEX_BUILD_CLI)
     set_tests_properties(cli.block_structured PROPERTIES LABELS unit TIMEOUT 300)
   endif()
 endif()
+
+# The Python module (python/) through pytest (tests/python/), from the build tree.
+if(TARGET flexhex_python)
+  execute_process(COMMAND ${FLEXHEX_PYTHON_EXECUTABLE} -c "import pytest, numpy"
+                  RESULT_VARIABLE FLEXHEX_PYTEST_RC OUTPUT_QUIET ERROR_QUIET)
+  if(FLEXHEX_PYTEST_RC EQUAL 0)
+    add_test(NAME python.bindings
+      COMMAND ${FLEXHEX_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+              ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set(FLEXHEX_PYTEST_ENV "PYTHONPATH=$<TARGET_FILE_DIR:flexhex_python>")
+    if(FLEXHEX_BUILD_CLI)  # the report is compared with `flexhex hexmesh --json`
+      list(APPEND FLEXHEX_PYTEST_ENV "FLEXHEX_CLI=$<TARGET_FILE:flexhex_cli>")
+    endif()
+    set_tests_properties(python.bindings PROPERTIES LABELS python TIMEOUT 600
+      ENVIRONMENT "${FLEXHEX_PYTEST_ENV}")
+  else()
+    message(STATUS "pytest or numpy missing for ${FLEXHEX_PYTHON_EXECUTABLE}: python.bindings not "
+                   "added (apt install python3-pytest python3-numpy)")
+  endif()
+endif()

@@ -1,0 +1,160 @@
+"""The Python module on a generated prism: the whole job in all three modes, the analysis,
+errors, and the arrays through meshio. Run by ctest (python.bindings) with
+PYTHONPATH=build/python."""
+
+import json
+import math
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+import flexhex
+
+TARGET = 1000
+
+
+@pytest.fixture(scope="module")
+def prism(tmp_path_factory):
+    path = tmp_path_factory.mktemp("prism") / "prism.hexex"
+    flexhex.generate_prism(str(path), 3)
+    return str(path)
+
+
+@pytest.fixture(scope="module")
+def meshes(prism):
+    return {mode: flexhex.hexmesh(prism, target=TARGET, mode=mode)
+            for mode in ("fixed", "flexible", "padded")}
+
+
+@pytest.mark.parametrize("mode", ["fixed", "flexible", "padded"])
+def test_hexmesh_arrays(meshes, mode):
+    m = meshes[mode]
+    assert m.valid
+    assert m.vertices.dtype == np.float64 and m.vertices.ndim == 2
+    assert m.vertices.shape[1] == 3 and m.vertices.shape[0] > 0
+    assert m.hexes.dtype == np.int64 and m.hexes.ndim == 2 and m.hexes.shape[1] == 8
+    assert m.quality.dtype == np.float64 and m.quality.shape == (m.hexes.shape[0],)
+    assert m.block.shape == (m.hexes.shape[0],)
+    assert m.hexes.min() >= 0 and m.hexes.max() < m.vertices.shape[0]
+    # Every vertex is used, and no hex repeats a corner.
+    assert np.unique(m.hexes).size == m.vertices.shape[0]
+    assert all(np.unique(h).size == 8 for h in m.hexes)
+    assert (m.quality > 0).all()
+    assert np.isfinite(m.vertices).all()
+
+
+@pytest.mark.parametrize("mode", ["fixed", "flexible", "padded"])
+def test_hexmesh_report(meshes, prism, mode):
+    m = meshes[mode]
+    r = m.report
+    assert r["file"] == prism
+    assert r["output"] is None
+    assert r["mode"] == mode
+    assert r["objective_kind"] == "arc"
+    assert r["target"] == TARGET
+    assert r["hexes"] == m.hexes.shape[0]
+    assert r["vertices"] == m.vertices.shape[0]
+    assert r["verified"] is True and r["valid"] is True
+    assert math.isclose(r["quality"]["min_scaled_jacobian"], m.quality.min(), rel_tol=1e-12)
+    assert r["quality"]["non_positive"] == 0
+    cert = r["jacobian_certificate"]
+    assert cert["certified"] == m.hexes.shape[0]
+    assert cert["negative"] == 0 and cert["uncertified"] == 0
+    assert set(r["seconds"]) >= {"prepare", "quantize", "place", "improve", "certify", "total"}
+    # The target is a hex count: the mesh is within a factor of two of it.
+    assert TARGET / 2 < r["hexes"] < 2 * TARGET
+
+
+def test_fixed_keeps_the_valence3_edge(meshes):
+    # The prism's one interior singular chain has valence 3: fixed mode keeps it.
+    valences = meshes["fixed"].report["interior_edge_valence"]
+    assert valences.get("3", 0) > 0
+
+
+def test_report_matches_cli(prism, tmp_path):
+    # The module and `flexhex hexmesh --json` share one report builder: the same keys.
+    cli = os.environ.get("FLEXHEX_CLI")
+    if not cli:
+        pytest.skip("FLEXHEX_CLI not set")
+    out = tmp_path / "m.vtk"
+    run = subprocess.run([cli, "hexmesh", prism, "--target", str(TARGET), "--mode", "flexible",
+                          "-o", str(out), "--json"], capture_output=True, text=True, check=True)
+    from_cli = json.loads(run.stdout)
+    from_python = flexhex.hexmesh(prism, target=TARGET, mode="flexible", output=str(out)).report
+    assert list(from_cli) == list(from_python)
+    for key in ("hexes", "vertices", "objective", "interior_edge_valence", "output"):
+        assert from_cli[key] == from_python[key]
+
+
+def test_output_written(prism, tmp_path):
+    out = tmp_path / "mesh.vtu"
+    m = flexhex.hexmesh(prism, target=TARGET, mode="flexible", output=str(out))
+    assert m.report["output"] == str(out)
+    assert out.stat().st_size > 0
+
+
+def test_info(prism):
+    i = flexhex.info(prism)
+    assert isinstance(i, dict)
+    assert i["file"] == prism
+    assert i["tets"] > 0 and i["vertices"] > 0
+    assert i["singular_edges"]["interior"] == {"-1": i["singular_edges"]["interior"]["-1"]}
+    assert i["singular_edges"]["interior"]["-1"] > 0
+    assert i["blocks_from_walls"] == 3
+    assert i["aligned"] is True and i["exactly_seamless"] is True
+
+
+def test_missing_file():
+    with pytest.raises(flexhex.Error) as e:
+        flexhex.info("/nonexistent/missing.hexex")
+    assert e.value.code == flexhex.ErrorCode.IO
+    assert "missing.hexex" in str(e.value)
+    with pytest.raises(flexhex.Error) as e:
+        flexhex.hexmesh("/nonexistent/missing.hexex", target=TARGET)
+    assert e.value.code == flexhex.ErrorCode.IO
+
+
+def test_parse_error_carries_line(tmp_path):
+    bad = tmp_path / "bad.hexex"
+    bad.write_text("2\n0 0 0\n1 1\n")
+    with pytest.raises(flexhex.Error) as e:
+        flexhex.info(str(bad))
+    assert e.value.code == flexhex.ErrorCode.PARSE
+    assert e.value.file == str(bad) and e.value.line > 0
+
+
+def test_bad_options(prism):
+    with pytest.raises(flexhex.Error) as e:
+        flexhex.hexmesh(prism, target=TARGET, mode="sideways")
+    assert e.value.code == flexhex.ErrorCode.INVALID_ARGUMENT
+    with pytest.raises(flexhex.Error):
+        flexhex.hexmesh(prism)  # neither target nor coarsest
+    with pytest.raises(flexhex.Error) as e:
+        flexhex.hexmesh(prism, target=float("nan"))
+    assert e.value.code == flexhex.ErrorCode.INVALID_ARGUMENT
+    with pytest.raises(flexhex.Error):
+        flexhex.hexmesh(prism, target=1e13)  # above max_hexes: refused before reading
+
+
+def test_generate_prism_valence(tmp_path):
+    path = tmp_path / "p5.hexex"
+    flexhex.generate_prism(str(path), 5)
+    assert flexhex.info(str(path))["singular_edges"]["interior"].get("+1", 0) > 0
+    with pytest.raises(flexhex.Error) as e:
+        flexhex.generate_prism(str(tmp_path / "p9.hexex"), 9)
+    assert e.value.code == flexhex.ErrorCode.INVALID_ARGUMENT
+
+
+def test_meshio_roundtrip(meshes, tmp_path):
+    meshio = pytest.importorskip("meshio")
+    m = meshes["flexible"]
+    mesh = meshio.Mesh(m.vertices, [("hexahedron", m.hexes)],
+                       cell_data={"scaled_jacobian": [m.quality]})
+    out = tmp_path / "flexible.vtu"
+    mesh.write(out)
+    back = meshio.read(out)
+    np.testing.assert_allclose(back.points, m.vertices)
+    np.testing.assert_array_equal(back.cells_dict["hexahedron"], m.hexes)
+    np.testing.assert_allclose(back.cell_data["scaled_jacobian"][0], m.quality)
