@@ -26,7 +26,7 @@ if command -v ninja >/dev/null 2>&1; then generator=(-G Ninja); fi
 # RelWithDebInfo without -DNDEBUG: optimised enough to fuzz fast, with assertions still on.
 cmake -S "$root" -B "$build" "${generator[@]}" \
   -DFLEXHEX_BUILD_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++ \
-  -DFLEXHEX_BUILD_TESTS=OFF -DFLEXHEX_BUILD_CLI=OFF -DFLEXHEX_BUILD_BENCH=OFF \
+  -DFLEXHEX_BUILD_TESTS=OFF -DFLEXHEX_BUILD_CLI=OFF -DFLEXHEX_BUILD_BENCH=OFF -DFLEXHEX_BUILD_PYTHON=OFF \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g"
 cmake --build "$build" --target fuzz_hexex_reader
 
