@@ -158,3 +158,31 @@ def test_meshio_roundtrip(meshes, tmp_path):
     np.testing.assert_allclose(back.points, m.vertices)
     np.testing.assert_array_equal(back.cells_dict["hexahedron"], m.hexes)
     np.testing.assert_allclose(back.cell_data["scaled_jacobian"][0], m.quality)
+
+
+def test_gil_released_during_the_job(prism):
+    # While one thread is inside the C++ job, another thread keeps running Python code: its
+    # ticks fall inside the job's time window. With the GIL held there would be none (the
+    # margins leave room for the moments before and after the C++ call).
+    import threading
+    import time
+
+    window = {}
+    ticks = []
+
+    def job():
+        window["start"] = time.perf_counter()
+        flexhex.hexmesh(prism, target=20 * TARGET, mode="flexible")
+        window["end"] = time.perf_counter()
+
+    worker = threading.Thread(target=job)
+    worker.start()
+    while worker.is_alive():
+        ticks.append(time.perf_counter())
+        time.sleep(0.001)
+    worker.join()
+    start, end = window["start"] + 0.02, window["end"] - 0.02
+    if end - start < 0.1:
+        pytest.skip(f"the job took only {window['end'] - window['start']:.3f} s")
+    inside = [t for t in ticks if start < t < end]
+    assert len(inside) > 10, (len(inside), end - start)
