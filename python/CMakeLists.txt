@@ -27,7 +27,8 @@ set(PYBIND11_FINDPYTHON ON)
 find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
 find_package(pybind11 CONFIG REQUIRED)
 
-pybind11_add_module(flexhex_python ${CMAKE_CURRENT_SOURCE_DIR}/flexhex_module.cpp)
+# NO_EXTRAS: no LTO or strip — the module is a thin wrapper, and LTO only slows its link.
+pybind11_add_module(flexhex_python NO_EXTRAS ${CMAKE_CURRENT_SOURCE_DIR}/flexhex_module.cpp)
 set_target_properties(flexhex_python PROPERTIES OUTPUT_NAME flexhex
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_link_libraries(flexhex_python PRIVATE flexhex::flexhex flexhex_warnings)
