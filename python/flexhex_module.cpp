@@ -100,7 +100,8 @@ struct HexMeshArgs {
   bool coarsest = false;
   double maxHexes = 0, timeLimit = 0, minQuality = 0;
   std::pair<int, int> indexBounds;
-  bool vertexRule = true, geometryRules = true, improve = true, retrace = false, sanitize = true;
+  bool vertexRule = true, geometryRules = true, stricterModes = true, improve = true,
+       retrace = false, sanitize = true;
   int maxSweeps = 0, maxIterations = 0;
   std::optional<std::string> output;
   bool allowInvalid = false;
@@ -126,6 +127,7 @@ pipeline::HexMeshOptions toOptions(const HexMeshArgs& a) {
   qo.indexHigh = a.indexBounds.second;
   qo.vertexRule = a.vertexRule;
   qo.geometryRules = a.geometryRules;
+  qo.stricterModes = a.stricterModes;
   qo.maxHexes = a.maxHexes;
   // As the CLI: the target is refused before the input is read if it exceeds maxHexes or the
   // memory the whole job would need.
@@ -283,22 +285,23 @@ PYBIND11_MODULE(flexhex, m) {
       [](const std::string& path, std::optional<double> target, const std::string& mode,
          const std::string& objective, const std::string& solver, bool coarsest, double maxHexes,
          double timeLimit, std::pair<int, int> indexBounds, bool vertexRule, bool geometryRules,
-         bool improve, const std::string& untangler, int maxSweeps, int maxIterations,
-         double minQuality, std::optional<std::string> output, bool allowInvalid, bool retrace,
-         bool sanitize) {
-        return hexmesh({path,        target,     mode,          objective,         solver,
-                        untangler,   coarsest,   maxHexes,      timeLimit,         minQuality,
-                        indexBounds, vertexRule, geometryRules, improve,           retrace,
-                        sanitize,    maxSweeps,  maxIterations, std::move(output), allowInvalid});
+         bool stricterModes, bool improve, const std::string& untangler, int maxSweeps,
+         int maxIterations, double minQuality, std::optional<std::string> output, bool allowInvalid,
+         bool retrace, bool sanitize) {
+        return hexmesh({path,        target,     mode,          objective,     solver,
+                        untangler,   coarsest,   maxHexes,      timeLimit,     minQuality,
+                        indexBounds, vertexRule, geometryRules, stricterModes, improve,
+                        retrace,     sanitize,   maxSweeps,     maxIterations, std::move(output),
+                        allowInvalid});
       },
-      py::arg("path"), py::arg("target") = py::none(),
-      py::arg("mode") = quant::singularityModeName(qd.mode), py::kw_only(),
-      py::arg("objective") = quant::objectiveKindName(qd.objective), py::arg("solver") = qd.solver,
-      py::arg("coarsest") = false, py::arg("max_hexes") = qd.maxHexes,
-      py::arg("time_limit") = qd.timeLimitSeconds,
+      py::arg("path"), py::arg("target") = py::none(), py::arg("mode") = quant::modeName(qd.mode),
+      py::kw_only(), py::arg("objective") = quant::objectiveKindName(qd.objective),
+      py::arg("solver") = qd.solver, py::arg("coarsest") = false,
+      py::arg("max_hexes") = qd.maxHexes, py::arg("time_limit") = qd.timeLimitSeconds,
       py::arg("index_bounds") = std::pair<int, int>{qd.indexLow, qd.indexHigh},
       py::arg("vertex_rule") = qd.vertexRule, py::arg("geometry_rules") = qd.geometryRules,
-      py::arg("improve") = hd.improve, py::arg("untangler") = hex::untangleMethodName(id.method),
+      py::arg("stricter_modes") = qd.stricterModes, py::arg("improve") = hd.improve,
+      py::arg("untangler") = hex::untangleMethodName(id.method),
       py::arg("max_sweeps") = id.maxSweeps, py::arg("max_iterations") = id.maxIterations,
       py::arg("min_quality") = hd.minQuality, py::arg("output") = py::none(),
       py::arg("allow_invalid") = false, py::arg("retrace") = false, py::arg("sanitize") = true,

@@ -1,4 +1,4 @@
-// Names of modes and objectives: one table each, read both ways.
+// Names of modes and objectives, read both ways.
 #include "flexhex/quant/mode_names.hpp"
 
 #include <array>
@@ -7,46 +7,30 @@
 namespace flexhex::quant {
 namespace {
 
-constexpr std::array<std::pair<SingularityMode, const char*>, 3> kModes{{
-    {SingularityMode::kFixed, "fixed"},
-    {SingularityMode::kFlexible, "flexible"},
-    {SingularityMode::kPadded, "padded"},
-}};
-
 constexpr std::array<std::pair<ObjectiveKind, const char*>, 2> kObjectives{{
     {ObjectiveKind::kArc, "arc"},
     {ObjectiveKind::kFeature, "feature"},
 }};
 
-template <class Table, class Value>
-const char* nameIn(const Table& table, Value value) {
-  for (const auto& [v, name] : table)
-    if (v == value) return name;
-  return "unknown";
-}
+}  // namespace
 
-template <class Table>
-auto parseIn(const Table& table, std::string_view name)
-    -> std::optional<typename Table::value_type::first_type> {
-  for (const auto& [v, n] : table)
-    if (name == n) return v;
+std::optional<SingularityMode> parseSingularityMode(std::string_view name) {
+  for (const SingularityMode mode :
+       {SingularityMode::kFixed, SingularityMode::kFlexible, SingularityMode::kPadded})
+    if (name == modeName(mode)) return mode;
   return std::nullopt;
 }
 
-}  // namespace
-
-const char* singularityModeName(SingularityMode mode) {
-  return nameIn(kModes, mode);
-}
-std::optional<SingularityMode> parseSingularityMode(std::string_view name) {
-  return parseIn(kModes, name);
-}
-
 const char* objectiveKindName(ObjectiveKind kind) {
-  return nameIn(kObjectives, kind);
+  for (const auto& [k, name] : kObjectives)
+    if (k == kind) return name;
+  return "unknown";
 }
+
 std::optional<ObjectiveKind> parseObjectiveKind(std::string_view name) {
-  return parseIn(kObjectives, name);
+  for (const auto& [k, n] : kObjectives)
+    if (name == n) return k;
+  return std::nullopt;
 }
 
 }  // namespace flexhex::quant

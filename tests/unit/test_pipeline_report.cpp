@@ -23,8 +23,8 @@ mesh::SeamlessMap prism3() {
 TEST(ModeNames, RoundTripAndUnknownNames) {
   for (const auto mode : {quant::SingularityMode::kFixed, quant::SingularityMode::kFlexible,
                           quant::SingularityMode::kPadded})
-    EXPECT_EQ(quant::parseSingularityMode(quant::singularityModeName(mode)), mode);
-  EXPECT_STREQ(quant::singularityModeName(quant::SingularityMode::kPadded), "padded");
+    EXPECT_EQ(quant::parseSingularityMode(quant::modeName(mode)), mode);
+  EXPECT_STREQ(quant::modeName(quant::SingularityMode::kPadded), "padded");
   EXPECT_FALSE(quant::parseSingularityMode("sideways"));
   EXPECT_FALSE(quant::parseSingularityMode("Flexible"));  // names are exact, as on the CLI
   for (const auto kind : {quant::ObjectiveKind::kArc, quant::ObjectiveKind::kFeature})

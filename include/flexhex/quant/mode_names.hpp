@@ -1,7 +1,8 @@
 #pragma once
 /// The names of the quantization modes and objectives, as the CLI options, the JSON reports
-/// and the Python bindings spell them ("fixed", "flexible", "padded"; "arc", "feature"). One
-/// table, so that every front end accepts and prints the same words.
+/// and the Python bindings spell them ("fixed", "flexible", "padded"; "arc", "feature"), read
+/// both ways. Mode names come from quant::modeName (critical_entities.hpp), so there is one
+/// table per enum.
 
 #include <optional>
 #include <string_view>
@@ -11,9 +12,7 @@
 
 namespace flexhex::quant {
 
-/// "fixed", "flexible" or "padded".
-[[nodiscard]] const char* singularityModeName(SingularityMode mode);
-/// The mode named `name`, or nothing if no mode has that name.
+/// The mode whose modeName is `name`, or nothing if no mode has that name.
 [[nodiscard]] std::optional<SingularityMode> parseSingularityMode(std::string_view name);
 
 /// "arc" or "feature".
