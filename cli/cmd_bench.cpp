@@ -1,5 +1,5 @@
 // flexhex bench LIST... [--modes ...] [--targets ...] [--solver S] [--time-limit S] [--hexmesh]
-//               --csv OUT
+//               [--tolerance EPS] -o OUT.csv
 //
 // Runs `flexhex quantize --json` (or `hexmesh --json`) once per input × mode × target in a child
 // process (so that a crash or timeout costs one row, and the peak memory is per run), and writes
@@ -32,11 +32,12 @@ struct BenchOptions {
   std::vector<std::string> targets{"1"};
   std::string solver = "auto";
   std::vector<std::string> objectives{"arc"};
-  double timeLimit = 600;
+  double timeLimit = quant::QuantizeOptions{}.timeLimitSeconds;
   double maxHexes = quant::QuantizeOptions{}.maxHexes;
+  double tolerance = -1;  ///< --tolerance, passed on (negative: not given)
   bool verify = true;
   bool hexmesh = false;  ///< run `hexmesh` (the whole job) instead of `quantize`
-  std::string csv;
+  std::string csv;       ///< -o/--output
 };
 
 /// Inputs from a list argument: a .hexex file, a directory (its .hexex files, recursively),
@@ -163,6 +164,8 @@ ExitCode runBench(const BenchOptions& o, const std::string& self) {
                                         "--objective",  objective,
                                         "--time-limit", fmt::format("{}", o.timeLimit),
                                         "--max-hexes",  fmt::format("{}", o.maxHexes)};
+          if (o.tolerance >= 0)
+            argv.insert(argv.end(), {"--tolerance", fmt::format("{}", o.tolerance)});
           if (o.hexmesh) {
             argv.insert(argv.end(), {"-o", meshPath});  // hexmesh always verifies
           } else {
@@ -252,13 +255,14 @@ void addBenchCommand(CLI::App& app, CommandBody& selected, const std::string& se
       ->check(targetValue());
   cmd->add_option("--max-hexes", o->maxHexes, "passed on: refuse targets above this many hexes")
       ->check(finiteNumber(1, quant::kMaxHexesCeiling));
-  cmd->add_option("--solver", o->solver, "auto (default), isp, exact or brute")
+  cmd->add_option("--solver", o->solver, "auto, isp, exact or brute")
       ->check(CLI::IsMember({"auto", "isp", "exact", "brute"}));
   cmd->add_option("--objectives", o->objectives, "objectives: arc and/or feature")
       ->check(CLI::IsMember({"arc", "feature"}));
   cmd->add_option("--time-limit", o->timeLimit, "seconds per run for the solver")
       ->check(positiveNumber());
-  cmd->add_option("--csv", o->csv, "output CSV file")->required();
+  addOutputOption(cmd, o->csv, "output CSV file, one row per run", true, "--csv");
+  addToleranceOption(cmd, o->tolerance, "passed on to every run");
   cmd->add_flag("!--no-verify", o->verify, "skip the independent hex-connectivity verification");
   cmd->add_flag("--hexmesh", o->hexmesh,
                 "run the whole job (`hexmesh`: quantize, place, untangle) and record mesh quality");

@@ -99,7 +99,7 @@ void addGenerateCommand(CLI::App& app, CommandBody& selected) {
                   "into a C whose ends face each other across a one-cell gap (--arm L)")
       ->required()
       ->check(CLI::IsMember({"box", "prism", "pair", "tunnels", "bent-bar", "ring"}));
-  cmd->add_option("-o,--output", options->output, "output .hexex file")->required();
+  addOutputOption(cmd, options->output, "output .hexex file", true);
   cmd->add_option("--size", options->size, "box: cells along x y z")
       ->expected(3)
       ->check(positiveNumber());

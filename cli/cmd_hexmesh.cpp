@@ -20,16 +20,13 @@ namespace {
 
 struct HexMeshCliOptions : QuantizeCliOptions {
   std::string output;
-  bool improve = true;
-  int maxSweeps = 200;
-  std::string untangler = "global";
-  int maxIterations = hex::ImproveOptions{}.maxIterations;
+  /// --no-improve, --max-sweeps, --max-iterations, --min-quality bind to these fields (the
+  /// defaults are the library's); `quantize` is filled from the quantization options.
+  pipeline::HexMeshOptions job;
+  std::string untangler = std::string(hex::untangleMethodName(job.improveOptions.method));
   bool allowInvalid = false;
   bool ascii = false;  ///< .vtk as ASCII text instead of binary
   bool json = false;
-  /// Every hex needs a scaled Jacobian at least this large; the default only excludes
-  /// inverted and (numerically) degenerate hexes.
-  double minQuality = 1e-6;
   /// --block-structured LAYOUT_TARGET (a number or "coarsest"; empty: off) and --layout-out.
   std::string blockStructured, layoutOut;
 };
@@ -51,8 +48,11 @@ Json certificateJson(const hex::MeshJacobianCertificate& c) {
 
 ExitCode runHexMesh(const HexMeshCliOptions& o) {
   if (!o.blockStructured.empty()) {
-    return runBlockStructured({&o, o.blockStructured, o.output, o.layoutOut, o.improve, o.maxSweeps,
-                               o.allowInvalid, o.json, o.minQuality, o.ascii});
+    pipeline::HexMeshOptions job = o.job;
+    job.improveOptions.method =
+        o.untangler == "local" ? hex::UntangleMethod::kLocal : hex::UntangleMethod::kGlobal;
+    return runBlockStructured(
+        {&o, o.blockStructured, o.output, o.layoutOut, &job, o.allowInvalid, o.json, o.ascii});
   }
   core::Stopwatch total, watch;
   std::optional<io::HexMeshFormat> format = io::hexMeshFormatFromPath(o.output);
@@ -71,18 +71,14 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
                       {o.output, 0});
   // The target is checked before any allocation: against --max-hexes and, at the measured
   // memory per hex of the whole job, against the memory this process may use.
-  pipeline::HexMeshOptions options;
+  pipeline::HexMeshOptions options = o.job;
   options.quantize = toQuantizeOptions(o, quant::kHexMeshBytesPerHex, "hex meshing");
   const pipeline::Prepared p =
       pipeline::prepare(std::filesystem::path(o.input), toPrepareOptions(o));
   const double prepareSeconds = watch.seconds();
 
-  options.improve = o.improve;
-  options.improveOptions.maxSweeps = o.maxSweeps;
-  options.improveOptions.maxIterations = o.maxIterations;
   options.improveOptions.method =
       o.untangler == "local" ? hex::UntangleMethod::kLocal : hex::UntangleMethod::kGlobal;
-  options.minQuality = o.minQuality;
   const pipeline::HexMeshResult job = pipeline::makeHexMesh(p, options);
   const quant::QuantizationResult& r = job.quantization;
   const hex::PlacedHexMesh& placed = job.mesh;
@@ -143,7 +139,7 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
                     {"unrepairable", improve.unrepairable},
                     {"notes", improve.notes},
                     {"phases", improve.phases}};
-    j["min_quality"] = o.minQuality;
+    j["min_quality"] = o.job.minQuality;
     j["below_min_quality"] = bad;
     j["jacobian_certificate"] = certificateJson(job.certificate);
     j["valid"] = valid;
@@ -167,7 +163,7 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
         "placed         scaled Jacobian min {:.3f}, mean {:.3f}, {} hex(es) ≤ 0\n",
         placedQuality.minScaledJacobian, placedQuality.meanScaledJacobian,
         placedQuality.nonPositive);
-    if (o.improve) {
+    if (o.job.improve) {
       const std::string work = improve.method == hex::UntangleMethod::kGlobal
                                    ? fmt::format("{} L-BFGS iteration(s), {} ε update(s)",
                                                  improve.iterations, improve.epsilonUpdates)
@@ -201,14 +197,14 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
     std::string why;
     if (bad > 0)
       why = fmt::format("{} hex(es) have a scaled Jacobian below {:g} (min {:.3g})", bad,
-                        o.minQuality, quality.minScaledJacobian);
+                        o.job.minQuality, quality.minScaledJacobian);
     if (job.certificateRequired && !cert.allCertified())
       why += fmt::format(
           "{}{} hex(es) have det J ≤ 0 somewhere in the hex and {} could not be "
           "certified positive",
           why.empty() ? "" : "; ", cert.negative, cert.uncertified);
-    std::cerr << fmt::format("flexhex: after {}, {}; {}", o.improve ? "untangling" : "placement",
-                             why,
+    std::cerr << fmt::format("flexhex: after {}, {}; {}",
+                             o.job.improve ? "untangling" : "placement", why,
                              written ? "written anyway (--allow-invalid)"
                                      : "no mesh written (--allow-invalid writes it anyway)")
               << std::endl;
@@ -224,24 +220,25 @@ void addHexMeshCommand(CLI::App& app, CommandBody& selected) {
   CLI::App* cmd = app.add_subcommand(
       "hexmesh", "Quantize, then build, untangle and write the hex mesh (.vtk, .vtu, .mesh, .msh)");
   addQuantizeOptions(cmd, *o);
-  cmd->add_option("-o,--output", o->output,
+  addOutputOption(cmd, o->output,
                   "output hex mesh: .vtk (legacy VTK, binary; ParaView), .vtu (VTK XML), .mesh "
-                  "(HexaLab), .msh (Gmsh 4.1)")
-      ->required();
-  cmd->add_flag("!--no-improve", o->improve, "write the initial placement, not untangled");
+                  "(HexaLab), .msh (Gmsh 4.1)",
+                  true);
+  cmd->add_flag("!--no-improve", o->job.improve, "write the initial placement, not untangled");
   cmd->add_option("--untangler", o->untangler,
                   "global (L-BFGS over the whole mesh, then quality phases) or local "
                   "(Gauss–Seidel around poor hexes)")
       ->check(CLI::IsMember({"global", "local"}));
-  cmd->add_option("--max-sweeps", o->maxSweeps, "local untangler: sweeps at most")
+  cmd->add_option("--max-sweeps", o->job.improveOptions.maxSweeps,
+                  "local untangler: sweeps at most")
       ->check(nonNegativeNumber());
-  cmd->add_option("--max-iterations", o->maxIterations,
+  cmd->add_option("--max-iterations", o->job.improveOptions.maxIterations,
                   "global untangler: L-BFGS iterations at most, all phases")
       ->check(nonNegativeNumber());
   cmd->add_flag("--allow-invalid", o->allowInvalid,
                 "write the mesh even if hexes are inverted (exit code 5 all the same)");
-  cmd->add_option("--min-quality", o->minQuality,
-                  "smallest acceptable scaled Jacobian of a hex (default 1e-6: not inverted, not "
+  cmd->add_option("--min-quality", o->job.minQuality,
+                  "smallest acceptable scaled Jacobian of a hex (the default: not inverted, not "
                   "degenerate); above 0, every hex must also be certified positive inside")
       ->check(finiteNumber(-1, 1));
   cmd->add_flag("--ascii", o->ascii, "write .vtk as ASCII text (binary by default)");
@@ -251,9 +248,11 @@ void addHexMeshCommand(CLI::App& app, CommandBody& selected) {
                       "block-structured mesh: quantize at this layout target (a number, or "
                       "'coarsest'), then refine every layout hex to reach --target N")
           ->check(targetValue());
-  cmd->add_option("--layout-out", o->layoutOut,
+  cmd->add_option("--layout-output", o->layoutOut,
                   "with --block-structured: also write the layout itself as a hex mesh")
       ->needs(blocks);
+  // Deprecated spelling, hidden from --help.
+  cmd->add_option("--layout-out", o->layoutOut)->group("")->needs(blocks);
   cmd->callback([o, &selected] { selected = [o] { return runHexMesh(*o); }; });
 }
 

@@ -161,10 +161,10 @@ void addInfoCommand(CLI::App& app, CommandBody& selected) {
   CLI::App* cmd = app.add_subcommand("info", "Read and analyse a .hexex seamless map");
   cmd->add_option("file", options->input, "input .hexex file")->required();
   cmd->add_flag("--json", options->json, "print one JSON object");
-  cmd->add_option("--vtk", options->vtkPrefix, "write PREFIX_*.vtk files for ParaView");
-  cmd->add_option("--tolerance", options->tolerance,
-                  "accept face transitions with a residual up to this value (decimal inputs)")
-      ->check(nonNegativeNumber());
+  cmd->add_option("--vtk", options->vtkPrefix, "write PREFIX_*.vtk files for ParaView")
+      ->type_name("PREFIX");
+  addToleranceOption(cmd, options->tolerance,
+                     "such faces get the nearest rotation and are reported, not refused");
   cmd->callback([options, &selected] { selected = [options] { return runInfo(*options); }; });
 }
 

@@ -1,5 +1,5 @@
 // flexhex quantize FILE [--target N | --coarsest] [--mode fixed] [--objective arc]
-//                       [--solver isp|exact] [--time-limit S] [--json] [--out Q.txt]
+//                       [--solver isp|exact] [--time-limit S] [--json] [-o Q.txt]
 #include <fmt/format.h>
 
 #include <iostream>
@@ -10,6 +10,7 @@
 #include "flexhex/io/text_file.hpp"
 #include "flexhex/pipeline/hex_mesh_job.hpp"
 #include "flexhex/quant/quantize.hpp"
+#include "option_checks.hpp"
 #include "quantize_options.hpp"
 
 namespace flexhex::cli {
@@ -56,7 +57,7 @@ ExitCode runQuantize(const QuantizeCommandOptions& o) {
     addPrepareJson(j, prepared.report);
     j["mode"] = o.mode;
     j["index_bounds"] = o.indexBounds;
-    j["vertex_rule"] = o.vertexRule;
+    j["vertex_rule"] = qo.vertexRule;
     j["objective_kind"] = o.objective;
     j["solver"] = r.solver;
     j["solver_status"] = r.solverStatus;
@@ -144,7 +145,8 @@ void addQuantizeCommand(CLI::App& app, CommandBody& selected) {
   cmd->add_flag(
       "--verify,!--no-verify", o->verify,
       "check the implied hex connectivity independently (default; exit code 5 if it fails)");
-  cmd->add_option("--out", o->out, "write q per arc to this file");
+  addOutputOption(cmd, o->out, "write q per arc (and its scaled length) to this text file", false,
+                  "--out");
   cmd->callback([o, &selected] { selected = [o] { return runQuantize(*o); }; });
 }
 

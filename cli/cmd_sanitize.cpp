@@ -8,6 +8,8 @@
 #include "flexhex/io/hexex_reader.hpp"
 #include "flexhex/io/hexex_writer.hpp"
 #include "flexhex/sanitize/sanitize.hpp"
+#include "option_checks.hpp"
+#include "quantize_options.hpp"
 
 namespace flexhex::cli {
 namespace {
@@ -17,6 +19,7 @@ struct SanitizeCliOptions {
   std::string output;
   bool json = false;
   sanitize::SanitizeOptions sanitize;
+  double tolerance = -1;  ///< --tolerance (negative: not given)
 };
 
 ExitCode runSanitize(const SanitizeCliOptions& o) {
@@ -25,7 +28,9 @@ ExitCode runSanitize(const SanitizeCliOptions& o) {
   const mesh::SeamlessMap map = io::readHexex(o.input);
   const double readSeconds = watch.seconds();
   // Throws (exit 4) before anything is written if the map cannot be made exact.
-  const sanitize::SanitizeResult result = sanitize::sanitizeMap(map, o.sanitize);
+  sanitize::SanitizeOptions options = o.sanitize;
+  applyTolerance(o.tolerance, options);
+  const sanitize::SanitizeResult result = sanitize::sanitizeMap(map, options);
   watch.restart();
   io::writeHexex(result.map, o.output);
   const double writeSeconds = watch.seconds();
@@ -82,15 +87,17 @@ void addSanitizeCommand(CLI::App& app, CommandBody& selected) {
       "sanitize",
       "Make an approximately seamless map exactly seamless and aligned (exit 4 if too far)");
   cmd->add_option("input", options->input, "input .hexex file")->required();
-  cmd->add_option("-o,--output", options->output, "output .hexex file (exact rationals)")
-      ->required();
+  addOutputOption(cmd, options->output, "output .hexex file (exact rationals)", true);
   cmd->add_flag("--json", options->json, "print the report as JSON");
   cmd->add_option("--max-residual", options->sanitize.maxRelativeResidual,
                   "largest accepted seam residual relative to the face size")
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegativeNumber());
   cmd->add_option("--max-deviation", options->sanitize.maxAlignmentDeviation,
                   "largest accepted deviation of singular/feature elements from their axis")
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegativeNumber());
+  addToleranceOption(cmd, options->tolerance,
+                     "such faces are snapped whatever their size relative to the face (otherwise "
+                     "--max-residual, or 1e-6 of the parameter scale)");
   cmd->callback([options, &selected] { selected = [options] { return runSanitize(*options); }; });
 }
 

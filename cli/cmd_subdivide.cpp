@@ -74,7 +74,7 @@ void addSubdivideCommand(CLI::App& app, CommandBody& selected) {
       "Split every tet into 8 at exact edge midpoints (walls and features with them): the same "
       "map and T-mesh blocks on a finer mesh");
   cmd->add_option("file", options->input, "input .hexex file")->required();
-  cmd->add_option("-o,--output", options->output, "output .hexex file")->required();
+  addOutputOption(cmd, options->output, "output .hexex file", true);
   cmd->add_option("--levels", options->levels, "rounds of 1:8 splitting (tets × 8^K), 1..8")
       ->check(finiteNumber(1, 8));
   cmd->add_flag("--json", options->json, "print one JSON object");

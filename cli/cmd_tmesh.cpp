@@ -23,8 +23,8 @@ struct TMeshOptions {
   std::string input;
   bool json = false;
   bool validate = false;
-  bool retrace = false;
-  bool sanitize = true;
+  pipeline::PrepareOptions prepare;
+  double tolerance = -1;  ///< --tolerance (negative: not given)
   std::string vtkPrefix;
   double scale = 1.0;
 };
@@ -43,16 +43,15 @@ long fileBlocks(const std::string& input) {
 
 ExitCode runTMesh(const TMeshOptions& o) {
   core::Stopwatch total, watch;
-  pipeline::PrepareOptions prepareOptions;
-  prepareOptions.retrace = o.retrace;
-  prepareOptions.sanitize = o.sanitize;
+  pipeline::PrepareOptions prepareOptions = o.prepare;
+  applyTolerance(o.tolerance, prepareOptions.sanitizeOptions);
   const pipeline::Prepared prepared =
       pipeline::prepare(std::filesystem::path(o.input), prepareOptions);
   const mesh::SeamlessMap& map = prepared.map;
   const analysis::MapAnalysis& analysis = prepared.analysis;
   const tmesh::TMesh& tm = prepared.tm;
   const pipeline::PrepareReport& pr = prepared.report;
-  const long blocksFromFile = o.retrace ? fileBlocks(o.input) : -1;
+  const long blocksFromFile = o.prepare.retrace ? fileBlocks(o.input) : -1;
   const double readSeconds = pr.seconds.read, analysisSeconds = pr.seconds.analysis,
                buildSeconds = pr.seconds.tmesh;
   double validateSeconds = 0;
@@ -146,10 +145,12 @@ void addTMeshCommand(CLI::App& app, CommandBody& selected) {
   cmd->add_flag("--json", options->json, "print one JSON object");
   cmd->add_flag("--validate", options->validate,
                 "check every T-mesh invariant (exit code 5 if one fails)");
-  addPrepareOptions(cmd, options->retrace, options->sanitize);
-  cmd->add_option("--vtk", options->vtkPrefix, "write PREFIX_*.vtk files for ParaView");
+  addPrepareOptions(cmd, options->prepare, options->tolerance);
+  cmd->add_option("--vtk", options->vtkPrefix, "write PREFIX_*.vtk files for ParaView")
+      ->type_name("PREFIX");
   cmd->add_option("--scale", options->scale,
-                  "multiply arc lengths by this factor for the length statistics")
+                  "parameter-space lengths are multiplied by S (as quantize scales them for a "
+                  "target): arc lengths l·S for the statistics and the slim-arc count")
       ->check(positiveNumber());
   cmd->callback([options, &selected] { selected = [options] { return runTMesh(*options); }; });
 }

@@ -1,4 +1,4 @@
-// flexhex trace FILE -o OUT.hexex [--json]
+// flexhex trace FILE -o OUT.hexex [--json] [--no-sanitize] [--tolerance EPS]
 #include <fmt/format.h>
 
 #include <iostream>
@@ -8,7 +8,10 @@
 #include "flexhex/core/stopwatch.hpp"
 #include "flexhex/io/hexex_reader.hpp"
 #include "flexhex/io/hexex_writer.hpp"
+#include "flexhex/pipeline/hex_mesh_job.hpp"
 #include "flexhex/trace/trace.hpp"
+#include "option_checks.hpp"
+#include "quantize_options.hpp"
 
 namespace flexhex::cli {
 namespace {
@@ -17,15 +20,20 @@ struct TraceCliOptions {
   std::string input;
   std::string output;
   bool json = false;
+  pipeline::PrepareOptions prepare;  ///< sanitize, sanitizeOptions (retrace: always)
+  double tolerance = -1;             ///< --tolerance (negative: not given)
 };
 
 ExitCode runTrace(const TraceCliOptions& o) {
   core::Stopwatch total, watch;
-  const mesh::SeamlessMap map = io::readHexex(o.input);
+  mesh::SeamlessMap map = io::readHexex(o.input);
   const double readSeconds = watch.seconds();
-  watch.restart();
-  const analysis::MapAnalysis analysis = analysis::analyzeMap(map);
-  const double analysisSeconds = watch.seconds();
+  // Like tmesh: an inexact map is sanitized first (unless --no-sanitize).
+  pipeline::PrepareOptions prepare = o.prepare;
+  applyTolerance(o.tolerance, prepare.sanitizeOptions);
+  pipeline::PrepareReport prepared;
+  const analysis::MapAnalysis analysis = pipeline::analyzeOrSanitize(map, prepare, prepared);
+  const double analysisSeconds = prepared.seconds.analysis + prepared.seconds.sanitize;
   const trace::TraceResult traced = trace::traceMotorcycleComplex(map, analysis);
   watch.restart();
   io::writeHexex(traced.map, o.output);
@@ -35,6 +43,7 @@ ExitCode runTrace(const TraceCliOptions& o) {
     Json j;
     j["file"] = o.input;
     j["output"] = o.output;
+    j["sanitized"] = prepared.sanitized;
     j["input_tets"] = r.inputTets;
     j["refined_tets"] = r.refinedTets;
     j["edge_splits"] = r.edgeSplits;
@@ -52,6 +61,7 @@ ExitCode runTrace(const TraceCliOptions& o) {
     j["peak_memory_bytes"] = core::peakMemoryBytes();
     printJson(j);
   } else {
+    std::cout << prepareText(prepared);
     std::cout << fmt::format("traced         {} blocks, {} wall facets ({} toroidal cuts)\n",
                              r.blocks, r.wallFaces, r.toroidalCuts);
     std::cout << fmt::format("refined        {} → {} tets ({} edge splits)\n", r.inputTets,
@@ -70,9 +80,9 @@ void addTraceCommand(CLI::App& app, CommandBody& selected) {
   CLI::App* cmd = app.add_subcommand(
       "trace", "Trace the motorcycle complex from scratch and write the refined map with walls");
   cmd->add_option("file", options->input, "input .hexex file (its walls are ignored)")->required();
-  cmd->add_option("-o,--output", options->output, "output .hexex file with walls and features")
-      ->required();
+  addOutputOption(cmd, options->output, "output .hexex file with walls and features", true);
   cmd->add_flag("--json", options->json, "print one JSON object");
+  addSanitizeOptions(cmd, options->prepare, options->tolerance);
   cmd->callback([options, &selected] { selected = [options] { return runTrace(*options); }; });
 }
 

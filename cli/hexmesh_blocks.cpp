@@ -49,7 +49,7 @@ std::vector<double> asDoubles(const std::vector<std::uint32_t>& v) {
 ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
   core::Stopwatch total, watch;
   const QuantizeCliOptions& qc = *o.quantize;
-  if (qc.target <= 0 || qc.coarsest)
+  if (qc.target <= 0 || qc.quantize.coarsest)
     throw core::Error(core::ErrorCode::kInvalidArgument,
                       "--block-structured needs the fine hex count as --target N (the layout's "
                       "target is its own argument: a number or 'coarsest')");
@@ -62,12 +62,10 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
   options.targetHexes =
       toQuantizeOptions(qc, quant::kHexMeshBytesPerHex, "hex meshing").targetHexes;
   QuantizeCliOptions layoutCli = qc;
-  layoutCli.coarsest = o.layoutTarget == "coarsest";
-  layoutCli.target = layoutCli.coarsest ? 0 : std::stod(o.layoutTarget);
+  layoutCli.quantize.coarsest = o.layoutTarget == "coarsest";
+  layoutCli.target = layoutCli.quantize.coarsest ? 0 : std::stod(o.layoutTarget);
+  options.layout = *o.job;
   options.layout.quantize = toQuantizeOptions(layoutCli, quant::kHexMeshBytesPerHex, "hex meshing");
-  options.layout.improve = o.improve;
-  options.layout.improveOptions.maxSweeps = o.maxSweeps;
-  options.layout.minQuality = o.minQuality;
 
   const pipeline::Prepared p =
       pipeline::prepare(std::filesystem::path(qc.input), toPrepareOptions(qc));
@@ -103,7 +101,8 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
     j["mode"] = qc.mode;
     j["objective_kind"] = qc.objective;
     j["block_structured"] = true;
-    j["layout_target"] = layoutCli.coarsest ? Json("coarsest") : Json(layout.quantization.target);
+    j["layout_target"] =
+        layoutCli.quantize.coarsest ? Json("coarsest") : Json(layout.quantization.target);
     j["target"] = options.targetHexes;
     j["layout_solver"] = layout.quantization.solver;
     j["layout_objective"] = layout.quantization.objective;
@@ -123,7 +122,7 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
     j["placed"] = qualityJson(job.placedQuality);
     j["quality"] = qualityJson(job.quality);
     j["improve_sweeps"] = job.improve.sweeps;
-    j["min_quality"] = o.minQuality;
+    j["min_quality"] = o.job->minQuality;
     j["below_min_quality"] = job.belowMinQuality;
     j["jacobian_certificate"] = {{"certified", job.certificate.certified},
                                  {"uncertified", job.certificate.uncertified},
@@ -158,7 +157,7 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
         "placed         scaled Jacobian min {:.3f}, mean {:.3f}, {} hex(es) ≤ 0\n",
         job.placedQuality.minScaledJacobian, job.placedQuality.meanScaledJacobian,
         job.placedQuality.nonPositive);
-    if (o.improve)
+    if (o.job->improve)
       std::cout << fmt::format(
           "improved       scaled Jacobian min {:.3f}, mean {:.3f}, {} hex(es) ≤ 0 after {} "
           "sweep(s)\n",
@@ -181,7 +180,7 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
     std::cerr << fmt::format(
                      "flexhex: {} hex(es) of the block-structured mesh have a scaled Jacobian "
                      "below {:g} (min {:.3g}), {} are not certified positive on the whole hex; {}",
-                     job.belowMinQuality, o.minQuality, job.quality.minScaledJacobian,
+                     job.belowMinQuality, o.job->minQuality, job.quality.minScaledJacobian,
                      job.certificate.verdict.size() - job.certificate.certified,
                      written ? "written anyway (--allow-invalid)" : suffix)
               << std::endl;
@@ -190,7 +189,7 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
     std::cerr << fmt::format(
                      "flexhex: {} layout hex(es) have a scaled Jacobian below {:g} (min {:.3g}); "
                      "{}",
-                     layout.belowMinQuality, o.minQuality, layout.quality.minScaledJacobian,
+                     layout.belowMinQuality, o.job->minQuality, layout.quality.minScaledJacobian,
                      layoutWritten ? "layout written anyway (--allow-invalid)"
                                    : "no layout written (--allow-invalid writes it anyway)")
               << std::endl;

@@ -1,5 +1,5 @@
 #pragma once
-// `hexmesh --block-structured LAYOUT_TARGET --target N [--layout-out L.vtk]`: the
+// `hexmesh --block-structured LAYOUT_TARGET --target N [--layout-output L.vtk]`: the
 // block-structured job (pipeline/block_structured.hpp), called from cmd_hexmesh.cpp.
 
 #include <string>
@@ -13,11 +13,11 @@ struct BlockStructuredCliOptions {
   const QuantizeCliOptions* quantize = nullptr;  ///< input, fine --target N, mode, solver, …
   std::string layoutTarget;                      ///< a positive number or "coarsest"
   std::string output, layoutOut;                 ///< layoutOut may be empty
-  bool improve = true;
-  int maxSweeps = 200;
+  /// hexmesh's improvement and validity options (--no-improve, --untangler, --max-sweeps,
+  /// --max-iterations, --min-quality), used for the layout and the fine mesh.
+  const pipeline::HexMeshOptions* job = nullptr;
   bool allowInvalid = false;
   bool json = false;
-  double minQuality = 1e-6;
   bool ascii = false;  ///< .vtk as ASCII text (hexmesh --ascii)
 };
 

@@ -52,6 +52,9 @@ int main(int argc, char** argv) {
   CLI::App app{"flexhex: hexahedral meshing from seamless maps with flexible singularities"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "flexhex 0.1.0");
+  // Every option's default appears in --help (subcommands inherit option defaults); options
+  // whose default means "not given" clear it (default_str("")).
+  app.option_defaults()->always_capture_default();
   CommandBody selected;
   addInfoCommand(app, selected);
   addSanitizeCommand(app, selected);

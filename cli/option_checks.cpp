@@ -1,6 +1,8 @@
 // Numeric option validation shared by every command (option_checks.hpp).
 #include "option_checks.hpp"
 
+#include "flexhex/core/format.hpp"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -13,9 +15,7 @@ namespace {
 constexpr double kMax = std::numeric_limits<double>::max();
 
 std::string g(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
+  return core::formatNumber(v);
 }
 
 /// The whole of `text` as a double; false if it is not a number (strtod also accepts "nan",
@@ -81,6 +81,30 @@ CLI::Validator targetValue() {
         return positive(copy);
       },
       "coarsest|POSITIVE");
+}
+
+CLI::Option* addOutputOption(CLI::App* cmd, std::string& path, const std::string& help,
+                             bool required, const char* deprecated) {
+  CLI::Option* option = cmd->add_option("-o,--output", path, help)->default_str("");
+  if (deprecated == nullptr) return required ? option->required() : option;
+  // Hidden (group ""); not `excludes`, whose help text would name the hidden option.
+  cmd->add_option(deprecated, path, "deprecated: -o/--output")->group("");
+  if (required) {
+    option->description(help + " (required)");
+    cmd->parse_complete_callback([&path] {
+      if (path.empty()) throw CLI::RequiredError("-o,--output");
+    });
+  }
+  return option;
+}
+
+CLI::Option* addToleranceOption(CLI::App* cmd, double& tolerance, const std::string& how) {
+  return cmd
+      ->add_option("--tolerance", tolerance,
+                   "a seam residual up to EPS (parameter units) is rounding: " + how)
+      ->type_name("EPS")
+      ->default_str("")
+      ->check(nonNegativeNumber());
 }
 
 }  // namespace flexhex::cli

@@ -23,4 +23,15 @@ CLI::Validator nonNegativeNumber();
 /// A `bench --targets` entry: "coarsest" or a positive finite number.
 CLI::Validator targetValue();
 
+/// `-o,--output FILE`, the one spelling of a command's output file. `deprecated` (optional): an
+/// old spelling kept as a hidden alias (not in --help, not in README). A required output is
+/// checked once the command's options are parsed, so the alias satisfies it too.
+CLI::Option* addOutputOption(CLI::App* cmd, std::string& path, const std::string& help,
+                             bool required, const char* deprecated = nullptr);
+
+/// `--tolerance EPS` on every command that reads a map: a seam residual up to EPS (parameter
+/// units) is rounding, not an error. `how` says what the command does with such faces. A
+/// negative value (the default, not shown) means not given.
+CLI::Option* addToleranceOption(CLI::App* cmd, double& tolerance, const std::string& how);
+
 }  // namespace flexhex::cli

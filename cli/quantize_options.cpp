@@ -15,11 +15,12 @@ void addQuantizeOptions(CLI::App* cmd, QuantizeCliOptions& o) {
       ->required();
   auto* target = cmd->add_option("--target", o.target, "target number of hexes (V_l)")
                      ->check(positiveNumber());
-  cmd->add_option("--max-hexes", o.maxHexes,
-                  fmt::format("refuse targets above this many hexes (default {:g}; at most {:g})",
-                              o.maxHexes, quant::kMaxHexesCeiling))
+  target->default_str("");
+  cmd->add_option("--max-hexes", o.quantize.maxHexes,
+                  fmt::format("refuse targets above this many hexes (at most {:g})",
+                              quant::kMaxHexesCeiling))
       ->check(finiteNumber(1, quant::kMaxHexesCeiling));
-  cmd->add_flag("--coarsest", o.coarsest,
+  cmd->add_flag("--coarsest", o.quantize.coarsest,
                 "the fewest hexes the method finds: the lazy loop at targets 1, 0.01 and 1e-4, "
                 "the fewest verified hexes win (ties: the larger target); --target 1 is the "
                 "paper's lowest setting")
@@ -29,35 +30,45 @@ void addQuantizeOptions(CLI::App* cmd, QuantizeCliOptions& o) {
   cmd->add_option("--objective", o.objective, "arc (sum of (q-l)^2) or feature")
       ->check(CLI::IsMember({"arc", "feature"}));
   cmd->add_option("--solver", o.solver,
-                  "auto (exact, then isp if no proof in 30 s; default), isp (integer-sheet pump), "
+                  "auto (exact, then isp if no proof in 30 s), isp (integer-sheet pump), "
                   "exact (MILP, Cbc) or brute (toys)")
       ->check(CLI::IsMember({"auto", "isp", "exact", "brute"}));
-  cmd->add_option("--time-limit", o.timeLimit, "seconds for all solver calls")
+  cmd->add_option("--time-limit", o.quantize.timeLimitSeconds, "seconds for all solver calls")
       ->check(positiveNumber());
   cmd->add_option("--index-bounds", o.indexBounds,
-                  "flexible/padded: allowed singularity index range LOW HIGH in quarter turns "
-                  "(default -1 2)")
+                  "flexible/padded: allowed singularity index range LOW HIGH in quarter turns")
       ->expected(2);
-  cmd->add_flag("!--no-vertex-rule", o.vertexRule,
+  cmd->add_flag("!--no-vertex-rule", o.quantize.vertexRule,
                 "do not enforce enough hex corners per vertex (the paper's rules alone; may give "
                 "degenerate hexes)");
-  cmd->add_flag("!--no-geometry-rules", o.geometryRules,
+  cmd->add_flag("!--no-geometry-rules", o.quantize.geometryRules,
                 "do not enforce the geometry rules (hexes around an edge vs its dihedral angle, "
                 "no 180° corner on a straight feature, enough hex edges along curved curves)");
-  cmd->add_option("--relax", o.relaxTrials,
+  cmd->add_option("--relax", o.quantize.relaxTrials,
                   "after the lazy loop: try dropping up to N of its rows (newest first) and keep "
-                  "a drop whose re-run converges to a lower objective (default 0: off)")
+                  "a drop whose re-run converges to a lower objective (0: off)")
       ->check(CLI::Range(0, 10000));
-  addPrepareOptions(cmd, o.retrace, o.sanitize);
+  addPrepareOptions(cmd, o.prepare, o.tolerance);
 }
 
-void addPrepareOptions(CLI::App* cmd, bool& retrace, bool& sanitize) {
-  cmd->add_flag("--retrace", retrace,
+void addPrepareOptions(CLI::App* cmd, pipeline::PrepareOptions& prepare, double& tolerance) {
+  cmd->add_flag("--retrace", prepare.retrace,
                 "ignore the file's walls and trace the motorcycle complex anew (files without "
                 "walls are always traced)");
-  cmd->add_flag("!--no-sanitize", sanitize,
+  addSanitizeOptions(cmd, prepare, tolerance);
+}
+
+void addSanitizeOptions(CLI::App* cmd, pipeline::PrepareOptions& prepare, double& tolerance) {
+  cmd->add_flag("!--no-sanitize", prepare.sanitize,
                 "refuse a map that is not exactly seamless and aligned instead of sanitizing it "
                 "(exit 4)");
+  addToleranceOption(cmd, tolerance,
+                     "such faces are snapped when the map is sanitized, whatever their size "
+                     "(otherwise: up to 1e-3 of the face size or 1e-6 of the parameter scale)");
+}
+
+void applyTolerance(double tolerance, sanitize::SanitizeOptions& options) {
+  if (tolerance >= 0) options.residualTolerance = tolerance;
 }
 
 void addPrepareJson(nlohmann::ordered_json& j, const pipeline::PrepareReport& report) {
@@ -92,34 +103,27 @@ std::string prepareText(const pipeline::PrepareReport& report) {
 }
 
 pipeline::PrepareOptions toPrepareOptions(const QuantizeCliOptions& o) {
-  pipeline::PrepareOptions po;
-  po.retrace = o.retrace;
-  po.sanitize = o.sanitize;
+  pipeline::PrepareOptions po = o.prepare;
+  applyTolerance(o.tolerance, po.sanitizeOptions);
   return po;
 }
 
 quant::QuantizeOptions toQuantizeOptions(const QuantizeCliOptions& o, double bytesPerHex,
                                          const char* job) {
-  quant::QuantizeOptions qo;
-  qo.targetHexes = o.coarsest || o.target <= 0 ? 1.0 : o.target;
+  quant::QuantizeOptions qo = o.quantize;
+  if (!qo.coarsest && o.target > 0) qo.targetHexes = o.target;
   qo.mode = o.mode == "fixed"      ? quant::SingularityMode::kFixed
             : o.mode == "flexible" ? quant::SingularityMode::kFlexible
                                    : quant::SingularityMode::kPadded;
   qo.objective =
       o.objective == "feature" ? quant::ObjectiveKind::kFeature : quant::ObjectiveKind::kArc;
   qo.solver = o.solver;
-  qo.timeLimitSeconds = o.timeLimit;
   qo.indexLow = o.indexBounds[0];
   qo.indexHigh = o.indexBounds[1];
-  qo.vertexRule = o.vertexRule;
-  qo.geometryRules = o.geometryRules;
-  qo.relaxTrials = o.relaxTrials;
-  qo.maxHexes = o.maxHexes;
   // The command's own estimate first (hexmesh needs more than quantize), then the library's.
   quant::checkTarget(qo.targetHexes, qo.maxHexes, bytesPerHex, core::availableMemoryBytes(), job);
   quant::checkQuantizeOptions(qo);
-  qo.coarsest = o.coarsest;
-  if (o.coarsest) {
+  if (qo.coarsest) {
     // Only layouts the independent verifier accepts count as coarsest (the same check that
     // `quantize --verify` and `hexmesh` run on the result).
     const hex::VerifyOptions vo = pipeline::verifyOptionsFor(qo);

@@ -12,21 +12,18 @@
 
 namespace flexhex::cli {
 
+/// Defaults come from the library structs (quant::QuantizeOptions, pipeline::PrepareOptions):
+/// the options bind to their fields, so there is no second copy of a default here.
 struct QuantizeCliOptions {
   std::string input;
-  double target = 0;
-  double maxHexes = quant::QuantizeOptions{}.maxHexes;
-  bool coarsest = false;
+  double target = 0;  ///< 0: not given (--coarsest, or the library's default target)
+  quant::QuantizeOptions quantize;
   std::string mode = "fixed";
   std::string objective = "arc";
   std::string solver = "auto";
-  double timeLimit = 600;
-  std::vector<int> indexBounds{-1, 2};
-  bool vertexRule = true;
-  bool geometryRules = true;
-  int relaxTrials = 0;
-  bool retrace = false;
-  bool sanitize = true;
+  std::vector<int> indexBounds{quantize.indexLow, quantize.indexHigh};
+  pipeline::PrepareOptions prepare;
+  double tolerance = -1;  ///< --tolerance (negative: not given)
 };
 
 /// Registers FILE, --target/--coarsest, --max-hexes, --mode, --objective, --solver,
@@ -54,7 +51,13 @@ std::string prepareText(const pipeline::PrepareReport& report);
 /// How the input is prepared (tracing).
 pipeline::PrepareOptions toPrepareOptions(const QuantizeCliOptions& o);
 
-/// Registers --retrace and --no-sanitize (part of addQuantizeOptions; tmesh uses it alone).
-void addPrepareOptions(CLI::App* cmd, bool& retrace, bool& sanitize);
+/// Registers --retrace, --no-sanitize and --tolerance (part of addQuantizeOptions; tmesh uses
+/// it alone). `tolerance` is applied by toPrepareOptions / applyTolerance.
+void addPrepareOptions(CLI::App* cmd, pipeline::PrepareOptions& prepare, double& tolerance);
+/// --no-sanitize and --tolerance alone (trace: its walls are always traced).
+void addSanitizeOptions(CLI::App* cmd, pipeline::PrepareOptions& prepare, double& tolerance);
+
+/// A --tolerance given (>= 0) becomes the sanitizer's residual tolerance.
+void applyTolerance(double tolerance, sanitize::SanitizeOptions& options);
 
 }  // namespace flexhex::cli

@@ -83,6 +83,11 @@ if(FLEXHEX_BUILD_CLI)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_exit_codes.sh $<TARGET_FILE:flexhex_cli>)
   set_tests_properties(cli.exit_codes PROPERTIES LABELS unit TIMEOUT 300)
   if(Python3_FOUND)
+    # Every option in `flexhex CMD --help` is in README's commands table and vice versa.
+    add_test(NAME cli.readme_options
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_readme_options.py
+              $<TARGET_FILE:flexhex_cli> ${PROJECT_SOURCE_DIR}/README.md)
+    set_tests_properties(cli.readme_options PROPERTIES LABELS unit TIMEOUT 60)
     # hexmesh --block-structured on a generated prism, checked from the written files.
     add_test(NAME cli.block_structured
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_block_structured_cli.py

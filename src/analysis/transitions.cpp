@@ -7,6 +7,7 @@
 #include <string>
 
 #include "flexhex/core/error.hpp"
+#include "flexhex/core/format.hpp"
 
 namespace flexhex::analysis {
 namespace {
@@ -100,11 +101,7 @@ FaceTransitions computeTransitions(const mesh::SeamlessMap& map, const Transitio
     double worst = 0;
     for (const auto& p : failures) worst = std::max(worst, p.residual);
     // %g, not std::to_string's %f: a residual of 1e-30 must not print as 0.000000.
-    auto g = [](double v) {
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "%.6g", v);
-      return std::string(buf);
-    };
+    const auto g = [](double v) { return core::formatNumber(v); };
     std::string msg = std::to_string(failures.size()) +
                       " interior faces have no exact transition " + "(largest residual " +
                       g(worst) + ")";

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "flexhex/core/error.hpp"
+#include "flexhex/core/format.hpp"
 #include "hexex_raw.hpp"
 
 namespace flexhex::io {
@@ -90,11 +91,7 @@ void validateCoordinateScale(const RawHexex& raw) {
       }
     }
   }
-  auto g = [](double v) {
-    std::ostringstream s;
-    s << v;  // %g-style, 6 digits
-    return s.str();
-  };
+  const auto g = [](double v) { return core::formatNumber(v); };
   if (largestValue > kMaxCoordinate) {
     throw Error(ErrorCode::kInvalidInput,
                 "vertex " + std::to_string(largest) + " has a coordinate of magnitude " +

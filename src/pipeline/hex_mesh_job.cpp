@@ -23,27 +23,35 @@ Prepared prepare(const std::filesystem::path& input, const PrepareOptions& optio
   return p;
 }
 
+analysis::MapAnalysis analyzeOrSanitize(mesh::SeamlessMap& map, const PrepareOptions& options,
+                                        PrepareReport& report) {
+  core::Stopwatch watch;
+  try {
+    analysis::MapAnalysis a = analysis::analyzeMap(map);
+    report.seconds.analysis = watch.seconds();
+    return a;
+  } catch (const core::Error& e) {
+    const bool inexact =
+        e.code() == core::ErrorCode::kNotSeamless || e.code() == core::ErrorCode::kNotAligned;
+    if (!inexact || !options.sanitize) throw;
+  }
+  report.seconds.analysis = watch.seconds();
+  watch.restart();
+  sanitize::SanitizeResult s = sanitize::sanitizeMap(map, options.sanitizeOptions);
+  map = std::move(s.map);
+  report.sanitized = s.report.changed;
+  report.sanitize = s.report;
+  analysis::MapAnalysis a = analysis::analyzeMap(map);
+  report.seconds.sanitize = watch.seconds();
+  return a;
+}
+
 Prepared prepare(mesh::SeamlessMap map, const PrepareOptions& options) {
   core::Stopwatch total, watch;
   Prepared p;
   p.map = std::move(map);
   p.report.inputTets = p.map.mesh.numTets();
-  try {
-    p.analysis = analysis::analyzeMap(p.map);
-    p.report.seconds.analysis = watch.seconds();
-  } catch (const core::Error& e) {
-    const bool inexact =
-        e.code() == core::ErrorCode::kNotSeamless || e.code() == core::ErrorCode::kNotAligned;
-    if (!inexact || !options.sanitize) throw;
-    p.report.seconds.analysis = watch.seconds();
-    watch.restart();
-    sanitize::SanitizeResult s = sanitize::sanitizeMap(p.map, options.sanitizeOptions);
-    p.map = std::move(s.map);
-    p.report.sanitized = s.report.changed;
-    p.report.sanitize = s.report;
-    p.analysis = analysis::analyzeMap(p.map);
-    p.report.seconds.sanitize = watch.seconds();
-  }
+  p.analysis = analyzeOrSanitize(p.map, options, p.report);
   if (!hasWalls(p.map) || options.retrace) {
     watch.restart();
     trace::TraceResult traced = trace::traceMotorcycleComplex(p.map, p.analysis, options.trace);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "flexhex/core/error.hpp"
+#include "flexhex/core/format.hpp"
 #include "flexhex/core/memory.hpp"
 
 namespace flexhex::quant {
@@ -15,9 +16,7 @@ using core::Error;
 using core::ErrorCode;
 
 std::string g(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
+  return core::formatNumber(v);
 }
 
 std::string memoryNote(double hexes, double bytesPerHex, const char* job) {

@@ -8,6 +8,7 @@
 
 #include "flexhex/analysis/map_analysis.hpp"
 #include "flexhex/core/error.hpp"
+#include "flexhex/core/format.hpp"
 #include "flexhex/core/stopwatch.hpp"
 #include "scalar_system.hpp"
 
@@ -158,11 +159,14 @@ class Sanitizer {
   }
 
   void snapFaces() {
-    Problems problems(ErrorCode::kNotSeamless,
-                      "the map is too far from seamless to snap: faces whose residual exceeds " +
-                          std::to_string(o_.maxRelativeResidual) + " of the face size and " +
-                          std::to_string(o_.absoluteTolerance * scale_) + " absolute",
-                      in_, o_.maxReported);
+    Problems problems(
+        ErrorCode::kNotSeamless,
+        "the map is too far from seamless to snap: faces whose residual exceeds " +
+            core::formatNumber(o_.maxRelativeResidual, 3) + " of the face size and " +
+            core::formatNumber(
+                o_.residualTolerance ? *o_.residualTolerance : o_.absoluteTolerance * scale_, 3) +
+            " absolute",
+        in_, o_.maxReported);
     for (FaceId f : mesh_.faces()) {
       if (mesh_.isBoundary(f)) continue;
       const auto& hf = mesh_.faceHalfFaces(f);
@@ -193,9 +197,13 @@ class Sanitizer {
           size > 0 ? bestResidual / size : std::numeric_limits<double>::infinity();
       report_.residualBefore = std::max(report_.residualBefore, bestResidual);
       report_.relativeResidualBefore = std::max(report_.relativeResidualBefore, relative);
-      if (!withinBound(relative, o_.maxRelativeResidual, bestResidual)) {
-        problems.add(faceName(mesh_, f) + ": residual " + std::to_string(bestResidual) +
-                     " (relative " + std::to_string(relative) + ")");
+      const bool accepted =
+          o_.residualTolerance
+              ? relative <= o_.maxRelativeResidual || bestResidual <= *o_.residualTolerance
+              : withinBound(relative, o_.maxRelativeResidual, bestResidual);
+      if (!accepted) {
+        problems.add(faceName(mesh_, f) + ": residual " + core::formatNumber(bestResidual, 3) +
+                     " (relative " + core::formatNumber(relative, 3) + ")");
         continue;
       }
       FaceSnap& s = snaps_[f];
@@ -254,8 +262,8 @@ class Sanitizer {
       const auto [axis, deviation, perpendicular] = dominantAxis(d);
       if (!withinBound(deviation, o_.maxAlignmentDeviation, perpendicular)) {
         problems.add("singular " + edgeName(mesh_, e) + " (index " + std::to_string(index) +
-                     ") is not near a parametric axis (deviation " + std::to_string(deviation) +
-                     ")");
+                     ") is not near a parametric axis (deviation " +
+                     core::formatNumber(deviation, 3) + ")");
         continue;
       }
       const Direction dir(core::axisFromIndex(axis), d[axis] > 0);
@@ -325,8 +333,8 @@ class Sanitizer {
       const double deviation =
           other > 0 ? spread[axis] / other : std::numeric_limits<double>::infinity();
       if (!withinBound(deviation, o_.maxAlignmentDeviation, spread[axis])) {
-        problems.add("feature " + faceName(mesh_, f) + " (deviation " + std::to_string(deviation) +
-                     ")");
+        problems.add("feature " + faceName(mesh_, f) + " (deviation " +
+                     core::formatNumber(deviation, 3) + ")");
         continue;
       }
       if (!analysis::faceNormalAxis(in_, f, t)) ++report_.featureFacesMadePlanar;
@@ -368,8 +376,8 @@ class Sanitizer {
           in_.paramsD[t][mesh_.localCorner(t, ev[1])] - in_.paramsD[t][mesh_.localCorner(t, ev[0])];
       const auto [axis, deviation, perpendicular] = dominantAxis(d);
       if (!withinBound(deviation, o_.maxAlignmentDeviation, perpendicular)) {
-        problems.add("feature " + edgeName(mesh_, e) + " (deviation " + std::to_string(deviation) +
-                     ")");
+        problems.add("feature " + edgeName(mesh_, e) + " (deviation " +
+                     core::formatNumber(deviation, 3) + ")");
         continue;
       }
       alignEdge_.push_back({e, t, axis});
@@ -473,8 +481,8 @@ class Sanitizer {
       const Rational vol = mesh::parametricVolume6(out, tet);
       if (sgn(vol) <= 0)
         inverted.add("tet " + std::to_string(tet.index()) + ": volume×6 " +
-                     std::to_string(vol.get_d()) + " after, " +
-                     std::to_string(mesh::parametricVolume6(in_, tet).get_d()) + " before");
+                     core::formatNumber(vol.get_d()) + " after, " +
+                     core::formatNumber(mesh::parametricVolume6(in_, tet).get_d()) + " before");
     }
     inverted.throwIfAny();
     report_.solveSeconds = watch.seconds();
@@ -520,8 +528,12 @@ SanitizeResult sanitizeMap(const mesh::SeamlessMap& in, const SanitizeOptions& o
   core::Stopwatch watch;
   if (options.gridBits < 1 || options.gridBits > 200 || !(options.maxRelativeResidual >= 0) ||
       !(options.identityTolerance >= 0) || !(options.maxAlignmentDeviation >= 0) ||
-      !(options.absoluteTolerance >= 0))
-    throw core::Error(ErrorCode::kInvalidArgument, "sanitize: option out of range");
+      !(options.absoluteTolerance >= 0) ||
+      (options.residualTolerance &&
+       !(*options.residualTolerance >= 0 && std::isfinite(*options.residualTolerance))))
+    throw core::Error(ErrorCode::kInvalidArgument,
+                      "sanitize: option out of range (tolerances must be finite and "
+                      "non-negative, gridBits 1..200)");
   core::require(in.params.size() == in.mesh.numTets() && in.paramsD.size() == in.mesh.numTets(),
                 "sanitize: one parameter set per tet");
   // An exactly seamless and aligned input is returned as it is. Files in num/den syntax

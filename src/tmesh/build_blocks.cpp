@@ -2,6 +2,7 @@
 #include <string>
 
 #include "build_detail.hpp"
+#include "flexhex/core/format.hpp"
 
 namespace flexhex::tmesh::detail {
 
@@ -120,8 +121,8 @@ void buildBlocks(BuildContext& ctx) {
       ctx.fail(core::ErrorCode::kInvalidInput,
                "block " + std::to_string(b.index()) + " (" + std::to_string(block.tets.size()) +
                    " tets) is not a parametric box: its tets have volume " +
-                   std::to_string(volume6.get_d() / 6) + " but its bounding box " +
-                   std::to_string(boxVolume6.get_d() / 6) + " (a wall is missing?)");
+                   core::formatNumber(volume6.get_d() / 6) + " but its bounding box " +
+                   core::formatNumber(boxVolume6.get_d() / 6) + " (a wall is missing?)");
     }
     // Every wall half-face of the block lies in a box side plane.
     for (TetId t : block.tets) {

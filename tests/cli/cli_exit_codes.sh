@@ -49,10 +49,25 @@ expect 1 "not a finite number" tmesh "$BOX" --scale nan
 expect 1 "not a finite number" tmesh "$BOX" --scale inf
 expect 1 "out of range" tmesh "$BOX" --scale 0
 expect 1 "index-bounds" quantize "$BOX" --index-bounds nan 2
-expect 1 "not a finite number" bench "$BOX" --targets nan --csv "$WORK/b.csv"
-expect 1 "not a finite number" bench "$BOX" --time-limit inf --csv "$WORK/b.csv"
+expect 1 "not a finite number" bench "$BOX" --targets nan -o "$WORK/b.csv"
+expect 1 "not a finite number" bench "$BOX" --time-limit inf -o "$WORK/b.csv"
 expect 1 "out of range" generate box --size 0 1 1 -o "$WORK/g.hexex"
 expect 1 "not a number" generate box --scale nan -o "$WORK/g.hexex"
+expect 1 "not a finite number" sanitize "$BOX" -o "$WORK/s.hexex" --max-residual nan
+expect 1 "not a finite number" sanitize "$BOX" -o "$WORK/s.hexex" --max-deviation inf
+expect 1 "not a finite number" sanitize "$BOX" -o "$WORK/s.hexex" --tolerance nan
+expect 1 "not a finite number" trace "$BOX" -o "$WORK/t.hexex" --tolerance inf
+expect 1 "not a finite number" tmesh "$BOX" --tolerance nan
+expect 1 "not a finite number" quantize "$BOX" --tolerance nan
+expect 1 "not a finite number" hexmesh "$BOX" --tolerance inf -o "$WORK/m.vtk"
+expect 1 "not a finite number" bench "$BOX" --tolerance nan -o "$WORK/b.csv"
+expect 1 "out of range" hexmesh "$BOX" --max-iterations -5 -o "$WORK/m.vtk"
+expect 1 "not a finite number" hexmesh "$BOX" --max-hexes nan -o "$WORK/m.vtk"
+expect 1 "not a finite number" generate prism --side nan -o "$WORK/g.hexex"
+expect 1 "not a finite number" generate prism --height inf -o "$WORK/g.hexex"
+# -o/--output is the one spelling of an output file; a required one is still required.
+expect 1 "--output is required" bench "$BOX"
+expect 1 "--output is required" sanitize "$BOX"
 expect 1 "too large" generate box --scale 1e400 -o "$WORK/g.hexex"
 # Range messages are compact (no DBL_MAX with 300 digits).
 "$FLEXHEX" info "$BOX" --tolerance -1 2>"$WORK/err" >/dev/null
@@ -74,10 +89,10 @@ expect 3 "scale the mesh down" quantize "$WORK/big.hexex" --target 8
 # A failed write keeps the previous file: the output folder is a file, so nothing can be
 # created there; the existing output elsewhere is untouched by a run that fails.
 echo previous >"$WORK/q.txt"
-expect 1 "exceeds the limit" quantize "$BOX" --target 1e20 --out "$WORK/q.txt"
+expect 1 "exceeds the limit" quantize "$BOX" --target 1e20 -o "$WORK/q.txt"
 grep -qx previous "$WORK/q.txt" || { echo "FAIL: q.txt changed"; failures=$((failures + 1)); }
 expect 2 "cannot create" generate box -o "$WORK/q.txt/sub.hexex"
-expect 0 "" quantize "$BOX" --target 8 --out "$WORK/q.txt"
+expect 0 "" quantize "$BOX" --target 8 --output "$WORK/q.txt"
 # subdivide: levels outside 1..8 or NaN are usage errors, a missing input an I/O error; the
 # result has 8^K times the tets (the 2x2x2 box: 48 tets) and reads back.
 expect 1 "out of range" subdivide "$BOX" -o "$WORK/sub.hexex" --levels 0
@@ -91,6 +106,19 @@ else
   echo "FAIL: subdivide --levels 2 of a 48-tet box did not give 3072 readable tets"
   failures=$((failures + 1))
 fi
+# The deprecated spellings still work (hidden from --help).
+expect 0 "" quantize "$BOX" --target 8 --out "$WORK/q_old.txt"
+grep -q "^# arc q" "$WORK/q_old.txt" || { echo "FAIL: quantize --out wrote nothing"; failures=$((failures + 1)); }
+expect 0 "" bench "$BOX" --targets 8 --csv "$WORK/b_old.csv"
+grep -q "^file,mode" "$WORK/b_old.csv" || { echo "FAIL: bench --csv wrote nothing"; failures=$((failures + 1)); }
+if "$FLEXHEX" quantize --help | grep -q -- "--out "; then
+  echo "FAIL: the deprecated --out is shown in quantize --help"; failures=$((failures + 1))
+fi
+# Defaults are shown in --help (from the library structs).
+"$FLEXHEX" hexmesh --help | grep -q -- "--min-quality.*=1e-06" ||
+  { echo "FAIL: hexmesh --help shows no --min-quality default"; failures=$((failures + 1)); }
+"$FLEXHEX" quantize --help | grep -q -- "--time-limit.*=600" ||
+  { echo "FAIL: quantize --help shows no --time-limit default"; failures=$((failures + 1)); }
 grep -q "^# arc q" "$WORK/q.txt" || { echo "FAIL: q.txt not replaced"; failures=$((failures + 1)); }
 leftovers=$(find "$WORK" -name '.*.tmp-*' | wc -l)
 [[ $leftovers -eq 0 ]] || { echo "FAIL: $leftovers temporary files left"; failures=$((failures + 1)); }

@@ -6,10 +6,10 @@ Usage: check_block_structured_cli.py FLEXHEX [INPUT.hexex]
 Without INPUT a generated valence-3 prism is used. Runs the block-structured job in flexible
 mode at layout target 1 and fine target 3000, writing Gmsh .msh files (ASCII), and checks from
 the files alone: every hex's `block` is a layout hex, the distinct ids are exactly the layout's
-hex count (= JSON layout_blocks = the hexes of --layout-out), the fine hex count is near the
+hex count (= JSON layout_blocks = the hexes of --layout-output), the fine hex count is near the
 target, and every corner of every hex has a positive Jacobian determinant (recomputed from the
 coordinates). Then the usage errors: no --target, a bad layout target, --coarsest with it,
---layout-out without it (exit 1 each).
+--layout-output without it (exit 1 each).
 """
 import json
 import os
@@ -78,7 +78,7 @@ def main():
                             "--features", "-o", inp], check=True, stdout=subprocess.DEVNULL)
         mesh, layout = os.path.join(work, "m.msh"), os.path.join(work, "l.msh")
         run = subprocess.run([flexhex, "hexmesh", inp, "--block-structured", "1", "--target",
-                              "3000", "--mode", "flexible", "-o", mesh, "--layout-out", layout,
+                              "3000", "--mode", "flexible", "-o", mesh, "--layout-output", layout,
                               "--json"], capture_output=True, text=True)
         if run.returncode != 0:
             print("FAIL: exit", run.returncode, run.stderr)
@@ -108,7 +108,7 @@ def main():
                 (["--block-structured", "abc", "--target", "100"], "bad layout target"),
                 (["--block-structured", "0", "--target", "100"], "zero layout target"),
                 (["--block-structured", "1", "--coarsest"], "--coarsest"),
-                (["--layout-out", layout, "--target", "100"], "--layout-out alone")):
+                (["--layout-output", layout, "--target", "100"], "--layout-output alone")):
             r = subprocess.run([flexhex, "hexmesh", inp, "-o", mesh] + args,
                                capture_output=True, text=True)
             if r.returncode != 1:

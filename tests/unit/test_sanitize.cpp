@@ -273,6 +273,37 @@ TEST(Sanitize, RejectsBadOptions) {
   sanitize::SanitizeOptions o;
   o.gridBits = 0;
   EXPECT_THROW((void)sanitize::sanitizeMap(generate::box(b), o), core::Error);
+  sanitize::SanitizeOptions nan;
+  nan.residualTolerance = std::nan("");
+  EXPECT_THROW((void)sanitize::sanitizeMap(generate::box(b), nan), core::Error);
+}
+
+// The CLI's --tolerance: a face residual up to residualTolerance (parameter units) is snapped
+// whatever its relative size; above it the face is refused, and the message prints the
+// residual in %g (std::to_string printed a 1e-9 residual as 0.000000).
+TEST(Sanitize, ResidualToleranceAcceptsFacesUpToItInParameterUnits) {
+  generate::PrismOptions p;
+  p.valence = 3;
+  const SeamlessMap in = perturbed(generate::singularPrism(p), 1e-9, 3);
+  sanitize::SanitizeOptions strict;
+  strict.maxRelativeResidual = 0;
+  strict.absoluteTolerance = 0;
+  try {
+    (void)sanitize::sanitizeMap(in, strict);
+    FAIL() << "expected kNotSeamless with no tolerance at all";
+  } catch (const core::Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kNotSeamless);
+    EXPECT_EQ(e.message().find("0.000000"), std::string::npos) << e.message();
+    EXPECT_NE(e.message().find("e-"), std::string::npos) << e.message();
+  }
+  sanitize::SanitizeOptions tiny = strict;
+  tiny.residualTolerance = 1e-30;
+  EXPECT_THROW((void)sanitize::sanitizeMap(in, tiny), core::Error);
+  sanitize::SanitizeOptions tolerant = strict;
+  tolerant.residualTolerance = 1e-6;
+  const sanitize::SanitizeResult r = sanitize::sanitizeMap(in, tolerant);
+  EXPECT_TRUE(r.report.changed);
+  EXPECT_NO_THROW((void)analysis::analyzeMap(r.map));
 }
 
 }  // namespace

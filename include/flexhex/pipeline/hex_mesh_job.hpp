@@ -57,6 +57,13 @@ struct Prepared {
 /// counts as none (the samples' format allows `0` followed by features).
 bool hasWalls(const mesh::SeamlessMap& map);
 
+/// The analysis of `map`, the first step of prepare(): if the map is not exactly seamless or
+/// aligned and options.sanitize, it is sanitized first (`map` replaced, `report.sanitized`,
+/// `report.sanitize` and the analysis/sanitize seconds filled); otherwise the analysis's
+/// kNotSeamless / kNotAligned is thrown.
+analysis::MapAnalysis analyzeOrSanitize(mesh::SeamlessMap& map, const PrepareOptions& options,
+                                        PrepareReport& report);
+
 /// Analyses a map and builds its T-mesh: from its walls, or — if it has none, or
 /// options.retrace — from walls traced from scratch (trace::traceMotorcycleComplex). A map
 /// that is not exactly seamless or aligned is sanitized first (unless !options.sanitize).

@@ -26,6 +26,7 @@
 /// of the new map; trace them anew).
 
 #include <cstddef>
+#include <optional>
 
 #include "flexhex/mesh/seamless_map.hpp"
 
@@ -47,6 +48,11 @@ struct SanitizeOptions {
   /// residual, perpendicular part of an edge, normal spread of a face) is at most this times
   /// the parameter scale: relative noise on large coordinates would otherwise reject slivers.
   double absoluteTolerance = 1e-6;
+  /// If set, a face whose absolute seam residual (parameter units, the measure of
+  /// analysis::SeamProblem) is at most this is snapped whatever its relative residual; it
+  /// replaces absoluteTolerance · scale for faces. The CLI's `--tolerance`, which means "a seam
+  /// residual up to EPS is rounding" for every command that reads a map.
+  std::optional<double> residualTolerance;
   /// Free values (class values and free translations) are rounded to multiples of 2^−gridBits.
   int gridBits = 40;
   /// Elements listed in an error message.
