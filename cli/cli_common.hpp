@@ -7,6 +7,7 @@
 #include <string>
 
 #include "flexhex/core/error.hpp"
+#include "flexhex/core/progress.hpp"
 
 namespace flexhex::cli {
 
@@ -47,5 +48,13 @@ std::string selfPath(const char* argv0);
 
 /// Prints a JSON value (pretty) to stdout.
 void printJson(const Json& j);
+
+/// Registers `--quiet` (no progress lines on stderr) on a long-running command.
+void addQuietFlag(CLI::App* cmd, bool& quiet);
+
+/// The progress sink of a command: one stderr line per stage start and end (with seconds) and
+/// per iteration, stamped with the seconds since flexhex started; empty if `quiet`. stdout
+/// carries only results.
+core::ProgressSink progressSink(bool quiet);
 
 }  // namespace flexhex::cli

@@ -38,6 +38,7 @@ struct BenchOptions {
   bool verify = true;
   bool hexmesh = false;  ///< run `hexmesh` (the whole job) instead of `quantize`
   std::string csv;       ///< -o/--output
+  bool quiet = false;    ///< no per-run line on stderr
 };
 
 /// Inputs from a list argument: a .hexex file, a directory (its .hexex files, recursively),
@@ -157,13 +158,21 @@ ExitCode runBench(const BenchOptions& o, const std::string& self) {
     for (const std::string& mode : o.modes) {
       for (const std::string& objective : o.objectives) {
         for (const std::string& target : o.targets) {
-          std::vector<std::string> argv{self,           o.hexmesh ? "hexmesh" : "quantize",
-                                        input.string(), "--json",
-                                        "--mode",       mode,
-                                        "--solver",     o.solver,
-                                        "--objective",  objective,
-                                        "--time-limit", fmt::format("{}", o.timeLimit),
-                                        "--max-hexes",  fmt::format("{}", o.maxHexes)};
+          std::vector<std::string> argv{self,
+                                        o.hexmesh ? "hexmesh" : "quantize",
+                                        input.string(),
+                                        "--json",
+                                        "--quiet",
+                                        "--mode",
+                                        mode,
+                                        "--solver",
+                                        o.solver,
+                                        "--objective",
+                                        objective,
+                                        "--time-limit",
+                                        fmt::format("{}", o.timeLimit),
+                                        "--max-hexes",
+                                        fmt::format("{}", o.maxHexes)};
           if (o.tolerance >= 0)
             argv.insert(argv.end(), {"--tolerance", fmt::format("{}", o.tolerance)});
           if (o.hexmesh) {
@@ -228,9 +237,10 @@ ExitCode runBench(const BenchOptions& o, const std::string& self) {
               << nested("jacobian_certificate", "uncertified") << ','
               << nested("jacobian_certificate", "negative") << ',' << csvField(message) << '\n';
           csv.flush();
-          std::cerr << fmt::format("[{}] {} {} {} target {}: {} {} ({:.2f} s)\n", runs,
-                                   input.filename().string(), mode, objective, target, status,
-                                   field("hexes"), r.seconds);
+          if (!o.quiet)
+            std::cerr << fmt::format("[{}] {} {} {} target {}: {} {} ({:.2f} s)\n", runs,
+                                     input.filename().string(), mode, objective, target, status,
+                                     field("hexes"), r.seconds);
         }
       }
     }
@@ -263,6 +273,7 @@ void addBenchCommand(CLI::App& app, CommandBody& selected, const std::string& se
       ->check(positiveNumber());
   addOutputOption(cmd, o->csv, "output CSV file, one row per run", true, "--csv");
   addToleranceOption(cmd, o->tolerance, "passed on to every run");
+  cmd->add_flag("-q,--quiet", o->quiet, "no line per run on stderr (runs are always quiet)");
   cmd->add_flag("!--no-verify", o->verify, "skip the independent hex-connectivity verification");
   cmd->add_flag("--hexmesh", o->hexmesh,
                 "run the whole job (`hexmesh`: quantize, place, untangle) and record mesh quality");

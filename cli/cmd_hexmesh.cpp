@@ -27,6 +27,7 @@ struct HexMeshCliOptions : QuantizeCliOptions {
   bool allowInvalid = false;
   bool ascii = false;  ///< .vtk as ASCII text instead of binary
   bool json = false;
+  bool quiet = false;
   /// --block-structured LAYOUT_TARGET (a number or "coarsest"; empty: off) and --layout-out.
   std::string blockStructured, layoutOut;
 };
@@ -49,6 +50,7 @@ Json certificateJson(const hex::MeshJacobianCertificate& c) {
 ExitCode runHexMesh(const HexMeshCliOptions& o) {
   if (!o.blockStructured.empty()) {
     pipeline::HexMeshOptions job = o.job;
+    job.progress = progressSink(o.quiet);
     job.improveOptions.method =
         o.untangler == "local" ? hex::UntangleMethod::kLocal : hex::UntangleMethod::kGlobal;
     return runBlockStructured(
@@ -72,9 +74,11 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
   // The target is checked before any allocation: against --max-hexes and, at the measured
   // memory per hex of the whole job, against the memory this process may use.
   pipeline::HexMeshOptions options = o.job;
+  options.progress = progressSink(o.quiet);
   options.quantize = toQuantizeOptions(o, quant::kHexMeshBytesPerHex, "hex meshing");
-  const pipeline::Prepared p =
-      pipeline::prepare(std::filesystem::path(o.input), toPrepareOptions(o));
+  pipeline::PrepareOptions po = toPrepareOptions(o);
+  po.progress = options.progress;
+  const pipeline::Prepared p = pipeline::prepare(std::filesystem::path(o.input), po);
   const double prepareSeconds = watch.seconds();
 
   options.improveOptions.method =
@@ -93,6 +97,7 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
   bool written = false;
   double writeSeconds = 0;
   if (valid || o.allowInvalid) {
+    const core::ProgressStage stage(options.progress, "write");
     watch = core::Stopwatch();
     io::writeHexMesh(placed.mesh, o.output, *format, {{"scaled_jacobian", quality.scaledJacobian}});
     writeSeconds = watch.seconds();
@@ -243,6 +248,7 @@ void addHexMeshCommand(CLI::App& app, CommandBody& selected) {
       ->check(finiteNumber(-1, 1));
   cmd->add_flag("--ascii", o->ascii, "write .vtk as ASCII text (binary by default)");
   cmd->add_flag("--json", o->json, "print one JSON object");
+  addQuietFlag(cmd, o->quiet);
   auto* blocks =
       cmd->add_option("--block-structured", o->blockStructured,
                       "block-structured mesh: quantize at this layout target (a number, or "

@@ -18,6 +18,7 @@ struct InfoOptions {
   bool json = false;
   std::string vtkPrefix;
   double tolerance = -1;
+  bool quiet = false;
 };
 
 std::string indexKey(int index) {
@@ -42,13 +43,20 @@ ExitCode runInfo(const InfoOptions& o) {
   core::Stopwatch total;
   core::Stopwatch watch;
   io::HexexReadReport readReport;
-  const mesh::SeamlessMap map = io::readHexex(o.input, {}, &readReport);
+  const core::ProgressSink progress = progressSink(o.quiet);
+  const mesh::SeamlessMap map = [&] {
+    const core::ProgressStage stage(progress, "read");
+    return io::readHexex(o.input, {}, &readReport);
+  }();
   const double readSeconds = watch.seconds();
 
   analysis::AnalysisOptions ao;
   ao.requireAligned = false;  // info reports alignment problems instead of failing on them
   if (o.tolerance >= 0) ao.transitions.tolerance = o.tolerance;
-  const analysis::MapAnalysis analysis = analysis::analyzeMap(map, ao);
+  const analysis::MapAnalysis analysis = [&] {
+    const core::ProgressStage stage(progress, "analysis");
+    return analysis::analyzeMap(map, ao);
+  }();
   watch.restart();
   const analysis::MapSummary s = analysis::summarize(map, analysis);
   const double summarySeconds = watch.seconds();
@@ -161,6 +169,7 @@ void addInfoCommand(CLI::App& app, CommandBody& selected) {
   CLI::App* cmd = app.add_subcommand("info", "Read and analyse a .hexex seamless map");
   cmd->add_option("file", options->input, "input .hexex file")->required();
   cmd->add_flag("--json", options->json, "print one JSON object");
+  addQuietFlag(cmd, options->quiet);
   cmd->add_option("--vtk", options->vtkPrefix, "write PREFIX_*.vtk files for ParaView")
       ->type_name("PREFIX");
   addToleranceOption(cmd, options->tolerance,

@@ -18,28 +18,37 @@ namespace {
 
 struct QuantizeCommandOptions : QuantizeCliOptions {
   bool json = false;
+  bool quiet = false;
   bool verify = true;
   std::string out;
 };
 
 ExitCode runQuantize(const QuantizeCommandOptions& o) {
   core::Stopwatch total, watch;
-  const quant::QuantizeOptions qo = toQuantizeOptions(o);  // checked before any allocation
-  const pipeline::Prepared prepared =
-      pipeline::prepare(std::filesystem::path(o.input), toPrepareOptions(o));
+  const core::ProgressSink progress = progressSink(o.quiet);
+  quant::QuantizeOptions qo = toQuantizeOptions(o);  // checked before any allocation
+  qo.progress = progress;
+  pipeline::PrepareOptions po = toPrepareOptions(o);
+  po.progress = progress;
+  const pipeline::Prepared prepared = pipeline::prepare(std::filesystem::path(o.input), po);
   const mesh::SeamlessMap& map = prepared.map;
   const tmesh::TMesh& tm = prepared.tm;
   const double prepareSeconds = watch.seconds();
-  const quant::QuantizationResult r = quant::quantize(map, tm, qo);
+  const quant::QuantizationResult r = [&] {
+    const core::ProgressStage stage(progress, "quantize");
+    return quant::quantize(map, tm, qo);
+  }();
   hex::HexVerification verification;
   double verifySeconds = 0;
   if (o.verify) {
+    const core::ProgressStage stage(progress, "verify");
     core::Stopwatch vw;
     verification = hex::verifyQuantization(map, tm, r.q, pipeline::verifyOptionsFor(qo));
     verifySeconds = vw.seconds();
   }
 
   if (!o.out.empty()) {
+    const core::ProgressStage stage(progress, "write");
     io::writeFileAtomically(o.out, [&](std::ostream& out) {
       out << "# arc q length_scaled\n";
       for (std::size_t a = 0; a < r.q.size(); ++a)
@@ -142,6 +151,7 @@ void addQuantizeCommand(CLI::App& app, CommandBody& selected) {
       "quantize", "Quantize the T-mesh: integer arc lengths for a target hex count");
   addQuantizeOptions(cmd, *o);
   cmd->add_flag("--json", o->json, "print one JSON object");
+  addQuietFlag(cmd, o->quiet);
   cmd->add_flag(
       "--verify,!--no-verify", o->verify,
       "check the implied hex connectivity independently (default; exit code 5 if it fails)");

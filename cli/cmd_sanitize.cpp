@@ -20,19 +20,30 @@ struct SanitizeCliOptions {
   bool json = false;
   sanitize::SanitizeOptions sanitize;
   double tolerance = -1;  ///< --tolerance (negative: not given)
+  bool quiet = false;
 };
 
 ExitCode runSanitize(const SanitizeCliOptions& o) {
   core::Stopwatch total;
   core::Stopwatch watch;
-  const mesh::SeamlessMap map = io::readHexex(o.input);
+  const core::ProgressSink progress = progressSink(o.quiet);
+  const mesh::SeamlessMap map = [&] {
+    const core::ProgressStage stage(progress, "read");
+    return io::readHexex(o.input);
+  }();
   const double readSeconds = watch.seconds();
   // Throws (exit 4) before anything is written if the map cannot be made exact.
   sanitize::SanitizeOptions options = o.sanitize;
   applyTolerance(o.tolerance, options);
-  const sanitize::SanitizeResult result = sanitize::sanitizeMap(map, options);
+  const sanitize::SanitizeResult result = [&] {
+    const core::ProgressStage stage(progress, "sanitize");
+    return sanitize::sanitizeMap(map, options);
+  }();
   watch.restart();
-  io::writeHexex(result.map, o.output);
+  {
+    const core::ProgressStage stage(progress, "write");
+    io::writeHexex(result.map, o.output);
+  }
   const double writeSeconds = watch.seconds();
   const sanitize::SanitizeReport& r = result.report;
 
@@ -89,6 +100,7 @@ void addSanitizeCommand(CLI::App& app, CommandBody& selected) {
   cmd->add_option("input", options->input, "input .hexex file")->required();
   addOutputOption(cmd, options->output, "output .hexex file (exact rationals)", true);
   cmd->add_flag("--json", options->json, "print the report as JSON");
+  addQuietFlag(cmd, options->quiet);
   cmd->add_option("--max-residual", options->sanitize.maxRelativeResidual,
                   "largest accepted seam residual relative to the face size")
       ->check(nonNegativeNumber());

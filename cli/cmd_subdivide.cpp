@@ -19,21 +19,32 @@ struct SubdivideCliOptions {
   std::string output;
   int levels = 1;
   bool json = false;
+  bool quiet = false;
 };
 
 ExitCode runSubdivide(const SubdivideCliOptions& o) {
   core::Stopwatch total, watch;
-  mesh::SeamlessMap map = io::readHexex(o.input);
+  const core::ProgressSink progress = progressSink(o.quiet);
+  mesh::SeamlessMap map = [&] {
+    const core::ProgressStage stage(progress, "read");
+    return io::readHexex(o.input);
+  }();
   const double readSeconds = watch.seconds();
   const std::size_t inputTets = map.mesh.numTets();
   const std::size_t inputWalls = map.walls.size();
   watch.restart();
   mesh::SubdivideOptions options;
   options.levels = o.levels;
-  map = mesh::subdivide(map, options);
+  {
+    const core::ProgressStage stage(progress, "subdivide");
+    map = mesh::subdivide(map, options);
+  }
   const double subdivideSeconds = watch.seconds();
   watch.restart();
-  io::writeHexex(map, o.output);
+  {
+    const core::ProgressStage stage(progress, "write");
+    io::writeHexex(map, o.output);
+  }
   const double writeSeconds = watch.seconds();
   if (o.json) {
     Json j;
@@ -78,6 +89,7 @@ void addSubdivideCommand(CLI::App& app, CommandBody& selected) {
   cmd->add_option("--levels", options->levels, "rounds of 1:8 splitting (tets × 8^K), 1..8")
       ->check(finiteNumber(1, 8));
   cmd->add_flag("--json", options->json, "print one JSON object");
+  addQuietFlag(cmd, options->quiet);
   cmd->callback([options, &selected] { selected = [options] { return runSubdivide(*options); }; });
 }
 

@@ -22,6 +22,7 @@ namespace {
 struct TMeshOptions {
   std::string input;
   bool json = false;
+  bool quiet = false;
   bool validate = false;
   pipeline::PrepareOptions prepare;
   double tolerance = -1;  ///< --tolerance (negative: not given)
@@ -45,6 +46,7 @@ ExitCode runTMesh(const TMeshOptions& o) {
   core::Stopwatch total, watch;
   pipeline::PrepareOptions prepareOptions = o.prepare;
   applyTolerance(o.tolerance, prepareOptions.sanitizeOptions);
+  prepareOptions.progress = progressSink(o.quiet);
   const pipeline::Prepared prepared =
       pipeline::prepare(std::filesystem::path(o.input), prepareOptions);
   const mesh::SeamlessMap& map = prepared.map;
@@ -57,6 +59,7 @@ ExitCode runTMesh(const TMeshOptions& o) {
   double validateSeconds = 0;
   tmesh::ValidationReport report;
   if (o.validate) {
+    const core::ProgressStage stage(prepareOptions.progress, "validate");
     watch.restart();
     report = tmesh::validate(map, analysis, tm);
     validateSeconds = watch.seconds();
@@ -143,6 +146,7 @@ void addTMeshCommand(CLI::App& app, CommandBody& selected) {
   cmd->add_option("file", options->input, "input .hexex file (walls are traced if it has none)")
       ->required();
   cmd->add_flag("--json", options->json, "print one JSON object");
+  addQuietFlag(cmd, options->quiet);
   cmd->add_flag("--validate", options->validate,
                 "check every T-mesh invariant (exit code 5 if one fails)");
   addPrepareOptions(cmd, options->prepare, options->tolerance);

@@ -20,23 +20,34 @@ struct TraceCliOptions {
   std::string input;
   std::string output;
   bool json = false;
+  bool quiet = false;
   pipeline::PrepareOptions prepare;  ///< sanitize, sanitizeOptions (retrace: always)
   double tolerance = -1;             ///< --tolerance (negative: not given)
 };
 
 ExitCode runTrace(const TraceCliOptions& o) {
   core::Stopwatch total, watch;
-  mesh::SeamlessMap map = io::readHexex(o.input);
+  pipeline::PrepareOptions prepare = o.prepare;
+  prepare.progress = progressSink(o.quiet);
+  mesh::SeamlessMap map = [&] {
+    const core::ProgressStage stage(prepare.progress, "read");
+    return io::readHexex(o.input);
+  }();
   const double readSeconds = watch.seconds();
   // Like tmesh: an inexact map is sanitized first (unless --no-sanitize).
-  pipeline::PrepareOptions prepare = o.prepare;
   applyTolerance(o.tolerance, prepare.sanitizeOptions);
   pipeline::PrepareReport prepared;
   const analysis::MapAnalysis analysis = pipeline::analyzeOrSanitize(map, prepare, prepared);
   const double analysisSeconds = prepared.seconds.analysis + prepared.seconds.sanitize;
-  const trace::TraceResult traced = trace::traceMotorcycleComplex(map, analysis);
+  const trace::TraceResult traced = [&] {
+    const core::ProgressStage stage(prepare.progress, "trace");
+    return trace::traceMotorcycleComplex(map, analysis);
+  }();
   watch.restart();
-  io::writeHexex(traced.map, o.output);
+  {
+    const core::ProgressStage stage(prepare.progress, "write");
+    io::writeHexex(traced.map, o.output);
+  }
   const double writeSeconds = watch.seconds();
   const trace::TraceReport& r = traced.report;
   if (o.json) {
@@ -82,6 +93,7 @@ void addTraceCommand(CLI::App& app, CommandBody& selected) {
   cmd->add_option("file", options->input, "input .hexex file (its walls are ignored)")->required();
   addOutputOption(cmd, options->output, "output .hexex file with walls and features", true);
   cmd->add_flag("--json", options->json, "print one JSON object");
+  addQuietFlag(cmd, options->quiet);
   addSanitizeOptions(cmd, options->prepare, options->tolerance);
   cmd->callback([options, &selected] { selected = [options] { return runTrace(*options); }; });
 }

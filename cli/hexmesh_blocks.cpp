@@ -67,8 +67,9 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
   options.layout = *o.job;
   options.layout.quantize = toQuantizeOptions(layoutCli, quant::kHexMeshBytesPerHex, "hex meshing");
 
-  const pipeline::Prepared p =
-      pipeline::prepare(std::filesystem::path(qc.input), toPrepareOptions(qc));
+  pipeline::PrepareOptions po = toPrepareOptions(qc);
+  po.progress = o.job->progress;
+  const pipeline::Prepared p = pipeline::prepare(std::filesystem::path(qc.input), po);
   const double prepareSeconds = watch.seconds();
   const pipeline::BlockStructuredResult job = pipeline::makeBlockStructuredMesh(p, options);
   const pipeline::HexMeshResult& layout = job.layout;
@@ -78,6 +79,7 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
   watch = core::Stopwatch();
   bool written = false, layoutWritten = false;
   if (valid || o.allowInvalid) {
+    const core::ProgressStage stage(o.job->progress, "write");
     io::writeHexMesh(
         job.mesh.mesh, o.output, format,
         {{"scaled_jacobian", job.quality.scaledJacobian}, {"block", asDoubles(job.block)}});
@@ -86,6 +88,7 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
   if (layoutFormat && (layoutValid || o.allowInvalid)) {
     std::vector<double> ids(layout.mesh.mesh.numHexes());
     for (std::size_t h = 0; h < ids.size(); ++h) ids[h] = static_cast<double>(h);
+    const core::ProgressStage stage(o.job->progress, "write layout");
     io::writeHexMesh(layout.mesh.mesh, o.layoutOut, *layoutFormat,
                      {{"scaled_jacobian", layout.quality.scaledJacobian}, {"block", ids}});
     layoutWritten = true;

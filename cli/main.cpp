@@ -6,8 +6,11 @@
 #include <new>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "cli_common.hpp"
 #include "flexhex/core/memory.hpp"
+#include "flexhex/core/stopwatch.hpp"
 
 namespace flexhex::cli {
 
@@ -36,6 +39,24 @@ ExitCode exitCodeFor(core::ErrorCode code) {
 
 void printJson(const Json& j) {
   std::cout << j.dump(2) << std::endl;
+}
+
+void addQuietFlag(CLI::App* cmd, bool& quiet) {
+  cmd->add_flag("-q,--quiet", quiet,
+                "no progress lines on stderr (stages as they start and end, lazy iterations)");
+}
+
+core::ProgressSink progressSink(bool quiet) {
+  if (quiet) return {};
+  static const core::Stopwatch sinceStart;  // first use: when the command starts its work
+  return [](const core::ProgressEvent& e) {
+    using Kind = core::ProgressEvent::Kind;
+    std::string line = fmt::format("[{:8.2f} s] {}", sinceStart.seconds(), e.stage);
+    if (e.kind == Kind::kStageStart) line += " …";
+    if (e.kind == Kind::kStageEnd) line += fmt::format(" done ({:.3f} s)", e.seconds);
+    if (e.kind == Kind::kIteration) line += fmt::format(": {}", e.detail);
+    std::cerr << line << '\n' << std::flush;
+  };
 }
 
 std::string selfPath(const char* argv0) {

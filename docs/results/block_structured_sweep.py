@@ -38,7 +38,7 @@ def main():
                 r = subprocess.run([a.flexhex, "hexmesh", os.path.join(a.samples, f),
                                     "--block-structured", a.layout_target, "--target", a.target,
                                     "--mode", a.mode, "-o", os.path.join(work, "m.vtk"),
-                                    "--layout-output", os.path.join(work, "l.vtk"), "--json"],
+                                    "--layout-output", os.path.join(work, "l.vtk"), "--json", "--quiet"],
                                    capture_output=True, text=True, timeout=600)
                 code, out, err = r.returncode, r.stdout, r.stderr
             except subprocess.TimeoutExpired:

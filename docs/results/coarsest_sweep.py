@@ -19,7 +19,7 @@ import time
 def run(flexhex, path, mode):
     t0 = time.time()
     try:
-        p = subprocess.run([flexhex, "quantize", path, "--coarsest", "--mode", mode, "--json"],
+        p = subprocess.run([flexhex, "quantize", path, "--coarsest", "--mode", mode, "--json", "--quiet"],
                            capture_output=True, text=True, timeout=600)
     except subprocess.TimeoutExpired:
         return [mode, "timeout", "", "", "", round(time.time() - t0, 2), "", ""]

@@ -2,7 +2,11 @@
 // (pipeline/block_structured.hpp).
 #include "flexhex/pipeline/block_structured.hpp"
 
+#include <optional>
+#include <string>
+
 #include "flexhex/core/error.hpp"
+#include "flexhex/core/progress.hpp"
 #include "flexhex/core/stopwatch.hpp"
 #include "flexhex/hex/hex_connectivity.hpp"
 
@@ -11,17 +15,33 @@ namespace flexhex::pipeline {
 BlockStructuredResult makeBlockStructuredMesh(const Prepared& input,
                                               const BlockStructuredOptions& options) {
   BlockStructuredResult r;
+  // Stages: the layout's (makeHexMesh: quantize … certify), then "refine" and the fine mesh's
+  // "verify", "place", "improve", "certify", all on options.layout.progress.
+  const core::ProgressSink& progress = options.layout.progress;
   core::Stopwatch watch;
-  r.layout = makeHexMesh(input, options.layout);
+  HexMeshOptions layoutOptions = options.layout;
+  if (progress) {
+    // The layout's stages and iterations, named as the layout's.
+    layoutOptions.progress = [&progress](const core::ProgressEvent& e) {
+      const std::string stage = "layout " + std::string(e.stage);
+      core::ProgressEvent named = e;
+      named.stage = stage;
+      progress(named);
+    };
+  }
+  r.layout = makeHexMesh(input, layoutOptions);
   r.seconds.layout = watch.seconds();
 
   watch = core::Stopwatch();
+  std::optional<core::ProgressStage> stage;
+  stage.emplace(progress, "refine");
   const std::vector<long>& q = r.layout.quantization.q;
   const hex::HexConnectivity coarse = hex::buildHexConnectivity(input.tm, q);
   r.sheets = hex::findSheets(input.map, input.tm, q, coarse, r.layout.mesh.mesh.positions);
   r.counts = hex::chooseSheetCounts(r.sheets, options.targetHexes);
   r.refined = hex::refineQuantization(input.tm, q, coarse, r.sheets, r.counts.n);
   r.seconds.refine = watch.seconds();
+  stage.emplace(progress, "verify");
 
   // The refinement of a verified layout is valid by construction; check it all the same,
   // with the same verifier, before building a mesh from it.
@@ -35,6 +55,7 @@ BlockStructuredResult makeBlockStructuredMesh(const Prepared& input,
                           r.fineVerification.problems.front() + "); no mesh built");
   }
 
+  stage.emplace(progress, "place");
   watch = core::Stopwatch();
   const hex::HexConnectivity fine = hex::buildHexConnectivity(input.tm, r.refined.q);
   r.block = hex::coarseHexOf(input.tm, q, coarse, r.refined, fine);
@@ -42,6 +63,7 @@ BlockStructuredResult makeBlockStructuredMesh(const Prepared& input,
   r.placedQuality = hex::measureQuality(r.mesh.mesh);
   r.seconds.place = watch.seconds();
   if (options.layout.improve) {
+    stage.emplace(progress, "improve");
     r.improve = hex::improveHexMesh(r.mesh, input.map, input.tm, options.layout.improveOptions);
     r.seconds.improve = r.improve.seconds;
     r.quality = hex::measureQuality(r.mesh.mesh);
@@ -49,9 +71,11 @@ BlockStructuredResult makeBlockStructuredMesh(const Prepared& input,
     r.quality = r.placedQuality;
   }
   r.belowMinQuality = r.quality.below(options.layout.minQuality);
+  stage.emplace(progress, "certify");
   r.certificate = hex::certifyMeshJacobians(r.mesh.mesh, options.layout.certificate);
   r.seconds.certify = r.certificate.seconds;
   r.certificateRequired = options.layout.minQuality > 0;
+  stage.reset();
   return r;
 }
 

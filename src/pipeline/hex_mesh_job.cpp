@@ -15,7 +15,11 @@ bool hasWalls(const mesh::SeamlessMap& map) {
 
 Prepared prepare(const std::filesystem::path& input, const PrepareOptions& options) {
   core::Stopwatch watch;
-  mesh::SeamlessMap map = io::readHexex(input);
+  mesh::SeamlessMap map;
+  {
+    const core::ProgressStage stage(options.progress, "read");
+    map = io::readHexex(input);
+  }
   const double readSeconds = watch.seconds();
   Prepared p = prepare(std::move(map), options);
   p.report.seconds.read = readSeconds;
@@ -27,6 +31,7 @@ analysis::MapAnalysis analyzeOrSanitize(mesh::SeamlessMap& map, const PrepareOpt
                                         PrepareReport& report) {
   core::Stopwatch watch;
   try {
+    const core::ProgressStage stage(options.progress, "analysis");
     analysis::MapAnalysis a = analysis::analyzeMap(map);
     report.seconds.analysis = watch.seconds();
     return a;
@@ -37,6 +42,7 @@ analysis::MapAnalysis analyzeOrSanitize(mesh::SeamlessMap& map, const PrepareOpt
   }
   report.seconds.analysis = watch.seconds();
   watch.restart();
+  const core::ProgressStage stage(options.progress, "sanitize");
   sanitize::SanitizeResult s = sanitize::sanitizeMap(map, options.sanitizeOptions);
   map = std::move(s.map);
   report.sanitized = s.report.changed;
@@ -54,6 +60,7 @@ Prepared prepare(mesh::SeamlessMap map, const PrepareOptions& options) {
   p.analysis = analyzeOrSanitize(p.map, options, p.report);
   if (!hasWalls(p.map) || options.retrace) {
     watch.restart();
+    const core::ProgressStage stage(options.progress, "trace");
     trace::TraceResult traced = trace::traceMotorcycleComplex(p.map, p.analysis, options.trace);
     p.map = std::move(traced.map);
     p.report.traced = true;
@@ -64,7 +71,10 @@ Prepared prepare(mesh::SeamlessMap map, const PrepareOptions& options) {
   }
   p.report.refinedTets = p.map.mesh.numTets();
   watch.restart();
-  p.tm = tmesh::buildFromWalls(p.map, p.analysis);
+  {
+    const core::ProgressStage stage(options.progress, "tmesh");
+    p.tm = tmesh::buildFromWalls(p.map, p.analysis);
+  }
   p.report.seconds.tmesh = watch.seconds();
   p.seconds = total.seconds();
   return p;
@@ -81,11 +91,19 @@ hex::VerifyOptions verifyOptionsFor(const quant::QuantizeOptions& options) {
 HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options) {
   HexMeshResult r;
   core::Stopwatch watch;
-  r.quantization = quant::quantize(input.map, input.tm, options.quantize);
+  {
+    const core::ProgressStage stage(options.progress, "quantize");
+    quant::QuantizeOptions qo = options.quantize;
+    if (!qo.progress) qo.progress = options.progress;
+    r.quantization = quant::quantize(input.map, input.tm, qo);
+  }
   r.seconds.quantize = watch.seconds();
   watch = core::Stopwatch();
-  r.verification = hex::verifyQuantization(input.map, input.tm, r.quantization.q,
-                                           verifyOptionsFor(options.quantize));
+  {
+    const core::ProgressStage stage(options.progress, "verify");
+    r.verification = hex::verifyQuantization(input.map, input.tm, r.quantization.q,
+                                             verifyOptionsFor(options.quantize));
+  }
   r.seconds.verify = watch.seconds();
   if (!r.verification.ok()) {
     throw core::Error(core::ErrorCode::kInvalidStructure,
@@ -93,11 +111,15 @@ HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options) 
                           r.verification.problems.front() + "); no mesh built");
   }
   watch = core::Stopwatch();
-  const hex::HexConnectivity connectivity = hex::buildHexConnectivity(input.tm, r.quantization.q);
-  r.mesh = hex::placeHexMesh(input.map, input.tm, r.quantization.q, connectivity);
-  r.placedQuality = hex::measureQuality(r.mesh.mesh);
+  {
+    const core::ProgressStage stage(options.progress, "place");
+    const hex::HexConnectivity connectivity = hex::buildHexConnectivity(input.tm, r.quantization.q);
+    r.mesh = hex::placeHexMesh(input.map, input.tm, r.quantization.q, connectivity);
+    r.placedQuality = hex::measureQuality(r.mesh.mesh);
+  }
   r.seconds.place = watch.seconds();
   if (options.improve) {
+    const core::ProgressStage stage(options.progress, "improve");
     r.improve = hex::improveHexMesh(r.mesh, input.map, input.tm, options.improveOptions);
     r.seconds.improve = r.improve.seconds;
     r.quality = hex::measureQuality(r.mesh.mesh);
@@ -105,7 +127,10 @@ HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options) 
     r.quality = r.placedQuality;
   }
   r.belowMinQuality = r.quality.below(options.minQuality);
-  r.certificate = hex::certifyMeshJacobians(r.mesh.mesh, options.certificate);
+  {
+    const core::ProgressStage stage(options.progress, "certify");
+    r.certificate = hex::certifyMeshJacobians(r.mesh.mesh, options.certificate);
+  }
   r.seconds.certify = r.certificate.seconds;
   r.certificateRequired = options.minQuality > 0;
   return r;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "flexhex/core/error.hpp"
+#include "flexhex/core/format.hpp"
 #include "flexhex/core/stopwatch.hpp"
 #include "flexhex/quant/apriori_constraints.hpp"
 #include "flexhex/quant/dihedral_rule.hpp"
@@ -89,6 +90,11 @@ QuantizationResult quantizeRelaxed(const mesh::SeamlessMap& map, const tmesh::TM
     o.timeLimitSeconds = std::max(1.0, options.timeLimitSeconds - total.seconds());
     try {
       QuantizationResult r = quantizeOnce(map, tm, o, trial);
+      core::reportIteration(options.progress, "quantize",
+                            "relax trial " + std::to_string(trials) + ": objective " +
+                                core::formatNumber(r.objective) + " (best " +
+                                core::formatNumber(best.objective) + ")",
+                            total.seconds());
       solveSeconds += r.solveSeconds;
       checkSeconds += r.checkSeconds;
       iterations += r.lazyIterations;
@@ -126,6 +132,16 @@ QuantizationResult quantizeCoarsest(const mesh::SeamlessMap& map, const tmesh::T
     o.coarsest = false;
     o.targetHexes = target;
     o.timeLimitSeconds = std::max(1.0, options.timeLimitSeconds - total.seconds());
+    if (options.progress) {
+      // The same events, said to belong to this target.
+      o.progress = [&options, target](const core::ProgressEvent& e) {
+        const std::string detail =
+            "target " + core::formatNumber(target) + ", " + std::string(e.detail);
+        core::ProgressEvent labelled = e;
+        labelled.detail = detail;
+        options.progress(labelled);
+      };
+    }
     try {
       // Each target runs on its own: starting a run with the lazy rows of the runs before
       // (valid structure rows for every target) was tried and cuts iterations, but changes the
@@ -136,6 +152,11 @@ QuantizationResult quantizeCoarsest(const mesh::SeamlessMap& map, const tmesh::T
       checkSeconds += r.checkSeconds;
       const bool accepted = !options.accept || options.accept(map, tm, r.q);
       runs.push_back({target, accepted ? r.hexes : -1});
+      core::reportIteration(options.progress, "quantize",
+                            "target " + core::formatNumber(target) + ": " +
+                                std::to_string(r.hexes) + " hexes" +
+                                (accepted ? "" : " (not accepted by the verifier)"),
+                            total.seconds());
       if (accepted && (!best || r.hexes < best->hexes)) best = std::move(r);
     } catch (const Error& e) {
       if (e.code() == ErrorCode::kInvalidArgument) throw;  // bad options: same for every target
@@ -271,6 +292,13 @@ QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh
       lazy.push_back(constraints.back());
       ++added;
     }
+    core::reportIteration(options.progress, "quantize",
+                          "lazy iteration " + std::to_string(iteration) + ": objective " +
+                              core::formatNumber(r.objective) + ", " +
+                              std::to_string(found.size()) + " violation(s), " +
+                              std::to_string(added) + " row(s) added, " +
+                              std::to_string(constraints.size()) + " in all",
+                          total.seconds());
     if (added == 0) {
       if (!found.empty()) {
         throw Error(ErrorCode::kInternal,

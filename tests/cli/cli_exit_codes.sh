@@ -100,7 +100,7 @@ expect 1 "out of range" subdivide "$BOX" -o "$WORK/sub.hexex" --levels 9
 expect 1 "not a finite number" subdivide "$BOX" -o "$WORK/sub.hexex" --levels nan
 expect 2 "cannot open" subdivide "$WORK/missing.hexex" -o "$WORK/sub.hexex"
 expect 0 "" subdivide "$BOX" -o "$WORK/sub.hexex" --levels 2
-if "$FLEXHEX" info "$WORK/sub.hexex" --json | grep -q '"tets": 3072,'; then
+if "$FLEXHEX" info "$WORK/sub.hexex" --json --quiet | grep -q '"tets": 3072,'; then
   echo "ok:   subdivide --levels 2 -> 3072 tets"
 else
   echo "FAIL: subdivide --levels 2 of a 48-tet box did not give 3072 readable tets"
@@ -122,6 +122,28 @@ fi
 grep -q "^# arc q" "$WORK/q.txt" || { echo "FAIL: q.txt not replaced"; failures=$((failures + 1)); }
 leftovers=$(find "$WORK" -name '.*.tmp-*' | wc -l)
 [[ $leftovers -eq 0 ]] || { echo "FAIL: $leftovers temporary files left"; failures=$((failures + 1)); }
+
+# Progress: stage lines and lazy iterations on stderr, only the results on stdout; --quiet
+# silences stderr.
+PRISM="$WORK/prism.hexex"
+"$FLEXHEX" generate prism --valence 3 --walls -o "$PRISM" >/dev/null
+"$FLEXHEX" hexmesh "$PRISM" --target 100 -o "$WORK/p.vtk" --json >"$WORK/out" 2>"$WORK/err"
+if ! python3 -c 'import json,sys; json.load(open(sys.argv[1]))' "$WORK/out"; then
+  echo "FAIL: hexmesh --json stdout is not one JSON object"; failures=$((failures + 1))
+fi
+for line in "read …" "tmesh done (" "quantize: lazy iteration 1:" "improve done (" "write done ("; do
+  grep -qF -- "$line" "$WORK/err" ||
+    { echo "FAIL: no progress line '$line' on stderr"; failures=$((failures + 1)); }
+done
+"$FLEXHEX" quantize "$PRISM" --coarsest --quiet >"$WORK/out" 2>"$WORK/err"
+if [[ -s "$WORK/err" ]] || ! grep -q "^quantization" "$WORK/out"; then
+  echo "FAIL: quantize --quiet: stderr $(head -c 200 "$WORK/err")"; failures=$((failures + 1))
+else
+  echo "ok:   quantize --quiet -> stderr empty, results on stdout"
+fi
+"$FLEXHEX" quantize "$PRISM" --coarsest >/dev/null 2>"$WORK/err"
+grep -q "quantize: target 0.01, lazy iteration 1" "$WORK/err" ||
+  { echo "FAIL: coarsest progress does not name the target"; failures=$((failures + 1)); }
 
 # Out of memory is exit 8, not an internal error: a 64³ box needs GBs; give it 300 MB.
 ( ulimit -v 300000 && exec "$FLEXHEX" generate box --size 64 64 64 -o "$WORK/huge.hexex" ) \

@@ -28,6 +28,8 @@ struct PrepareOptions {
   bool sanitize = true;
   sanitize::SanitizeOptions sanitizeOptions;
   trace::TraceOptions trace;
+  /// Stages as they start and end: "read", "analysis", "sanitize", "trace", "tmesh".
+  core::ProgressSink progress;
 };
 
 /// What preparing an input did, with times per stage (seconds).
@@ -86,6 +88,9 @@ struct HexMeshOptions {
   /// hex (a threshold ≤ 0 accepts inverted hexes, so it does not ask for the certificate).
   double minQuality = 1e-6;
   hex::JacobianCertificateOptions certificate;
+  /// Stages as they start and end: "quantize", "verify", "place", "improve", "certify"; also
+  /// the lazy iterations, unless quantize.progress is set (then those go there).
+  core::ProgressSink progress;
 };
 
 struct HexMeshResult {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "flexhex/core/progress.hpp"
 #include "flexhex/quant/constraint.hpp"
 #include "flexhex/quant/critical_entities.hpp"
 
@@ -61,6 +62,10 @@ struct QuantizeOptions {
   bool coarsest = false;
   std::function<bool(const mesh::SeamlessMap&, const tmesh::TMesh&, const std::vector<long>&)>
       accept;
+  /// Every lazy iteration as it happens (ProgressEvent::kIteration, stage "quantize": its
+  /// objective, the violations found and the rows added), and each coarsest target and relax
+  /// trial. Empty: nothing reported.
+  core::ProgressSink progress;
 };
 
 /// Targets tried in coarsest mode, largest first. 1 is the paper's lowest setting; smaller
