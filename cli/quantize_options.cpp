@@ -37,7 +37,8 @@ void addQuantizeOptions(CLI::App* cmd, QuantizeCliOptions& o) {
       ->check(positiveNumber());
   cmd->add_option("--index-bounds", o.indexBounds,
                   "flexible/padded: allowed singularity index range LOW HIGH in quarter turns")
-      ->expected(2);
+      ->expected(2)
+      ->check(finiteNumber(-1000, 1000));
   cmd->add_flag("!--no-vertex-rule", o.quantize.vertexRule,
                 "do not enforce enough hex corners per vertex (the paper's rules alone; may give "
                 "degenerate hexes)");
@@ -47,7 +48,7 @@ void addQuantizeOptions(CLI::App* cmd, QuantizeCliOptions& o) {
   cmd->add_option("--relax", o.quantize.relaxTrials,
                   "after the lazy loop: try dropping up to N of its rows (newest first) and keep "
                   "a drop whose re-run converges to a lower objective (0: off)")
-      ->check(CLI::Range(0, 10000));
+      ->check(finiteNumber(0, 10000));
   addPrepareOptions(cmd, o.prepare, o.tolerance);
 }
 

@@ -88,6 +88,11 @@ if(FLEXHEX_BUILD_CLI)
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_readme_options.py
               $<TARGET_FILE:flexhex_cli> ${PROJECT_SOURCE_DIR}/README.md)
     set_tests_properties(cli.readme_options PROPERTIES LABELS unit TIMEOUT 60)
+    # Every numeric option in every command's --help refuses nan, inf and -inf (exit 1).
+    add_test(NAME cli.nonfinite_options
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_nonfinite_options.py
+              $<TARGET_FILE:flexhex_cli>)
+    set_tests_properties(cli.nonfinite_options PROPERTIES LABELS unit TIMEOUT 120)
     # hexmesh --block-structured on a generated prism, checked from the written files.
     add_test(NAME cli.block_structured
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_block_structured_cli.py
