@@ -28,10 +28,11 @@ namespace fs = std::filesystem;
 
 struct BenchOptions {
   std::vector<std::string> lists;
-  std::vector<std::string> modes{"fixed"};
+  std::vector<std::string> modes{std::string(quant::toString(quant::QuantizeOptions{}.mode))};
   std::vector<std::string> targets{"1"};
-  std::string solver = "auto";
-  std::vector<std::string> objectives{"arc"};
+  std::string solver = std::string(quant::toString(quant::QuantizeOptions{}.solver));
+  std::vector<std::string> objectives{
+      std::string(quant::toString(quant::QuantizeOptions{}.objective))};
   double timeLimit = quant::QuantizeOptions{}.timeLimitSeconds;
   double maxHexes = quant::QuantizeOptions{}.maxHexes;
   double tolerance = -1;  ///< --tolerance, passed on (negative: not given)
@@ -260,15 +261,15 @@ void addBenchCommand(CLI::App& app, CommandBody& selected, const std::string& se
   cmd->add_option("lists", o->lists, ".hexex files, directories, index.tsv or list files")
       ->required();
   cmd->add_option("--modes", o->modes, "singularity modes (fixed flexible padded)")
-      ->check(CLI::IsMember({"fixed", "flexible", "padded"}));
+      ->check(CLI::IsMember(quant::singularityModeNames()));
   cmd->add_option("--targets", o->targets, "target hex counts, or 'coarsest' (quantize --coarsest)")
       ->check(targetValue());
   cmd->add_option("--max-hexes", o->maxHexes, "passed on: refuse targets above this many hexes")
       ->check(finiteNumber(1, quant::kMaxHexesCeiling));
   cmd->add_option("--solver", o->solver, "auto, isp, exact or brute")
-      ->check(CLI::IsMember({"auto", "isp", "exact", "brute"}));
+      ->check(CLI::IsMember(quant::solverNames()));
   cmd->add_option("--objectives", o->objectives, "objectives: arc and/or feature")
-      ->check(CLI::IsMember({"arc", "feature"}));
+      ->check(CLI::IsMember(quant::objectiveNames()));
   cmd->add_option("--time-limit", o->timeLimit, "seconds per run for the solver")
       ->check(positiveNumber());
   addOutputOption(cmd, o->csv, "output CSV file, one row per run", true, "--csv");

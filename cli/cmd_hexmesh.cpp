@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <array>
 #include <filesystem>
 #include <iostream>
 
@@ -47,14 +48,17 @@ Json certificateJson(const hex::MeshJacobianCertificate& c) {
           {"max_depth", c.maxDepth}};
 }
 
+constexpr std::array<hex::UntangleMethod, 2> kUntanglers{hex::UntangleMethod::kGlobal,
+                                                         hex::UntangleMethod::kLocal};
+
 ExitCode runHexMesh(const HexMeshCliOptions& o) {
+  pipeline::HexMeshOptions options = o.job;
+  options.progress = progressSink(o.quiet);
+  for (hex::UntangleMethod m : kUntanglers)  // --untangler was checked against these names
+    if (o.untangler == hex::untangleMethodName(m)) options.improveOptions.method = m;
   if (!o.blockStructured.empty()) {
-    pipeline::HexMeshOptions job = o.job;
-    job.progress = progressSink(o.quiet);
-    job.improveOptions.method =
-        o.untangler == "local" ? hex::UntangleMethod::kLocal : hex::UntangleMethod::kGlobal;
     return runBlockStructured(
-        {&o, o.blockStructured, o.output, o.layoutOut, &job, o.allowInvalid, o.json, o.ascii});
+        {&o, o.blockStructured, o.output, o.layoutOut, &options, o.allowInvalid, o.json, o.ascii});
   }
   core::Stopwatch total, watch;
   std::optional<io::HexMeshFormat> format = io::hexMeshFormatFromPath(o.output);
@@ -73,16 +77,12 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
                       {o.output, 0});
   // The target is checked before any allocation: against --max-hexes and, at the measured
   // memory per hex of the whole job, against the memory this process may use.
-  pipeline::HexMeshOptions options = o.job;
-  options.progress = progressSink(o.quiet);
   options.quantize = toQuantizeOptions(o, quant::kHexMeshBytesPerHex, "hex meshing");
   pipeline::PrepareOptions po = toPrepareOptions(o);
   po.progress = options.progress;
   const pipeline::Prepared p = pipeline::prepare(std::filesystem::path(o.input), po);
   const double prepareSeconds = watch.seconds();
 
-  options.improveOptions.method =
-      o.untangler == "local" ? hex::UntangleMethod::kLocal : hex::UntangleMethod::kGlobal;
   const pipeline::HexMeshResult job = pipeline::makeHexMesh(p, options);
   const quant::QuantizationResult& r = job.quantization;
   const hex::PlacedHexMesh& placed = job.mesh;
@@ -233,7 +233,8 @@ void addHexMeshCommand(CLI::App& app, CommandBody& selected) {
   cmd->add_option("--untangler", o->untangler,
                   "global (L-BFGS over the whole mesh, then quality phases) or local "
                   "(Gauss–Seidel around poor hexes)")
-      ->check(CLI::IsMember({"global", "local"}));
+      ->check(CLI::IsMember(std::vector<std::string>{hex::untangleMethodName(kUntanglers[0]),
+                                                     hex::untangleMethodName(kUntanglers[1])}));
   cmd->add_option("--max-sweeps", o->job.improveOptions.maxSweeps,
                   "local untangler: sweeps at most")
       ->check(nonNegativeNumber());

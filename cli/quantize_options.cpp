@@ -26,13 +26,15 @@ void addQuantizeOptions(CLI::App* cmd, QuantizeCliOptions& o) {
                 "paper's lowest setting")
       ->excludes(target);
   cmd->add_option("--mode", o.mode, "singularities: fixed, flexible or padded")
-      ->check(CLI::IsMember({"fixed", "flexible", "padded"}));
+      ->check(CLI::IsMember(quant::singularityModeNames()));
   cmd->add_option("--objective", o.objective, "arc (sum of (q-l)^2) or feature")
-      ->check(CLI::IsMember({"arc", "feature"}));
-  cmd->add_option("--solver", o.solver,
-                  "auto (exact, then isp if no proof in 30 s), isp (integer-sheet pump), "
-                  "exact (MILP, Cbc) or brute (toys)")
-      ->check(CLI::IsMember({"auto", "isp", "exact", "brute"}));
+      ->check(CLI::IsMember(quant::objectiveNames()));
+  cmd->add_option(
+         "--solver", o.solver,
+         fmt::format("auto (exact, then isp if no proof in {:g} s), isp (integer-sheet pump), "
+                     "exact (MILP, Cbc) or brute (toys)",
+                     o.quantize.autoExactSeconds))
+      ->check(CLI::IsMember(quant::solverNames()));
   cmd->add_option("--time-limit", o.quantize.timeLimitSeconds, "seconds for all solver calls")
       ->check(positiveNumber());
   cmd->add_option("--index-bounds", o.indexBounds,
@@ -113,12 +115,10 @@ quant::QuantizeOptions toQuantizeOptions(const QuantizeCliOptions& o, double byt
                                          const char* job) {
   quant::QuantizeOptions qo = o.quantize;
   if (!qo.coarsest && o.target > 0) qo.targetHexes = o.target;
-  qo.mode = o.mode == "fixed"      ? quant::SingularityMode::kFixed
-            : o.mode == "flexible" ? quant::SingularityMode::kFlexible
-                                   : quant::SingularityMode::kPadded;
-  qo.objective =
-      o.objective == "feature" ? quant::ObjectiveKind::kFeature : quant::ObjectiveKind::kArc;
-  qo.solver = o.solver;
+  // The names were checked against the same lists when parsed (CLI::IsMember).
+  qo.mode = quant::parseSingularityMode(o.mode).value();
+  qo.objective = quant::parseObjective(o.objective).value();
+  qo.solver = quant::parseSolver(o.solver).value();
   qo.indexLow = o.indexBounds[0];
   qo.indexHigh = o.indexBounds[1];
   // The command's own estimate first (hexmesh needs more than quantize), then the library's.

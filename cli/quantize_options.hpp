@@ -18,9 +18,10 @@ struct QuantizeCliOptions {
   std::string input;
   double target = 0;  ///< 0: not given (--coarsest, or the library's default target)
   quant::QuantizeOptions quantize;
-  std::string mode = "fixed";
-  std::string objective = "arc";
-  std::string solver = "auto";
+  /// Names as the library spells them (quant::toString), checked against its lists.
+  std::string mode = std::string(quant::toString(quantize.mode));
+  std::string objective = std::string(quant::toString(quantize.objective));
+  std::string solver = std::string(quant::toString(quantize.solver));
   std::vector<int> indexBounds{quantize.indexLow, quantize.indexHigh};
   pipeline::PrepareOptions prepare;
   double tolerance = -1;  ///< --tolerance (negative: not given)

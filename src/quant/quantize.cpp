@@ -36,13 +36,23 @@ solve::LinearRow toRow(const Constraint& c) {
   return row;
 }
 
-std::unique_ptr<solve::Solver> makeSolver(const std::string& name) {
-  if (name == "auto") return solve::makeAutoSolver();
-  if (name == "isp") return solve::makeIspSolver();
-  if (name == "exact") return solve::makeExactSolver();
-  if (name == "brute") return solve::makeBruteForceSolver();
-  throw Error(ErrorCode::kInvalidArgument,
-              "unknown solver '" + name + "' (auto, isp, exact, brute)");
+std::unique_ptr<solve::Solver> makeSolver(const QuantizeOptions& options) {
+  switch (options.solver) {
+    case SolverKind::kAuto: {
+      solve::AutoOptions a;
+      a.exactSeconds = options.autoExactSeconds;
+      a.exact = options.exact;
+      a.isp = options.isp;
+      return solve::makeAutoSolver(a);
+    }
+    case SolverKind::kIsp:
+      return solve::makeIspSolver(options.isp);
+    case SolverKind::kExact:
+      return solve::makeExactSolver(options.exact);
+    case SolverKind::kBrute:
+      return solve::makeBruteForceSolver();
+  }
+  throw Error(ErrorCode::kInvalidArgument, "unknown solver");
 }
 
 }  // namespace
@@ -184,7 +194,7 @@ QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh
   checkQuantizeOptions(options);  // before any allocation (quantize_limits.hpp)
   QuantizationResult r;
   r.target = options.targetHexes;
-  r.solver = options.solver;
+  r.solver = std::string(toString(options.solver));
   const std::vector<double> ell = targetLengths(tm, options.targetHexes, &r.scale);
   const CriticalEntities entities = findCriticalEntities(tm, options.mode);
   const ObjectAngles angles = computeObjectAngles(map, tm);
@@ -220,7 +230,7 @@ QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh
     if (lazySupports.insert(supportKey(arcs, c.rhs)).second) constraints.push_back(c);
   }
 
-  std::unique_ptr<solve::Solver> solver = makeSolver(options.solver);
+  std::unique_ptr<solve::Solver> solver = makeSolver(options);
   std::vector<long> q(tm.arcs.size(), 0);
   for (int iteration = 1;; ++iteration) {
     if (iteration > options.maxIterations) {

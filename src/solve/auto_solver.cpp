@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "flexhex/core/format.hpp"
 #include "flexhex/core/stopwatch.hpp"
 
 namespace flexhex::solve {
@@ -16,7 +17,7 @@ class AutoSolver final : public Solver {
     core::Stopwatch watch;
     SolveOptions exactOptions = options;
     exactOptions.timeLimitSeconds = std::min(options.timeLimitSeconds, options_.exactSeconds);
-    SolveResult exact = makeExactSolver()->solve(program, exactOptions);
+    SolveResult exact = makeExactSolver(options_.exact)->solve(program, exactOptions);
     if (exact.status == SolveStatus::kOptimal || exact.status == SolveStatus::kInfeasible) {
       exact.message = "exact: " + exact.message;
       exact.seconds = watch.seconds();
@@ -26,7 +27,7 @@ class AutoSolver final : public Solver {
     SolveOptions ispOptions = options;
     ispOptions.timeLimitSeconds = std::max(1.0, options.timeLimitSeconds - watch.seconds());
     if (exact.status == SolveStatus::kFeasible) ispOptions.warmStart = exact.x;
-    SolveResult isp = makeIspSolver()->solve(program, ispOptions);
+    SolveResult isp = makeIspSolver(options_.isp)->solve(program, ispOptions);
     SolveResult& best = (exact.status == SolveStatus::kFeasible &&
                          (isp.status != SolveStatus::kFeasible || exact.objective <= isp.objective))
                             ? exact
@@ -34,7 +35,7 @@ class AutoSolver final : public Solver {
     best.lowerBound = exact.lowerBound;
     best.lpSolves = exact.lpSolves + isp.lpSolves;
     best.mipSolves = exact.mipSolves + isp.mipSolves;
-    best.message = "exact (no proof within " + std::to_string(exactOptions.timeLimitSeconds) +
+    best.message = "exact (no proof within " + core::formatNumber(exactOptions.timeLimitSeconds) +
                    " s): " + exact.message + "; isp: " + isp.message;
     best.seconds = watch.seconds();
     return std::move(best);

@@ -13,6 +13,9 @@
 #include "flexhex/core/progress.hpp"
 #include "flexhex/quant/constraint.hpp"
 #include "flexhex/quant/critical_entities.hpp"
+#include "flexhex/solve/auto_solver.hpp"
+#include "flexhex/solve/exact_solver.hpp"
+#include "flexhex/solve/isp_solver.hpp"
 
 namespace flexhex::quant {
 
@@ -20,6 +23,28 @@ enum class ObjectiveKind : std::uint8_t {
   kArc,      ///< Σ (q − ℓ)², eq. (3)
   kFeature,  ///< feature distortion + λ Σ (q − ℓ)², eq. (10) (feature_objective.hpp)
 };
+
+/// The integer solver of the lazy loop (README "Solvers").
+enum class SolverKind : std::uint8_t {
+  kAuto,   ///< exact with a budget (autoExactSeconds), then isp from its best point
+  kIsp,    ///< integer-sheet pump (Clp LPs)
+  kExact,  ///< exact MILP reformulation (Cbc); small and medium inputs
+  kBrute,  ///< enumeration of a small box; toy programs only
+};
+
+/// The names of modes, objectives and solvers as the CLI, the JSON reports and `bench` spell
+/// them — the one list: fixed, flexible, padded; arc, feature; auto, isp, exact, brute.
+std::string_view toString(SingularityMode mode);
+std::string_view toString(ObjectiveKind objective);
+std::string_view toString(SolverKind solver);
+/// All names of each kind, in declaration order (for option checks and help).
+std::vector<std::string> singularityModeNames();
+std::vector<std::string> objectiveNames();
+std::vector<std::string> solverNames();
+/// The value a name stands for; std::nullopt for an unknown name.
+std::optional<SingularityMode> parseSingularityMode(std::string_view name);
+std::optional<ObjectiveKind> parseObjective(std::string_view name);
+std::optional<SolverKind> parseSolver(std::string_view name);
 
 struct QuantizeOptions {
   /// Target hex count V_ℓ: arc targets are ℓ = length · ∛(V_ℓ / parametric volume). The
@@ -30,7 +55,12 @@ struct QuantizeOptions {
   double maxHexes = 5e7;
   SingularityMode mode = SingularityMode::kFixed;
   ObjectiveKind objective = ObjectiveKind::kArc;
-  std::string solver = "auto";  ///< "auto" (exact, then isp), "isp", "exact" or "brute"
+  SolverKind solver = SolverKind::kAuto;
+  /// The solvers' own options (kIsp, kExact, and both inside kAuto), and the share of the
+  /// budget kAuto gives the exact solver before it falls back to the pump (seconds).
+  solve::IspOptions isp;
+  solve::ExactOptions exact;
+  double autoExactSeconds = solve::AutoOptions{}.exactSeconds;
   /// Budget for all solver calls together (seconds).
   double timeLimitSeconds = 600;
   int maxIterations = 500;
