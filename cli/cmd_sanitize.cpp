@@ -108,8 +108,9 @@ void addSanitizeCommand(CLI::App& app, CommandBody& selected) {
                   "largest accepted deviation of singular/feature elements from their axis")
       ->check(nonNegativeNumber());
   addToleranceOption(cmd, options->tolerance,
-                     "such faces are snapped whatever their size relative to the face (otherwise "
-                     "--max-residual, or 1e-6 of the parameter scale)");
+                     fmt::format("such faces are snapped whatever their size relative to the "
+                                 "face (otherwise --max-residual, or {:g} of the parameter scale)",
+                                 options->sanitize.absoluteTolerance));
   cmd->callback([options, &selected] { selected = [options] { return runSanitize(*options); }; });
 }
 

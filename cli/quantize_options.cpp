@@ -65,9 +65,12 @@ void addSanitizeOptions(CLI::App* cmd, pipeline::PrepareOptions& prepare, double
   cmd->add_flag("!--no-sanitize", prepare.sanitize,
                 "refuse a map that is not exactly seamless and aligned instead of sanitizing it "
                 "(exit 4)");
+  const sanitize::SanitizeOptions defaults;
   addToleranceOption(cmd, tolerance,
-                     "such faces are snapped when the map is sanitized, whatever their size "
-                     "(otherwise: up to 1e-3 of the face size or 1e-6 of the parameter scale)");
+                     fmt::format("such faces are snapped when the map is sanitized, whatever "
+                                 "their size (otherwise: up to {:g} of the face size or {:g} of "
+                                 "the parameter scale)",
+                                 defaults.maxRelativeResidual, defaults.absoluteTolerance));
 }
 
 void applyTolerance(double tolerance, sanitize::SanitizeOptions& options) {
