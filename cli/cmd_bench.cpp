@@ -1,6 +1,6 @@
 // flexhex bench LIST... [--modes ...] [--targets ...] [--solver S] [--time-limit S] [--hexmesh]
-//               [--shard I/N] --csv OUT
-// flexhex bench --merge A.csv B.csv ... --csv ALL.csv
+//               [--tolerance EPS] [--shard I/N] -o OUT.csv
+// flexhex bench --merge A.csv B.csv ... -o ALL.csv
 //
 // Runs `flexhex quantize --json` (or `hexmesh --json`) once per input × mode × objective × target
 // (the grid; --shard: one slice of it, bench_shards.hpp) in a child process (so that a crash or
@@ -30,16 +30,19 @@ namespace fs = std::filesystem;
 
 struct BenchOptions {
   std::vector<std::string> lists;
-  std::vector<std::string> modes{"fixed"};
+  std::vector<std::string> modes{std::string(quant::toString(quant::QuantizeOptions{}.mode))};
   std::vector<std::string> targets{"1"};
-  std::string solver = "auto";
-  std::vector<std::string> objectives{"arc"};
-  double timeLimit = 600;
+  std::string solver = std::string(quant::toString(quant::QuantizeOptions{}.solver));
+  std::vector<std::string> objectives{
+      std::string(quant::toString(quant::QuantizeOptions{}.objective))};
+  double timeLimit = quant::QuantizeOptions{}.timeLimitSeconds;
   double maxHexes = quant::QuantizeOptions{}.maxHexes;
   int relaxTrials = quant::QuantizeOptions{}.relaxTrials;
   bool verify = true;
-  bool hexmesh = false;  ///< run `hexmesh` (the whole job) instead of `quantize`
-  std::string csv;
+  bool hexmesh = false;            ///< run `hexmesh` (the whole job) instead of `quantize`
+  double tolerance = -1;           ///< --tolerance, passed on (negative: not given)
+  std::string csv;                 ///< -o/--output
+  bool quiet = false;              ///< no per-run line on stderr
   std::string shard;               ///< "I/N" or "slurm" (bench_shards.hpp); empty: the whole grid
   std::vector<std::string> merge;  ///< CSVs to merge instead of running
 };
@@ -202,14 +205,24 @@ ExitCode runBench(const BenchOptions& o, const std::string& self) {
   for (std::size_t row = 0; row < grid.size(); ++row) {
     if (!shard.contains(row)) continue;
     const auto& [input, mode, objective, target] = grid[row];
-    std::vector<std::string> argv{self,           o.hexmesh ? "hexmesh" : "quantize",
-                                  input.string(), "--json",
-                                  "--mode",       mode,
-                                  "--solver",     o.solver,
-                                  "--objective",  objective,
-                                  "--time-limit", fmt::format("{}", o.timeLimit),
-                                  "--max-hexes",  fmt::format("{}", o.maxHexes),
-                                  "--relax",      fmt::format("{}", o.relaxTrials)};
+    std::vector<std::string> argv{self,
+                                  o.hexmesh ? "hexmesh" : "quantize",
+                                  input.string(),
+                                  "--json",
+                                  "--quiet",
+                                  "--mode",
+                                  mode,
+                                  "--solver",
+                                  o.solver,
+                                  "--objective",
+                                  objective,
+                                  "--time-limit",
+                                  fmt::format("{}", o.timeLimit),
+                                  "--max-hexes",
+                                  fmt::format("{}", o.maxHexes),
+                                  "--relax",
+                                  fmt::format("{}", o.relaxTrials)};
+    if (o.tolerance >= 0) argv.insert(argv.end(), {"--tolerance", fmt::format("{}", o.tolerance)});
     if (o.hexmesh) {
       argv.insert(argv.end(), {"-o", meshPath});  // hexmesh always verifies
     } else {
@@ -270,9 +283,10 @@ ExitCode runBench(const BenchOptions& o, const std::string& self) {
         << v.nested("singular_curves", "interior") << ',' << v.field("input_singular_curves") << ','
         << csvField(message) << '\n';
     csv.flush();
-    std::cerr << fmt::format("[row {}/{}] {} {} {} target {}: {} {} ({:.2f} s)\n", row + 1,
-                             grid.size(), input.filename().string(), mode, objective, target,
-                             status, v.field("hexes"), r.seconds);
+    if (!o.quiet)
+      std::cerr << fmt::format("[row {}/{}] {} {} {} target {}: {} {} ({:.2f} s)\n", row + 1,
+                               grid.size(), input.filename().string(), mode, objective, target,
+                               status, v.field("hexes"), r.seconds);
   }
   csvFile.commit();
   if (o.hexmesh) fs::remove(meshPath);
@@ -301,20 +315,22 @@ void addBenchCommand(CLI::App& app, CommandBody& selected, const std::string& se
   CLI::Option* lists =
       cmd->add_option("lists", o->lists, ".hexex files, directories, index.tsv or list files");
   cmd->add_option("--modes", o->modes, "singularity modes (fixed flexible padded)")
-      ->check(CLI::IsMember({"fixed", "flexible", "padded"}));
+      ->check(CLI::IsMember(quant::singularityModeNames()));
   cmd->add_option("--targets", o->targets, "target hex counts, or 'coarsest' (quantize --coarsest)")
       ->check(targetValue());
   cmd->add_option("--max-hexes", o->maxHexes, "passed on: refuse targets above this many hexes")
       ->check(finiteNumber(1, quant::kMaxHexesCeiling));
   cmd->add_option("--relax", o->relaxTrials, "passed on: drop-and-rerun trials (quantize --relax)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--solver", o->solver, "auto (default), isp, exact or brute")
-      ->check(CLI::IsMember({"auto", "isp", "exact", "brute"}));
+      ->check(finiteNumber(0, 10000));
+  cmd->add_option("--solver", o->solver, "auto, isp, exact or brute")
+      ->check(CLI::IsMember(quant::solverNames()));
   cmd->add_option("--objectives", o->objectives, "objectives: arc and/or feature")
-      ->check(CLI::IsMember({"arc", "feature"}));
+      ->check(CLI::IsMember(quant::objectiveNames()));
   cmd->add_option("--time-limit", o->timeLimit, "seconds per run for the solver")
       ->check(positiveNumber());
-  cmd->add_option("--csv", o->csv, "output CSV file")->required();
+  addOutputOption(cmd, o->csv, "output CSV file, one row per run", true, "--csv");
+  addToleranceOption(cmd, o->tolerance, "passed on to every run");
+  cmd->add_flag("-q,--quiet", o->quiet, "no line per run on stderr (runs are always quiet)");
   cmd->add_flag("!--no-verify", o->verify, "skip the independent hex-connectivity verification");
   cmd->add_flag("--hexmesh", o->hexmesh,
                 "run the whole job (`hexmesh`: quantize, place, untangle) and record mesh quality");
@@ -323,7 +339,7 @@ void addBenchCommand(CLI::App& app, CommandBody& selected, const std::string& se
       "run only shard I/N of the grid (rows r with r mod N = I, I 0-based), or 'slurm' (from the "
       "SLURM_ARRAY_TASK_* variables)");
   cmd->add_option("--merge", o->merge,
-                  "merge bench CSVs (shards) into --csv in the order of the whole grid, refusing "
+                  "merge bench CSVs (shards) into -o in the order of the whole grid, refusing "
                   "mismatched headers, duplicate and missing rows")
       ->excludes(lists)
       ->excludes(shard);

@@ -17,6 +17,7 @@ struct InfoOptions {
   bool json = false;
   std::string vtkPrefix;
   double tolerance = -1;
+  bool quiet = false;
 };
 
 std::string indexText(const std::map<int, std::size_t>& counts) {
@@ -29,7 +30,8 @@ std::string indexText(const std::map<int, std::size_t>& counts) {
 
 ExitCode runInfo(const InfoOptions& o) {
   core::Stopwatch total;
-  const pipeline::MapInfo info = pipeline::describeMap(o.input, {o.tolerance});
+  const pipeline::MapInfo info =
+      pipeline::describeMap(o.input, {o.tolerance, progressSink(o.quiet)});
   const mesh::SeamlessMap& map = info.map;
   const analysis::MapAnalysis& analysis = info.analysis;
   const analysis::MapSummary& s = info.summary;
@@ -101,10 +103,11 @@ void addInfoCommand(CLI::App& app, CommandBody& selected) {
   CLI::App* cmd = app.add_subcommand("info", "Read and analyse a .hexex seamless map");
   cmd->add_option("file", options->input, "input .hexex file")->required();
   cmd->add_flag("--json", options->json, "print one JSON object");
-  cmd->add_option("--vtk", options->vtkPrefix, "write PREFIX_*.vtk files for ParaView");
-  cmd->add_option("--tolerance", options->tolerance,
-                  "accept face transitions with a residual up to this value (decimal inputs)")
-      ->check(nonNegativeNumber());
+  addQuietFlag(cmd, options->quiet);
+  cmd->add_option("--vtk", options->vtkPrefix, "write PREFIX_*.vtk files for ParaView")
+      ->type_name("PREFIX");
+  addToleranceOption(cmd, options->tolerance,
+                     "such faces get the nearest rotation and are reported, not refused");
   cmd->callback([options, &selected] { selected = [options] { return runInfo(*options); }; });
 }
 

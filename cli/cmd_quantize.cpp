@@ -1,5 +1,5 @@
 // flexhex quantize FILE [--target N | --coarsest] [--mode fixed] [--objective arc]
-//                       [--solver isp|exact] [--time-limit S] [--json] [--out Q.txt]
+//                       [--solver isp|exact] [--time-limit S] [--json] [-o Q.txt]
 #include <fmt/format.h>
 
 #include <iostream>
@@ -11,6 +11,7 @@
 #include "flexhex/pipeline/hex_mesh_job.hpp"
 #include "flexhex/pipeline/report.hpp"
 #include "flexhex/quant/quantize.hpp"
+#include "option_checks.hpp"
 #include "quantize_options.hpp"
 
 namespace flexhex::cli {
@@ -18,28 +19,37 @@ namespace {
 
 struct QuantizeCommandOptions : QuantizeCliOptions {
   bool json = false;
+  bool quiet = false;
   bool verify = true;
   std::string out;
 };
 
 ExitCode runQuantize(const QuantizeCommandOptions& o) {
   core::Stopwatch total, watch;
-  const quant::QuantizeOptions qo = toQuantizeOptions(o);  // checked before any allocation
-  const pipeline::Prepared prepared =
-      pipeline::prepare(std::filesystem::path(o.input), toPrepareOptions(o));
+  const core::ProgressSink progress = progressSink(o.quiet);
+  quant::QuantizeOptions qo = toQuantizeOptions(o);  // checked before any allocation
+  qo.progress = progress;
+  pipeline::PrepareOptions po = toPrepareOptions(o);
+  po.progress = progress;
+  const pipeline::Prepared prepared = pipeline::prepare(std::filesystem::path(o.input), po);
   const mesh::SeamlessMap& map = prepared.map;
   const tmesh::TMesh& tm = prepared.tm;
   const double prepareSeconds = watch.seconds();
-  const quant::QuantizationResult r = quant::quantize(map, tm, qo);
+  const quant::QuantizationResult r = [&] {
+    const core::ProgressStage stage(progress, "quantize");
+    return quant::quantize(map, tm, qo);
+  }();
   hex::HexVerification verification;
   double verifySeconds = 0;
   if (o.verify) {
+    const core::ProgressStage stage(progress, "verify");
     core::Stopwatch vw;
     verification = hex::verifyQuantization(map, tm, r.q, pipeline::verifyOptionsFor(qo));
     verifySeconds = vw.seconds();
   }
 
   if (!o.out.empty()) {
+    const core::ProgressStage stage(progress, "write");
     io::writeFileAtomically(o.out, [&](std::ostream& out) {
       out << "# arc q length_scaled\n";
       for (std::size_t a = 0; a < r.q.size(); ++a)
@@ -58,7 +68,7 @@ ExitCode runQuantize(const QuantizeCommandOptions& o) {
     j["input_singular_curves"] = prepared.analysis.singularities.curves.size();
     j["mode"] = o.mode;
     j["index_bounds"] = o.indexBounds;
-    j["vertex_rule"] = o.vertexRule;
+    j["vertex_rule"] = qo.vertexRule;
     j["objective_kind"] = o.objective;
     j["solver"] = r.solver;
     j["solver_status"] = r.solverStatus;
@@ -145,10 +155,12 @@ void addQuantizeCommand(CLI::App& app, CommandBody& selected) {
       "quantize", "Quantize the T-mesh: integer arc lengths for a target hex count");
   addQuantizeOptions(cmd, *o);
   cmd->add_flag("--json", o->json, "print one JSON object");
+  addQuietFlag(cmd, o->quiet);
   cmd->add_flag(
       "--verify,!--no-verify", o->verify,
       "check the implied hex connectivity independently (default; exit code 5 if it fails)");
-  cmd->add_option("--out", o->out, "write q per arc to this file");
+  addOutputOption(cmd, o->out, "write q per arc (and its scaled length) to this text file", false,
+                  "--out");
   cmd->callback([o, &selected] { selected = [o] { return runQuantize(*o); }; });
 }
 

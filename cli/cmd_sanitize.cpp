@@ -8,6 +8,8 @@
 #include "flexhex/io/hexex_reader.hpp"
 #include "flexhex/io/hexex_writer.hpp"
 #include "flexhex/sanitize/sanitize.hpp"
+#include "option_checks.hpp"
+#include "quantize_options.hpp"
 
 namespace flexhex::cli {
 namespace {
@@ -17,17 +19,31 @@ struct SanitizeCliOptions {
   std::string output;
   bool json = false;
   sanitize::SanitizeOptions sanitize;
+  double tolerance = -1;  ///< --tolerance (negative: not given)
+  bool quiet = false;
 };
 
 ExitCode runSanitize(const SanitizeCliOptions& o) {
   core::Stopwatch total;
   core::Stopwatch watch;
-  const mesh::SeamlessMap map = io::readHexex(o.input);
+  const core::ProgressSink progress = progressSink(o.quiet);
+  const mesh::SeamlessMap map = [&] {
+    const core::ProgressStage stage(progress, "read");
+    return io::readHexex(o.input);
+  }();
   const double readSeconds = watch.seconds();
   // Throws (exit 4) before anything is written if the map cannot be made exact.
-  const sanitize::SanitizeResult result = sanitize::sanitizeMap(map, o.sanitize);
+  sanitize::SanitizeOptions options = o.sanitize;
+  applyTolerance(o.tolerance, options);
+  const sanitize::SanitizeResult result = [&] {
+    const core::ProgressStage stage(progress, "sanitize");
+    return sanitize::sanitizeMap(map, options);
+  }();
   watch.restart();
-  io::writeHexex(result.map, o.output);
+  {
+    const core::ProgressStage stage(progress, "write");
+    io::writeHexex(result.map, o.output);
+  }
   const double writeSeconds = watch.seconds();
   const sanitize::SanitizeReport& r = result.report;
 
@@ -82,15 +98,19 @@ void addSanitizeCommand(CLI::App& app, CommandBody& selected) {
       "sanitize",
       "Make an approximately seamless map exactly seamless and aligned (exit 4 if too far)");
   cmd->add_option("input", options->input, "input .hexex file")->required();
-  cmd->add_option("-o,--output", options->output, "output .hexex file (exact rationals)")
-      ->required();
+  addOutputOption(cmd, options->output, "output .hexex file (exact rationals)", true);
   cmd->add_flag("--json", options->json, "print the report as JSON");
+  addQuietFlag(cmd, options->quiet);
   cmd->add_option("--max-residual", options->sanitize.maxRelativeResidual,
                   "largest accepted seam residual relative to the face size")
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegativeNumber());
   cmd->add_option("--max-deviation", options->sanitize.maxAlignmentDeviation,
                   "largest accepted deviation of singular/feature elements from their axis")
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegativeNumber());
+  addToleranceOption(cmd, options->tolerance,
+                     fmt::format("such faces are snapped whatever their size relative to the "
+                                 "face (otherwise --max-residual, or {:g} of the parameter scale)",
+                                 options->sanitize.absoluteTolerance));
   cmd->callback([options, &selected] { selected = [options] { return runSanitize(*options); }; });
 }
 

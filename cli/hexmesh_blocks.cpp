@@ -43,7 +43,7 @@ std::vector<double> asDoubles(const std::vector<std::uint32_t>& v) {
 ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
   core::Stopwatch total, watch;
   const QuantizeCliOptions& qc = *o.quantize;
-  if (qc.target <= 0 || qc.coarsest)
+  if (qc.target <= 0 || qc.quantize.coarsest)
     throw core::Error(core::ErrorCode::kInvalidArgument,
                       "--block-structured needs the fine hex count as --target N (the layout's "
                       "target is its own argument: a number or 'coarsest')");
@@ -56,15 +56,14 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
   options.targetHexes =
       toQuantizeOptions(qc, quant::kHexMeshBytesPerHex, "hex meshing").targetHexes;
   QuantizeCliOptions layoutCli = qc;
-  layoutCli.coarsest = o.layoutTarget == "coarsest";
-  layoutCli.target = layoutCli.coarsest ? 0 : std::stod(o.layoutTarget);
+  layoutCli.quantize.coarsest = o.layoutTarget == "coarsest";
+  layoutCli.target = layoutCli.quantize.coarsest ? 0 : std::stod(o.layoutTarget);
+  options.layout = *o.job;
   options.layout.quantize = toQuantizeOptions(layoutCli, quant::kHexMeshBytesPerHex, "hex meshing");
-  options.layout.improve = o.improve;
-  options.layout.improveOptions.maxSweeps = o.maxSweeps;
-  options.layout.minQuality = o.minQuality;
 
-  const pipeline::Prepared p =
-      pipeline::prepare(std::filesystem::path(qc.input), toPrepareOptions(qc));
+  pipeline::PrepareOptions po = toPrepareOptions(qc);
+  po.progress = o.job->progress;
+  const pipeline::Prepared p = pipeline::prepare(std::filesystem::path(qc.input), po);
   const double prepareSeconds = watch.seconds();
   const pipeline::BlockStructuredResult job = pipeline::makeBlockStructuredMesh(p, options);
   const pipeline::HexMeshResult& layout = job.layout;
@@ -74,6 +73,7 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
   watch = core::Stopwatch();
   bool written = false, layoutWritten = false;
   if (valid || o.allowInvalid) {
+    const core::ProgressStage stage(o.job->progress, "write");
     io::writeHexMesh(
         job.mesh.mesh, o.output, format,
         {{"scaled_jacobian", job.quality.scaledJacobian}, {"block", asDoubles(job.block)}});
@@ -82,6 +82,7 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
   if (layoutFormat && (layoutValid || o.allowInvalid)) {
     std::vector<double> ids(layout.mesh.mesh.numHexes());
     for (std::size_t h = 0; h < ids.size(); ++h) ids[h] = static_cast<double>(h);
+    const core::ProgressStage stage(o.job->progress, "write layout");
     io::writeHexMesh(layout.mesh.mesh, o.layoutOut, *layoutFormat,
                      {{"scaled_jacobian", layout.quality.scaledJacobian}, {"block", ids}});
     layoutWritten = true;
@@ -97,7 +98,8 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
     j["mode"] = qc.mode;
     j["objective_kind"] = qc.objective;
     j["block_structured"] = true;
-    j["layout_target"] = layoutCli.coarsest ? Json("coarsest") : Json(layout.quantization.target);
+    j["layout_target"] =
+        layoutCli.quantize.coarsest ? Json("coarsest") : Json(layout.quantization.target);
     j["target"] = options.targetHexes;
     j["layout_solver"] = layout.quantization.solver;
     j["layout_objective"] = layout.quantization.objective;
@@ -117,7 +119,7 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
     j["placed"] = pipeline::qualityReport(job.placedQuality);
     j["quality"] = pipeline::qualityReport(job.quality);
     j["improve_sweeps"] = job.improve.sweeps;
-    j["min_quality"] = o.minQuality;
+    j["min_quality"] = o.job->minQuality;
     j["below_min_quality"] = job.belowMinQuality;
     j["jacobian_certificate"] = pipeline::certificateReport(job.certificate);
     j["valid"] = valid;
@@ -150,7 +152,7 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
         "placed         scaled Jacobian min {:.3f}, mean {:.3f}, {} hex(es) ≤ 0\n",
         job.placedQuality.minScaledJacobian, job.placedQuality.meanScaledJacobian,
         job.placedQuality.nonPositive);
-    if (o.improve)
+    if (o.job->improve)
       std::cout << fmt::format(
           "improved       scaled Jacobian min {:.3f}, mean {:.3f}, {} hex(es) ≤ 0 after {} "
           "sweep(s)\n",
@@ -173,7 +175,7 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
     std::cerr << fmt::format(
                      "flexhex: {} hex(es) of the block-structured mesh have a scaled Jacobian "
                      "below {:g} (min {:.3g}), {} are not certified positive on the whole hex; {}",
-                     job.belowMinQuality, o.minQuality, job.quality.minScaledJacobian,
+                     job.belowMinQuality, o.job->minQuality, job.quality.minScaledJacobian,
                      job.certificate.verdict.size() - job.certificate.certified,
                      written ? "written anyway (--allow-invalid)" : suffix)
               << std::endl;
@@ -182,7 +184,7 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
     std::cerr << fmt::format(
                      "flexhex: {} layout hex(es) have a scaled Jacobian below {:g} (min {:.3g}); "
                      "{}",
-                     layout.belowMinQuality, o.minQuality, layout.quality.minScaledJacobian,
+                     layout.belowMinQuality, o.job->minQuality, layout.quality.minScaledJacobian,
                      layoutWritten ? "layout written anyway (--allow-invalid)"
                                    : "no layout written (--allow-invalid writes it anyway)")
               << std::endl;

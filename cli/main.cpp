@@ -6,8 +6,11 @@
 #include <new>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "cli_common.hpp"
 #include "flexhex/core/memory.hpp"
+#include "flexhex/core/stopwatch.hpp"
 
 namespace flexhex::cli {
 
@@ -38,6 +41,24 @@ void printJson(const Json& j) {
   std::cout << j.dump(2) << std::endl;
 }
 
+void addQuietFlag(CLI::App* cmd, bool& quiet) {
+  cmd->add_flag("-q,--quiet", quiet,
+                "no progress lines on stderr (stages as they start and end, lazy iterations)");
+}
+
+core::ProgressSink progressSink(bool quiet) {
+  if (quiet) return {};
+  static const core::Stopwatch sinceStart;  // first use: when the command starts its work
+  return [](const core::ProgressEvent& e) {
+    using Kind = core::ProgressEvent::Kind;
+    std::string line = fmt::format("[{:8.2f} s] {}", sinceStart.seconds(), e.stage);
+    if (e.kind == Kind::kStageStart) line += " …";
+    if (e.kind == Kind::kStageEnd) line += fmt::format(" done ({:.3f} s)", e.seconds);
+    if (e.kind == Kind::kIteration) line += fmt::format(": {}", e.detail);
+    std::cerr << line << '\n' << std::flush;
+  };
+}
+
 std::string selfPath(const char* argv0) {
   std::error_code ec;
   const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
@@ -52,6 +73,9 @@ int main(int argc, char** argv) {
   CLI::App app{"flexhex: hexahedral meshing from seamless maps with flexible singularities"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "flexhex 0.1.0");
+  // Every option's default appears in --help (subcommands inherit option defaults); options
+  // whose default means "not given" clear it (default_str("")).
+  app.option_defaults()->always_capture_default();
   CommandBody selected;
   addInfoCommand(app, selected);
   addSanitizeCommand(app, selected);

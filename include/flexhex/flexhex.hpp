@@ -43,7 +43,6 @@
 #include "flexhex/pipeline/hex_mesh_job.hpp"
 #include "flexhex/pipeline/map_info.hpp"
 #include "flexhex/pipeline/report.hpp"
-#include "flexhex/quant/mode_names.hpp"
 #include "flexhex/quant/quantize.hpp"
 #include "flexhex/quant/quantize_limits.hpp"
 #include "flexhex/sanitize/sanitize.hpp"

@@ -15,7 +15,11 @@ bool hasWalls(const mesh::SeamlessMap& map) {
 
 Prepared prepare(const std::filesystem::path& input, const PrepareOptions& options) {
   core::Stopwatch watch;
-  mesh::SeamlessMap map = io::readHexex(input);
+  mesh::SeamlessMap map;
+  {
+    const core::ProgressStage stage(options.progress, "read");
+    map = io::readHexex(input);
+  }
   const double readSeconds = watch.seconds();
   Prepared p = prepare(std::move(map), options);
   p.report.seconds.read = readSeconds;
@@ -23,29 +27,40 @@ Prepared prepare(const std::filesystem::path& input, const PrepareOptions& optio
   return p;
 }
 
+analysis::MapAnalysis analyzeOrSanitize(mesh::SeamlessMap& map, const PrepareOptions& options,
+                                        PrepareReport& report) {
+  core::Stopwatch watch;
+  try {
+    const core::ProgressStage stage(options.progress, "analysis");
+    analysis::MapAnalysis a = analysis::analyzeMap(map);
+    report.seconds.analysis = watch.seconds();
+    return a;
+  } catch (const core::Error& e) {
+    const bool inexact =
+        e.code() == core::ErrorCode::kNotSeamless || e.code() == core::ErrorCode::kNotAligned;
+    if (!inexact || !options.sanitize) throw;
+  }
+  report.seconds.analysis = watch.seconds();
+  watch.restart();
+  const core::ProgressStage stage(options.progress, "sanitize");
+  sanitize::SanitizeResult s = sanitize::sanitizeMap(map, options.sanitizeOptions);
+  map = std::move(s.map);
+  report.sanitized = s.report.changed;
+  report.sanitize = s.report;
+  analysis::MapAnalysis a = analysis::analyzeMap(map);
+  report.seconds.sanitize = watch.seconds();
+  return a;
+}
+
 Prepared prepare(mesh::SeamlessMap map, const PrepareOptions& options) {
   core::Stopwatch total, watch;
   Prepared p;
   p.map = std::move(map);
   p.report.inputTets = p.map.mesh.numTets();
-  try {
-    p.analysis = analysis::analyzeMap(p.map);
-    p.report.seconds.analysis = watch.seconds();
-  } catch (const core::Error& e) {
-    const bool inexact =
-        e.code() == core::ErrorCode::kNotSeamless || e.code() == core::ErrorCode::kNotAligned;
-    if (!inexact || !options.sanitize) throw;
-    p.report.seconds.analysis = watch.seconds();
-    watch.restart();
-    sanitize::SanitizeResult s = sanitize::sanitizeMap(p.map, options.sanitizeOptions);
-    p.map = std::move(s.map);
-    p.report.sanitized = s.report.changed;
-    p.report.sanitize = s.report;
-    p.analysis = analysis::analyzeMap(p.map);
-    p.report.seconds.sanitize = watch.seconds();
-  }
+  p.analysis = analyzeOrSanitize(p.map, options, p.report);
   if (!hasWalls(p.map) || options.retrace) {
     watch.restart();
+    const core::ProgressStage stage(options.progress, "trace");
     trace::TraceResult traced = trace::traceMotorcycleComplex(p.map, p.analysis, options.trace);
     p.map = std::move(traced.map);
     p.report.traced = true;
@@ -56,7 +71,10 @@ Prepared prepare(mesh::SeamlessMap map, const PrepareOptions& options) {
   }
   p.report.refinedTets = p.map.mesh.numTets();
   watch.restart();
-  p.tm = tmesh::buildFromWalls(p.map, p.analysis);
+  {
+    const core::ProgressStage stage(options.progress, "tmesh");
+    p.tm = tmesh::buildFromWalls(p.map, p.analysis);
+  }
   p.report.seconds.tmesh = watch.seconds();
   p.seconds = total.seconds();
   return p;
@@ -81,14 +99,21 @@ void acceptVerifiedOnly(quant::QuantizeOptions& options) {
 HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options) {
   HexMeshResult r;
   core::Stopwatch watch;
-  quant::QuantizeOptions qo = options.quantize;
-  // A layout the verifier refuses cannot become a mesh, so coarsest mode must not pick one.
-  if (qo.coarsest && !qo.accept) acceptVerifiedOnly(qo);
-  r.quantization = quant::quantize(input.map, input.tm, qo);
+  {
+    const core::ProgressStage stage(options.progress, "quantize");
+    quant::QuantizeOptions qo = options.quantize;
+    if (!qo.progress) qo.progress = options.progress;
+    // A layout the verifier refuses cannot become a mesh, so coarsest mode must not pick one.
+    if (qo.coarsest && !qo.accept) acceptVerifiedOnly(qo);
+    r.quantization = quant::quantize(input.map, input.tm, qo);
+  }
   r.seconds.quantize = watch.seconds();
   watch = core::Stopwatch();
-  r.verification = hex::verifyQuantization(input.map, input.tm, r.quantization.q,
-                                           verifyOptionsFor(options.quantize));
+  {
+    const core::ProgressStage stage(options.progress, "verify");
+    r.verification = hex::verifyQuantization(input.map, input.tm, r.quantization.q,
+                                             verifyOptionsFor(options.quantize));
+  }
   r.seconds.verify = watch.seconds();
   if (!r.verification.ok()) {
     throw core::Error(core::ErrorCode::kInvalidStructure,
@@ -96,11 +121,15 @@ HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options) 
                           r.verification.problems.front() + "); no mesh built");
   }
   watch = core::Stopwatch();
-  const hex::HexConnectivity connectivity = hex::buildHexConnectivity(input.tm, r.quantization.q);
-  r.mesh = hex::placeHexMesh(input.map, input.tm, r.quantization.q, connectivity);
-  r.placedQuality = hex::measureQuality(r.mesh.mesh);
+  {
+    const core::ProgressStage stage(options.progress, "place");
+    const hex::HexConnectivity connectivity = hex::buildHexConnectivity(input.tm, r.quantization.q);
+    r.mesh = hex::placeHexMesh(input.map, input.tm, r.quantization.q, connectivity);
+    r.placedQuality = hex::measureQuality(r.mesh.mesh);
+  }
   r.seconds.place = watch.seconds();
   if (options.improve) {
+    const core::ProgressStage stage(options.progress, "improve");
     r.improve = hex::improveHexMesh(r.mesh, input.map, input.tm, options.improveOptions);
     r.seconds.improve = r.improve.seconds;
     r.quality = hex::measureQuality(r.mesh.mesh);
@@ -108,7 +137,10 @@ HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options) 
     r.quality = r.placedQuality;
   }
   r.belowMinQuality = r.quality.below(options.minQuality);
-  r.certificate = hex::certifyMeshJacobians(r.mesh.mesh, options.certificate);
+  {
+    const core::ProgressStage stage(options.progress, "certify");
+    r.certificate = hex::certifyMeshJacobians(r.mesh.mesh, options.certificate);
+  }
   r.seconds.certify = r.certificate.seconds;
   r.certificateRequired = options.minQuality > 0;
   return r;

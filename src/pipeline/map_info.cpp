@@ -23,12 +23,18 @@ std::string indexKey(int index) {
 MapInfo describeMap(const std::filesystem::path& input, const MapInfoOptions& options) {
   MapInfo info;
   core::Stopwatch watch;
-  info.map = io::readHexex(input, {}, &info.read);
+  {
+    const core::ProgressStage stage(options.progress, "read");
+    info.map = io::readHexex(input, {}, &info.read);
+  }
   info.seconds.read = watch.seconds();
   analysis::AnalysisOptions ao;
   ao.requireAligned = false;  // info reports alignment problems instead of failing on them
   if (options.tolerance >= 0) ao.transitions.tolerance = options.tolerance;
-  info.analysis = analysis::analyzeMap(info.map, ao);
+  {
+    const core::ProgressStage stage(options.progress, "analysis");
+    info.analysis = analysis::analyzeMap(info.map, ao);
+  }
   watch.restart();
   info.summary = analysis::summarize(info.map, info.analysis);
   info.seconds.summary = watch.seconds();

@@ -2,7 +2,6 @@
 #include "flexhex/pipeline/report.hpp"
 
 #include "flexhex/core/stopwatch.hpp"
-#include "flexhex/quant/mode_names.hpp"
 
 namespace flexhex::pipeline {
 
@@ -44,8 +43,8 @@ Json hexMeshReport(const Prepared& p, const HexMeshOptions& options, const HexMe
   addPrepareReport(j, p.report);
   j["input_singular_curves"] = p.analysis.singularities.curves.size();
   j["output"] = context.output ? Json(*context.output) : Json(nullptr);
-  j["mode"] = quant::modeName(options.quantize.mode);
-  j["objective_kind"] = quant::objectiveKindName(options.quantize.objective);
+  j["mode"] = std::string(quant::toString(options.quantize.mode));
+  j["objective_kind"] = std::string(quant::toString(options.quantize.objective));
   j["target"] = r.target;
   j["solver"] = r.solver;
   j["solver_status"] = r.solverStatus;

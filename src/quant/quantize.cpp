@@ -6,6 +6,7 @@
 #include <string>
 
 #include "flexhex/core/error.hpp"
+#include "flexhex/core/format.hpp"
 #include "flexhex/core/stopwatch.hpp"
 #include "flexhex/quant/apriori_constraints.hpp"
 #include "flexhex/quant/dihedral_rule.hpp"
@@ -35,13 +36,23 @@ solve::LinearRow toRow(const Constraint& c) {
   return row;
 }
 
-std::unique_ptr<solve::Solver> makeSolver(const std::string& name) {
-  if (name == "auto") return solve::makeAutoSolver();
-  if (name == "isp") return solve::makeIspSolver();
-  if (name == "exact") return solve::makeExactSolver();
-  if (name == "brute") return solve::makeBruteForceSolver();
-  throw Error(ErrorCode::kInvalidArgument,
-              "unknown solver '" + name + "' (auto, isp, exact, brute)");
+std::unique_ptr<solve::Solver> makeSolver(const QuantizeOptions& options) {
+  switch (options.solver) {
+    case SolverKind::kAuto: {
+      solve::AutoOptions a;
+      a.exactSeconds = options.autoExactSeconds;
+      a.exact = options.exact;
+      a.isp = options.isp;
+      return solve::makeAutoSolver(a);
+    }
+    case SolverKind::kIsp:
+      return solve::makeIspSolver(options.isp);
+    case SolverKind::kExact:
+      return solve::makeExactSolver(options.exact);
+    case SolverKind::kBrute:
+      return solve::makeBruteForceSolver();
+  }
+  throw Error(ErrorCode::kInvalidArgument, "unknown solver");
 }
 
 }  // namespace
@@ -125,6 +136,11 @@ QuantizationResult quantizeRelaxed(const mesh::SeamlessMap& map, const tmesh::TM
     o.timeLimitSeconds = std::max(1.0, options.timeLimitSeconds - total.seconds());
     try {
       QuantizationResult r = quantizeOnce(map, tm, o, trial);
+      core::reportIteration(options.progress, "quantize",
+                            "relax trial " + std::to_string(trials) + ": objective " +
+                                core::formatNumber(r.objective) + " (best " +
+                                core::formatNumber(best.objective) + ")",
+                            total.seconds());
       solveSeconds += r.solveSeconds;
       checkSeconds += r.checkSeconds;
       iterations += r.lazyIterations;
@@ -162,6 +178,16 @@ QuantizationResult quantizeCoarsest(const mesh::SeamlessMap& map, const tmesh::T
     o.coarsest = false;
     o.targetHexes = target;
     o.timeLimitSeconds = std::max(1.0, options.timeLimitSeconds - total.seconds());
+    if (options.progress) {
+      // The same events, said to belong to this target.
+      o.progress = [&options, target](const core::ProgressEvent& e) {
+        const std::string detail =
+            "target " + core::formatNumber(target) + ", " + std::string(e.detail);
+        core::ProgressEvent labelled = e;
+        labelled.detail = detail;
+        options.progress(labelled);
+      };
+    }
     try {
       // Each target runs on its own: starting a run with the lazy rows of the runs before
       // (valid structure rows for every target) was tried and cuts iterations, but changes the
@@ -172,6 +198,11 @@ QuantizationResult quantizeCoarsest(const mesh::SeamlessMap& map, const tmesh::T
       checkSeconds += r.checkSeconds;
       const bool accepted = !options.accept || options.accept(map, tm, r.q);
       runs.push_back({target, accepted ? r.hexes : -1});
+      core::reportIteration(options.progress, "quantize",
+                            "target " + core::formatNumber(target) + ": " +
+                                std::to_string(r.hexes) + " hexes" +
+                                (accepted ? "" : " (not accepted by the verifier)"),
+                            total.seconds());
       if (accepted && (!best || r.hexes < best->hexes)) best = std::move(r);
     } catch (const Error& e) {
       if (e.code() == ErrorCode::kInvalidArgument) throw;  // bad options: same for every target
@@ -199,7 +230,7 @@ QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh
   checkQuantizeOptions(options);  // before any allocation (quantize_limits.hpp)
   QuantizationResult r;
   r.target = options.targetHexes;
-  r.solver = options.solver;
+  r.solver = std::string(toString(options.solver));
   const std::vector<double> ell = targetLengths(tm, options.targetHexes, &r.scale);
   const CriticalEntities entities = findCriticalEntities(tm, options.mode);
   const ObjectAngles angles = computeObjectAngles(map, tm);
@@ -235,7 +266,7 @@ QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh
     if (lazySupports.insert(supportKey(arcs, c.rhs)).second) constraints.push_back(c);
   }
 
-  std::unique_ptr<solve::Solver> solver = makeSolver(options.solver);
+  std::unique_ptr<solve::Solver> solver = makeSolver(options);
   std::vector<long> q(tm.arcs.size(), 0);
   for (int iteration = 1;; ++iteration) {
     if (iteration > options.maxIterations) {
@@ -282,6 +313,13 @@ QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh
       lazy.push_back(constraints.back());
       ++added;
     }
+    core::reportIteration(options.progress, "quantize",
+                          "lazy iteration " + std::to_string(iteration) + ": objective " +
+                              core::formatNumber(r.objective) + ", " +
+                              std::to_string(found.size()) + " violation(s), " +
+                              std::to_string(added) + " row(s) added, " +
+                              std::to_string(constraints.size()) + " in all",
+                          total.seconds());
     if (added == 0) {
       if (!found.empty()) {
         throw Error(ErrorCode::kInternal,

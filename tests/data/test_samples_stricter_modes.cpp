@@ -45,7 +45,7 @@ TEST_P(SlowStricterModes, NoModeLosesToAStricterOne) {
       hex::VerifyOptions vo;
       vo.mode = mode;
       ASSERT_TRUE(hex::verifyQuantization(map, tm, r.q, vo).ok())
-          << quant::modeName(mode) << " at " << target;
+          << quant::toString(mode) << " at " << target;
       results.emplace(mode, std::move(r));
     }
     auto objective = [&](SingularityMode m) { return results.at(m).objective; };

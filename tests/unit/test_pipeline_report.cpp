@@ -1,5 +1,5 @@
 // The library's JSON reports (pipeline/report.hpp, pipeline/map_info.hpp) and the mode names
-// (quant/mode_names.hpp), which the CLI and the Python module share.
+// (quant/quantize.hpp), which the CLI and the Python module share.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -18,18 +18,6 @@ mesh::SeamlessMap prism3() {
   o.withWalls = true;
   o.withFeatures = true;
   return generate::singularPrism(o);
-}
-
-TEST(ModeNames, RoundTripAndUnknownNames) {
-  for (const auto mode : {quant::SingularityMode::kFixed, quant::SingularityMode::kFlexible,
-                          quant::SingularityMode::kPadded})
-    EXPECT_EQ(quant::parseSingularityMode(quant::modeName(mode)), mode);
-  EXPECT_STREQ(quant::modeName(quant::SingularityMode::kPadded), "padded");
-  EXPECT_FALSE(quant::parseSingularityMode("sideways"));
-  EXPECT_FALSE(quant::parseSingularityMode("Flexible"));  // names are exact, as on the CLI
-  for (const auto kind : {quant::ObjectiveKind::kArc, quant::ObjectiveKind::kFeature})
-    EXPECT_EQ(quant::parseObjectiveKind(quant::objectiveKindName(kind)), kind);
-  EXPECT_FALSE(quant::parseObjectiveKind(""));
 }
 
 TEST(PipelineReport, HexMeshReportDescribesTheResult) {

@@ -28,6 +28,8 @@ struct PrepareOptions {
   bool sanitize = true;
   sanitize::SanitizeOptions sanitizeOptions;
   trace::TraceOptions trace;
+  /// Stages as they start and end: "read", "analysis", "sanitize", "trace", "tmesh".
+  core::ProgressSink progress;
 };
 
 /// What preparing an input did, with times per stage (seconds).
@@ -57,6 +59,13 @@ struct Prepared {
 /// counts as none (the samples' format allows `0` followed by features).
 bool hasWalls(const mesh::SeamlessMap& map);
 
+/// The analysis of `map`, the first step of prepare(): if the map is not exactly seamless or
+/// aligned and options.sanitize, it is sanitized first (`map` replaced, `report.sanitized`,
+/// `report.sanitize` and the analysis/sanitize seconds filled); otherwise the analysis's
+/// kNotSeamless / kNotAligned is thrown.
+analysis::MapAnalysis analyzeOrSanitize(mesh::SeamlessMap& map, const PrepareOptions& options,
+                                        PrepareReport& report);
+
 /// Analyses a map and builds its T-mesh: from its walls, or — if it has none, or
 /// options.retrace — from walls traced from scratch (trace::traceMotorcycleComplex). A map
 /// that is not exactly seamless or aligned is sanitized first (unless !options.sanitize).
@@ -84,6 +93,9 @@ struct HexMeshOptions {
   /// hex (a threshold ≤ 0 accepts inverted hexes, so it does not ask for the certificate).
   double minQuality = 1e-6;
   hex::JacobianCertificateOptions certificate;
+  /// Stages as they start and end: "quantize", "verify", "place", "improve", "certify"; also
+  /// the lazy iterations, unless quantize.progress is set (then those go there).
+  core::ProgressSink progress;
 };
 
 struct HexMeshResult {

@@ -9,6 +9,7 @@
 
 #include "flexhex/analysis/map_analysis.hpp"
 #include "flexhex/analysis/map_summary.hpp"
+#include "flexhex/core/progress.hpp"
 #include "flexhex/io/hexex_reader.hpp"
 #include "flexhex/mesh/seamless_map.hpp"
 #include "flexhex/pipeline/report.hpp"
@@ -19,6 +20,8 @@ struct MapInfoOptions {
   /// Accept face transitions with a residual up to this value (decimal inputs); negative: the
   /// analysis default (analysis::TransitionOptions).
   double tolerance = -1;
+  /// Stages "read" and "analysis" as they start and end (core/progress.hpp).
+  core::ProgressSink progress;
 };
 
 struct MapInfo {
