@@ -49,6 +49,29 @@ Json certificateJson(const hex::MeshJacobianCertificate& c) {
           {"max_depth", c.maxDepth}};
 }
 
+Json pointJson(const core::Vec3d& p) {
+  return Json::array({p[0], p[1], p[2]});
+}
+
+/// Distances relative to the input's bounding-box diagonal; the worst samples in object units.
+Json surfaceDistanceJson(const hex::SurfaceDistance& d) {
+  return {{"in_to_out", d.relative(d.inToOut.max)},
+          {"out_to_in", d.relative(d.outToIn.max)},
+          {"hausdorff", d.relative(d.hausdorff())},
+          {"mean", d.relative(d.mean())},
+          {"in_to_out_mean", d.relative(d.inToOut.mean)},
+          {"out_to_in_mean", d.relative(d.outToIn.mean)},
+          {"relative_to", "bbox diagonal"},
+          {"diagonal", d.diagonal},
+          {"worst_in_to_out",
+           {{"at", pointJson(d.inToOut.worst)}, {"nearest", pointJson(d.inToOut.worstTarget)}}},
+          {"worst_out_to_in",
+           {{"at", pointJson(d.outToIn.worst)}, {"nearest", pointJson(d.outToIn.worstTarget)}}},
+          {"input_triangles", d.inputTriangles},
+          {"output_quads", d.outputQuads},
+          {"samples", d.inToOut.samples + d.outToIn.samples}};
+}
+
 ExitCode runHexMesh(const HexMeshCliOptions& o) {
   if (!o.blockStructured.empty()) {
     return runBlockStructured({&o, o.blockStructured, o.output, o.layoutOut, o.improve, o.maxSweeps,
@@ -146,11 +169,12 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
     j["min_quality"] = o.minQuality;
     j["below_min_quality"] = bad;
     j["jacobian_certificate"] = certificateJson(job.certificate);
+    j["surface_distance"] = surfaceDistanceJson(job.surfaceDistance);
     j["valid"] = valid;
     j["seconds"] = {{"prepare", prepareSeconds},      {"quantize", quantizeSeconds},
                     {"place", placeSeconds},          {"improve", improve.seconds},
-                    {"certify", job.seconds.certify}, {"write", writeSeconds},
-                    {"total", total.seconds()}};
+                    {"certify", job.seconds.certify}, {"surface", job.seconds.surface},
+                    {"write", writeSeconds},          {"total", total.seconds()}};
     j["peak_memory_bytes"] = core::peakMemoryBytes();
     printJson(j);
   } else {
@@ -187,11 +211,17 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
         "certificate    det J > 0 on the whole hex: {} certified, {} uncertified, {} negative "
         "({} subdivided)\n",
         cert.certified, cert.uncertified, cert.negative, cert.subdivided);
+    const hex::SurfaceDistance& sd = job.surfaceDistance;
+    std::cout << fmt::format(
+        "surface        distance to the input surface (of the bbox diagonal): Hausdorff {:.3f}% "
+        "(input → mesh {:.3f}%, mesh → input {:.3f}%), mean {:.4f}%\n",
+        100 * sd.relative(sd.hausdorff()), 100 * sd.relative(sd.inToOut.max),
+        100 * sd.relative(sd.outToIn.max), 100 * sd.relative(sd.mean()));
     std::cout << fmt::format(
         "time           prepare {:.3f} s, quantize {:.3f} s, place {:.3f} s, improve {:.3f} s, "
-        "certify {:.3f} s, write {:.3f} s\n",
+        "certify {:.3f} s, surface {:.3f} s, write {:.3f} s\n",
         prepareSeconds, quantizeSeconds, placeSeconds, improve.seconds, job.seconds.certify,
-        writeSeconds);
+        job.seconds.surface, writeSeconds);
     if (written)
       std::cout << fmt::format("written        {}{}\n", o.output,
                                valid ? "" : " (INVALID: --allow-invalid)");

@@ -100,6 +100,11 @@ HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options) 
   r.certificate = hex::certifyMeshJacobians(r.mesh.mesh, options.certificate);
   r.seconds.certify = r.certificate.seconds;
   r.certificateRequired = options.minQuality > 0;
+  if (options.measureSurfaceDistance) {
+    r.surfaceDistance = hex::measureSurfaceDistance(
+        r.mesh.mesh, hex::boundaryTriangles(input.map.mesh), options.surfaceDistance);
+    r.seconds.surface = r.surfaceDistance.seconds;
+  }
   return r;
 }
 

@@ -9,6 +9,7 @@
 #include "flexhex/hex/jacobian_certificate.hpp"
 #include "flexhex/hex/placement.hpp"
 #include "flexhex/hex/quality.hpp"
+#include "flexhex/hex/surface_distance.hpp"
 #include "flexhex/hex/untangle.hpp"
 #include "flexhex/hex/verify.hpp"
 #include "flexhex/mesh/seamless_map.hpp"
@@ -79,6 +80,10 @@ struct HexMeshOptions {
   /// hex (a threshold ≤ 0 accepts inverted hexes, so it does not ask for the certificate).
   double minQuality = 1e-6;
   hex::JacobianCertificateOptions certificate;
+  /// Measure the two-sided distance between the mesh's boundary and the input surface
+  /// (hex/surface_distance.hpp) into HexMeshResult::surfaceDistance.
+  bool measureSurfaceDistance = true;
+  hex::SurfaceDistanceOptions surfaceDistance;
 };
 
 struct HexMeshResult {
@@ -92,8 +97,10 @@ struct HexMeshResult {
   /// scaled Jacobian only looks at corners and centre.
   hex::MeshJacobianCertificate certificate;
   bool certificateRequired = true;  ///< options.minQuality > 0
+  /// Boundary of the final mesh against the input's boundary (if measured; zero otherwise).
+  hex::SurfaceDistance surfaceDistance;
   struct Seconds {
-    double quantize = 0, verify = 0, place = 0, improve = 0, certify = 0;
+    double quantize = 0, verify = 0, place = 0, improve = 0, certify = 0, surface = 0;
   } seconds;
   /// No hex below minQuality and (if required) every hex certified positive.
   [[nodiscard]] bool valid() const {
