@@ -21,6 +21,7 @@ namespace {
 struct HexMeshCliOptions : QuantizeCliOptions {
   std::string output;
   bool improve = true;
+  bool fitSurface = true;  ///< the surface-fitting pass after improving
   int maxSweeps = 200;
   std::string untangler = "global";
   int maxIterations = hex::ImproveOptions{}.maxIterations;
@@ -106,6 +107,7 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
   options.improveOptions.method =
       o.untangler == "local" ? hex::UntangleMethod::kLocal : hex::UntangleMethod::kGlobal;
   options.minQuality = o.minQuality;
+  options.fitSurface = o.fitSurface;
   const pipeline::HexMeshResult job = pipeline::makeHexMesh(p, options);
   const quant::QuantizationResult& r = job.quantization;
   const hex::PlacedHexMesh& placed = job.mesh;
@@ -170,11 +172,17 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
     j["below_min_quality"] = bad;
     j["jacobian_certificate"] = certificateJson(job.certificate);
     j["surface_distance"] = surfaceDistanceJson(job.surfaceDistance);
+    j["surface_fit"] = {{"enabled", o.fitSurface && o.improve},
+                        {"candidates", job.surfaceFit.candidates},
+                        {"moved", job.surfaceFit.moved},
+                        {"rejected", job.surfaceFit.rejected},
+                        {"reverted", job.surfaceFit.reverted}};
     j["valid"] = valid;
     j["seconds"] = {{"prepare", prepareSeconds},      {"quantize", quantizeSeconds},
                     {"place", placeSeconds},          {"improve", improve.seconds},
-                    {"certify", job.seconds.certify}, {"surface", job.seconds.surface},
-                    {"write", writeSeconds},          {"total", total.seconds()}};
+                    {"surface_fit", job.seconds.fit}, {"certify", job.seconds.certify},
+                    {"surface", job.seconds.surface}, {"write", writeSeconds},
+                    {"total", total.seconds()}};
     j["peak_memory_bytes"] = core::peakMemoryBytes();
     printJson(j);
   } else {
@@ -211,6 +219,12 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
         "certificate    det J > 0 on the whole hex: {} certified, {} uncertified, {} negative "
         "({} subdivided)\n",
         cert.certified, cert.uncertified, cert.negative, cert.subdivided);
+    if (o.improve && o.fitSurface)
+      std::cout << fmt::format(
+          "surface fit    {} boundary vertex(es) moved onto input vertices ({} input vertices "
+          "off the mesh, {} moves refused){}\n",
+          job.surfaceFit.moved, job.surfaceFit.candidates, job.surfaceFit.rejected,
+          job.surfaceFit.reverted ? "; undone: the re-optimised mesh was worse" : "");
     const hex::SurfaceDistance& sd = job.surfaceDistance;
     std::cout << fmt::format(
         "surface        distance to the input surface (of the bbox diagonal): Hausdorff {:.3f}% "
@@ -259,6 +273,8 @@ void addHexMeshCommand(CLI::App& app, CommandBody& selected) {
                   "(HexaLab), .msh (Gmsh 4.1)")
       ->required();
   cmd->add_flag("!--no-improve", o->improve, "write the initial placement, not untangled");
+  cmd->add_flag("!--no-surface-fit", o->fitSurface,
+                "skip pulling boundary vertices onto input vertices the mesh's boundary misses");
   cmd->add_option("--untangler", o->untangler,
                   "global (L-BFGS over the whole mesh, then quality phases) or local "
                   "(Gauss–Seidel around poor hexes)")

@@ -1,6 +1,8 @@
 // The whole job: stages strung together and timed.
 #include "flexhex/pipeline/hex_mesh_job.hpp"
 
+#include <algorithm>
+
 #include "flexhex/core/error.hpp"
 #include "flexhex/core/stopwatch.hpp"
 #include "flexhex/hex/hex_connectivity.hpp"
@@ -70,6 +72,43 @@ hex::VerifyOptions verifyOptionsFor(const quant::QuantizeOptions& options) {
   return vo;
 }
 
+namespace {
+
+/// The surface-fitting pass, then the untangler again with the moved vertices pinned where
+/// the pass put them; undone if the mesh's minimum scaled Jacobian ends below
+/// min(its value before, keepMinScaledJacobian) or a hex is no longer positive.
+void fitSurfaceAndReimprove(HexMeshResult& r, const Prepared& input,
+                            const std::vector<hex::Triangle>& surface,
+                            const HexMeshOptions& options) {
+  const std::vector<core::Vec3d> positions = r.mesh.mesh.positions;
+  const double minBefore = hex::measureQuality(r.mesh.mesh).minScaledJacobian;
+  r.surfaceFit = hex::fitSurface(r.mesh, surface, options.surfaceFit);
+  if (r.surfaceFit.moved == 0) return;
+  const std::vector<hex::VertexConstraint> constraints = r.mesh.constraint;
+  for (const auto v : r.surfaceFit.movedVertices)
+    r.mesh.constraint[v] = hex::VertexConstraint::kFeatureNode;
+  hex::ImproveOptions again = options.improveOptions;
+  again.maxIterations = std::max(1, again.maxIterations / 2);
+  const hex::ImproveReport second = hex::improveHexMesh(r.mesh, input.map, input.tm, again);
+  r.mesh.constraint = constraints;
+  const hex::HexQuality after = hex::measureQuality(r.mesh.mesh);
+  if (after.nonPositive > 0 ||
+      after.minScaledJacobian < std::min(minBefore, options.surfaceFit.keepMinScaledJacobian)) {
+    r.mesh.mesh.positions = positions;
+    r.surfaceFit.reverted = true;
+    return;
+  }
+  r.improve.iterations += second.iterations;
+  r.improve.sweeps += second.sweeps;
+  r.improve.seconds += second.seconds;
+  if (second.hitCap) {
+    r.improve.hitCap = true;
+    for (const std::string& n : second.notes) r.improve.notes.push_back("after surface fit: " + n);
+  }
+}
+
+}  // namespace
+
 HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options) {
   HexMeshResult r;
   core::Stopwatch watch;
@@ -89,9 +128,17 @@ HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options) 
   r.mesh = hex::placeHexMesh(input.map, input.tm, r.quantization.q, connectivity);
   r.placedQuality = hex::measureQuality(r.mesh.mesh);
   r.seconds.place = watch.seconds();
+  const std::vector<hex::Triangle> surface = options.measureSurfaceDistance || options.fitSurface
+                                                 ? hex::boundaryTriangles(input.map.mesh)
+                                                 : std::vector<hex::Triangle>{};
   if (options.improve) {
     r.improve = hex::improveHexMesh(r.mesh, input.map, input.tm, options.improveOptions);
     r.seconds.improve = r.improve.seconds;
+    if (options.fitSurface) {
+      core::Stopwatch fitWatch;
+      fitSurfaceAndReimprove(r, input, surface, options);
+      r.seconds.fit = fitWatch.seconds();
+    }
     r.quality = hex::measureQuality(r.mesh.mesh);
   } else {
     r.quality = r.placedQuality;
@@ -101,8 +148,7 @@ HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options) 
   r.seconds.certify = r.certificate.seconds;
   r.certificateRequired = options.minQuality > 0;
   if (options.measureSurfaceDistance) {
-    r.surfaceDistance = hex::measureSurfaceDistance(
-        r.mesh.mesh, hex::boundaryTriangles(input.map.mesh), options.surfaceDistance);
+    r.surfaceDistance = hex::measureSurfaceDistance(r.mesh.mesh, surface, options.surfaceDistance);
     r.seconds.surface = r.surfaceDistance.seconds;
   }
   return r;

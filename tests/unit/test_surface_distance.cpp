@@ -5,7 +5,9 @@
 #include <cmath>
 #include <functional>
 
+#include "flexhex/hex/quality.hpp"
 #include "flexhex/hex/surface_distance.hpp"
+#include "flexhex/hex/surface_fit.hpp"
 
 namespace {
 
@@ -142,6 +144,92 @@ TEST(SurfaceDistance, EmptySurfacesGiveZero) {
   const hex::SurfaceDistance b = hex::measureSurfaceDistance(gridHexes(2), {});
   EXPECT_EQ(b.hausdorff(), 0);
   EXPECT_EQ(b.relative(1), 0);
+}
+
+/// The unit cube's surface with its top face replaced by a low pyramid with apex `apex`
+/// (a convex input vertex that no hex vertex of a grid sits on).
+std::vector<Triangle> cubeWithBump(const Vec3d& apex) {
+  std::vector<Triangle> t;
+  for (const Triangle& x : hex::boundaryTriangles(cubeTets()))
+    if (!(x[0][2] == 1 && x[1][2] == 1 && x[2][2] == 1)) t.push_back(x);
+  const Vec3d c[4] = {{0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  for (int k = 0; k < 4; ++k) t.push_back({c[k], c[(k + 1) % 4], apex});
+  return t;
+}
+
+hex::PlacedHexMesh placedGrid(int n) {
+  hex::PlacedHexMesh p;
+  p.mesh = gridHexes(n);
+  p.constraint.assign(p.mesh.numVertices(), hex::VertexConstraint::kFree);
+  for (const hex::Quad& q : hex::boundaryQuads(p.mesh))
+    for (auto v : q) p.constraint[v] = hex::VertexConstraint::kSurface;
+  return p;
+}
+
+TEST(SurfaceFit, PullsTheNearestSurfaceVertexOntoAConvexInputVertexTheMeshMisses) {
+  const Vec3d apex(0.55, 0.5, 1.05);
+  const std::vector<Triangle> input = cubeWithBump(apex);
+  hex::PlacedHexMesh p = placedGrid(4);
+  const double before = hex::measureSurfaceDistance(p.mesh, input).inToOut.max;
+  EXPECT_NEAR(before, 0.05, 1e-9);  // the apex, 0.05 above the grid's top face
+  const hex::SurfaceFitReport r = hex::fitSurface(p, input);
+  EXPECT_EQ(r.candidates, 1u);
+  ASSERT_EQ(r.moved, 1u);
+  const std::size_t top = 2 + 5 * (2 + 5 * 4);  // (0.5, 0.5, 1), the nearest to the apex
+  EXPECT_EQ(r.movedVertices, std::vector<mesh::HexMesh::VertexIndex>{static_cast<unsigned>(top)});
+  EXPECT_EQ(p.mesh.positions[top], apex);
+  // What remains is the pyramid's slope against the grid's flat top, not the apex.
+  const hex::SurfaceDistance after = hex::measureSurfaceDistance(p.mesh, input);
+  EXPECT_LT(after.hausdorff(), 0.6 * before);
+  EXPECT_FALSE(after.inToOut.worst == apex);
+  EXPECT_GT(hex::measureQuality(p.mesh).minScaledJacobian, 0.5);
+}
+
+TEST(SurfaceFit, LeavesAMeshThatReproducesTheSurfaceAlone) {
+  hex::PlacedHexMesh p = placedGrid(3);
+  const std::vector<Vec3d> positions = p.mesh.positions;
+  const hex::SurfaceFitReport r = hex::fitSurface(p, hex::boundaryTriangles(cubeTets()));
+  EXPECT_EQ(r.candidates, 0u);
+  EXPECT_EQ(r.moved, 0u);
+  EXPECT_EQ(p.mesh.positions, positions);
+}
+
+TEST(SurfaceFit, MovesNoFeatureVertexAndNoVertexOutOfReach) {
+  const Vec3d apex(0.55, 0.5, 1.05);
+  hex::PlacedHexMesh curves = placedGrid(4);
+  for (auto& c : curves.constraint)
+    if (c == hex::VertexConstraint::kSurface) c = hex::VertexConstraint::kFeatureCurve;
+  hex::SurfaceFitReport r = hex::fitSurface(curves, cubeWithBump(apex));
+  EXPECT_EQ(r.candidates, 1u);
+  EXPECT_EQ(r.moved, 0u);
+  // A bump far above the grid: no vertex within one edge length of it.
+  hex::PlacedHexMesh far = placedGrid(4);
+  r = hex::fitSurface(far, cubeWithBump(Vec3d(0.55, 0.5, 1.6)));
+  EXPECT_EQ(r.candidates, 1u);
+  EXPECT_EQ(r.moved, 0u);
+}
+
+TEST(SurfaceFit, RefusesAMoveThatWouldInvertAHexOrDropItBelowTheFloor) {
+  // A deep dent: pulling the top-centre vertex (0.5, 0.5, 1) to z = 0.6, below the interior
+  // vertex under it (z = 0.75), would invert the hexes there (reach widened to allow it).
+  hex::PlacedHexMesh p = placedGrid(4);
+  const std::vector<Vec3d> positions = p.mesh.positions;
+  hex::SurfaceFitReport r =
+      hex::fitSurface(p, cubeWithBump(Vec3d(0.5, 0.5, 0.6)), {.searchRadius = 2.0});
+  EXPECT_EQ(r.candidates, 1u);
+  EXPECT_EQ(r.moved, 0u);
+  EXPECT_GE(r.rejected, 1u);
+  EXPECT_EQ(p.mesh.positions, positions);
+  // A shallow dent is taken at the default floor and refused at a floor of 0.99 (the hexes
+  // below the moved vertex are no longer cubes).
+  const std::vector<Triangle> shallow = cubeWithBump(Vec3d(0.5, 0.5, 0.85));
+  r = hex::fitSurface(p, shallow, {.minScaledJacobian = 0.99});
+  EXPECT_EQ(r.moved, 0u);
+  EXPECT_EQ(r.rejected, 1u);
+  EXPECT_EQ(p.mesh.positions, positions);
+  r = hex::fitSurface(p, shallow);
+  EXPECT_EQ(r.moved, 1u);
+  EXPECT_GT(hex::measureQuality(p.mesh).minScaledJacobian, 0);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "flexhex/hex/placement.hpp"
 #include "flexhex/hex/quality.hpp"
 #include "flexhex/hex/surface_distance.hpp"
+#include "flexhex/hex/surface_fit.hpp"
 #include "flexhex/hex/untangle.hpp"
 #include "flexhex/hex/verify.hpp"
 #include "flexhex/mesh/seamless_map.hpp"
@@ -80,6 +81,10 @@ struct HexMeshOptions {
   /// hex (a threshold ≤ 0 accepts inverted hexes, so it does not ask for the certificate).
   double minQuality = 1e-6;
   hex::JacobianCertificateOptions certificate;
+  /// After improving: pull boundary vertices onto input vertices the boundary misses
+  /// (hex/surface_fit.hpp). Only with `improve`.
+  bool fitSurface = true;
+  hex::SurfaceFitOptions surfaceFit;
   /// Measure the two-sided distance between the mesh's boundary and the input surface
   /// (hex/surface_distance.hpp) into HexMeshResult::surfaceDistance.
   bool measureSurfaceDistance = true;
@@ -92,6 +97,7 @@ struct HexMeshResult {
   hex::PlacedHexMesh mesh;
   hex::HexQuality placedQuality, quality;
   hex::ImproveReport improve;
+  hex::SurfaceFitReport surfaceFit;
   std::size_t belowMinQuality = 0;
   /// det J > 0 on the whole of every hex (hex/jacobian_certificate.hpp) of the final mesh: the
   /// scaled Jacobian only looks at corners and centre.
@@ -100,7 +106,8 @@ struct HexMeshResult {
   /// Boundary of the final mesh against the input's boundary (if measured; zero otherwise).
   hex::SurfaceDistance surfaceDistance;
   struct Seconds {
-    double quantize = 0, verify = 0, place = 0, improve = 0, certify = 0, surface = 0;
+    /// surface: measuring the distance; fit: the surface-fitting pass.
+    double quantize = 0, verify = 0, place = 0, improve = 0, fit = 0, certify = 0, surface = 0;
   } seconds;
   /// No hex below minQuality and (if required) every hex certified positive.
   [[nodiscard]] bool valid() const {
