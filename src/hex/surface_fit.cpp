@@ -214,8 +214,6 @@ class Fitter {
       const double floor = std::min(before[k++], options_.minScaledJacobian);
       if (scaledJacobian(corners(h)) < floor ||
           certifyHexJacobian(corners(h)).verdict != JacobianVerdict::kPositive) {
-        std::fprintf(stderr, "reject quality %g < %g at (%g %g %g)\n", scaledJacobian(corners(h)),
-                     floor, x[0], x[1], x[2]);
         ok = false;
         break;
       }
@@ -227,9 +225,6 @@ class Fitter {
         for (Index w : quads_[q])
           for (std::uint32_t y : quadsAt_.of(w)) local.push_back(y);
       ok = std::max(quadsToInput(v), distanceTo(old, local)) < localBefore;
-      std::fprintf(stderr, "dist %s: after %g / %g before %g (removed %g) at (%g %g %g)\n",
-                   ok ? "ok" : "reject", quadsToInput(v), distanceTo(old, local), localBefore,
-                   removed, x[0], x[1], x[2]);
     }
     if (!ok) mesh_.positions[v] = old;
     return ok;

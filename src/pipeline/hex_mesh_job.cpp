@@ -75,13 +75,19 @@ hex::VerifyOptions verifyOptionsFor(const quant::QuantizeOptions& options) {
 namespace {
 
 /// The surface-fitting pass, then the untangler again with the moved vertices pinned where
-/// the pass put them; undone if the mesh's minimum scaled Jacobian ends below
-/// min(its value before, keepMinScaledJacobian) or a hex is no longer positive.
+/// the pass put them. Undone unless the result has no non-positive hex, a minimum scaled
+/// Jacobian of at least min(its value before, keepMinScaledJacobian), and a smaller two-sided
+/// Hausdorff estimate than before (the re-optimisation also slides the other surface vertices,
+/// which can cost more than the pulled vertices gain). Fills r.surfaceDistance with the kept
+/// state's distance.
 void fitSurfaceAndReimprove(HexMeshResult& r, const Prepared& input,
                             const std::vector<hex::Triangle>& surface,
                             const HexMeshOptions& options) {
   const std::vector<core::Vec3d> positions = r.mesh.mesh.positions;
   const double minBefore = hex::measureQuality(r.mesh.mesh).minScaledJacobian;
+  const hex::SurfaceDistance distanceBefore =
+      hex::measureSurfaceDistance(r.mesh.mesh, surface, options.surfaceDistance);
+  r.surfaceDistance = distanceBefore;
   r.surfaceFit = hex::fitSurface(r.mesh, surface, options.surfaceFit);
   if (r.surfaceFit.moved == 0) return;
   const std::vector<hex::VertexConstraint> constraints = r.mesh.constraint;
@@ -92,12 +98,16 @@ void fitSurfaceAndReimprove(HexMeshResult& r, const Prepared& input,
   const hex::ImproveReport second = hex::improveHexMesh(r.mesh, input.map, input.tm, again);
   r.mesh.constraint = constraints;
   const hex::HexQuality after = hex::measureQuality(r.mesh.mesh);
+  const hex::SurfaceDistance distanceAfter =
+      hex::measureSurfaceDistance(r.mesh.mesh, surface, options.surfaceDistance);
   if (after.nonPositive > 0 ||
-      after.minScaledJacobian < std::min(minBefore, options.surfaceFit.keepMinScaledJacobian)) {
+      after.minScaledJacobian < std::min(minBefore, options.surfaceFit.keepMinScaledJacobian) ||
+      distanceAfter.hausdorff() >= distanceBefore.hausdorff()) {
     r.mesh.mesh.positions = positions;
     r.surfaceFit.reverted = true;
     return;
   }
+  r.surfaceDistance = distanceAfter;
   r.improve.iterations += second.iterations;
   r.improve.sweeps += second.sweeps;
   r.improve.seconds += second.seconds;
@@ -138,6 +148,7 @@ HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options) 
       core::Stopwatch fitWatch;
       fitSurfaceAndReimprove(r, input, surface, options);
       r.seconds.fit = fitWatch.seconds();
+      r.seconds.surface = r.surfaceDistance.seconds;
     }
     r.quality = hex::measureQuality(r.mesh.mesh);
   } else {
@@ -147,7 +158,8 @@ HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options) 
   r.certificate = hex::certifyMeshJacobians(r.mesh.mesh, options.certificate);
   r.seconds.certify = r.certificate.seconds;
   r.certificateRequired = options.minQuality > 0;
-  if (options.measureSurfaceDistance) {
+  // The fitting pass measured the distance of the state it kept.
+  if (options.measureSurfaceDistance && !(options.improve && options.fitSurface)) {
     r.surfaceDistance = hex::measureSurfaceDistance(r.mesh.mesh, surface, options.surfaceDistance);
     r.seconds.surface = r.surfaceDistance.seconds;
   }

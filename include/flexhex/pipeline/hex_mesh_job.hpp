@@ -82,7 +82,9 @@ struct HexMeshOptions {
   double minQuality = 1e-6;
   hex::JacobianCertificateOptions certificate;
   /// After improving: pull boundary vertices onto input vertices the boundary misses
-  /// (hex/surface_fit.hpp). Only with `improve`.
+  /// (hex/surface_fit.hpp), re-improve with them pinned, and keep that only if no hex is
+  /// non-positive, the minimum scaled Jacobian stays ≥ min(before, keepMinScaledJacobian) and
+  /// the two-sided Hausdorff estimate went down (else surfaceFit.reverted). Only with `improve`.
   bool fitSurface = true;
   hex::SurfaceFitOptions surfaceFit;
   /// Measure the two-sided distance between the mesh's boundary and the input surface
@@ -106,7 +108,8 @@ struct HexMeshResult {
   /// Boundary of the final mesh against the input's boundary (if measured; zero otherwise).
   hex::SurfaceDistance surfaceDistance;
   struct Seconds {
-    /// surface: measuring the distance; fit: the surface-fitting pass.
+    /// surface: measuring the final distance; fit: the surface-fitting pass, including its
+    /// re-improvement and its two distance measurements.
     double quantize = 0, verify = 0, place = 0, improve = 0, fit = 0, certify = 0, surface = 0;
   } seconds;
   /// No hex below minQuality and (if required) every hex certified positive.
