@@ -75,7 +75,8 @@ hex::VerifyOptions verifyOptionsFor(const quant::QuantizeOptions& options) {
 namespace {
 
 /// The surface-fitting pass, then the untangler again with the moved vertices pinned where
-/// the pass put them. Undone unless the result has no non-positive hex, a minimum scaled
+/// the pass put them. Undone unless the result has no non-positive hex, every hex certified
+/// positive (jacobian_certificate.hpp), a minimum scaled
 /// Jacobian of at least min(its value before, keepMinScaledJacobian), and a smaller two-sided
 /// Hausdorff estimate than before (the re-optimisation also slides the other surface vertices,
 /// which can cost more than the pulled vertices gain). Fills r.surfaceDistance with the kept
@@ -101,6 +102,7 @@ void fitSurfaceAndReimprove(HexMeshResult& r, const Prepared& input,
   const hex::SurfaceDistance distanceAfter =
       hex::measureSurfaceDistance(r.mesh.mesh, surface, options.surfaceDistance);
   if (after.nonPositive > 0 ||
+      !hex::certifyMeshJacobians(r.mesh.mesh, options.certificate).allCertified() ||
       after.minScaledJacobian < std::min(minBefore, options.surfaceFit.keepMinScaledJacobian) ||
       distanceAfter.hausdorff() >= distanceBefore.hausdorff()) {
     r.mesh.mesh.positions = positions;
