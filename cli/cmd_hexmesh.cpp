@@ -129,11 +129,23 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
         "certificate    det J > 0 on the whole hex: {} certified, {} uncertified, {} negative "
         "({} subdivided)\n",
         cert.certified, cert.uncertified, cert.negative, cert.subdivided);
+    if (o.job.improve && o.job.fitSurface)
+      std::cout << fmt::format(
+          "surface fit    {} boundary vertex(es) moved onto input vertices ({} input vertices "
+          "off the mesh, {} moves refused){}\n",
+          job.surfaceFit.moved, job.surfaceFit.candidates, job.surfaceFit.rejected,
+          job.surfaceFit.reverted ? "; undone: the re-optimised mesh was worse" : "");
+    const hex::SurfaceDistance& sd = job.surfaceDistance;
+    std::cout << fmt::format(
+        "surface        distance to the input surface (of the bbox diagonal): Hausdorff {:.3f}% "
+        "(input → mesh {:.3f}%, mesh → input {:.3f}%), mean {:.4f}%\n",
+        100 * sd.relative(sd.hausdorff()), 100 * sd.relative(sd.inToOut.max),
+        100 * sd.relative(sd.outToIn.max), 100 * sd.relative(sd.mean()));
     std::cout << fmt::format(
         "time           prepare {:.3f} s, quantize {:.3f} s, place {:.3f} s, improve {:.3f} s, "
-        "certify {:.3f} s, write {:.3f} s\n",
+        "certify {:.3f} s, surface {:.3f} s, write {:.3f} s\n",
         prepareSeconds, quantizeSeconds, placeSeconds, improve.seconds, job.seconds.certify,
-        writeSeconds);
+        job.seconds.surface, writeSeconds);
     if (written)
       std::cout << fmt::format("written        {}{}\n", o.output,
                                valid ? "" : " (INVALID: --allow-invalid)");
@@ -171,6 +183,8 @@ void addHexMeshCommand(CLI::App& app, CommandBody& selected) {
                   "(HexaLab), .msh (Gmsh 4.1)",
                   true);
   cmd->add_flag("!--no-improve", o->job.improve, "write the initial placement, not untangled");
+  cmd->add_flag("!--no-surface-fit", o->job.fitSurface,
+                "skip pulling boundary vertices onto input vertices the mesh's boundary misses");
   cmd->add_option("--untangler", o->untangler,
                   "global (L-BFGS over the whole mesh, then quality phases) or local "
                   "(Gauss–Seidel around poor hexes)")

@@ -1,6 +1,8 @@
 // The whole job: stages strung together and timed.
 #include "flexhex/pipeline/hex_mesh_job.hpp"
 
+#include <algorithm>
+
 #include "flexhex/core/error.hpp"
 #include "flexhex/core/stopwatch.hpp"
 #include "flexhex/hex/hex_connectivity.hpp"
@@ -96,6 +98,55 @@ void acceptVerifiedOnly(quant::QuantizeOptions& options) {
   };
 }
 
+namespace {
+
+/// The surface-fitting pass, then the untangler again with the moved vertices pinned where
+/// the pass put them. Undone unless the result has no non-positive hex, every hex certified
+/// positive (jacobian_certificate.hpp), a minimum scaled
+/// Jacobian of at least min(its value before, keepMinScaledJacobian), and a smaller two-sided
+/// Hausdorff estimate than before (the re-optimisation also slides the other surface vertices,
+/// which can cost more than the pulled vertices gain). Fills r.surfaceDistance with the kept
+/// state's distance.
+void fitSurfaceAndReimprove(HexMeshResult& r, const Prepared& input,
+                            const std::vector<hex::Triangle>& surface,
+                            const HexMeshOptions& options) {
+  const std::vector<core::Vec3d> positions = r.mesh.mesh.positions;
+  const double minBefore = hex::measureQuality(r.mesh.mesh).minScaledJacobian;
+  const hex::SurfaceDistance distanceBefore =
+      hex::measureSurfaceDistance(r.mesh.mesh, surface, options.surfaceDistance);
+  r.surfaceDistance = distanceBefore;
+  r.surfaceFit = hex::fitSurface(r.mesh, surface, options.surfaceFit);
+  if (r.surfaceFit.moved == 0) return;
+  const std::vector<hex::VertexConstraint> constraints = r.mesh.constraint;
+  for (const auto v : r.surfaceFit.movedVertices)
+    r.mesh.constraint[v] = hex::VertexConstraint::kFeatureNode;
+  hex::ImproveOptions again = options.improveOptions;
+  again.maxIterations = std::max(1, again.maxIterations / 2);
+  const hex::ImproveReport second = hex::improveHexMesh(r.mesh, input.map, input.tm, again);
+  r.mesh.constraint = constraints;
+  const hex::HexQuality after = hex::measureQuality(r.mesh.mesh);
+  const hex::SurfaceDistance distanceAfter =
+      hex::measureSurfaceDistance(r.mesh.mesh, surface, options.surfaceDistance);
+  if (after.nonPositive > 0 ||
+      !hex::certifyMeshJacobians(r.mesh.mesh, options.certificate).allCertified() ||
+      after.minScaledJacobian < std::min(minBefore, options.surfaceFit.keepMinScaledJacobian) ||
+      distanceAfter.hausdorff() >= distanceBefore.hausdorff()) {
+    r.mesh.mesh.positions = positions;
+    r.surfaceFit.reverted = true;
+    return;
+  }
+  r.surfaceDistance = distanceAfter;
+  r.improve.iterations += second.iterations;
+  r.improve.sweeps += second.sweeps;
+  r.improve.seconds += second.seconds;
+  if (second.hitCap) {
+    r.improve.hitCap = true;
+    for (const std::string& n : second.notes) r.improve.notes.push_back("after surface fit: " + n);
+  }
+}
+
+}  // namespace
+
 HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options) {
   HexMeshResult r;
   core::Stopwatch watch;
@@ -128,10 +179,19 @@ HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options) 
     r.placedQuality = hex::measureQuality(r.mesh.mesh);
   }
   r.seconds.place = watch.seconds();
+  const std::vector<hex::Triangle> surface = options.measureSurfaceDistance || options.fitSurface
+                                                 ? hex::boundaryTriangles(input.map.mesh)
+                                                 : std::vector<hex::Triangle>{};
   if (options.improve) {
     const core::ProgressStage stage(options.progress, "improve");
     r.improve = hex::improveHexMesh(r.mesh, input.map, input.tm, options.improveOptions);
     r.seconds.improve = r.improve.seconds;
+    if (options.fitSurface) {
+      core::Stopwatch fitWatch;
+      fitSurfaceAndReimprove(r, input, surface, options);
+      r.seconds.fit = fitWatch.seconds();
+      r.seconds.surface = r.surfaceDistance.seconds;
+    }
     r.quality = hex::measureQuality(r.mesh.mesh);
   } else {
     r.quality = r.placedQuality;
@@ -143,6 +203,11 @@ HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options) 
   }
   r.seconds.certify = r.certificate.seconds;
   r.certificateRequired = options.minQuality > 0;
+  // The fitting pass measured the distance of the state it kept.
+  if (options.measureSurfaceDistance && !(options.improve && options.fitSurface)) {
+    r.surfaceDistance = hex::measureSurfaceDistance(r.mesh.mesh, surface, options.surfaceDistance);
+    r.seconds.surface = r.surfaceDistance.seconds;
+  }
   return r;
 }
 

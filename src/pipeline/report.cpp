@@ -33,6 +33,33 @@ Json certificateReport(const hex::MeshJacobianCertificate& c) {
           {"max_depth", c.maxDepth}};
 }
 
+namespace {
+
+Json pointReport(const core::Vec3d& p) {
+  return Json::array({p[0], p[1], p[2]});
+}
+
+}  // namespace
+
+/// Distances relative to the input's bounding-box diagonal; the worst samples in object units.
+Json surfaceDistanceReport(const hex::SurfaceDistance& d) {
+  return {{"in_to_out", d.relative(d.inToOut.max)},
+          {"out_to_in", d.relative(d.outToIn.max)},
+          {"hausdorff", d.relative(d.hausdorff())},
+          {"mean", d.relative(d.mean())},
+          {"in_to_out_mean", d.relative(d.inToOut.mean)},
+          {"out_to_in_mean", d.relative(d.outToIn.mean)},
+          {"relative_to", "bbox diagonal"},
+          {"diagonal", d.diagonal},
+          {"worst_in_to_out",
+           {{"at", pointReport(d.inToOut.worst)}, {"nearest", pointReport(d.inToOut.worstTarget)}}},
+          {"worst_out_to_in",
+           {{"at", pointReport(d.outToIn.worst)}, {"nearest", pointReport(d.outToIn.worstTarget)}}},
+          {"input_triangles", d.inputTriangles},
+          {"output_quads", d.outputQuads},
+          {"samples", d.inToOut.samples + d.outToIn.samples}};
+}
+
 Json hexMeshReport(const Prepared& p, const HexMeshOptions& options, const HexMeshResult& job,
                    const HexMeshReportContext& context) {
   const quant::QuantizationResult& r = job.quantization;
@@ -83,11 +110,19 @@ Json hexMeshReport(const Prepared& p, const HexMeshOptions& options, const HexMe
   j["min_quality"] = options.minQuality;
   j["below_min_quality"] = job.belowMinQuality;
   j["jacobian_certificate"] = certificateReport(job.certificate);
+  if (options.measureSurfaceDistance)
+    j["surface_distance"] = surfaceDistanceReport(job.surfaceDistance);
+  j["surface_fit"] = {{"enabled", options.fitSurface && options.improve},
+                      {"candidates", job.surfaceFit.candidates},
+                      {"moved", job.surfaceFit.moved},
+                      {"rejected", job.surfaceFit.rejected},
+                      {"reverted", job.surfaceFit.reverted}};
   j["valid"] = job.valid();
   j["seconds"] = {
       {"prepare", p.seconds},           {"quantize", job.seconds.quantize + job.seconds.verify},
       {"place", job.seconds.place},     {"improve", improve.seconds},
-      {"certify", job.seconds.certify}, {"write", context.writeSeconds},
+      {"surface_fit", job.seconds.fit}, {"certify", job.seconds.certify},
+      {"surface", job.seconds.surface}, {"write", context.writeSeconds},
       {"total", context.totalSeconds}};
   j["peak_memory_bytes"] = core::peakMemoryBytes();
   return j;

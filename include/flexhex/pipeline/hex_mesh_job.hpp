@@ -9,6 +9,8 @@
 #include "flexhex/hex/jacobian_certificate.hpp"
 #include "flexhex/hex/placement.hpp"
 #include "flexhex/hex/quality.hpp"
+#include "flexhex/hex/surface_distance.hpp"
+#include "flexhex/hex/surface_fit.hpp"
 #include "flexhex/hex/untangle.hpp"
 #include "flexhex/hex/verify.hpp"
 #include "flexhex/mesh/seamless_map.hpp"
@@ -96,6 +98,16 @@ struct HexMeshOptions {
   /// Stages as they start and end: "quantize", "verify", "place", "improve", "certify"; also
   /// the lazy iterations, unless quantize.progress is set (then those go there).
   core::ProgressSink progress;
+  /// After improving: pull boundary vertices onto input vertices the boundary misses
+  /// (hex/surface_fit.hpp), re-improve with them pinned, and keep that only if no hex is
+  /// non-positive, the minimum scaled Jacobian stays ≥ min(before, keepMinScaledJacobian) and
+  /// the two-sided Hausdorff estimate went down (else surfaceFit.reverted). Only with `improve`.
+  bool fitSurface = true;
+  hex::SurfaceFitOptions surfaceFit;
+  /// Measure the two-sided distance between the mesh's boundary and the input surface
+  /// (hex/surface_distance.hpp) into HexMeshResult::surfaceDistance.
+  bool measureSurfaceDistance = true;
+  hex::SurfaceDistanceOptions surfaceDistance;
 };
 
 struct HexMeshResult {
@@ -104,13 +116,18 @@ struct HexMeshResult {
   hex::PlacedHexMesh mesh;
   hex::HexQuality placedQuality, quality;
   hex::ImproveReport improve;
+  hex::SurfaceFitReport surfaceFit;
   std::size_t belowMinQuality = 0;
   /// det J > 0 on the whole of every hex (hex/jacobian_certificate.hpp) of the final mesh: the
   /// scaled Jacobian only looks at corners and centre.
   hex::MeshJacobianCertificate certificate;
   bool certificateRequired = true;  ///< options.minQuality > 0
+  /// Boundary of the final mesh against the input's boundary (if measured; zero otherwise).
+  hex::SurfaceDistance surfaceDistance;
   struct Seconds {
-    double quantize = 0, verify = 0, place = 0, improve = 0, certify = 0;
+    /// surface: measuring the final distance; fit: the surface-fitting pass, including its
+    /// re-improvement and its two distance measurements.
+    double quantize = 0, verify = 0, place = 0, improve = 0, fit = 0, certify = 0, surface = 0;
   } seconds;
   /// No hex below minQuality and (if required) every hex certified positive.
   [[nodiscard]] bool valid() const {

@@ -27,6 +27,9 @@ void addPrepareReport(Json& j, const PrepareReport& report);
 
 /// certified, uncertified, negative, subdivided, max_depth.
 [[nodiscard]] Json certificateReport(const hex::MeshJacobianCertificate& certificate);
+/// `surface_distance` of `hexmesh --json`: the two-sided distance, relative to the input's
+/// bounding-box diagonal (hex/surface_distance.hpp).
+[[nodiscard]] Json surfaceDistanceReport(const hex::SurfaceDistance& distance);
 
 /// What the job's caller knows and the job does not: where the input came from, whether and
 /// where the mesh was written, and the times outside makeHexMesh.
