@@ -130,7 +130,8 @@ Transition edgeHolonomy(const mesh::SeamlessMap& map, const FaceTransitions& tra
     // Face k+1 (cyclically) lies between fan[k] and fan[k+1].
     const core::FaceId f = faces[(k + 1) % fan.size()];
     const int lf = mesh.localFace(fan[k], f);
-    total = total.then(transitions.across(TetMesh::halfFace(fan[k], lf)));
+    const core::HalfFaceId h = TetMesh::halfFace(fan[k], lf);
+    if (!transitions.isIdentityAcross(h)) total = total.then(transitions.across(h));
   }
   return total;
 }

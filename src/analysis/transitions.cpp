@@ -1,11 +1,13 @@
 #include "flexhex/analysis/transitions.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <string>
 
+#include "flexhex/core/dyadic.hpp"
 #include "flexhex/core/error.hpp"
 
 namespace flexhex::analysis {
@@ -27,6 +29,24 @@ bool mapsExactly(Rotation r, const Vec3Q& a1, const Vec3Q& a2, const Vec3Q& b1, 
   return r.apply(a1) == b1 && r.apply(a2) == b2;
 }
 
+/// The six face corners (three per side) as int64 numerators over one power of two, if they
+/// all fit (core/dyadic.hpp): the exact test and the translation then need no GMP arithmetic.
+struct FaceCornersInt {
+  std::array<core::Vec3i, 6> p;  ///< a0, a1, a2, b0, b1, b2
+  int shift = 0;
+};
+
+std::optional<FaceCornersInt> faceCornersInt(const std::array<const Vec3Q*, 6>& corners) {
+  std::array<const core::Rational*, 18> values{};
+  for (std::size_t j = 0; j < 6; ++j)
+    for (std::size_t k = 0; k < 3; ++k) values[3 * j + k] = &(*corners[j])[k];
+  std::array<std::int64_t, 18> n{};
+  FaceCornersInt out;
+  if (!core::toCommonShift(values, n, out.shift)) return std::nullopt;
+  for (std::size_t j = 0; j < 6; ++j) out.p[j] = core::Vec3i(n[3 * j], n[3 * j + 1], n[3 * j + 2]);
+  return out;
+}
+
 std::string describeFace(const mesh::TetMesh& mesh, FaceId f) {
   const auto& v = mesh.faceVertices(f);
   return "face (" + std::to_string(v[0].index()) + ", " + std::to_string(v[1].index()) + ", " +
@@ -38,7 +58,7 @@ std::string describeFace(const mesh::TetMesh& mesh, FaceId f) {
 FaceTransitions computeTransitions(const mesh::SeamlessMap& map, const TransitionOptions& options) {
   const mesh::TetMesh& mesh = map.mesh;
   FaceTransitions out;
-  out.perHalfFace_.assign(4 * mesh.numTets(), Transition::identity());
+  out.perHalfFace_.assignIdentity(4 * mesh.numTets());
   std::vector<SeamProblem> failures;
 
   for (FaceId f : mesh.faces()) {
@@ -69,13 +89,22 @@ FaceTransitions computeTransitions(const mesh::SeamlessMap& map, const Transitio
         best = r;
       }
     }
-    const Vec3Q qa1 = pa[a1] - pa[a0], qa2 = pa[a2] - pa[a0];
-    const Vec3Q qb1 = pb[b1] - pb[b0], qb2 = pb[b2] - pb[b0];
-    bool exact = mapsExactly(best, qa1, qa2, qb1, qb2);
+    // Scaled numerators below 2^62: their differences fit int64 exactly.
+    const std::optional<FaceCornersInt> fi =
+        faceCornersInt({&pa[a0], &pa[a1], &pa[a2], &pb[b0], &pb[b1], &pb[b2]});
+    auto exactFor = [&](Rotation r) {
+      if (fi) {
+        const auto& q = fi->p;
+        return r.apply(core::Vec3i(q[1] - q[0])) == q[4] - q[3] &&
+               r.apply(core::Vec3i(q[2] - q[0])) == q[5] - q[3];
+      }
+      return mapsExactly(r, pa[a1] - pa[a0], pa[a2] - pa[a0], pb[b1] - pb[b0], pb[b2] - pb[b0]);
+    };
+    bool exact = exactFor(best);
     if (!exact) {
       // Double rounding may have hidden the exact match among near-ties: try all.
       for (int i = 0; i < Rotation::kCount && !exact; ++i) {
-        if (mapsExactly(Rotation::fromIndex(i), qa1, qa2, qb1, qb2)) {
+        if (exactFor(Rotation::fromIndex(i))) {
           best = Rotation::fromIndex(i);
           exact = true;
         }
@@ -90,10 +119,24 @@ FaceTransitions computeTransitions(const mesh::SeamlessMap& map, const Transitio
       out.inexactFaces_.push_back({f, res});
       out.maxResidual_ = std::max(out.maxResidual_, res);
     }
-    Transition t(best, pb[b0] - best.apply(pa[a0]));
+    Vec3Q translation;
+    if (fi) {
+      const core::Vec3i d = fi->p[3] - best.apply(fi->p[0]);
+      if (d == core::Vec3i(0, 0, 0)) {
+        if (best.isIdentity()) continue;  // the table's default: nothing to store
+        translation = Vec3Q(0, 0, 0);
+      } else {
+        translation =
+            Vec3Q(core::dyadicToRational(d[0], fi->shift), core::dyadicToRational(d[1], fi->shift),
+                  core::dyadicToRational(d[2], fi->shift));
+      }
+    } else {
+      translation = pb[b0] - best.apply(pa[a0]);
+    }
+    Transition t(best, std::move(translation));
     if (!t.isIdentity()) ++out.nonIdentity_;
-    out.perHalfFace_[hf[1]] = t.inverse();
-    out.perHalfFace_[hf[0]] = std::move(t);
+    out.perHalfFace_.set(hf[1], t.inverse());
+    out.perHalfFace_.set(hf[0], t);
   }
 
   if (!failures.empty()) {

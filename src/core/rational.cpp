@@ -1,6 +1,8 @@
 #include "flexhex/core/rational.hpp"
 
 #include <cctype>
+#include <cstdint>
+#include <numeric>
 #include <string>
 
 namespace flexhex::core {
@@ -30,6 +32,30 @@ mpz_class digitsToInteger(std::string_view digits) {
   return z;
 }
 
+/// Up to 18 decimal digits always fit an int64 (10^18 < 2^63).
+constexpr std::size_t kMachineDigits = 18;
+
+std::uint64_t smallDigits(std::string_view digits) {
+  std::uint64_t v = 0;
+  for (char c : digits) v = v * 10 + static_cast<std::uint64_t>(c - '0');
+  return v;
+}
+
+/// num/den, already in lowest terms with den > 0, without GMP's string conversion and gcd
+/// (the common case of .hexex parameters: 47–50-bit dyadic fractions).
+Rational fromCanonicalSmall(bool negative, std::uint64_t num, std::uint64_t den) {
+  Rational q;
+  mpz_set_ui(q.get_num_mpz_t(), static_cast<unsigned long>(num));
+  if (negative) mpz_neg(q.get_num_mpz_t(), q.get_num_mpz_t());
+  mpz_set_ui(q.get_den_mpz_t(), static_cast<unsigned long>(den));
+  return q;
+}
+
+Rational fromSmallFraction(bool negative, std::uint64_t num, std::uint64_t den) {
+  const std::uint64_t g = num == 0 ? den : std::gcd(num, den);
+  return fromCanonicalSmall(negative && num != 0, num / g, den / g);
+}
+
 }  // namespace
 
 bool isIntegerOrFractionSyntax(std::string_view token) {
@@ -57,6 +83,11 @@ std::optional<Rational> parseRational(std::string_view s, RationalParseError* er
     const std::size_t denLen = digitRun(s, pos);
     if (denLen == 0 || pos + denLen != s.size()) return fail(error, RationalParseError::kSyntax);
     if (denLen > limits.maxDigits) return fail(error, RationalParseError::kTooLong);
+    if (intLen <= kMachineDigits && denLen <= kMachineDigits) {
+      const std::uint64_t den = smallDigits(s.substr(pos, denLen));
+      if (den == 0) return fail(error, RationalParseError::kZeroDenominator);
+      return fromSmallFraction(negative, smallDigits(intDigits), den);
+    }
     mpz_class den = digitsToInteger(s.substr(pos, denLen));
     if (den == 0) return fail(error, RationalParseError::kZeroDenominator);
     mpz_class num = digitsToInteger(intDigits);
@@ -97,6 +128,17 @@ std::optional<Rational> parseRational(std::string_view s, RationalParseError* er
     pos += expLen;
   }
   if (pos != s.size()) return fail(error, RationalParseError::kSyntax);
+
+  // Fast path: the whole mantissa and the power of ten fit 64 bits.
+  const long scale0 = exponent - static_cast<long>(fracDigits.size());
+  if (intLen + fracDigits.size() <= kMachineDigits && scale0 <= 0 &&
+      -scale0 <= static_cast<long>(kMachineDigits)) {
+    std::uint64_t num = smallDigits(intDigits);
+    for (char c : fracDigits) num = num * 10 + static_cast<std::uint64_t>(c - '0');
+    std::uint64_t den = 1;
+    for (long i = 0; i < -scale0; ++i) den *= 10;
+    return fromSmallFraction(negative, num, den);
+  }
 
   std::string mantissa;
   mantissa.reserve(intDigits.size() + fracDigits.size());

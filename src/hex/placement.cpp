@@ -217,7 +217,7 @@ class Placer {
     if (!chartCornersDone_[t.index()]) {
       for (int c = 0; c < 4; ++c)
         chartCorners_[t.index()][static_cast<std::size_t>(c)] =
-            core::toDouble(tm_.tetToBlock[t].apply(map_.param(t, c)));
+            core::toDouble(tm_.tetToBlock.apply(t, map_.param(t, c)));
       chartCornersDone_[t.index()] = 1;
     }
     return chartCorners_[t.index()];

@@ -95,8 +95,30 @@ class LineReader {
 
 /// Whether q can be mirrored as a finite double (SeamlessMap::paramsD, vertex positions).
 bool fitsDouble(const core::Rational& q) {
+  // A numerator below 2^960 (15 limbs) over a denominator >= 1 is far below DBL_MAX ~ 2^1024:
+  // decided without building |q| (an allocation per parameter).
+  if (mpz_size(q.get_num_mpz_t()) * GMP_NUMB_BITS <= 960) return true;
   static const core::Rational kMax(std::numeric_limits<double>::max());
   return abs(q) <= kMax;
+}
+
+/// Whether the token is a plain decimal `[-]digits[.digits]` of at most 40 digits: valid under the
+/// exact grammar and always finite, so std::from_chars alone gives its correctly rounded double.
+bool isShortPlainDecimal(std::string_view token) {
+  std::size_t i = token.empty() || token.front() != '-' ? 0 : 1;
+  std::size_t digits = 0;
+  bool point = false;
+  for (; i < token.size(); ++i) {
+    const char c = token[i];
+    if (c >= '0' && c <= '9') {
+      ++digits;
+    } else if (c == '.' && !point) {
+      point = true;
+    } else {
+      return false;
+    }
+  }
+  return digits > 0 && digits <= 40;
 }
 
 std::string quoted(std::string_view token) {
@@ -212,6 +234,11 @@ class Parser {
   }
 
   double parseDouble(std::string_view token, const char* what) {
+    if (isShortPlainDecimal(token)) {
+      double d = 0;
+      const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), d);
+      if (ec == std::errc() && ptr == token.data() + token.size()) return d;
+    }
     // Validate with the exact grammar first (from_chars accepts "inf", "nan", hex floats).
     core::RationalParseError err{};
     const std::optional<core::Rational> q = core::parseRational(token, &err);

@@ -183,7 +183,7 @@ class StarCrossings {
       const TetId t = tets[k];
       const BlockId b = tm_.blockOfTet[t];
       const tmesh::Block& block = tm_.blocks[b];
-      const core::Vec3Q pos = tm_.tetToBlock[t].apply(map_.param(t, anchor));
+      const core::Vec3Q pos = tm_.tetToBlock.apply(t, map_.param(t, anchor));
       if (isArc) {
         for (std::uint32_t ai = 0; ai < block.arcs.size(); ++ai) {
           const tmesh::BlockArc& ba = block.arcs[ai];

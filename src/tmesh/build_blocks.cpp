@@ -50,7 +50,7 @@ void buildBlocks(BuildContext& ctx) {
   }
 
   tm.blockOfTet.assign(mesh.numTets(), BlockId::invalid());
-  tm.tetToBlock.assign(mesh.numTets(), Transition::identity());
+  tm.tetToBlock.assignIdentity(mesh.numTets());
   std::vector<TetId> stack;
   std::vector<FaceId> inconsistentFaces;
   for (TetId seed : mesh.tets()) {
@@ -68,14 +68,20 @@ void buildBlocks(BuildContext& ctx) {
         if (ctx.isWall[f]) continue;
         const core::HalfFaceId o = mesh.opposite(mesh::TetMesh::halfFace(t, lf));
         const TetId u = mesh::TetMesh::tetOf(o);
-        // chart(u) → chart(t) → block chart.
-        Transition candidate = ctx.analysis.transitions.across(o).then(tm.tetToBlock[t]);
+        // chart(u) → chart(t) → block chart. Across most faces the transition is the
+        // identity and u simply shares t's entry (no exact arithmetic).
+        const bool plain = ctx.analysis.transitions.isIdentityAcross(o);
         if (!tm.blockOfTet[u].isValid()) {
           tm.blockOfTet[u] = b;
-          tm.tetToBlock[u] = std::move(candidate);
+          if (plain)
+            tm.tetToBlock.copy(u, t);
+          else
+            tm.tetToBlock.set(u, ctx.analysis.transitions.across(o).then(tm.tetToBlock[t]));
           tm.blocks[b].tets.push_back(u);
           stack.push_back(u);
-        } else if (tm.tetToBlock[u] != candidate) {
+        } else if (plain ? !tm.tetToBlock.sameAs(u, t)
+                         : !tm.tetToBlock.equals(
+                               u, ctx.analysis.transitions.across(o).then(tm.tetToBlock[t]))) {
           toroidal = true;
           inconsistentFaces.push_back(f);
         }
@@ -102,7 +108,7 @@ void buildBlocks(BuildContext& ctx) {
     for (TetId t : block.tets) {
       volume6 += mesh::parametricVolume6(ctx.map, t);
       for (int c = 0; c < 4; ++c) {
-        const Vec3Q p = tm.tetToBlock[t].apply(ctx.map.params[t][c]);
+        const Vec3Q p = tm.tetToBlock.apply(t, ctx.map.params[t][c]);
         if (first) {
           block.boxMin = p;
           block.boxMax = p;

@@ -27,7 +27,7 @@ struct BuildContext {
   [[nodiscard]] const mesh::TetMesh& mesh() const { return map.mesh; }
   /// Position of vertex v (a corner of t) in the chart of t's block.
   [[nodiscard]] Vec3Q positionInBlock(TetId t, VertexId v) const {
-    return tm.tetToBlock[t].apply(map.param(t, v));
+    return tm.tetToBlock.apply(t, map.param(t, v));
   }
   [[nodiscard]] std::string edgeName(EdgeId e) const;
   [[nodiscard]] std::string faceName(FaceId f) const;

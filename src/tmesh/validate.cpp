@@ -34,7 +34,7 @@ class Validator {
     if (report_.problems.size() < max_) report_.problems.push_back(what);
   }
 
-  Vec3Q inBlock(TetId t, VertexId v) const { return tm_.tetToBlock[t].apply(map_.param(t, v)); }
+  Vec3Q inBlock(TetId t, VertexId v) const { return tm_.tetToBlock.apply(t, map_.param(t, v)); }
 
   bool isWall(FaceId f) const { return tm_.patchOfFace[f].isValid(); }
 
@@ -111,7 +111,10 @@ class Validator {
           const TetId u = TetMesh::tetOf(o);
           if (tm_.blockOfTet[u] != b)
             problem(name + ": a non-wall face separates it from another block");
-          else if (a_.transitions.across(o).then(tm_.tetToBlock[t]) != tm_.tetToBlock[u])
+          else if (a_.transitions.isIdentityAcross(o)
+                       ? !tm_.tetToBlock.sameAs(t, u)
+                       : !tm_.tetToBlock.equals(u,
+                                                a_.transitions.across(o).then(tm_.tetToBlock[t])))
             problem(name + ": its chart is not transition-free");
         }
       }

@@ -164,7 +164,7 @@ TEST(TMeshBuild, ReChartedTetsInsideABlockAreAbsorbedIntoOneBlockChart) {
   const Transition G = T0.then(b.tm.tetToBlock[t0]);
   for (TetId t : b.map.mesh.tets()) {
     for (std::size_t c = 0; c < 4; ++c) {
-      EXPECT_EQ(b.tm.tetToBlock[t].apply(b.map.params[t][c]), G.apply(original.params[t][c]))
+      EXPECT_EQ(b.tm.tetToBlock.apply(t, b.map.params[t][c]), G.apply(original.params[t][c]))
           << "tet " << t << " corner " << c;
     }
   }

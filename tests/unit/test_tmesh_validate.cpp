@@ -146,8 +146,8 @@ TEST(TMeshValidate, ReportsEveryCorruption) {
       {"tet mapped to another block", [&](TMesh& t) { t.blockOfTet[tet] = otherBlock; }},
       {"tet chart shifted",
        [&](TMesh& t) {
-         t.tetToBlock[tet] =
-             t.tetToBlock[tet].then(Transition(Rotation::identity(), Vec3Q(0, 0, 1)));
+         t.tetToBlock.set(tet,
+                          t.tetToBlock[tet].then(Transition(Rotation::identity(), Vec3Q(0, 0, 1))));
        }},
       {"singular arc relabelled regular", [&](TMesh& t) { t.arcs[singular].singularIndex = 0; }},
       {"regular arc relabelled singular", [&](TMesh& t) { t.arcs[regular].singularIndex = 1; }},

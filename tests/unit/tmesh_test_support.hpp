@@ -95,7 +95,7 @@ inline Vec3Q exact(const Vec3d& p, const Rational& scale = 1) {
 /// Position of vertex v in the chart of block b (through any tet of b at v).
 inline std::optional<Vec3Q> inBlock(const Built& b, BlockId block, VertexId v) {
   for (TetId t : b.map.mesh.vertexTets(v))
-    if (b.tm.blockOfTet[t] == block) return b.tm.tetToBlock[t].apply(b.map.param(t, v));
+    if (b.tm.blockOfTet[t] == block) return b.tm.tetToBlock.apply(t, b.map.param(t, v));
   return std::nullopt;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "flexhex/core/transition.hpp"
+#include "flexhex/core/transition_table.hpp"
 #include "flexhex/mesh/seamless_map.hpp"
 
 namespace flexhex::analysis {
@@ -35,11 +36,17 @@ struct SeamProblem {
 class FaceTransitions {
  public:
   /// Transition from the chart of h's tet to the chart of the tet across h (identity for
-  /// boundary half-faces).
-  [[nodiscard]] const Transition& across(HalfFaceId h) const { return perHalfFace_[h]; }
+  /// boundary half-faces). Built on demand from the compact table (see table()).
+  [[nodiscard]] Transition across(HalfFaceId h) const { return perHalfFace_[h]; }
   [[nodiscard]] core::Rotation rotationAcross(HalfFaceId h) const {
-    return perHalfFace_[h].rotation();
+    return perHalfFace_.rotation(h);
   }
+  [[nodiscard]] const core::Vec3Q& translationAcross(HalfFaceId h) const {
+    return perHalfFace_.translation(h);
+  }
+  [[nodiscard]] bool isIdentityAcross(HalfFaceId h) const { return perHalfFace_.isIdentity(h); }
+  /// The per-half-face storage: a rotation index and a translation slot each.
+  [[nodiscard]] const core::TransitionTable<HalfFaceId>& table() const { return perHalfFace_; }
   /// Interior faces whose transition is not the identity (the cut surface).
   [[nodiscard]] std::size_t numNonIdentity() const { return nonIdentity_; }
   /// 0 for exactly seamless maps.
@@ -50,7 +57,7 @@ class FaceTransitions {
 
  private:
   friend FaceTransitions computeTransitions(const mesh::SeamlessMap&, const TransitionOptions&);
-  core::IdVector<HalfFaceId, Transition> perHalfFace_;
+  core::TransitionTable<HalfFaceId> perHalfFace_;
   std::size_t nonIdentity_ = 0;
   double maxResidual_ = 0;
   std::vector<SeamProblem> inexactFaces_;

@@ -14,6 +14,9 @@ std::size_t availableMemoryBytes();
 /// "GNU MP: Cannot allocate memory" and aborting (its default), so that running out of memory
 /// in exact arithmetic is reported like any other. Process-wide; call once at startup (the CLI
 /// does). GMP objects being built when it throws may leak: meant for ending the job cleanly.
+/// Blocks of one or two limbs (nearly all numbers of a seamless map) come from free lists
+/// instead of malloc: 8 instead of 32 bytes per limb and a few ns per call (not thread-safe;
+/// the library is single-threaded).
 void useThrowingGmpAllocator();
 
 /// "1.5 GiB", "340 MiB", "12 KiB", "800 B": a byte count for messages (binary units, 3 digits).

@@ -15,6 +15,7 @@
 
 #include "flexhex/analysis/features.hpp"
 #include "flexhex/core/transition.hpp"
+#include "flexhex/core/transition_table.hpp"
 
 namespace flexhex::tmesh {
 
@@ -144,8 +145,9 @@ struct TMesh {
   core::IdVector<EdgeId, ArcId> arcOfEdge;
   core::IdVector<FaceId, PatchId> patchOfFace;
   core::IdVector<TetId, BlockId> blockOfTet;
-  /// chart(t) → chart(blockOfTet[t]).
-  core::IdVector<TetId, Transition> tetToBlock;
+  /// chart(t) → chart(blockOfTet[t]), stored compactly (a rotation index and a translation
+  /// slot per tet; `tetToBlock[t]` builds the Transition).
+  core::TransitionTable<TetId> tetToBlock;
   /// For every patch face: its half-face on the side of the patch's half 0.
   core::IdVector<FaceId, core::HalfFaceId> side0HalfFace;
 
