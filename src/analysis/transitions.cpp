@@ -7,6 +7,7 @@
 #include <limits>
 #include <string>
 
+#include "flexhex/core/common_denominator.hpp"
 #include "flexhex/core/dyadic.hpp"
 #include "flexhex/core/error.hpp"
 
@@ -25,9 +26,59 @@ double residual(Rotation r, const Vec3d& a1, const Vec3d& a2, const Vec3d& b1, c
   return m;
 }
 
-bool mapsExactly(Rotation r, const Vec3Q& a1, const Vec3Q& a2, const Vec3Q& b1, const Vec3Q& b2) {
-  return r.apply(a1) == b1 && r.apply(a2) == b2;
-}
+/// The six face corners over their common denominator (when they are not small dyadics):
+/// edge vectors as integer numerators, compared without rational arithmetic.
+class FaceCornersMpz {
+ public:
+  void assign(const std::array<const Vec3Q*, 6>& corners) {
+    std::array<const core::Rational*, 18> values{};
+    for (std::size_t j = 0; j < 6; ++j)
+      for (std::size_t k = 0; k < 3; ++k) values[3 * j + k] = &(*corners[j])[k];
+    common_.assign(values);
+    // Edges a1 − a0, a2 − a0, b1 − b0, b2 − b0.
+    static constexpr std::array<std::array<std::size_t, 2>, 4> kEdges{
+        {{1, 0}, {2, 0}, {4, 3}, {5, 3}}};
+    for (std::size_t e = 0; e < 4; ++e)
+      for (std::size_t k = 0; k < 3; ++k)
+        mpz_sub(edge_[e][k].get_mpz_t(), common_.num(3 * kEdges[e][0] + k).get_mpz_t(),
+                common_.num(3 * kEdges[e][1] + k).get_mpz_t());
+  }
+  /// r·(a1 − a0) = b1 − b0 and r·(a2 − a0) = b2 − b0, exactly.
+  [[nodiscard]] bool maps(Rotation r) const {
+    const core::IntMatrix3& m = r.matrix();
+    for (std::size_t e = 0; e < 2; ++e) {
+      for (std::size_t i = 0; i < 3; ++i) {
+        for (std::size_t j = 0; j < 3; ++j) {
+          if (m[i][j] == 0) continue;
+          const mpz_srcptr a = edge_[e][j].get_mpz_t(), b = edge_[2 + e][i].get_mpz_t();
+          if (mpz_cmpabs(a, b) != 0 || mpz_sgn(a) * m[i][j] != mpz_sgn(b)) return false;
+        }
+      }
+    }
+    return true;
+  }
+  /// b0 − r·a0.
+  [[nodiscard]] Vec3Q translation(Rotation r) {
+    const core::IntMatrix3& m = r.matrix();
+    Vec3Q t;
+    for (std::size_t i = 0; i < 3; ++i) {
+      for (std::size_t j = 0; j < 3; ++j) {
+        if (m[i][j] == 0) continue;
+        if (m[i][j] > 0)
+          mpz_sub(scratch_.get_mpz_t(), common_.num(9 + i).get_mpz_t(), common_.num(j).get_mpz_t());
+        else
+          mpz_add(scratch_.get_mpz_t(), common_.num(9 + i).get_mpz_t(), common_.num(j).get_mpz_t());
+        if (mpz_sgn(scratch_.get_mpz_t()) != 0) t[i] = core::makeRational(scratch_, common_.den());
+      }
+    }
+    return t;
+  }
+
+ private:
+  core::CommonDenominator common_;
+  std::array<std::array<mpz_class, 3>, 4> edge_;
+  mpz_class scratch_;
+};
 
 /// The six face corners (three per side) as int64 numerators over one power of two, if they
 /// all fit (core/dyadic.hpp): the exact test and the translation then need no GMP arithmetic.
@@ -60,6 +111,7 @@ FaceTransitions computeTransitions(const mesh::SeamlessMap& map, const Transitio
   FaceTransitions out;
   out.perHalfFace_.assignIdentity(4 * mesh.numTets());
   std::vector<SeamProblem> failures;
+  FaceCornersMpz general;  // reused: its integers stop allocating once grown
 
   for (FaceId f : mesh.faces()) {
     if (mesh.isBoundary(f)) continue;
@@ -92,13 +144,14 @@ FaceTransitions computeTransitions(const mesh::SeamlessMap& map, const Transitio
     // Scaled numerators below 2^62: their differences fit int64 exactly.
     const std::optional<FaceCornersInt> fi =
         faceCornersInt({&pa[a0], &pa[a1], &pa[a2], &pb[b0], &pb[b1], &pb[b2]});
+    if (!fi) general.assign({&pa[a0], &pa[a1], &pa[a2], &pb[b0], &pb[b1], &pb[b2]});
     auto exactFor = [&](Rotation r) {
       if (fi) {
         const auto& q = fi->p;
         return r.apply(core::Vec3i(q[1] - q[0])) == q[4] - q[3] &&
                r.apply(core::Vec3i(q[2] - q[0])) == q[5] - q[3];
       }
-      return mapsExactly(r, pa[a1] - pa[a0], pa[a2] - pa[a0], pb[b1] - pb[b0], pb[b2] - pb[b0]);
+      return general.maps(r);
     };
     bool exact = exactFor(best);
     if (!exact) {
@@ -131,7 +184,8 @@ FaceTransitions computeTransitions(const mesh::SeamlessMap& map, const Transitio
                   core::dyadicToRational(d[2], fi->shift));
       }
     } else {
-      translation = pb[b0] - best.apply(pa[a0]);
+      translation = general.translation(best);
+      if (best.isIdentity() && translation == Vec3Q(0, 0, 0)) continue;
     }
     Transition t(best, std::move(translation));
     if (!t.isIdentity()) ++out.nonIdentity_;

@@ -420,13 +420,15 @@ class ElementIndex {
 
 }  // namespace
 
-mesh::SeamlessMap parseHexex(std::string_view text, std::string_view sourceName,
-                             const HexexReadOptions& options, HexexReadReport* reportOut) {
+namespace {
+
+/// Records → validated map (everything after the text is parsed).
+mesh::SeamlessMap buildMap(RawHexex raw, std::string_view sourceName,
+                           const HexexReadOptions& options, HexexReadReport* reportOut) {
   HexexReadReport localReport;
   HexexReadReport& report = reportOut != nullptr ? *reportOut : localReport;
   report = HexexReadReport();
 
-  RawHexex raw = detail::parseRaw(text, sourceName);
   validateIndices(raw, options);
   if (options.refuseExtremeCoordinates) validateCoordinateScale(raw);
 
@@ -530,6 +532,24 @@ mesh::SeamlessMap parseHexex(std::string_view text, std::string_view sourceName,
   return map;
 }
 
+/// Parses the text, then releases it before the mesh is built: the text (≈ 560 bytes per tet)
+/// and the mesh are never held at the same time.
+mesh::SeamlessMap parseOwnedText(std::string text, std::string_view sourceName,
+                                 const HexexReadOptions& options, HexexReadReport* report) {
+  if (report != nullptr) *report = HexexReadReport();  // also when parsing fails
+  RawHexex raw = detail::parseRaw(text, sourceName);
+  std::string().swap(text);
+  return buildMap(std::move(raw), sourceName, options, report);
+}
+
+}  // namespace
+
+mesh::SeamlessMap parseHexex(std::string_view text, std::string_view sourceName,
+                             const HexexReadOptions& options, HexexReadReport* reportOut) {
+  if (reportOut != nullptr) *reportOut = HexexReadReport();  // also when parsing fails
+  return buildMap(detail::parseRaw(text, sourceName), sourceName, options, reportOut);
+}
+
 namespace {
 
 /// Reads a stream that is not a regular file, in chunks: a NUL byte (binary data, /dev/zero)
@@ -572,7 +592,7 @@ mesh::SeamlessMap readHexex(const std::filesystem::path& path, const HexexReadOp
   if (!std::filesystem::is_regular_file(path, ec)) {
     // A device, FIFO or process substitution has no size to seek to (it used to read as an
     // empty file: "file ends before the vertex count" for /dev/zero).
-    return parseHexex(readStream(in, name, options.maxFileBytes), name, options, report);
+    return parseOwnedText(readStream(in, name, options.maxFileBytes), name, options, report);
   }
   in.seekg(0, std::ios::end);
   const std::streamoff size = in.tellg();
@@ -587,7 +607,7 @@ mesh::SeamlessMap readHexex(const std::filesystem::path& path, const HexexReadOp
   std::string text(static_cast<std::size_t>(size), '\0');
   if (size > 0 && !in.read(text.data(), size))
     throw Error(ErrorCode::kIo, "read failed", {name, 0});
-  return parseHexex(text, name, options, report);
+  return parseOwnedText(std::move(text), name, options, report);
 }
 
 }  // namespace flexhex::io
