@@ -6,6 +6,7 @@
 #include <string>
 
 #include "flexhex/analysis/map_analysis.hpp"
+#include "flexhex/core/memory.hpp"
 #include "flexhex/generate/shapes.hpp"
 #include "flexhex/io/hexex_reader.hpp"
 #include "flexhex/tmesh/build_from_walls.hpp"
@@ -81,4 +82,13 @@ const int kRegistered = registerAll();
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  // As the CLI does: GMP's small blocks from the pooled allocator, so in-process timings match
+  // the commands'.
+  flexhex::core::useThrowingGmpAllocator();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
