@@ -2,6 +2,8 @@
 // token parser, the compact transition table and the pooled GMP allocator. Each is checked
 // against plain mpq arithmetic, on random values and at the int64 / 18-digit boundaries.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdint>
@@ -171,31 +173,44 @@ TEST(TransitionTable, StoresRotationsAndSharedTranslationsExactly) {
   EXPECT_EQ(table[h0], table[h3]);
 }
 
-TEST(PooledGmpAllocator, ArithmeticAndReallocationStayExact) {
-  // Installed for the rest of this process (as the CLI does): later tests run on it too.
-  flexhex::core::useThrowingGmpAllocator();
-  // Telescoping sum of 1/(k(k+1)) = N/(N+1): denominators grow from one limb to two and
-  // back (realloc across the pooled sizes), with many frees of pooled blocks in between.
-  const long n = 3000;
-  Rational sum = 0;
-  std::vector<Rational> kept;
-  for (long k = 1; k <= n; ++k) {
-    Rational term(1, k * (k + 1));
-    sum += term;
-    if (k % 3 == 0) kept.push_back(sum);
+/// Exact arithmetic under the pooled allocator, in a child process so that installing it does
+/// not change the allocator of the other tests (CoreMemory checks GMP's default). Returns the
+/// number of wrong results, or a negative status if the child died.
+int pooledArithmeticErrorsInChild() {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    flexhex::core::useThrowingGmpAllocator();
+    int errors = 0;
+    // Telescoping sum of 1/(k(k+1)) = N/(N+1): numbers grow from one limb to two and back
+    // (realloc across the pooled sizes), with many frees of pooled blocks in between.
+    const long n = 3000;
+    Rational sum = 0;
+    std::vector<Rational> kept;
+    for (long k = 1; k <= n; ++k) {
+      sum += Rational(1, k * (k + 1));
+      if (k % 3 == 0) kept.push_back(sum);
+    }
+    errors += sum != Rational(n, n + 1);
+    errors += kept[9] != Rational(30, 31);
+    // A number growing to ~19000 bits and shrinking back to one limb (malloc <-> pool).
+    mpz_class big = 1;
+    for (int i = 0; i < 12000; ++i) big = big * 3 + 1;  // (3^(i+2) - 1) / 2
+    mpz_class expected;
+    mpz_ui_pow_ui(expected.get_mpz_t(), 3, 12001);
+    errors += big != (expected - 1) / 2;
+    big %= 1000003;
+    mpz_class r;
+    mpz_powm_ui(r.get_mpz_t(), mpz_class(3).get_mpz_t(), 12001, mpz_class(1000003).get_mpz_t());
+    errors += big != ((r - 1 + 1000003) * 500002) % 1000003;  // 500002 = 2^-1 mod 1000003
+    _exit(errors);
   }
-  EXPECT_EQ(sum, Rational(n, n + 1));
-  EXPECT_EQ(kept[9], Rational(30, 31));
-  // A number growing to 20000 bits and shrinking back to one limb (malloc ↔ pool).
-  mpz_class big = 1;
-  for (int i = 0; i < 12000; ++i) big = big * 3 + 1;  // (3^(i+1) − 1) / 2
-  mpz_class expected;
-  mpz_ui_pow_ui(expected.get_mpz_t(), 3, 12001);
-  EXPECT_EQ(big, (expected - 1) / 2);
-  big %= 1000003;
-  mpz_class r;
-  mpz_powm_ui(r.get_mpz_t(), mpz_class(3).get_mpz_t(), 12001, mpz_class(1000003).get_mpz_t());
-  EXPECT_EQ(big, ((r - 1 + 1000003) * 500002) % 1000003);  // 500002 = 2^-1 mod 1000003
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(PooledGmpAllocator, ArithmeticAndReallocationStayExact) {
+  EXPECT_EQ(pooledArithmeticErrorsInChild(), 0);
 }
 
 }  // namespace
