@@ -172,6 +172,20 @@ def per_target(rows):
     return groups, vmin
 
 
+def mode_boxes(ax, data, k, nmodes, mode, width):
+    """Box plots of one mode's values per target, the k-th of nmodes side by side, labelled."""
+    pos = [i + (k - (nmodes - 1) / 2) * width for i in range(len(data))]
+    box(ax, data, pos, COLORS.get(mode, "0.5"), width * 0.9)
+    ax.plot([], [], color=COLORS.get(mode, "0.5"), lw=6, alpha=0.6,
+            label=f"{mode} ({sum(map(len, data))} runs)")
+
+
+def target_axis(ax, targets):
+    ax.set_xticks(range(len(targets)))
+    ax.set_xticklabels([target_label(t) for t in targets])
+    ax.set_xlabel("target hexes V_ℓ")
+
+
 def box(ax, data, positions, color, width):
     if not any(data):
         return
@@ -205,13 +219,8 @@ def plot_accuracy(rows, out, stem, written):
                 vals.append(g)
                 gap[(r["file"], mode, t)] = (abs(number(r["hexes"]) - ref), t)
             data.append(vals)
-        pos = [i + (k - (len(modes) - 1) / 2) * width for i in range(len(targets))]
-        box(ax, data, pos, COLORS.get(mode, "0.5"), width * 0.9)
-        ax.plot([], [], color=COLORS.get(mode, "0.5"), lw=6, alpha=0.6,
-                label=f"{mode} ({sum(map(len, data))} runs)")
-    ax.set_xticks(range(len(targets)))
-    ax.set_xticklabels([target_label(t) for t in targets])
-    ax.set_xlabel("target hexes V_ℓ")
+        mode_boxes(ax, data, k, len(modes), mode, width)
+    target_axis(ax, targets)
     ax.set_ylabel("|V_q − R| / R,  R = max(V_ℓ, V_min)")
     ax.set_yscale("symlog", linthresh=1e-3)
     ax.set_ylim(bottom=0)
@@ -263,13 +272,8 @@ def plot_distortion(rows, out, stem, written):
         for k, mode in enumerate(modes):
             data = [[number(r[key]) for r in groups.get((mode, t), []) if number(r.get(key)) is not None]
                     for t in targets]
-            pos = [i + (k - (len(modes) - 1) / 2) * width for i in range(len(targets))]
-            box(ax, data, pos, COLORS.get(mode, "0.5"), width * 0.9)
-            ax.plot([], [], color=COLORS.get(mode, "0.5"), lw=6, alpha=0.6,
-                    label=f"{mode} ({sum(map(len, data))} runs)")
-        ax.set_xticks(range(len(targets)))
-        ax.set_xticklabels([target_label(t) for t in targets])
-        ax.set_xlabel("target hexes V_ℓ")
+            mode_boxes(ax, data, k, len(modes), mode, width)
+        target_axis(ax, targets)
         ax.set_yscale("symlog", linthresh=1e-2)
         ax.set_ylim(bottom=0)
         ax.set_title(label)
