@@ -11,7 +11,10 @@ set(FLEXHEX_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=a
 # library target stays uninstrumented, and unrelated work in progress elsewhere in src/ cannot
 # break the fuzz build).
 add_library(flexhex_fuzz_reader STATIC
+  ${PROJECT_SOURCE_DIR}/src/core/common_denominator.cpp
+  ${PROJECT_SOURCE_DIR}/src/core/dyadic.cpp
   ${PROJECT_SOURCE_DIR}/src/core/error.cpp
+  ${PROJECT_SOURCE_DIR}/src/core/format.cpp
   ${PROJECT_SOURCE_DIR}/src/core/rational.cpp
   ${PROJECT_SOURCE_DIR}/src/io/hexex_parse.cpp
   ${PROJECT_SOURCE_DIR}/src/io/hexex_reader.cpp
