@@ -107,7 +107,7 @@ void validateCoordinateScale(const RawHexex& raw) {
                     " across, less than the supported " + g(kMinExtent) +
                     " (object-space computations in double precision would underflow); "
                     "scale the mesh up",
-                {raw.source, 0});
+                {raw.source, raw.vertices.front().line});  // where the vertices start
   }
 }
 

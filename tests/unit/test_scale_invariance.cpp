@@ -79,6 +79,9 @@ TEST(ScaleInvariance, PrismScaledBy1e150Or1eMinus150IsRefusedAtReadTime) {
   const core::Error tiny = errorOf(scaled(text, -150));
   EXPECT_EQ(tiny.code(), core::ErrorCode::kInvalidInput) << tiny.what();
   EXPECT_NE(tiny.message().find("bounding box is only"), std::string::npos) << tiny.what();
+  // Both name a line of the file (found by the fuzzer: the extent error had line 0).
+  EXPECT_GT(huge.where().line, 0u);
+  EXPECT_GT(tiny.where().line, 0u);
   // The unscaled text and a shift by 0 read.
   EXPECT_NO_THROW((void)io::parseHexex(scaled(text, 0), "scaled.hexex"));
 }
