@@ -1,9 +1,9 @@
 #include "flexhex/hex/hex_connectivity.hpp"
 
-#include <numeric>
 #include <string>
 
 #include "flexhex/core/error.hpp"
+#include "flexhex/hex/detail/union_find.hpp"
 #include "flexhex/quant/integer_grid_graph.hpp"
 
 namespace flexhex::hex {
@@ -11,26 +11,7 @@ namespace {
 
 using core::Vec3i;
 
-class UnionFind {
- public:
-  std::uint32_t add() {
-    parent_.push_back(static_cast<std::uint32_t>(parent_.size()));
-    return parent_.back();
-  }
-  std::uint32_t find(std::uint32_t x) {
-    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
-    return x;
-  }
-  void unite(std::uint32_t a, std::uint32_t b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
-  }
-  [[nodiscard]] std::size_t size() const { return parent_.size(); }
-
- private:
-  std::vector<std::uint32_t> parent_;
-};
+using detail::UnionFind;
 
 /// Index of grid point p in a block of extent e (row-major, x fastest).
 std::size_t pointIndex(const Vec3i& p, const Vec3i& e) {

@@ -41,6 +41,7 @@
 
 #include "flexhex/core/error.hpp"
 #include "flexhex/core/stopwatch.hpp"
+#include "flexhex/hex/quality.hpp"
 
 namespace flexhex::hex {
 namespace {
@@ -201,16 +202,7 @@ MeshJacobianCertificate certifyMeshJacobians(const mesh::HexMesh& mesh,
   MeshJacobianCertificate r;
   r.verdict.reserve(mesh.numHexes());
   for (std::size_t h = 0; h < mesh.numHexes(); ++h) {
-    Corners corners;
-    for (std::size_t c = 0; c < 8; ++c) {
-      const auto v = mesh.hexes[h][c];
-      if (v >= mesh.numVertices())
-        throw core::Error(core::ErrorCode::kInvalidArgument,
-                          "hex " + std::to_string(h) + " refers to vertex " + std::to_string(v) +
-                              " but the mesh has " + std::to_string(mesh.numVertices()));
-      corners[c] = mesh.positions[v];
-    }
-    const HexJacobianCertificate c = certifyHexJacobian(corners, options);
+    const HexJacobianCertificate c = certifyHexJacobian(hexCorners(mesh, h), options);
     r.verdict.push_back(c.verdict);
     if (c.boxes > 1) ++r.subdivided;
     r.maxDepth = std::max(r.maxDepth, c.maxDepth);

@@ -95,21 +95,25 @@ std::size_t HexQuality::below(double threshold) const {
                                                 [&](double q) { return q < threshold; }));
 }
 
+Corners hexCorners(const mesh::HexMesh& mesh, std::size_t h) {
+  Corners corners;
+  for (int c = 0; c < 8; ++c) {
+    const auto v = mesh.hexes[h][c];
+    if (v >= mesh.numVertices())
+      throw core::Error(core::ErrorCode::kInvalidArgument,
+                        "hex " + std::to_string(h) + " refers to vertex " + std::to_string(v) +
+                            " but the mesh has " + std::to_string(mesh.numVertices()));
+    corners[c] = mesh.positions[v];
+  }
+  return corners;
+}
+
 HexQuality measureQuality(const mesh::HexMesh& mesh) {
   HexQuality r;
   r.scaledJacobian.reserve(mesh.numHexes());
   double sum = 0;
   for (std::size_t h = 0; h < mesh.numHexes(); ++h) {
-    Corners corners;
-    for (int c = 0; c < 8; ++c) {
-      const auto v = mesh.hexes[h][c];
-      if (v >= mesh.numVertices())
-        throw core::Error(core::ErrorCode::kInvalidArgument,
-                          "hex " + std::to_string(h) + " refers to vertex " + std::to_string(v) +
-                              " but the mesh has " + std::to_string(mesh.numVertices()));
-      corners[c] = mesh.positions[v];
-    }
-    const double q = scaledJacobian(corners);
+    const double q = scaledJacobian(hexCorners(mesh, h));
     r.scaledJacobian.push_back(q);
     sum += q;
     r.minScaledJacobian = h == 0 ? q : std::min(r.minScaledJacobian, q);

@@ -3,11 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <string>
 
 #include "flexhex/core/error.hpp"
 #include "flexhex/core/rational.hpp"
+#include "flexhex/hex/detail/union_find.hpp"
 #include "flexhex/mesh/hex_mesh.hpp"
 #include "flexhex/quant/integer_grid_graph.hpp"
 
@@ -26,24 +26,7 @@ constexpr std::array<std::array<std::array<int, 2>, 4>, 3> kAxisEdges{{
     {{{0, 4}, {1, 5}, {2, 6}, {3, 7}}},
 }};
 
-class UnionFind {
- public:
-  explicit UnionFind(std::size_t n) : parent_(n) {
-    std::iota(parent_.begin(), parent_.end(), std::uint32_t{0});
-  }
-  std::uint32_t find(std::uint32_t x) {
-    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
-    return x;
-  }
-  void unite(std::uint32_t a, std::uint32_t b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
-  }
-
- private:
-  std::vector<std::uint32_t> parent_;
-};
+using detail::UnionFind;
 
 /// One scale moves every sheet at once, so sheets of equal length step together and the count
 /// can stay far from the target (a 5×5×5 layout: 8000 or 15 625 for 10 000). Each n_s may be

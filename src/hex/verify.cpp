@@ -1,11 +1,10 @@
 #include "flexhex/hex/verify.hpp"
 
 #include <algorithm>
-#include <functional>
-#include <numeric>
 #include <string>
 #include <unordered_map>
 
+#include "flexhex/hex/detail/union_find.hpp"
 #include "flexhex/mesh/components.hpp"
 #include "flexhex/quant/integer_grid_graph.hpp"
 #include "flexhex/quant/object_angles.hpp"
@@ -165,15 +164,10 @@ class Verifier {
         problem("the boundary is not a manifold at hex vertex " + std::to_string(v));
     }
     // Components and Euler characteristics, compared with the input boundary.
-    std::unordered_map<HexVertexId, std::uint32_t> parent;
-    std::function<HexVertexId(HexVertexId)> find = [&](HexVertexId x) {
-      auto it = parent.find(x);
-      if (it == parent.end()) return parent[x] = x;
-      while (parent[x] != x) x = parent[x] = parent[parent[x]];
-      return x;
-    };
+    detail::UnionFind components(c_.numVertices);
+    auto find = [&](HexVertexId v) { return components.find(v); };
     for (const Quad& b : boundary_)
-      for (int i = 1; i < 4; ++i) parent[find(b[i])] = find(b[0]);
+      for (int i = 1; i < 4; ++i) components.unite(b[i], b[0]);
     std::map<HexVertexId, std::array<long, 3>> vef;  // root → V, E, F
     for (const auto& [v, p] : link) ++vef[find(v)][0];
     for (const auto& [e, n] : boundaryEdges_) ++vef[find(e[0])][1];
@@ -258,20 +252,16 @@ class Verifier {
     std::unordered_map<std::uint32_t, std::vector<std::size_t>> incident;
     for (std::size_t k = 0; k < irregular.size(); ++k)
       for (HexVertexId v : irregular[k].e) incident[v].push_back(k);
-    std::vector<std::size_t> parent(irregular.size());
-    std::iota(parent.begin(), parent.end(), 0);
-    std::function<std::size_t(std::size_t)> find = [&](std::size_t x) {
-      while (parent[x] != x) x = parent[x] = parent[parent[x]];
-      return x;
-    };
+    detail::UnionFind curves(irregular.size());
     for (const auto& [v, inc] : incident) {
       if (inc.size() != 2) continue;
       const Irregular& a = irregular[inc[0]];
       const Irregular& b = irregular[inc[1]];
-      if (a.valence == b.valence && a.boundary == b.boundary) parent[find(inc[0])] = find(inc[1]);
+      if (a.valence == b.valence && a.boundary == b.boundary)
+        curves.unite(static_cast<std::uint32_t>(inc[0]), static_cast<std::uint32_t>(inc[1]));
     }
     for (std::size_t k = 0; k < irregular.size(); ++k) {
-      if (find(k) != k) continue;
+      if (curves.find(static_cast<std::uint32_t>(k)) != k) continue;
       ++r_.singularCurves;
       r_.interiorSingularCurves += !irregular[k].boundary;
     }

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "flexhex/analysis/map_analysis.hpp"
+#include "flexhex/generate/shapes.hpp"
 #include "flexhex/tmesh/build_from_walls.hpp"
 
 namespace flexhex::testing {
@@ -19,6 +20,19 @@ inline Built build(mesh::SeamlessMap map) {
   b.analysis = analysis::analyzeMap(b.map);
   b.tm = tmesh::buildFromWalls(b.map, b.analysis);
   return b;
+}
+
+/// An nx × ny × nz box with walls on its unit grid (and on u = each of planesU) and its
+/// boundary marked as features.
+inline Built featureBox(int nx, int ny, int nz, std::vector<int> planesU = {}) {
+  generate::BoxOptions o;
+  o.nx = nx;
+  o.ny = ny;
+  o.nz = nz;
+  o.withWalls = true;
+  o.withFeatures = true;
+  o.wallPlanesU = std::move(planesU);
+  return build(generate::box(o));
 }
 
 /// The exact seamless arc lengths as a quantization (for maps whose lengths are integers).

@@ -30,6 +30,7 @@ namespace syn = flexhex::synthetic;
 
 using flexhex::testing::build;
 using flexhex::testing::Built;
+using flexhex::testing::featureBox;
 
 /// The block-chart direction axis of an arc and its start point (first incidence).
 struct ArcPlace {
@@ -268,16 +269,6 @@ TEST(FlexibleModes, PairOfValenceThreeAndFiveCancelsOnlyWhenFlexible) {
   EXPECT_EQ(hexes[quant::SingularityMode::kPadded], 4);
   // Fixed: the valence-5 curve stays, with its 5 hexes around it.
   EXPECT_GE(hexes[quant::SingularityMode::kFixed], 5);
-}
-
-Built featureBox(int nx, int ny, int nz) {
-  generate::BoxOptions o;
-  o.nx = nx;
-  o.ny = ny;
-  o.nz = nz;
-  o.withWalls = true;
-  o.withFeatures = true;
-  return build(generate::box(o));
 }
 
 TEST(FlexibleSeparation, ParallelFeatureCurvesOnAThinSlabMustStayApart) {

@@ -20,17 +20,7 @@ using namespace flexhex;
 using core::Vec3d;
 using flexhex::testing::build;
 using flexhex::testing::Built;
-
-Built featureBox(int nx, int ny, int nz, std::vector<int> planesU = {}) {
-  generate::BoxOptions o;
-  o.nx = nx;
-  o.ny = ny;
-  o.nz = nz;
-  o.withWalls = true;
-  o.withFeatures = true;
-  o.wallPlanesU = std::move(planesU);
-  return build(generate::box(o));
-}
+using flexhex::testing::featureBox;
 
 hex::PlacedHexMesh place(const Built& b, const std::vector<long>& q) {
   return hex::placeHexMesh(b.map, b.tm, q, hex::buildHexConnectivity(b.tm, q));

@@ -18,16 +18,7 @@ using namespace flexhex;
 using core::Vec3d;
 using flexhex::testing::build;
 using flexhex::testing::Built;
-
-Built featureBox(int nx, int ny, int nz) {
-  generate::BoxOptions o;
-  o.nx = nx;
-  o.ny = ny;
-  o.nz = nz;
-  o.withWalls = true;
-  o.withFeatures = true;
-  return build(generate::box(o));
-}
+using flexhex::testing::featureBox;
 
 /// The box's hex mesh at k hexes per unit length (its identity map has integer lengths).
 hex::PlacedHexMesh place(const Built& b, long k) {

@@ -56,6 +56,10 @@ struct HexQuality {
 
 /// Scaled Jacobian of every hex and the summary. Throws core::Error(kInvalidArgument) if a hex
 /// refers to a vertex index ≥ mesh.numVertices().
+/// The 8 corner positions of hex h in VTK order. Throws core::Error(kInvalidArgument) if the hex
+/// refers to a vertex the mesh does not have.
+[[nodiscard]] std::array<core::Vec3d, 8> hexCorners(const mesh::HexMesh& mesh, std::size_t h);
+
 [[nodiscard]] HexQuality measureQuality(const mesh::HexMesh& mesh);
 
 }  // namespace flexhex::hex
