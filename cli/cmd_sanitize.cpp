@@ -4,10 +4,7 @@
 #include <iostream>
 
 #include "cli_common.hpp"
-#include "flexhex/core/stopwatch.hpp"
-#include "flexhex/io/hexex_reader.hpp"
-#include "flexhex/io/hexex_writer.hpp"
-#include "flexhex/sanitize/sanitize.hpp"
+#include "flexhex/pipeline/file_jobs.hpp"
 #include "option_checks.hpp"
 #include "quantize_options.hpp"
 
@@ -24,56 +21,14 @@ struct SanitizeCliOptions {
 };
 
 ExitCode runSanitize(const SanitizeCliOptions& o) {
-  core::Stopwatch total;
-  core::Stopwatch watch;
-  const core::ProgressSink progress = progressSink(o.quiet);
-  const mesh::SeamlessMap map = [&] {
-    const core::ProgressStage stage(progress, "read");
-    return io::readHexex(o.input);
-  }();
-  const double readSeconds = watch.seconds();
-  // Throws (exit 4) before anything is written if the map cannot be made exact.
   sanitize::SanitizeOptions options = o.sanitize;
   applyTolerance(o.tolerance, options);
-  const sanitize::SanitizeResult result = [&] {
-    const core::ProgressStage stage(progress, "sanitize");
-    return sanitize::sanitizeMap(map, options);
-  }();
-  watch.restart();
-  {
-    const core::ProgressStage stage(progress, "write");
-    io::writeHexex(result.map, o.output);
-  }
-  const double writeSeconds = watch.seconds();
+  // Throws (exit 4) before anything is written if the map cannot be made exact.
+  const pipeline::SanitizeFileResult result =
+      pipeline::sanitizeFile(o.input, o.output, options, progressSink(o.quiet));
   const sanitize::SanitizeReport& r = result.report;
-
   if (o.json) {
-    Json j;
-    j["file"] = o.input;
-    j["output"] = o.output;
-    j["sanitized"] = r.changed;
-    j["tets"] = map.mesh.numTets();
-    j["residual_before"] = r.residualBefore;
-    j["relative_residual_before"] = r.relativeResidualBefore;
-    j["residual_after"] = r.residualAfter;
-    j["max_displacement"] = r.maxDisplacement;
-    j["faces_snapped"] = r.facesSnapped;
-    j["seam_faces"] = r.seamFaces;
-    j["edges_aligned"] = r.edgesAligned;
-    j["feature_faces_made_planar"] = r.featureFacesMadePlanar;
-    j["unknowns"] = r.unknowns;
-    j["rank"] = r.rank;
-    j["pinned_classes"] = r.pinnedClasses;
-    j["walls_dropped"] = r.wallsDropped;
-    j["seconds"] = {{"read", readSeconds},
-                    {"sanitize", r.seconds},
-                    {"sanitize_snap", r.snapSeconds},
-                    {"sanitize_constraints", r.constraintSeconds},
-                    {"sanitize_solve", r.solveSeconds},
-                    {"sanitize_verify", r.verifySeconds},
-                    {"write", writeSeconds},
-                    {"total", total.seconds()}};
-    printJson(j);
+    printJson(pipeline::sanitizeReport(result, o.input, o.output));
     return ExitCode::kOk;
   }
   if (!r.changed) {

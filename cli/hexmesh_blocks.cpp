@@ -90,48 +90,15 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
   const double writeSeconds = watch.seconds();
 
   if (o.json) {
-    Json j;
-    j["file"] = qc.input;
-    pipeline::addPrepareReport(j, p.report);
-    j["output"] = written ? Json(o.output) : Json(nullptr);
-    j["layout_output"] = layoutWritten ? Json(o.layoutOut) : Json(nullptr);
-    j["mode"] = qc.mode;
-    j["objective_kind"] = qc.objective;
-    j["block_structured"] = true;
-    j["layout_target"] =
-        layoutCli.quantize.coarsest ? Json("coarsest") : Json(layout.quantization.target);
-    j["target"] = options.targetHexes;
-    j["layout_solver"] = layout.quantization.solver;
-    j["layout_objective"] = layout.quantization.objective;
-    j["layout_zero_arcs"] = layout.quantization.zeroArcs;
-    j["layout_blocks"] = job.layoutBlocks();
-    j["layout_verified"] = layout.verification.ok();
-    j["layout_quality"] = pipeline::qualityReport(layout.quality);
-    j["layout_valid"] = layoutValid;
-    j["sheets"] = job.sheets.numSheets;
-    j["sheet_scale"] = job.counts.scale;
-    long maxCount = 0;
-    for (long n : job.counts.n) maxCount = std::max(maxCount, n);
-    j["max_sheet_count"] = maxCount;
-    j["hexes"] = job.mesh.mesh.numHexes();
-    j["vertices"] = job.mesh.mesh.numVertices();
-    j["verified"] = job.fineVerification.ok();
-    j["placed"] = pipeline::qualityReport(job.placedQuality);
-    j["quality"] = pipeline::qualityReport(job.quality);
-    j["improve_sweeps"] = job.improve.sweeps;
-    j["min_quality"] = o.job->minQuality;
-    j["below_min_quality"] = job.belowMinQuality;
-    j["jacobian_certificate"] = pipeline::certificateReport(job.certificate);
-    j["valid"] = valid;
-    j["seconds"] = {{"prepare", prepareSeconds},
-                    {"layout", job.seconds.layout},
-                    {"refine", job.seconds.refine + job.seconds.verify},
-                    {"place", job.seconds.place},
-                    {"improve", job.seconds.improve},
-                    {"write", writeSeconds},
-                    {"total", total.seconds()}};
-    j["peak_memory_bytes"] = core::peakMemoryBytes();
-    printJson(j);
+    pipeline::BlockStructuredReportContext context;
+    context.input = qc.input;
+    if (written) context.output = o.output;
+    if (layoutWritten) context.layoutOutput = o.layoutOut;
+    context.layoutCoarsest = layoutCli.quantize.coarsest;
+    context.prepareSeconds = prepareSeconds;
+    context.writeSeconds = writeSeconds;
+    context.totalSeconds = total.seconds();
+    printJson(pipeline::blockStructuredReport(p, options, job, context));
   } else {
     std::cout << prepareText(p.report);
     std::cout << fmt::format(

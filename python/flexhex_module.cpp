@@ -61,8 +61,9 @@ struct PyHexMesh {
   bool valid = false;
 };
 
-PyHexMesh toPython(const pipeline::HexMeshResult& job, const Json& report) {
-  const mesh::HexMesh& m = job.mesh.mesh;
+/// The arrays of a placed mesh; `block` per hex (empty: -1), `valid` as the job decided.
+PyHexMesh toPython(const mesh::HexMesh& m, const std::vector<double>& quality,
+                   const std::vector<std::int32_t>& block, bool valid, const Json& report) {
   const auto nv = static_cast<py::ssize_t>(m.numVertices());
   const auto nh = static_cast<py::ssize_t>(m.numHexes());
   PyHexMesh r;
@@ -78,14 +79,13 @@ PyHexMesh toPython(const pipeline::HexMeshResult& job, const Json& report) {
       h(i, c) = m.hexes[static_cast<std::size_t>(i)][static_cast<std::size_t>(c)];
   r.quality = py::array_t<double>(nh);
   auto q = r.quality.mutable_unchecked<1>();
-  for (py::ssize_t i = 0; i < nh; ++i)
-    q(i) = job.quality.scaledJacobian[static_cast<std::size_t>(i)];
+  for (py::ssize_t i = 0; i < nh; ++i) q(i) = quality[static_cast<std::size_t>(i)];
   r.block = py::array_t<std::int32_t>(nh);
   auto b = r.block.mutable_unchecked<1>();
   for (py::ssize_t i = 0; i < nh; ++i)
-    b(i) = m.hexTag.empty() ? -1 : m.hexTag[static_cast<std::size_t>(i)];
+    b(i) = block.empty() ? -1 : block[static_cast<std::size_t>(i)];
   r.report = toPython(report);
-  r.valid = job.valid();
+  r.valid = valid;
   return r;
 }
 
@@ -104,6 +104,10 @@ struct HexMeshArgs {
   int maxSweeps = 0, maxIterations = 0;
   std::optional<std::string> output;
   bool allowInvalid = false;
+  /// block_structured: the layout's target (a number) or "coarsest"; none: a plain hex mesh.
+  std::optional<std::string> blockStructured;
+  std::optional<std::string> layoutOutput;
+  double tolerance = -1;
 };
 
 pipeline::HexMeshOptions toOptions(const HexMeshArgs& a) {
@@ -151,19 +155,28 @@ pipeline::HexMeshOptions toOptions(const HexMeshArgs& a) {
   return options;
 }
 
-PyHexMesh hexmesh(const HexMeshArgs& a) {
-  core::Stopwatch total;
-  const pipeline::HexMeshOptions options = toOptions(a);
-  std::optional<io::HexMeshFormat> format;
-  if (a.output) {
-    format = io::hexMeshFormatFromPath(*a.output);
-    if (!format)
-      invalidArgument("unknown output format for '" + *a.output +
-                      "' (use .vtk, .vtu, .mesh or .msh)");
-  }
+std::optional<io::HexMeshFormat> outputFormat(const std::optional<std::string>& path) {
+  if (!path) return std::nullopt;
+  std::optional<io::HexMeshFormat> format = io::hexMeshFormatFromPath(*path);
+  if (!format)
+    invalidArgument("unknown output format for '" + *path + "' (use .vtk, .vtu, .mesh or .msh)");
+  return format;
+}
+
+pipeline::PrepareOptions prepareOptions(const HexMeshArgs& a) {
   pipeline::PrepareOptions po;
   po.retrace = a.retrace;
   po.sanitize = a.sanitize;
+  if (!std::isfinite(a.tolerance)) invalidArgument("tolerance must be a finite number");
+  if (a.tolerance >= 0) po.sanitizeOptions.residualTolerance = a.tolerance;
+  return po;
+}
+
+PyHexMesh hexmesh(const HexMeshArgs& a) {
+  core::Stopwatch total;
+  const pipeline::HexMeshOptions options = toOptions(a);
+  const std::optional<io::HexMeshFormat> format = outputFormat(a.output);
+  const pipeline::PrepareOptions po = prepareOptions(a);
   std::optional<pipeline::Prepared> prepared;
   std::optional<pipeline::HexMeshResult> job;
   bool written = false;
@@ -184,7 +197,106 @@ PyHexMesh hexmesh(const HexMeshArgs& a) {
   const Json report = pipeline::hexMeshReport(
       *prepared, options, *job,
       {a.input, written ? a.output : std::nullopt, writeSeconds, total.seconds()});
-  return toPython(*job, report);
+  return toPython(job->mesh.mesh, job->quality.scaledJacobian, job->mesh.mesh.hexTag, job->valid(),
+                  report);
+}
+
+/// hexmesh(..., block_structured=LAYOUT): as `flexhex hexmesh --block-structured LAYOUT
+/// --target N`; `block` is the layout hex of every fine hex.
+PyHexMesh blockStructured(const HexMeshArgs& a) {
+  core::Stopwatch total;
+  if (!a.target) invalidArgument("block_structured needs the fine hex count as target");
+  if (a.coarsest)
+    invalidArgument(
+        "block_structured: give the layout's coarsest as block_structured=\"coarsest\"");
+  pipeline::BlockStructuredOptions options;
+  // toOptions checks the fine target against max_hexes and the memory, as the CLI does.
+  options.targetHexes = toOptions(a).quantize.targetHexes;
+  HexMeshArgs layout = a;
+  layout.coarsest = *a.blockStructured == "coarsest";
+  if (layout.coarsest) {
+    layout.target.reset();
+  } else {
+    double t = 0;
+    try {
+      std::size_t used = 0;
+      t = std::stod(*a.blockStructured, &used);
+      if (used != a.blockStructured->size()) throw std::invalid_argument("trailing characters");
+    } catch (const std::exception&) {
+      invalidArgument("block_structured '" + *a.blockStructured +
+                      "': give the layout's target hex count or \"coarsest\"");
+    }
+    layout.target = t;
+  }
+  options.layout = toOptions(layout);
+  const std::optional<io::HexMeshFormat> format = outputFormat(a.output);
+  const std::optional<io::HexMeshFormat> layoutFormat = outputFormat(a.layoutOutput);
+  const pipeline::PrepareOptions po = prepareOptions(a);
+  std::optional<pipeline::Prepared> prepared;
+  std::optional<pipeline::BlockStructuredResult> job;
+  pipeline::BlockStructuredReportContext context;
+  context.input = a.input;
+  context.layoutCoarsest = layout.coarsest;
+  std::vector<std::int32_t> block;
+  {
+    py::gil_scoped_release release;
+    core::Stopwatch watch;
+    prepared = pipeline::prepare(std::filesystem::path(a.input), po);
+    context.prepareSeconds = watch.seconds();
+    job = pipeline::makeBlockStructuredMesh(*prepared, options);
+    block.assign(job->block.begin(), job->block.end());
+    watch.restart();
+    if (a.output && (job->valid() || a.allowInvalid)) {
+      const std::vector<double> blockData(job->block.begin(), job->block.end());
+      io::writeHexMesh(job->mesh.mesh, *a.output, *format,
+                       {{"scaled_jacobian", job->quality.scaledJacobian}, {"block", blockData}});
+      context.output = a.output;
+    }
+    if (a.layoutOutput && (job->layoutValid() || a.allowInvalid)) {
+      std::vector<double> ids(job->layoutBlocks());
+      for (std::size_t h = 0; h < ids.size(); ++h) ids[h] = static_cast<double>(h);
+      io::writeHexMesh(job->layout.mesh.mesh, *a.layoutOutput, *layoutFormat,
+                       {{"scaled_jacobian", job->layout.quality.scaledJacobian}, {"block", ids}});
+      context.layoutOutput = a.layoutOutput;
+    }
+    context.writeSeconds = watch.seconds();
+  }
+  context.totalSeconds = total.seconds();
+  const Json report = pipeline::blockStructuredReport(*prepared, options, *job, context);
+  return toPython(job->mesh.mesh, job->quality.scaledJacobian, block, job->valid(), report);
+}
+
+py::dict sanitizeMap(const std::string& input, const std::string& output, double maxResidual,
+                     double maxDeviation, double tolerance) {
+  sanitize::SanitizeOptions o;
+  if (!std::isfinite(maxResidual) || maxResidual < 0)
+    invalidArgument("max_residual must be a non-negative number");
+  if (!std::isfinite(maxDeviation) || maxDeviation < 0)
+    invalidArgument("max_deviation must be a non-negative number");
+  if (!std::isfinite(tolerance)) invalidArgument("tolerance must be a finite number");
+  o.maxRelativeResidual = maxResidual;
+  o.maxAlignmentDeviation = maxDeviation;
+  if (tolerance >= 0) o.residualTolerance = tolerance;
+  std::optional<pipeline::SanitizeFileResult> r;
+  {
+    py::gil_scoped_release release;
+    r = pipeline::sanitizeFile(input, output, o);
+  }
+  return toPython(pipeline::sanitizeReport(*r, input, output));
+}
+
+py::dict traceMap(const std::string& input, const std::string& output, bool sanitize,
+                  double tolerance) {
+  HexMeshArgs a;
+  a.sanitize = sanitize;
+  a.tolerance = tolerance;
+  const pipeline::PrepareOptions po = prepareOptions(a);
+  std::optional<pipeline::TraceFileResult> r;
+  {
+    py::gil_scoped_release release;
+    r = pipeline::traceFile(input, output, po);
+  }
+  return toPython(pipeline::traceReport(*r, input, output));
 }
 
 py::dict info(const std::string& input, double tolerance) {
@@ -287,11 +399,37 @@ PYBIND11_MODULE(flexhex, m) {
          double timeLimit, std::pair<int, int> indexBounds, bool vertexRule, bool geometryRules,
          bool improve, const std::string& untangler, int maxSweeps, int maxIterations,
          double minQuality, std::optional<std::string> output, bool allowInvalid, bool retrace,
-         bool sanitize) {
-        return hexmesh({path,        target,     mode,          objective,         solver,
-                        untangler,   coarsest,   maxHexes,      timeLimit,         minQuality,
-                        indexBounds, vertexRule, geometryRules, improve,           retrace,
-                        sanitize,    maxSweeps,  maxIterations, std::move(output), allowInvalid});
+         bool sanitize, const py::object& blockStructuredLayout,
+         std::optional<std::string> layoutOutput, double tolerance) {
+        HexMeshArgs a{.input = path,
+                      .target = target,
+                      .mode = mode,
+                      .objective = objective,
+                      .solver = solver,
+                      .untangler = untangler,
+                      .coarsest = coarsest,
+                      .maxHexes = maxHexes,
+                      .timeLimit = timeLimit,
+                      .minQuality = minQuality,
+                      .indexBounds = indexBounds,
+                      .vertexRule = vertexRule,
+                      .geometryRules = geometryRules,
+                      .improve = improve,
+                      .retrace = retrace,
+                      .sanitize = sanitize,
+                      .maxSweeps = maxSweeps,
+                      .maxIterations = maxIterations,
+                      .output = std::move(output),
+                      .allowInvalid = allowInvalid,
+                      .blockStructured = std::nullopt,
+                      .layoutOutput = std::move(layoutOutput),
+                      .tolerance = tolerance};
+        if (blockStructuredLayout.is_none()) {
+          if (a.layoutOutput) invalidArgument("layout_output needs block_structured");
+          return hexmesh(a);
+        }
+        a.blockStructured = py::str(blockStructuredLayout).cast<std::string>();
+        return blockStructured(a);
       },
       py::arg("path"), py::arg("target") = py::none(),
       py::arg("mode") = std::string(quant::toString(qd.mode)), py::kw_only(),
@@ -304,17 +442,39 @@ PYBIND11_MODULE(flexhex, m) {
       py::arg("max_sweeps") = id.maxSweeps, py::arg("max_iterations") = id.maxIterations,
       py::arg("min_quality") = hd.minQuality, py::arg("output") = py::none(),
       py::arg("allow_invalid") = false, py::arg("retrace") = false, py::arg("sanitize") = true,
+      py::arg("block_structured") = py::none(), py::arg("layout_output") = py::none(),
+      py::arg("tolerance") = -1.0,
       R"doc(The whole job on a .hexex map: prepare (read, sanitize, trace walls if it has none,
 T-mesh), quantize for `target` hexes (or coarsest=True) in `mode` ("fixed", "flexible",
 "padded"), verify, place, untangle, measure and certify. Returns a HexMesh (vertices, hexes,
 quality, block as NumPy arrays; report as a dict; valid). An invalid mesh is returned with
 valid False (report["valid"]); `output` (.vtk, .vtu, .mesh, .msh) is written only if the mesh
-is valid or allow_invalid. Raises flexhex.Error for bad input or options.)doc");
+is valid or allow_invalid. block_structured=LAYOUT (a hex count or "coarsest"): the
+block-structured mesh of `flexhex hexmesh --block-structured LAYOUT --target N` — `block` is
+then the layout hex of every hex, the report has layout_blocks, and layout_output writes the
+layout. tolerance >= 0: seam residuals up to it are rounding (as --tolerance). Raises
+flexhex.Error for bad input or options.)doc");
 
   m.def("info", &info, py::arg("path"), py::arg("tolerance") = -1.0,
         R"doc(Reads and analyses a .hexex map; returns the dict `flexhex info --json` prints
 (tets, vertices, singular_edges, features, aligned, ...). tolerance < 0: exact transitions.
 Raises flexhex.Error.)doc");
+
+  const sanitize::SanitizeOptions sd;
+  m.def("sanitize", &sanitizeMap, py::arg("path"), py::arg("output"), py::kw_only(),
+        py::arg("max_residual") = sd.maxRelativeResidual,
+        py::arg("max_deviation") = sd.maxAlignmentDeviation, py::arg("tolerance") = -1.0,
+        R"doc(Makes an approximately seamless map exactly seamless and aligned and writes it to
+`output` (.hexex), as `flexhex sanitize`; an exact map is written unchanged. Returns the dict
+`flexhex sanitize --json` prints (sanitized, residual_before, faces_snapped, ...). Raises
+flexhex.Error (code NOT_SEAMLESS / NOT_ALIGNED) if the map is too far from seamless; then
+nothing is written.)doc");
+  m.def("trace", &traceMap, py::arg("path"), py::arg("output"), py::kw_only(),
+        py::arg("sanitize") = true, py::arg("tolerance") = -1.0,
+        R"doc(Traces the motorcycle complex from scratch (the file's walls are ignored; an inexact
+map is sanitized first unless sanitize=False) and writes the refined map with walls and
+features to `output` (.hexex), as `flexhex trace`. Returns the dict `flexhex trace --json`
+prints (refined_tets, wall_facets, blocks, ...).)doc");
 
   const generate::PrismOptions pd;
   m.def("generate_prism", &generatePrism, py::arg("path"), py::arg("valence") = pd.valence,

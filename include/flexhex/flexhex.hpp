@@ -15,7 +15,8 @@
 /// - io::writeHexMesh: .vtk, .vtu, .mesh, .msh;
 /// - pipeline::prepare + pipeline::makeHexMesh (and makeBlockStructuredMesh): all of it as two
 ///   calls, pipeline::hexMeshReport / pipeline::describeMap + infoReport: the CLI's JSON
-///   reports.
+///   reports; pipeline::sanitizeFile / traceFile (+ sanitizeReport / traceReport): the
+///   file-to-file jobs of `flexhex sanitize` and `flexhex trace`.
 ///
 /// Headers under <module>/detail/ are helpers of the implementation, installed only because
 /// tests and other headers use them; they may change without notice.
@@ -40,6 +41,7 @@
 #include "flexhex/mesh/seamless_map.hpp"
 #include "flexhex/mesh/subdivide.hpp"
 #include "flexhex/pipeline/block_structured.hpp"
+#include "flexhex/pipeline/file_jobs.hpp"
 #include "flexhex/pipeline/hex_mesh_job.hpp"
 #include "flexhex/pipeline/map_info.hpp"
 #include "flexhex/pipeline/report.hpp"

@@ -1,6 +1,9 @@
 // The whole job's JSON report, shared by the CLI and the Python bindings.
 #include "flexhex/pipeline/report.hpp"
 
+#include <algorithm>
+
+#include "flexhex/core/memory.hpp"
 #include "flexhex/core/stopwatch.hpp"
 
 namespace flexhex::pipeline {
@@ -124,6 +127,56 @@ Json hexMeshReport(const Prepared& p, const HexMeshOptions& options, const HexMe
       {"surface_fit", job.seconds.fit}, {"certify", job.seconds.certify},
       {"surface", job.seconds.surface}, {"write", context.writeSeconds},
       {"total", context.totalSeconds}};
+  j["peak_memory_bytes"] = core::peakMemoryBytes();
+  return j;
+}
+
+Json blockStructuredReport(const Prepared& p, const BlockStructuredOptions& options,
+                           const BlockStructuredResult& job,
+                           const BlockStructuredReportContext& context) {
+  const HexMeshResult& layout = job.layout;
+  const auto fileOrNull = [](const std::optional<std::string>& f) {
+    return f ? Json(*f) : Json(nullptr);
+  };
+  Json j;
+  j["file"] = context.input;
+  addPrepareReport(j, p.report);
+  j["output"] = fileOrNull(context.output);
+  j["layout_output"] = fileOrNull(context.layoutOutput);
+  j["mode"] = std::string(quant::toString(options.layout.quantize.mode));
+  j["objective_kind"] = std::string(quant::toString(options.layout.quantize.objective));
+  j["block_structured"] = true;
+  j["layout_target"] = context.layoutCoarsest ? Json("coarsest") : Json(layout.quantization.target);
+  j["target"] = options.targetHexes;
+  j["layout_solver"] = layout.quantization.solver;
+  j["layout_objective"] = layout.quantization.objective;
+  j["layout_zero_arcs"] = layout.quantization.zeroArcs;
+  j["layout_blocks"] = job.layoutBlocks();
+  j["layout_verified"] = layout.verification.ok();
+  j["layout_quality"] = qualityReport(layout.quality);
+  j["layout_valid"] = job.layoutValid();
+  j["sheets"] = job.sheets.numSheets;
+  j["sheet_scale"] = job.counts.scale;
+  long maxCount = 0;
+  for (long n : job.counts.n) maxCount = std::max(maxCount, n);
+  j["max_sheet_count"] = maxCount;
+  j["hexes"] = job.mesh.mesh.numHexes();
+  j["vertices"] = job.mesh.mesh.numVertices();
+  j["verified"] = job.fineVerification.ok();
+  j["placed"] = qualityReport(job.placedQuality);
+  j["quality"] = qualityReport(job.quality);
+  j["improve_sweeps"] = job.improve.sweeps;
+  j["min_quality"] = options.layout.minQuality;
+  j["below_min_quality"] = job.belowMinQuality;
+  j["jacobian_certificate"] = certificateReport(job.certificate);
+  j["valid"] = job.valid();
+  j["seconds"] = {{"prepare", context.prepareSeconds},
+                  {"layout", job.seconds.layout},
+                  {"refine", job.seconds.refine + job.seconds.verify},
+                  {"place", job.seconds.place},
+                  {"improve", job.seconds.improve},
+                  {"write", context.writeSeconds},
+                  {"total", context.totalSeconds}};
   j["peak_memory_bytes"] = core::peakMemoryBytes();
   return j;
 }

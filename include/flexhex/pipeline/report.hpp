@@ -10,6 +10,7 @@
 
 #include "flexhex/hex/jacobian_certificate.hpp"
 #include "flexhex/hex/quality.hpp"
+#include "flexhex/pipeline/block_structured.hpp"
 #include "flexhex/pipeline/hex_mesh_job.hpp"
 
 namespace flexhex::pipeline {
@@ -45,5 +46,22 @@ struct HexMeshReportContext {
 /// valences, placed and final quality, improvement, validity, certificate, times, peak memory.
 [[nodiscard]] Json hexMeshReport(const Prepared& prepared, const HexMeshOptions& options,
                                  const HexMeshResult& result, const HexMeshReportContext& context);
+
+/// The caller's side of a block-structured run (as HexMeshReportContext, plus the layout file
+/// and how the layout's target was given).
+struct BlockStructuredReportContext {
+  std::string input;
+  std::optional<std::string> output, layoutOutput;  ///< the files written, or null
+  bool layoutCoarsest = false;  ///< layout_target "coarsest" (else the layout's target)
+  double prepareSeconds = 0, writeSeconds = 0, totalSeconds = 0;
+};
+
+/// `hexmesh --block-structured --json`: preparation, mode, the layout (target, solver,
+/// objective, blocks, verified, quality, valid), sheets, the fine mesh (hexes, quality,
+/// certificate, valid), times, peak memory.
+[[nodiscard]] Json blockStructuredReport(const Prepared& prepared,
+                                         const BlockStructuredOptions& options,
+                                         const BlockStructuredResult& result,
+                                         const BlockStructuredReportContext& context);
 
 }  // namespace flexhex::pipeline
