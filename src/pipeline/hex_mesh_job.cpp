@@ -7,6 +7,7 @@
 #include "flexhex/core/stopwatch.hpp"
 #include "flexhex/hex/hex_connectivity.hpp"
 #include "flexhex/io/hexex_reader.hpp"
+#include "flexhex/mesh/coordinate_scale.hpp"
 #include "flexhex/tmesh/build_from_walls.hpp"
 
 namespace flexhex::pipeline {
@@ -57,6 +58,8 @@ analysis::MapAnalysis analyzeOrSanitize(mesh::SeamlessMap& map, const PrepareOpt
 Prepared prepare(mesh::SeamlessMap map, const PrepareOptions& options) {
   core::Stopwatch total, watch;
   Prepared p;
+  // A file was checked by the reader; a map built in memory is checked here.
+  mesh::checkCoordinateScale(map.mesh);
   p.map = std::move(map);
   p.report.inputTets = p.map.mesh.numTets();
   p.analysis = analyzeOrSanitize(p.map, options, p.report);

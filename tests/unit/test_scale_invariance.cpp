@@ -5,6 +5,7 @@
 // hex mesh connectivity and the same quality as the unscaled prism.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -101,6 +102,44 @@ TEST(ScaleInvariance, PrismScaledWithinTheBoundsGivesTheSameMesh) {
     EXPECT_NEAR(r.quality.minScaledJacobian, base.quality.minScaledJacobian, 1e-6);
     EXPECT_NEAR(r.quality.meanScaledJacobian, base.quality.meanScaledJacobian, 1e-6);
   }
+}
+
+/// The prism as a map in memory with every coordinate multiplied by `factor` (or, if nan,
+/// vertex 3's x set to NaN): what a library user who builds maps without the reader may pass.
+mesh::SeamlessMap prismInMemory(double factor) {
+  generate::PrismOptions o;
+  o.valence = 5;
+  o.withWalls = true;
+  mesh::SeamlessMap map = generate::singularPrism(o);
+  core::IdVector<core::VertexId, core::Vec3d> positions = map.mesh.positions();
+  core::IdVector<core::TetId, mesh::TetVertices> tets;
+  for (core::TetId t : map.mesh.tets()) tets.push_back(map.mesh.tetVertices(t));
+  if (std::isnan(factor)) {
+    positions[core::VertexId::fromIndex(3)][0] = factor;
+  } else {
+    for (core::Vec3d& p : positions) p = p * factor;
+  }
+  map.mesh = mesh::TetMesh(std::move(positions), std::move(tets));
+  return map;
+}
+
+TEST(ScaleInvariance, PrepareRefusesMapsBuiltInMemoryOutsideTheScale) {
+  for (double factor : {1e150, 1e-150, std::nan("")}) {
+    SCOPED_TRACE(factor);
+    try {
+      (void)pipeline::prepare(prismInMemory(factor));
+      ADD_FAILURE() << "prepare accepted coordinates scaled by " << factor;
+    } catch (const core::Error& e) {
+      EXPECT_EQ(e.code(), core::ErrorCode::kInvalidInput) << e.what();
+      const std::string expected = std::isnan(factor) ? "vertex 3 has a non-finite"
+                                   : factor > 1       ? "coordinate of magnitude"
+                                                      : "bounding box is only";
+      EXPECT_NE(e.message().find(expected), std::string::npos) << e.what();
+    }
+  }
+  // Within the bounds the in-memory map is prepared as its file would be.
+  EXPECT_EQ(pipeline::prepare(prismInMemory(1e40)).tm.blocks.size(),
+            pipeline::prepare(prismInMemory(1)).tm.blocks.size());
 }
 
 }  // namespace
