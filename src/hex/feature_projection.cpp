@@ -16,6 +16,16 @@ double norm2(const Vec3d& v) {
   return core::dot(v, v);
 }
 
+/// Squared distance from p to the box [lo, hi] (0 inside).
+double boxDistance2(const Vec3d& p, const Vec3d& lo, const Vec3d& hi) {
+  double d2 = 0;
+  for (std::size_t a = 0; a < 3; ++a) {
+    const double d = std::max({lo[a] - p[a], p[a] - hi[a], 0.0});
+    d2 += d * d;
+  }
+  return d2;
+}
+
 /// v / |v|, or zero for a zero vector (a degenerate segment or triangle).
 Vec3d unit(const Vec3d& v) {
   const double l = std::sqrt(norm2(v));
@@ -80,6 +90,7 @@ SurfaceProjector::SurfaceProjector(std::vector<Triangle> triangles)
     total *= cells_[a];
   }
   std::vector<std::vector<std::uint32_t>> buckets(static_cast<std::size_t>(total));
+  boxes_.reserve(triangles_.size());
   for (std::size_t k = 0; k < triangles_.size(); ++k) {
     Vec3d tlo = triangles_[k][0], thi = triangles_[k][0];
     for (const Vec3d& x : triangles_[k])
@@ -87,6 +98,7 @@ SurfaceProjector::SurfaceProjector(std::vector<Triangle> triangles)
         tlo[a] = std::min(tlo[a], x[a]);
         thi[a] = std::max(thi[a], x[a]);
       }
+    boxes_.push_back({tlo, thi});
     const auto c0 = cellOf(tlo), c1 = cellOf(thi);
     for (long z = c0[2]; z <= c1[2]; ++z)
       for (long y = c0[1]; y <= c1[1]; ++y)
@@ -106,6 +118,12 @@ std::array<long, 3> SurfaceProjector::cellOf(const Vec3d& p) const {
   for (std::size_t a = 0; a < 3; ++a)
     c[a] = std::clamp(static_cast<long>(std::floor((p[a] - lo_[a]) / cell_)), 0L, cells_[a] - 1);
   return c;
+}
+
+Vec3d SurfaceProjector::cellLow(const std::array<long, 3>& c) const {
+  return Vec3d(lo_[0] + static_cast<double>(c[0]) * cell_,
+               lo_[1] + static_cast<double>(c[1]) * cell_,
+               lo_[2] + static_cast<double>(c[2]) * cell_);
 }
 
 Vec3d SurfaceProjector::project(const Vec3d& p, Vec3d* normal) const {
@@ -144,8 +162,15 @@ std::size_t SurfaceProjector::nearest(const Vec3d& p, Vec3d& point) const {
             continue;  // only the ring's shell
           if (x < 0 || y < 0 || z < 0 || x >= cells_[0] || y >= cells_[1] || z >= cells_[2])
             continue;
+          // A bucket (or a triangle's box) no closer than the best point so far cannot hold
+          // a closer point: skip it before the exact test (most of a ring's buckets, and
+          // most triangles of a bucket, once a point near p is known).
+          const std::array<long, 3> cell{x, y, z};
+          if (boxDistance2(p, cellLow(cell), cellLow(cell) + Vec3d(cell_, cell_, cell_)) >= bestD)
+            continue;
           const auto b = static_cast<std::size_t>(x + cells_[0] * (y + cells_[1] * z));
           for (std::uint32_t k = offsets_[b]; k < offsets_[b + 1]; ++k) {
+            if (boxDistance2(p, boxes_[items_[k]][0], boxes_[items_[k]][1]) >= bestD) continue;
             const Vec3d c = closestOnTriangle(triangles_[items_[k]], p);
             const double d = norm2(c - p);
             if (d < bestD) {

@@ -38,8 +38,10 @@ class SurfaceProjector {
 
  private:
   [[nodiscard]] std::array<long, 3> cellOf(const core::Vec3d& p) const;
+  [[nodiscard]] core::Vec3d cellLow(const std::array<long, 3>& cell) const;
 
   std::vector<Triangle> triangles_;
+  std::vector<std::array<core::Vec3d, 2>> boxes_;  ///< per triangle: its bounding box
   core::Vec3d lo_, hi_;
   double cell_ = 1;
   std::array<long, 3> cells_{1, 1, 1};
