@@ -20,6 +20,7 @@ struct SanitizeCliOptions {
   bool json = false;
   sanitize::SanitizeOptions sanitize;
   double tolerance = -1;  ///< --tolerance (negative: not given)
+  double snapTolerance = sanitize::SanitizeOptions{}.coincidentTolerance;
   bool quiet = false;
 };
 
@@ -35,6 +36,8 @@ ExitCode runSanitize(const SanitizeCliOptions& o) {
   // Throws (exit 4) before anything is written if the map cannot be made exact.
   sanitize::SanitizeOptions options = o.sanitize;
   applyTolerance(o.tolerance, options);
+  options.coincidentTolerance = o.snapTolerance;
+  options.roundTolerance = o.snapTolerance;
   const sanitize::SanitizeResult result = [&] {
     const core::ProgressStage stage(progress, "sanitize");
     return sanitize::sanitizeMap(map, options);
@@ -65,6 +68,9 @@ ExitCode runSanitize(const SanitizeCliOptions& o) {
     j["rank"] = r.rank;
     j["pinned_classes"] = r.pinnedClasses;
     j["walls_dropped"] = r.wallsDropped;
+    j["coincidences"] = r.coincidences;
+    j["values_rounded"] = r.valuesRounded;
+    j["snap_exempt_tets"] = r.snapExemptTets;
     j["seconds"] = {{"read", readSeconds},
                     {"sanitize", r.seconds},
                     {"sanitize_snap", r.snapSeconds},
@@ -107,6 +113,12 @@ void addSanitizeCommand(CLI::App& app, CommandBody& selected) {
   cmd->add_option("--max-deviation", options->sanitize.maxAlignmentDeviation,
                   "largest accepted deviation of singular/feature elements from their axis")
       ->check(nonNegativeNumber());
+  cmd->add_option("--snap-tolerance", options->snapTolerance,
+                  fmt::format("coordinates of a tet equal up to T (relative to the parameter "
+                              "scale) are made equal and free values rounded to the coarsest "
+                              "dyadic within T (default {:g}; 0: the plain 2^-40 grid)",
+                              options->sanitize.coincidentTolerance))
+      ->check(finiteNumber(0, 1e-3));
   addToleranceOption(cmd, options->tolerance,
                      fmt::format("such faces are snapped whatever their size relative to the "
                                  "face (otherwise --max-residual, or {:g} of the parameter scale)",

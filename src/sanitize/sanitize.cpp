@@ -9,7 +9,9 @@
 #include "flexhex/analysis/map_analysis.hpp"
 #include "flexhex/core/error.hpp"
 #include "flexhex/core/format.hpp"
+#include "flexhex/core/rational_snap.hpp"
 #include "flexhex/core/stopwatch.hpp"
+#include "sanitize_support.hpp"
 #include "scalar_system.hpp"
 
 namespace flexhex::sanitize {
@@ -25,7 +27,14 @@ using core::TetId;
 using core::Vec3d;
 using core::VertexId;
 using detail::AffineUnionFind;
+using detail::AxisFit;
+using detail::dominantAxis;
+using detail::edgeName;
+using detail::faceName;
 using detail::LinearForm;
+using detail::maxAbs;
+using detail::Problems;
+using detail::roundToGrid;
 using mesh::TetMesh;
 
 /// Snapped transition of one interior face, from the chart of faceHalfFaces(f)[0]'s tet (a)
@@ -36,88 +45,25 @@ struct FaceSnap {
   std::int64_t firstUnknown = -1;  ///< 3 unknowns from here, or −1 if glued exactly
 };
 
-std::string faceName(const TetMesh& mesh, FaceId f) {
-  const auto& v = mesh.faceVertices(f);
-  return "face (" + std::to_string(v[0].index()) + ", " + std::to_string(v[1].index()) + ", " +
-         std::to_string(v[2].index()) + ")";
-}
-
-std::string edgeName(const TetMesh& mesh, EdgeId e) {
-  const auto& v = mesh.edgeVertices(e);
-  return "edge (" + std::to_string(v[0].index()) + ", " + std::to_string(v[1].index()) + ")";
-}
-
-double maxAbs(const Vec3d& v) {
-  return std::max({std::abs(v[0]), std::abs(v[1]), std::abs(v[2])});
-}
-
 std::uint32_t slot(TetId t, int corner, int coord) {
   return static_cast<std::uint32_t>(12 * t.index() + 3 * corner + coord);
 }
 
-Rational roundToGrid(double x, int bits) {
-  const double scaled = std::nearbyint(std::ldexp(x, bits));
-  mpz_class den(1);
-  den <<= static_cast<mp_bitcnt_t>(bits);
-  Rational q{mpz_class(scaled), den};
-  q.canonicalize();
-  return q;
-}
-
-/// Collects messages and throws them as one error.
-class Problems {
- public:
-  Problems(ErrorCode code, std::string headline, const mesh::SeamlessMap& map, std::size_t max)
-      : code_(code), headline_(std::move(headline)), map_(map), max_(max) {}
-  void add(std::string what) {
-    if (lines_.size() < max_) lines_.push_back(std::move(what));
-    ++count_;
-  }
-  void throwIfAny() const {
-    if (count_ == 0) return;
-    std::string msg = headline_ + " (" + std::to_string(count_) + "):";
-    for (const std::string& l : lines_) msg += "\n  " + l;
-    if (count_ > lines_.size()) msg += "\n  ...";
-    throw core::Error(code_, msg, {map_.source, 0});
-  }
-
- private:
-  ErrorCode code_;
-  std::string headline_;
-  const mesh::SeamlessMap& map_;
-  std::size_t max_;
-  std::vector<std::string> lines_;
-  std::size_t count_ = 0;
-};
-
-/// The dominant axis of a parametric vector, how far the vector is from it relative to its
-/// length (infinity for a zero vector) and the absolute length of its perpendicular part.
-struct AxisFit {
-  int axis = 0;
-  double deviation = 0;
-  double perpendicular = 0;
-};
-
-AxisFit dominantAxis(const Vec3d& d) {
-  AxisFit fit;
-  for (int i = 1; i < 3; ++i)
-    if (std::abs(d[i]) > std::abs(d[fit.axis])) fit.axis = i;
-  const double len2 = core::dot(d, d);
-  fit.perpendicular = std::sqrt(std::max(len2 - d[fit.axis] * d[fit.axis], 0.0));
-  fit.deviation =
-      len2 > 0 ? fit.perpendicular / std::sqrt(len2) : std::numeric_limits<double>::infinity();
-  return fit;
-}
-
 class Sanitizer {
  public:
-  Sanitizer(const mesh::SeamlessMap& in, const SanitizeOptions& o)
+  /// `exempt` (empty, or one flag per tet): tets whose coordinates are neither equated nor
+  /// rounded to dyadics (the second attempt, after the first inverted them).
+  Sanitizer(const mesh::SeamlessMap& in, const SanitizeOptions& o,
+            std::vector<std::uint8_t> exempt = {})
       : in_(in),
         mesh_(in.mesh),
         o_(o),
+        exempt_(std::move(exempt)),
         snaps_(mesh_.numFaces()),
         edgeIndex_(mesh_.numEdges(), 0),
-        uf_(12 * mesh_.numTets()) {}
+        uf_(12 * mesh_.numTets()) {
+    if (exempt_.empty()) exempt_.assign(mesh_.numTets(), 0);
+  }
 
   /// Step 1 only; afterwards facesSnapped() tells whether the input was exact face by face.
   void snap() {
@@ -128,14 +74,23 @@ class Sanitizer {
   }
   [[nodiscard]] std::size_t facesSnapped() const { return report_.facesSnapped; }
 
-  SanitizeResult finish() {
+  /// The sanitized map, or std::nullopt if snapping (coincidences, dyadic rounding) inverted
+  /// tets (listed by inverted()) or made the exact analysis fail; without snapping a failure
+  /// throws.
+  std::optional<SanitizeResult> finish() {
     core::Stopwatch watch;
     checkEdges();
     gluePerFace();
     alignFeatureFaces();
     alignEdges();
+    equateCoincident();
     report_.constraintSeconds = watch.seconds();
     return rebuild();
+  }
+  [[nodiscard]] const std::vector<TetId>& inverted() const { return inverted_; }
+
+  [[nodiscard]] bool snapping() const {
+    return o_.coincidentTolerance > 0 || o_.roundTolerance > 0;
   }
 
  private:
@@ -397,8 +352,39 @@ class Sanitizer {
     }
   }
 
+  /// Step 3d: corners of one tet whose coordinate agrees up to noise were on one iso-plane of
+  /// the noise-free map; equating them makes that plane a union of mesh faces again (a plane
+  /// made of faces is connected through their edges, so pairs within tets suffice).
+  void equateCoincident() {
+    if (!(o_.coincidentTolerance > 0)) return;
+    const double tol = o_.coincidentTolerance * scale_;
+    for (TetId t : mesh_.tets()) {
+      if (exempt_[t.index()]) continue;
+      const auto& p = in_.paramsD[t];
+      for (int c0 = 0; c0 < 4; ++c0)
+        for (int c1 = c0 + 1; c1 < 4; ++c1)
+          for (int i = 0; i < 3; ++i)
+            if (std::abs(p[c1][i] - p[c0][i]) <= tol) {
+              uf_.unite(slot(t, c1, i), slot(t, c0, i), 1, LinearForm());
+              ++report_.coincidences;
+            }
+    }
+  }
+
+  /// A free value: the coarsest dyadic within roundTolerance · scale, else the grid.
+  [[nodiscard]] Rational roundFree(double x, bool snap) {
+    if (snap && o_.roundTolerance > 0) {
+      const double tol = o_.roundTolerance * scale_;
+      if (std::optional<Rational> q = core::coarsestDyadicIn(x - tol, x + tol, o_.gridBits)) {
+        ++report_.valuesRounded;
+        return std::move(*q);
+      }
+    }
+    return roundToGrid(x, o_.gridBits);
+  }
+
   /// Steps 4 and 5: solve, assign, rebuild, verify.
-  SanitizeResult rebuild() {
+  std::optional<SanitizeResult> rebuild() {
     core::Stopwatch watch;
     const std::size_t n = unknownEstimates_.size();
     detail::Eliminator elim(n);
@@ -406,7 +392,8 @@ class Sanitizer {
     uf_.equations().clear();
     std::vector<Rational> freeValues(n);
     for (std::size_t v = 0; v < n; ++v)
-      freeValues[v] = roundToGrid(unknownEstimates_[v], o_.gridBits);
+      if (!elim.isPivot(static_cast<std::uint32_t>(v)))
+        freeValues[v] = roundFree(unknownEstimates_[v], true);
     const std::vector<Rational> t = elim.solve(freeValues);
     std::vector<double> td(n);
     for (std::size_t v = 0; v < n; ++v) td[v] = t[v].get_d();
@@ -428,15 +415,22 @@ class Sanitizer {
         }
       }
     }
+    // Classes with a corner in an exempt tet keep the grid.
+    std::vector<std::uint8_t> gridOnly(slots, 0);
+    for (TetId tet : mesh_.tets())
+      if (exempt_[tet.index()])
+        for (int c = 0; c < 4; ++c)
+          for (int i = 0; i < 3; ++i) gridOnly[uf_.find(slot(tet, c, i)).root] = 1;
     std::vector<Rational> rootValue(slots);
     for (std::uint32_t r = 0; r < slots; ++r) {
       if (count[r] == 0) continue;
       if (const LinearForm* pin = uf_.pin(r)) {
         rootValue[r] = pin->evaluate(t);
       } else {
-        rootValue[r] = roundToGrid(sum[r] / count[r], o_.gridBits);
+        rootValue[r] = roundFree(sum[r] / count[r], gridOnly[r] == 0);
       }
     }
+    std::vector<std::uint8_t>().swap(gridOnly);
 
     SanitizeResult result;
     mesh::SeamlessMap& out = result.map;
@@ -479,17 +473,20 @@ class Sanitizer {
                       in_, o_.maxReported);
     for (TetId tet : mesh_.tets()) {
       const Rational vol = mesh::parametricVolume6(out, tet);
+      if (sgn(vol) <= 0 && snapping()) inverted_.push_back(tet);
       if (sgn(vol) <= 0)
         inverted.add("tet " + std::to_string(tet.index()) + ": volume×6 " +
                      core::formatNumber(vol.get_d()) + " after, " +
                      core::formatNumber(mesh::parametricVolume6(in_, tet).get_d()) + " before");
     }
+    if (!inverted_.empty()) return std::nullopt;
     inverted.throwIfAny();
     report_.solveSeconds = watch.seconds();
     watch.restart();
     try {
       (void)analysis::analyzeMap(out);  // exact, alignment required
     } catch (const core::Error& e) {
+      if (snapping()) return std::nullopt;
       throw core::Error(
           ErrorCode::kInvalidStructure,
           "the sanitized map fails the exact analysis (the snapped structure does not fit the "
@@ -513,6 +510,8 @@ class Sanitizer {
   const mesh::SeamlessMap& in_;
   const TetMesh& mesh_;
   const SanitizeOptions& o_;
+  std::vector<std::uint8_t> exempt_;
+  std::vector<TetId> inverted_;
   double scale_ = 1;
   core::IdVector<FaceId, FaceSnap> snaps_;
   core::IdVector<EdgeId, std::int8_t> edgeIndex_;
@@ -528,7 +527,9 @@ SanitizeResult sanitizeMap(const mesh::SeamlessMap& in, const SanitizeOptions& o
   core::Stopwatch watch;
   if (options.gridBits < 1 || options.gridBits > 200 || !(options.maxRelativeResidual >= 0) ||
       !(options.identityTolerance >= 0) || !(options.maxAlignmentDeviation >= 0) ||
-      !(options.absoluteTolerance >= 0) ||
+      !(options.absoluteTolerance >= 0) || !(options.coincidentTolerance >= 0) ||
+      !(options.coincidentTolerance <= 1e-3) || !(options.roundTolerance >= 0) ||
+      !(options.roundTolerance <= 1e-3) ||
       (options.residualTolerance &&
        !(*options.residualTolerance >= 0 && std::isfinite(*options.residualTolerance))))
     throw core::Error(ErrorCode::kInvalidArgument,
@@ -552,13 +553,39 @@ SanitizeResult sanitizeMap(const mesh::SeamlessMap& in, const SanitizeOptions& o
   };
   if (in.exactSyntax)
     if (auto r = unchanged()) return std::move(*r);
-  Sanitizer sanitizer(in, options);
-  sanitizer.snap();
-  if (!in.exactSyntax && sanitizer.facesSnapped() == 0)
-    if (auto r = unchanged()) return std::move(*r);
-  SanitizeResult result = sanitizer.finish();
-  result.report.seconds = watch.seconds();
-  return result;
+  std::optional<SanitizeResult> result;
+  std::size_t exemptTets = 0;
+  {
+    Sanitizer sanitizer(in, options);
+    sanitizer.snap();
+    if (!in.exactSyntax && sanitizer.facesSnapped() == 0)
+      if (auto r = unchanged()) return std::move(*r);
+    result = sanitizer.finish();
+    if (!result && !sanitizer.inverted().empty()) {
+      // Second attempt: no snapping in the stars of the vertices of the inverted tets.
+      std::vector<std::uint8_t> exempt(in.mesh.numTets(), 0);
+      for (TetId t : sanitizer.inverted())
+        for (VertexId v : in.mesh.tetVertices(t))
+          for (TetId u : in.mesh.vertexTets(v)) exempt[u.index()] = 1;
+      exemptTets = static_cast<std::size_t>(std::count(exempt.begin(), exempt.end(), 1));
+      Sanitizer again(in, options, std::move(exempt));
+      again.snap();
+      result = again.finish();
+    }
+  }
+  if (!result) {
+    // Last resort: the plain method (grid rounding only), which throws what it cannot do.
+    SanitizeOptions plain = options;
+    plain.coincidentTolerance = 0;
+    plain.roundTolerance = 0;
+    Sanitizer sanitizer(in, plain);
+    sanitizer.snap();
+    result = sanitizer.finish();
+    exemptTets = in.mesh.numTets();
+  }
+  result->report.snapExemptTets = exemptTets;
+  result->report.seconds = watch.seconds();
+  return std::move(*result);
 }
 
 }  // namespace flexhex::sanitize

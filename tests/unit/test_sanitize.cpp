@@ -126,6 +126,89 @@ TEST(Sanitize, PerturbedShapesBecomeExactWithTheSameSingularities) {
   }
 }
 
+generate::BoxOptions snapBox() {
+  generate::BoxOptions b;
+  b.nx = 3;
+  b.ny = 2;
+  b.nz = 2;
+  b.scale = core::Rational(3, 2);
+  return b;
+}
+
+std::size_t differingCorners(const SeamlessMap& a, const SeamlessMap& b) {
+  std::size_t n = 0;
+  for (TetId t : a.mesh.tets())
+    for (int c = 0; c < 4; ++c)
+      for (int i = 0; i < 3; ++i) n += a.params[t][c][i] != b.params[t][c][i];
+  return n;
+}
+
+TEST(Sanitize, NoiseOnABoxIsUndoneExactly) {
+  // Box parameters are multiples of 3/2: equal coordinates are equated and every class rounds
+  // back to its coarse dyadic, so the exact map comes back (the plain grid method does not).
+  const SeamlessMap exact = generate::box(snapBox());
+  const SeamlessMap in = perturbed(exact, 1e-9, 6);
+  const sanitize::SanitizeResult r = sanitize::sanitizeMap(in);
+  EXPECT_TRUE(r.report.changed);
+  EXPECT_GT(r.report.coincidences, 0u);
+  EXPECT_EQ(r.report.snapExemptTets, 0u);
+  EXPECT_EQ(differingCorners(exact, r.map), 0u);
+  sanitize::SanitizeOptions plain;
+  plain.coincidentTolerance = 0;
+  plain.roundTolerance = 0;
+  const sanitize::SanitizeResult g = sanitize::sanitizeMap(in, plain);
+  EXPECT_EQ(g.report.coincidences, 0u);
+  EXPECT_GT(differingCorners(exact, g.map), 0u);
+  expectExactAndSame(exact, g.map);
+}
+
+TEST(Sanitize, ACoordinateApartByMoreThanTheToleranceIsNotSnapped) {
+  // Interior vertex (1, 1, 1) moved by 2^−20 ≈ 1e-6 along u: 20× the snapping tolerance
+  // (1e-8 of the scale 4.5), so it must stay off the plane u = 3/2 of its neighbours.
+  SeamlessMap exact = generate::box(snapBox());
+  const core::VertexId moved(1 + 4 * (1 + 3 * 1));
+  const core::Rational shift(1, 1 << 20);
+  for (TetId t : exact.mesh.tets())
+    for (int c = 0; c < 4; ++c)
+      if (exact.mesh.tetVertices(t)[c] == moved) exact.params[t][c][0] += shift;
+  mesh::refreshDoubleParams(exact);
+  ASSERT_NO_THROW((void)analysis::analyzeMap(exact));
+  const sanitize::SanitizeResult r = sanitize::sanitizeMap(perturbed(exact, 1e-9, 8));
+  std::size_t corners = 0;
+  for (TetId t : r.map.mesh.tets()) {
+    for (int c = 0; c < 4; ++c) {
+      const core::Rational& u = r.map.params[t][c][0];
+      if (r.map.mesh.tetVertices(t)[c] != moved) {
+        EXPECT_EQ(u, exact.params[t][c][0]);  // the rest snaps back exactly
+        continue;
+      }
+      ++corners;
+      EXPECT_NE(u, core::Rational(3, 2));
+      EXPECT_LT(std::abs(core::Rational(u - exact.params[t][c][0]).get_d()), 1e-8 * 4.5);
+    }
+  }
+  EXPECT_GT(corners, 0u);
+  expectExactAndSame(exact, r.map);
+}
+
+TEST(Sanitize, SnappingThatWouldFlattenTetsFallsBackAroundThem) {
+  // Interior vertex (1, 1, 1) moved to u = 3 − 2^−26: 1.5e-8 from the plane u = 3, inside the
+  // snapping tolerance (4.5e-8) but a real offset, so equating it with that plane flattens
+  // the tets between; the second attempt leaves the vertex's star alone.
+  SeamlessMap exact = generate::box(snapBox());
+  const core::VertexId moved(1 + 4 * (1 + 3 * 1));
+  for (TetId t : exact.mesh.tets())
+    for (int c = 0; c < 4; ++c)
+      if (exact.mesh.tetVertices(t)[c] == moved)
+        exact.params[t][c][0] = core::Rational(3) - core::Rational(1, 1 << 26);
+  mesh::refreshDoubleParams(exact);
+  ASSERT_NO_THROW((void)analysis::analyzeMap(exact));
+  const sanitize::SanitizeResult r = sanitize::sanitizeMap(perturbed(exact, 1e-9, 9));
+  EXPECT_GT(r.report.snapExemptTets, 0u);
+  EXPECT_LT(r.report.snapExemptTets, exact.mesh.numTets());
+  expectExactAndSame(exact, r.map);
+}
+
 TEST(Sanitize, SeamFacesMatchTheGeneratedCut) {
   // The prism's only non-identity faces are the 2·k·a·h sector sides (shapes.hpp).
   generate::PrismOptions p;

@@ -14,16 +14,22 @@
 ///    explicit feature faces: normal coordinate equal) and feature / singular edges (the two
 ///    cross coordinates equal) relate scalars as x = ±y + (linear form in the unknown
 ///    translations). A union-find with such offsets merges them; closed cycles yield
-///    homogeneous linear equations on the translations or pin a class (x = −x + L);
+///    homogeneous linear equations on the translations or pin a class (x = −x + L). Two
+///    corners of one tet whose coordinate differs by at most `coincidentTolerance` are also
+///    equated (x = y): they lay on one iso-plane before the noise, and tracing would otherwise
+///    cut slivers between them (docs/design.md, "Snapping");
 /// 4. the equations are eliminated exactly (sparse Gaussian elimination over Q); free
-///    translations take their double estimate rounded to the dyadic grid 2^−gridBits, pivots
-///    follow exactly; each free class takes the rounded average of its corners' estimates;
+///    translations take their double estimate, each free class the average of its corners'
+///    estimates, rounded to the coarsest dyadic within `roundTolerance` (else the grid
+///    2^−gridBits); pivots and pinned classes follow exactly;
 /// 5. the rebuilt map is verified with the exact analysis (no tolerance, alignment required)
-///    and positive parametric volume of every tet. A map that fails is never returned.
+///    and positive parametric volume of every tet. If the snapping of 3–4 inverted tets, it is
+///    done again without it in the stars of their vertices, and if that still fails, with the
+///    plain method (no coincidences, grid rounding). A map that fails is never returned.
 ///
-/// Not covered (honest limits): no local repair of tets that snapping would invert (that is
-/// an error naming the tet); walls are dropped when the map changes (they are not iso-surfaces
-/// of the new map; trace them anew).
+/// Not covered (honest limits): no local repair of tets that the plain method would invert
+/// (that is an error naming the tet); walls are dropped when the map changes (they are not
+/// iso-surfaces of the new map; trace them anew).
 
 #include <cstddef>
 #include <optional>
@@ -53,7 +59,18 @@ struct SanitizeOptions {
   /// replaces absoluteTolerance · scale for faces. The CLI's `--tolerance`, which means "a seam
   /// residual up to EPS is rounding" for every command that reads a map.
   std::optional<double> residualTolerance;
-  /// Free values (class values and free translations) are rounded to multiples of 2^−gridBits.
+  /// Coordinates of two corners of one tet whose input values differ by at most this, relative
+  /// to the parameter scale, are made exactly equal (both lay on one iso-plane before noise was
+  /// added: without this, tracing cuts slivers between them). 0 disables it. The default is 5×
+  /// the largest difference that relative noise 1e-9 makes (scripts/perturb_hexex.py).
+  double coincidentTolerance = 1e-8;
+  /// Free values (class values and free translations) are rounded to the coarsest dyadic
+  /// n / 2^k within this, relative to the parameter scale: numbers stay short dyadics (the
+  /// exact fast paths) and a value noise moved off a coarse dyadic returns to it. 0 rounds to
+  /// the grid 2^−gridBits instead. Both tolerances must lie in [0, 1e-3].
+  double roundTolerance = 1e-8;
+  /// Free values that are not rounded as above (roundTolerance 0, or a tet it would invert)
+  /// are rounded to multiples of 2^−gridBits.
   int gridBits = 40;
   /// Elements listed in an error message.
   std::size_t maxReported = 10;
@@ -82,6 +99,12 @@ struct SanitizeReport {
   std::size_t unknowns = 0;
   std::size_t rank = 0;
   std::size_t pinnedClasses = 0;
+  /// Coordinate pairs equated within tets (coincidentTolerance), free values rounded to a
+  /// coarse dyadic (roundTolerance), and tets left out of both because snapping inverted tets
+  /// near them (all tets if the plain method had to be used).
+  std::size_t coincidences = 0;
+  std::size_t valuesRounded = 0;
+  std::size_t snapExemptTets = 0;
   /// Wall facets dropped because the map changed.
   std::size_t wallsDropped = 0;
   /// Wall-clock seconds in total and per step: snapping faces (incl. the exactness test),
