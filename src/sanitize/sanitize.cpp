@@ -75,8 +75,8 @@ class Sanitizer {
   [[nodiscard]] std::size_t facesSnapped() const { return report_.facesSnapped; }
 
   /// The sanitized map, or std::nullopt if snapping (coincidences, dyadic rounding) inverted
-  /// tets (listed by inverted()) or made the exact analysis fail; without snapping a failure
-  /// throws.
+  /// tets or moved their corners by more than 4 tolerances (listed by rejected()) or made the
+  /// exact analysis fail; without snapping a failure throws.
   std::optional<SanitizeResult> finish() {
     core::Stopwatch watch;
     checkEdges();
@@ -87,7 +87,7 @@ class Sanitizer {
     report_.constraintSeconds = watch.seconds();
     return rebuild();
   }
-  [[nodiscard]] const std::vector<TetId>& inverted() const { return inverted_; }
+  [[nodiscard]] const std::vector<TetId>& rejected() const { return rejected_; }
 
   [[nodiscard]] bool snapping() const {
     return o_.coincidentTolerance > 0 || o_.roundTolerance > 0;
@@ -462,10 +462,18 @@ class Sanitizer {
     std::vector<double>().swap(sum);
     std::vector<std::uint32_t>().swap(count);
     mesh::refreshDoubleParams(out);
-    for (TetId tet : mesh_.tets())
+    // Chains of coincidences could drag a slightly tilted plane flat: a corner moved further
+    // than the input's own misfit (the noise) plus a few snapping tolerances is refused like
+    // an inverted tet.
+    const double maxSnapMove = 2 * report_.residualBefore +
+                               4 * std::max(o_.coincidentTolerance, o_.roundTolerance) * scale_;
+    for (TetId tet : mesh_.tets()) {
+      double moved = 0;
       for (int c = 0; c < 4; ++c)
-        report_.maxDisplacement =
-            std::max(report_.maxDisplacement, maxAbs(out.paramsD[tet][c] - in_.paramsD[tet][c]));
+        moved = std::max(moved, maxAbs(out.paramsD[tet][c] - in_.paramsD[tet][c]));
+      report_.maxDisplacement = std::max(report_.maxDisplacement, moved);
+      if (snapping() && moved > maxSnapMove) rejected_.push_back(tet);
+    }
 
     Problems inverted(ErrorCode::kNotSeamless,
                       "snapping would leave tets with non-positive parametric volume (local "
@@ -473,13 +481,13 @@ class Sanitizer {
                       in_, o_.maxReported);
     for (TetId tet : mesh_.tets()) {
       const Rational vol = mesh::parametricVolume6(out, tet);
-      if (sgn(vol) <= 0 && snapping()) inverted_.push_back(tet);
+      if (sgn(vol) <= 0 && snapping()) rejected_.push_back(tet);
       if (sgn(vol) <= 0)
         inverted.add("tet " + std::to_string(tet.index()) + ": volume×6 " +
                      core::formatNumber(vol.get_d()) + " after, " +
                      core::formatNumber(mesh::parametricVolume6(in_, tet).get_d()) + " before");
     }
-    if (!inverted_.empty()) return std::nullopt;
+    if (!rejected_.empty()) return std::nullopt;
     inverted.throwIfAny();
     report_.solveSeconds = watch.seconds();
     watch.restart();
@@ -511,7 +519,7 @@ class Sanitizer {
   const TetMesh& mesh_;
   const SanitizeOptions& o_;
   std::vector<std::uint8_t> exempt_;
-  std::vector<TetId> inverted_;
+  std::vector<TetId> rejected_;  ///< inverted or moved too far by snapping
   double scale_ = 1;
   core::IdVector<FaceId, FaceSnap> snaps_;
   core::IdVector<EdgeId, std::int8_t> edgeIndex_;
@@ -561,10 +569,10 @@ SanitizeResult sanitizeMap(const mesh::SeamlessMap& in, const SanitizeOptions& o
     if (!in.exactSyntax && sanitizer.facesSnapped() == 0)
       if (auto r = unchanged()) return std::move(*r);
     result = sanitizer.finish();
-    if (!result && !sanitizer.inverted().empty()) {
+    if (!result && !sanitizer.rejected().empty()) {
       // Second attempt: no snapping in the stars of the vertices of the inverted tets.
       std::vector<std::uint8_t> exempt(in.mesh.numTets(), 0);
-      for (TetId t : sanitizer.inverted())
+      for (TetId t : sanitizer.rejected())
         for (VertexId v : in.mesh.tetVertices(t))
           for (TetId u : in.mesh.vertexTets(v)) exempt[u.index()] = 1;
       exemptTets = static_cast<std::size_t>(std::count(exempt.begin(), exempt.end(), 1));

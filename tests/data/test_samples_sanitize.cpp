@@ -2,13 +2,17 @@
 // walls dropped), then sanitized: exact, aligned, the same singular edges as the original.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <random>
 
 #include "flexhex/analysis/map_analysis.hpp"
 #include "flexhex/io/hexex_reader.hpp"
 #include "flexhex/io/hexex_writer.hpp"
+#include "flexhex/pipeline/hex_mesh_job.hpp"
 #include "flexhex/sanitize/sanitize.hpp"
+#include "flexhex/tmesh/validate.hpp"
 #include "sample_files.hpp"
 
 namespace {
@@ -68,12 +72,51 @@ TEST_P(SanitizeSample, PerturbedSampleSanitizesToTheSameSingularities) {
   EXPECT_EQ(differ, 0u);
   EXPECT_EQ(a.features.edges, b.features.edges);
   EXPECT_EQ(a.features.faces, b.features.faces);
-  EXPECT_LT(r.report.maxDisplacement, 1e-5);
+  // Snapping moves values by up to a few 1e-8 of the parameter scale (largest |parameter|).
+  double scale = 1;
+  for (core::TetId t : exact.mesh.tets())
+    for (const core::Vec3d& p : exact.paramsD[t])
+      scale = std::max({scale, std::abs(p[0]), std::abs(p[1]), std::abs(p[2])});
+  EXPECT_LT(r.report.maxDisplacement, 5e-8 * scale);
+  EXPECT_GT(r.report.coincidences, 0u);
   RecordProperty("seconds", std::to_string(r.report.seconds));
+  RecordProperty("snap_exempt_tets", static_cast<int>(r.report.snapExemptTets));
   std::printf("%s: %zu tets, residual %.3g -> 0, %zu seam faces, %zu unknowns (rank %zu), %.3f s\n",
               GetParam().c_str(), exact.mesh.numTets(), r.report.residualBefore, r.report.seamFaces,
               r.report.unknowns, r.report.rank, r.report.seconds);
 }
+
+class PerturbedTrace : public SanitizeSample {};
+
+TEST_P(PerturbedTrace, RefinesAboutAsLittleAsTheExactOriginal) {
+  // Sanitization equates coordinates equal up to the noise, so the traced walls pass through
+  // the vertices they passed through in the original: the refinement stays near the exact
+  // retrace's (docs/results/trace.md, "Cost"; n08c: 102 100 tets with the plain 2^−40 grid, 15 722
+  // exact).
+  const std::filesystem::path file = testdata::dataDir() / "samples" / GetParam();
+  pipeline::PrepareOptions retrace;
+  retrace.retrace = true;
+  const pipeline::Prepared exact = pipeline::prepare(file, retrace);
+  const pipeline::Prepared noisy = pipeline::prepare(perturbed(io::readHexex(file), 1e-9, 1));
+  ASSERT_TRUE(noisy.report.sanitized);
+  ASSERT_TRUE(noisy.report.traced);
+  EXPECT_TRUE(tmesh::validate(noisy.map, noisy.analysis, noisy.tm).ok());
+  EXPECT_EQ(noisy.tm.blocks.size(), exact.tm.blocks.size());
+  EXPECT_LE(noisy.report.refinedTets, 11 * exact.report.refinedTets / 10);
+  std::printf("%s: refined tets %zu perturbed vs %zu exact retrace (%zu input)\n",
+              GetParam().c_str(), noisy.report.refinedTets, exact.report.refinedTets,
+              exact.report.inputTets);
+}
+
+// The samples whose perturbed copies refined most with the plain grid (n08c, s06c,
+// n02c, 2019_fandisk), and one that the snapping leaves exactly as the original (s12c).
+INSTANTIATE_TEST_SUITE_P(Samples, PerturbedTrace,
+                         ::testing::Values("hexme/n08c_pentapyr.hexex",
+                                           "hexme/s06c_dodecahedron.hexex",
+                                           "hexme/n02c_skijump_anti_box_cyl.hexex",
+                                           "hexalab/2019_fandisk.hexex",
+                                           "hexme/s12c_cube_rounded_1.hexex"),
+                         [](const auto& param) { return testdata::testName(param.param); });
 
 INSTANTIATE_TEST_SUITE_P(Samples, SanitizeSample, ::testing::ValuesIn(testdata::sampleNames()),
                          [](const auto& param) { return testdata::testName(param.param); });
