@@ -267,13 +267,16 @@ PyHexMesh blockStructured(const HexMeshArgs& a) {
 }
 
 py::dict sanitizeMap(const std::string& input, const std::string& output, double maxResidual,
-                     double maxDeviation, double tolerance) {
+                     double maxDeviation, double tolerance, double snapTolerance) {
   sanitize::SanitizeOptions o;
   if (!std::isfinite(maxResidual) || maxResidual < 0)
     invalidArgument("max_residual must be a non-negative number");
   if (!std::isfinite(maxDeviation) || maxDeviation < 0)
     invalidArgument("max_deviation must be a non-negative number");
   if (!std::isfinite(tolerance)) invalidArgument("tolerance must be a finite number");
+  if (!std::isfinite(snapTolerance) || snapTolerance < 0)
+    invalidArgument("snap_tolerance must be a non-negative number");
+  o.coincidentTolerance = o.roundTolerance = snapTolerance;
   o.maxRelativeResidual = maxResidual;
   o.maxAlignmentDeviation = maxDeviation;
   if (tolerance >= 0) o.residualTolerance = tolerance;
@@ -464,6 +467,7 @@ Raises flexhex.Error.)doc");
   m.def("sanitize", &sanitizeMap, py::arg("path"), py::arg("output"), py::kw_only(),
         py::arg("max_residual") = sd.maxRelativeResidual,
         py::arg("max_deviation") = sd.maxAlignmentDeviation, py::arg("tolerance") = -1.0,
+        py::arg("snap_tolerance") = sd.coincidentTolerance,
         R"doc(Makes an approximately seamless map exactly seamless and aligned and writes it to
 `output` (.hexex), as `flexhex sanitize`; an exact map is written unchanged. Returns the dict
 `flexhex sanitize --json` prints (sanitized, residual_before, faces_snapped, ...). Raises

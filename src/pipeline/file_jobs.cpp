@@ -55,6 +55,9 @@ Json sanitizeReport(const SanitizeFileResult& f, const std::string& input,
   j["rank"] = r.rank;
   j["pinned_classes"] = r.pinnedClasses;
   j["walls_dropped"] = r.wallsDropped;
+  j["coincidences"] = r.coincidences;
+  j["values_rounded"] = r.valuesRounded;
+  j["snap_exempt_tets"] = r.snapExemptTets;
   j["seconds"] = {{"read", f.readSeconds},
                   {"sanitize", r.seconds},
                   {"sanitize_snap", r.snapSeconds},
