@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <istream>
 #include <limits>
 #include <string>
 
@@ -23,32 +25,64 @@ bool isSpace(char c) {
 constexpr std::uint64_t kMaxVertices = std::uint64_t{1} << 31;
 constexpr std::uint64_t kMaxTets = std::uint64_t{1} << 28;
 
-/// Walks the text line by line, splitting each line into whitespace-separated tokens.
+/// Counts non-blank lines (those holding a record) over text fed in pieces.
+class RecordLineCounter {
+ public:
+  void feed(std::string_view piece) {
+    for (std::size_t i = 0; i < piece.size();) {
+      if (blank_) {
+        // Skip to the first non-space character (usually the line's first): the line holds a
+        // record, and only its end matters from here on.
+        while (i < piece.size() && piece[i] != '\n' && isSpace(piece[i])) ++i;
+        if (i == piece.size()) break;
+        if (piece[i] == '\n') {
+          ++i;
+          continue;
+        }
+        blank_ = false;
+        ++lines_;
+      }
+      const void* nl = std::memchr(piece.data() + i, '\n', piece.size() - i);
+      if (nl == nullptr) break;
+      i = static_cast<std::size_t>(static_cast<const char*>(nl) - piece.data()) + 1;
+      blank_ = true;
+    }
+  }
+  [[nodiscard]] std::size_t lines() const { return lines_; }
+
+ private:
+  bool blank_ = true;
+  std::size_t lines_ = 0;
+};
+
+/// Walks the text line by line, splitting each line into whitespace-separated tokens. The text
+/// is either all in memory or read from a stream in chunks (a line at a time needs to be held,
+/// never the file): tokens stay valid until the next call to next().
 class LineReader {
  public:
-  LineReader(std::string_view text, std::string source) : text_(text), source_(std::move(source)) {
+  LineReader(std::string_view text, std::string source)
+      : view_(text), source_(std::move(source)), totalBytes_(text.size()) {
     // Only non-blank lines can hold records: counting them up front lets every count be checked
     // before anything is allocated for it (a file of newlines must not justify a huge count).
-    bool blank = true;
-    for (char c : text_) {
-      if (c == '\n') {
-        if (!blank) ++recordLines_;
-        blank = true;
-      } else if (!isSpace(c)) {
-        blank = false;
-      }
-    }
-    if (!blank) ++recordLines_;
+    RecordLineCounter counter;
+    counter.feed(text);
+    recordLines_ = counter.lines();
   }
+
+  /// A stream of `bytes` bytes with `recordLines` non-blank lines (counted by a first pass).
+  LineReader(std::istream& in, std::size_t bytes, std::size_t recordLines, std::string source)
+      : source_(std::move(source)),
+        in_(&in),
+        buffer_(kChunk, '\0'),
+        totalBytes_(bytes),
+        recordLines_(recordLines),
+        eof_(false) {}
 
   /// Next non-blank line's tokens; false at end of text.
   bool next(std::vector<std::string_view>& tokens) {
     tokens.clear();
-    while (pos_ < text_.size()) {
-      std::size_t end = text_.find('\n', pos_);
-      if (end == std::string_view::npos) end = text_.size();
-      const std::string_view line = text_.substr(pos_, end - pos_);
-      pos_ = end + 1;
+    std::string_view line;
+    while (nextLine(line)) {
       ++line_;
       if (line.find('\0') != std::string_view::npos)
         fail("contains a NUL byte: not a text .hexex file (binary data?)");
@@ -65,15 +99,58 @@ class LineReader {
   /// "file ends ..." messages still carry a line number.
   [[nodiscard]] std::size_t line() const { return std::max<std::size_t>(line_, 1); }
   /// Non-blank lines not read yet: an upper bound for the number of records still to come.
-  [[nodiscard]] std::size_t remainingLines() const { return recordLines_ - recordLinesRead_; }
+  /// (Saturating: a file that grew after it was counted must not wrap around.)
+  [[nodiscard]] std::size_t remainingLines() const {
+    return recordLinesRead_ < recordLines_ ? recordLines_ - recordLinesRead_ : 0;
+  }
   [[nodiscard]] std::size_t remainingBytes() const {
-    return pos_ < text_.size() ? text_.size() - pos_ : 0;
+    const std::size_t done = consumedBefore_ + pos_;
+    return done < totalBytes_ ? totalBytes_ - done : 0;
   }
   [[noreturn]] void fail(const std::string& message) const {
     throw Error(ErrorCode::kParse, message, {source_, line()});
   }
 
  private:
+  static constexpr std::size_t kChunk = std::size_t{1} << 20;
+
+  /// The next line without its '\n' (the last one may lack it); false at the end.
+  bool nextLine(std::string_view& line) {
+    for (;;) {
+      if (pos_ < view_.size()) {
+        const std::size_t end = view_.find('\n', pos_);
+        if (end != std::string_view::npos) {
+          line = view_.substr(pos_, end - pos_);
+          pos_ = end + 1;
+          return true;
+        }
+        if (eof_) {
+          line = view_.substr(pos_);
+          pos_ = view_.size();
+          return true;
+        }
+      } else if (eof_) {
+        return false;
+      }
+      refill();
+    }
+  }
+
+  /// Keeps the unfinished line at the front of the buffer and reads the next chunk after it;
+  /// a line longer than the buffer doubles the buffer.
+  void refill() {
+    const std::size_t kept = view_.size() - pos_;
+    if (kept > 0 && pos_ > 0) std::memmove(buffer_.data(), view_.data() + pos_, kept);
+    consumedBefore_ += pos_;
+    if (kept == buffer_.size()) buffer_.resize(2 * buffer_.size());
+    in_->read(buffer_.data() + kept, static_cast<std::streamsize>(buffer_.size() - kept));
+    if (in_->bad()) throw Error(ErrorCode::kIo, "read failed", {source_, 0});
+    const auto got = static_cast<std::size_t>(in_->gcount());
+    eof_ = in_->eof() || got == 0;
+    view_ = std::string_view(buffer_.data(), kept + got);
+    pos_ = 0;
+  }
+
   static void split(std::string_view line, std::vector<std::string_view>& tokens) {
     std::size_t i = 0;
     while (i < line.size()) {
@@ -85,12 +162,17 @@ class LineReader {
     }
   }
 
-  std::string_view text_;
+  std::string_view view_;  ///< the text in memory, or the filled part of buffer_
   std::string source_;
-  std::size_t pos_ = 0;
+  std::istream* in_ = nullptr;
+  std::string buffer_;
+  std::size_t pos_ = 0;             ///< in view_
+  std::size_t consumedBefore_ = 0;  ///< bytes of the text before view_
+  std::size_t totalBytes_ = 0;
   std::size_t line_ = 0;
   std::size_t recordLines_ = 0;
   std::size_t recordLinesRead_ = 0;
+  bool eof_ = true;  ///< nothing left to read after view_
 };
 
 /// Whether q can be mirrored as a finite double (SeamlessMap::paramsD, vertex positions).
@@ -133,6 +215,10 @@ std::string quoted(std::string_view token) {
 class Parser {
  public:
   Parser(std::string_view text, std::string_view source) : in_(text, std::string(source)) {
+    raw_.source = std::string(source);
+  }
+  Parser(std::istream& in, std::size_t bytes, std::size_t recordLines, std::string_view source)
+      : in_(in, bytes, recordLines, std::string(source)) {
     raw_.source = std::string(source);
   }
 
@@ -347,6 +433,27 @@ class Parser {
 
 RawHexex parseRaw(std::string_view text, std::string_view sourceName) {
   return Parser(text, sourceName).run();
+}
+
+RawHexex parseRaw(std::istream& in, std::string_view sourceName) {
+  const std::string name(sourceName);
+  // First pass: the size and the non-blank lines, which bound every count before it is
+  // allocated for (as for text in memory); then the parse from the start.
+  RecordLineCounter counter;
+  std::size_t bytes = 0;
+  std::string chunk(std::size_t{1} << 20, '\0');
+  while (in) {
+    in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    const auto got = static_cast<std::size_t>(in.gcount());
+    counter.feed(std::string_view(chunk.data(), got));
+    bytes += got;
+  }
+  if (in.bad()) throw Error(ErrorCode::kIo, "read failed", {name, 0});
+  std::string().swap(chunk);
+  in.clear();
+  in.seekg(0, std::ios::beg);
+  if (!in) throw Error(ErrorCode::kIo, "cannot rewind the file", {name, 0});
+  return Parser(in, bytes, counter.lines(), sourceName).run();
 }
 
 void ProblemList::add(std::size_t line, std::string message) {

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <iosfwd>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -59,6 +60,9 @@ struct RawHexex {
 
 /// Text → records. Throws core::Error(kParse) with file:line.
 RawHexex parseRaw(std::string_view text, std::string_view sourceName);
+/// The same from a seekable stream, read twice in chunks (counted, then parsed) and never held
+/// whole. Read failures are core::Error(kIo).
+RawHexex parseRaw(std::istream& in, std::string_view sourceName);
 
 /// Collects problems and throws one Error listing the first few (the first one's line is the
 /// error's location).

@@ -601,10 +601,9 @@ mesh::SeamlessMap readHexex(const std::filesystem::path& path, const HexexReadOp
                 {name, 0});
   }
   in.seekg(0, std::ios::beg);
-  std::string text(static_cast<std::size_t>(size), '\0');
-  if (size > 0 && !in.read(text.data(), size))
-    throw Error(ErrorCode::kIo, "read failed", {name, 0});
-  return parseOwnedText(std::move(text), name, options, report);
+  // Parsed from the stream in chunks: the file text (≈ 560 bytes per tet) is never held.
+  if (report != nullptr) *report = HexexReadReport();  // also when parsing fails
+  return buildMap(detail::parseRaw(in, name), name, options, report);
 }
 
 }  // namespace flexhex::io

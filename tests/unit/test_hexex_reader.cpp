@@ -253,6 +253,83 @@ TEST(HexexReader, ReadsFileFromDisk) {
   std::filesystem::remove_all(dir);
 }
 
+// ---- files are read in chunks (1 MiB), never whole -----------------------------------------
+
+/// The cube with walls and features, padded so that records straddle the reader's chunks: ~3 MiB
+/// of blank lines between records and one record line with 1.5 MiB of leading blanks (longer
+/// than a chunk).
+std::vector<std::string> padded(const std::vector<std::string>& lines) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    out.push_back(i == 9 ? std::string(3 << 19, ' ') + lines[i] : lines[i]);
+    // Blank lines of varying length: spaces, tabs, carriage returns.
+    for (std::size_t k = 0; k < 1000 + 37 * i; ++k)
+      out.push_back(std::string(k % 200, "\t \r"[k % 3]));
+  }
+  return out;
+}
+
+/// What reading `text` from a file and parsing it in memory under the same name give: both
+/// maps, or both error messages.
+struct FileAndText {
+  std::string fileError, textError;
+  SeamlessMap fromFile, fromText;
+};
+
+FileAndText readBoth(const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("flexhex_chunks_" + std::to_string(::getpid()) + ".hexex");
+  std::ofstream(path, std::ios::binary) << text;
+  FileAndText r;
+  try {
+    r.fromFile = io::readHexex(path);
+  } catch (const Error& e) {
+    r.fileError = e.what();
+  }
+  try {
+    r.fromText = io::parseHexex(text, path.string());
+  } catch (const Error& e) {
+    r.textError = e.what();
+  }
+  std::filesystem::remove(path);
+  return r;
+}
+
+TEST(HexexReader, FileReadInChunksGivesTheSameMapAsText) {
+  const std::string text = HexexText::join(padded(cubeWithWallsAndFeatures().lines()));
+  ASSERT_GT(text.size(), std::size_t{3} << 20);
+  const FileAndText r = readBoth(text);
+  ASSERT_EQ(r.fileError, "");
+  ASSERT_EQ(r.textError, "");
+  expectCubeTopology(r.fromFile);
+  EXPECT_EQ(r.fromFile.params, r.fromText.params);
+  EXPECT_EQ(r.fromFile.walls, r.fromText.walls);
+  EXPECT_EQ(r.fromFile.walls.size(), 4u);
+  EXPECT_EQ(r.fromFile.features.edges, r.fromText.features.edges);
+  EXPECT_EQ(r.fromFile.features.faces.size(), 2u);
+}
+
+TEST(HexexReader, FileReadInChunksGivesTheSameErrorsAsText) {
+  const std::vector<std::string> lines = cubeWithWallsAndFeatures().lines();
+  // A bad token in the last record (megabytes in), a truncated file, and a count that exceeds
+  // the non-blank lines left (counted by the first pass over the file).
+  std::vector<std::string> badToken = lines, tooMany = lines;
+  badToken.back() = "0 2 x";
+  tooMany[15] = "99999";  // the wall count
+  ASSERT_EQ(lines[15], "4");
+  std::vector<std::string> truncated = padded(lines);
+  truncated.resize(truncated.size() / 2);
+  badToken = padded(badToken);
+  tooMany = padded(tooMany);
+  for (const auto& bad : {badToken, truncated, tooMany}) {
+    const FileAndText r = readBoth(HexexText::join(bad));
+    EXPECT_NE(r.fileError, "");
+    EXPECT_EQ(r.fileError, r.textError);
+  }
+  EXPECT_NE(readBoth(HexexText::join(badToken)).fileError.find("'x'"), std::string::npos);
+  EXPECT_NE(readBoth(HexexText::join(tooMany)).fileError.find("exceeds the"), std::string::npos);
+}
+
 // ---- I/O errors ---------------------------------------------------------------------------
 
 ::testing::AssertionResult ioFails(const std::filesystem::path& path, const std::string& fragment,
