@@ -11,8 +11,14 @@ void CommonDenominator::assign(std::span<const Rational* const> values) {
   mpz_set(den_.get_mpz_t(), values[0]->get_den_mpz_t());
   for (std::size_t i = 1; i < values.size(); ++i) {
     const mpz_srcptr d = values[i]->get_den_mpz_t();
-    // Usually equal or a divisor (dyadics, shared denominators): no gcd needed then.
-    if (mpz_divisible_p(den_.get_mpz_t(), d) == 0) mpz_lcm(den_.get_mpz_t(), den_.get_mpz_t(), d);
+    // Usually equal, a divisor or a multiple (dyadics; 2^a·q and 2^b·q for one chart's q): no
+    // gcd needed then.
+    if (mpz_divisible_p(den_.get_mpz_t(), d) != 0) continue;
+    if (mpz_divisible_p(d, den_.get_mpz_t()) != 0) {
+      mpz_set(den_.get_mpz_t(), d);
+    } else {
+      mpz_lcm(den_.get_mpz_t(), den_.get_mpz_t(), d);
+    }
   }
   for (std::size_t i = 0; i < values.size(); ++i) {
     const mpz_srcptr d = values[i]->get_den_mpz_t();

@@ -9,7 +9,10 @@
 namespace flexhex::mesh {
 
 Rational parametricVolume6(const SeamlessMap& map, TetId t) {
-  const TetParams& p = map.params[t];
+  return parametricVolume6(map.params[t]);
+}
+
+Rational parametricVolume6(const TetParams& p) {
   // Fast path: all twelve parameters as int64 numerators over one power of two; otherwise
   // integer numerators over their common denominator. Both exact, neither needs a gcd per
   // operation as rational arithmetic does.

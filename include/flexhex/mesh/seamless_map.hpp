@@ -56,6 +56,8 @@ struct SeamlessMap {
 
 /// Exact parametric volume ×6 of t in its own chart.
 Rational parametricVolume6(const SeamlessMap& map, TetId t);
+/// The same for corner parameters p: (p1 − p0) × (p2 − p0) · (p3 − p0).
+Rational parametricVolume6(const TetParams& p);
 
 /// Rebuilds the double mirror from the exact parameters.
 void refreshDoubleParams(SeamlessMap& map);
