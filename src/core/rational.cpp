@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <numeric>
 #include <string>
+#include <utility>
 
 namespace flexhex::core {
 namespace {
@@ -56,10 +57,58 @@ Rational fromSmallFraction(bool negative, std::uint64_t num, std::uint64_t den) 
   return fromCanonicalSmall(negative && num != 0, num / g, den / g);
 }
 
+/// Up to 38 decimal digits fit an unsigned __int128 (10^38 < 2^127): the ~27-digit
+/// numerators and denominators of non-dyadic parameters are read without GMP's string
+/// conversion, and brought to lowest terms with a binary gcd instead of mpq_canonicalize.
+constexpr std::size_t kTwoLimbDigits = 38;
+__extension__ using U128 = unsigned __int128;
+
+U128 digits128(std::string_view digits) {
+  U128 v = 0;
+  for (char c : digits) v = v * 10 + static_cast<unsigned>(c - '0');
+  return v;
+}
+
+int trailingZeros(U128 x) {  // x != 0
+  const auto lo = static_cast<std::uint64_t>(x);
+  return lo != 0 ? __builtin_ctzll(lo) : 64 + __builtin_ctzll(static_cast<std::uint64_t>(x >> 64));
+}
+
+U128 gcd128(U128 a, U128 b) {
+  if (a == 0) return b;
+  if (b == 0) return a;
+  const int shift = trailingZeros(a | b);
+  a >>= trailingZeros(a);
+  while (b != 0) {
+    b >>= trailingZeros(b);
+    if (a > b) std::swap(a, b);
+    b -= a;
+  }
+  return a << shift;
+}
+
+void setU128(mpz_ptr z, U128 v) {
+  const std::uint64_t limbs[2] = {static_cast<std::uint64_t>(v),
+                                  static_cast<std::uint64_t>(v >> 64)};
+  mpz_import(z, 2, -1, sizeof(std::uint64_t), 0, 0, limbs);
+}
+
+Rational fromFraction128(bool negative, U128 num, U128 den) {
+  const U128 g = gcd128(num, den);
+  Rational q;
+  setU128(q.get_num_mpz_t(), num / g);
+  if (negative) mpz_neg(q.get_num_mpz_t(), q.get_num_mpz_t());
+  setU128(q.get_den_mpz_t(), den / g);
+  return q;
+}
+
 }  // namespace
 
 bool isIntegerOrFractionSyntax(std::string_view token) {
-  return token.find_first_of(".eE") == std::string_view::npos;
+  // A plain loop: find_first_of over a set is a generic search, ~5% of reading a large file.
+  for (const char c : token)
+    if (c == '.' || c == 'e' || c == 'E') return false;
+  return true;
 }
 
 std::optional<Rational> parseRational(std::string_view s, RationalParseError* error,
@@ -87,6 +136,11 @@ std::optional<Rational> parseRational(std::string_view s, RationalParseError* er
       const std::uint64_t den = smallDigits(s.substr(pos, denLen));
       if (den == 0) return fail(error, RationalParseError::kZeroDenominator);
       return fromSmallFraction(negative, smallDigits(intDigits), den);
+    }
+    if (intLen <= kTwoLimbDigits && denLen <= kTwoLimbDigits) {
+      const U128 den = digits128(s.substr(pos, denLen));
+      if (den == 0) return fail(error, RationalParseError::kZeroDenominator);
+      return fromFraction128(negative, digits128(intDigits), den);
     }
     mpz_class den = digitsToInteger(s.substr(pos, denLen));
     if (den == 0) return fail(error, RationalParseError::kZeroDenominator);

@@ -57,6 +57,38 @@ TEST(Rational, Fractions) {
             Rational(mpz_class("-4981016887320067"), mpz_class("2251799813685248")));
 }
 
+TEST(Rational, FractionsOfUpTo38DigitsMatchGmp) {
+  // Read on 128-bit integers with a binary gcd below 39 digits (the non-dyadic parameters of
+  // the samples have ~27); the results must equal GMP's canonical form, at the limit too.
+  std::mt19937_64 rng(12);
+  const auto digits = [&](std::size_t n) {
+    std::string d(1, static_cast<char>('1' + rng() % 9));
+    while (d.size() < n) d += static_cast<char>('0' + rng() % 10);
+    return d;
+  };
+  for (int i = 0; i < 2000; ++i) {
+    const std::size_t nd = 19 + rng() % 21, dd = 1 + rng() % 39;  // up to 39: both paths
+    // A shared factor half of the time, so that the gcd has work to do.
+    const mpz_class common = i % 2 == 0 ? mpz_class(1) : mpz_class(digits(1 + rng() % 12));
+    mpz_class num(digits(nd)), den(digits(dd));
+    if (mpz_class(num * common).get_str().size() <= 39) num *= common;
+    if (mpz_class(den * common).get_str().size() <= 39) den *= common;
+    const std::string token = (i % 3 == 0 ? "-" : "") + num.get_str() + "/" + den.get_str();
+    Rational expected(mpz_class(i % 3 == 0 ? -num : num), den);
+    expected.canonicalize();
+    const auto r = parseRational(token);
+    ASSERT_TRUE(r) << token;
+    EXPECT_EQ(*r, expected) << token;
+    EXPECT_EQ(r->get_den(), expected.get_den()) << token;
+  }
+  const std::string max38(38, '9');
+  EXPECT_EQ(*parseRational(max38 + "/" + max38), q(1));
+  EXPECT_EQ(*parseRational("-0/" + max38), q(0));
+  EXPECT_FALSE(parseRational("5/" + std::string(30, '0')));
+  EXPECT_EQ(*parseRational("340282366920938463463374607431768211456/2"),  // 2^128 (39 digits)
+            Rational(mpz_class("170141183460469231731687303715884105728")));
+}
+
 TEST(Rational, NegativeZero) {
   for (const char* token : {"-0", "-0.0", "-0/3", "-0e7", "-.0", "+0", "-0.000e-5"}) {
     const auto r = parseRational(token);
