@@ -1,6 +1,8 @@
 // .hexex: validate raw records, then build the SeamlessMap (DESIGN §3.1).
 #include "flexhex/io/hexex_reader.hpp"
 
+#include "flexhex/mesh/coordinate_scale.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -14,6 +16,7 @@
 
 #include "flexhex/core/error.hpp"
 #include "flexhex/core/format.hpp"
+#include "flexhex/mesh/coordinate_scale.hpp"
 #include "hexex_raw.hpp"
 
 namespace flexhex::io {
@@ -67,48 +70,14 @@ struct RawEdgeEntry {
 
 constexpr std::uint32_t kNoTet = std::numeric_limits<std::uint32_t>::max();
 
-/// Object-space geometry (volumes, solid angles, Jacobians, untangling energies) multiplies up
-/// to six coordinates in double precision: coordinates of 10¹⁵⁰ overflow to infinity and NaN
-/// there, those of a 10⁻¹⁵⁰ box underflow to zero, and the stages fail with misleading
-/// messages (a solid angle that is not a multiple of 90°). Such input is refused here, with
-/// the fix. The bounds leave a wide margin (10⁵⁰⁻⁶ = 10³⁰⁰ < DBL_MAX); boxes scaled by 10±⁵⁰
-/// run through `hexmesh` (tested).
-constexpr double kMaxCoordinate = 1e50, kMinExtent = 1e-50;
-
+/// Coordinates outside the scale double-precision geometry supports (mesh/coordinate_scale.hpp)
+/// are refused here, with the line of the vertex (or of the first vertex for a too small box).
 void validateCoordinateScale(const RawHexex& raw) {
-  if (raw.vertices.empty()) return;
-  core::Vec3d lo = raw.vertices.front().position, hi = lo;
-  std::size_t largest = 0;
-  double largestValue = 0;
-  for (std::size_t i = 0; i < raw.vertices.size(); ++i) {
-    const core::Vec3d& p = raw.vertices[i].position;
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = std::min(lo[k], p[k]);
-      hi[k] = std::max(hi[k], p[k]);
-      if (std::abs(p[k]) > largestValue) {
-        largestValue = std::abs(p[k]);
-        largest = i;
-      }
-    }
-  }
-  const auto g = [](double v) { return core::formatNumber(v); };
-  if (largestValue > kMaxCoordinate) {
-    throw Error(ErrorCode::kInvalidInput,
-                "vertex " + std::to_string(largest) + " has a coordinate of magnitude " +
-                    g(largestValue) + ", more than the supported " + g(kMaxCoordinate) +
-                    " (object-space computations in double precision would overflow); "
-                    "scale the mesh down",
-                {raw.source, raw.vertices[largest].line});
-  }
-  const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
-  if (extent > 0 && extent < kMinExtent) {
-    throw Error(ErrorCode::kInvalidInput,
-                "the mesh's bounding box is only " + g(extent) +
-                    " across, less than the supported " + g(kMinExtent) +
-                    " (object-space computations in double precision would underflow); "
-                    "scale the mesh up",
-                {raw.source, raw.vertices.front().line});  // where the vertices start
-  }
+  const auto problem = mesh::findCoordinateScaleProblem(
+      raw.vertices.size(), [&](std::size_t i) { return raw.vertices[i].position; });
+  if (problem)
+    throw Error(ErrorCode::kInvalidInput, problem->message,
+                {raw.source, raw.vertices[problem->vertex].line});
 }
 
 /// Index checks, duplicate and non-manifold detection on the raw records, each problem with
