@@ -21,7 +21,7 @@ const char* const kInputs[] = {"hexalab/2019_chamfer-l4.hexex", "hexme/n09c_pyra
 
 struct Quantized {
   pipeline::Prepared input;
-  std::vector<long> q;
+  quant::Quantization q;
 };
 
 /// Prepared and quantized once per (input, target), outside the timed loops.

@@ -52,10 +52,9 @@ ExitCode runQuantize(const QuantizeCommandOptions& o) {
     const core::ProgressStage stage(progress, "write");
     io::writeFileAtomically(o.out, [&](std::ostream& out) {
       out << "# arc q length_scaled\n";
-      for (std::size_t a = 0; a < r.q.size(); ++a)
+      for (core::ArcId a : r.q.ids())
         out << a << ' ' << r.q[a] << ' '
-            << fmt::format("{:.6g}", tm.arcs[core::ArcId::fromIndex(a)].length.get_d() * r.scale)
-            << '\n';
+            << fmt::format("{:.6g}", tm.arcs[a].length.get_d() * r.scale) << '\n';
     });
   }
 

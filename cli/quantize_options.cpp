@@ -118,7 +118,7 @@ quant::QuantizeOptions toQuantizeOptions(const QuantizeCliOptions& o, double byt
     // `quantize --verify` and `hexmesh` run on the result).
     const hex::VerifyOptions vo = pipeline::verifyOptionsFor(qo);
     qo.accept = [vo](const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
-                     const std::vector<long>& q) {
+                     const quant::Quantization& q) {
       return hex::verifyQuantization(map, tm, q, vo).count == 0;
     };
   }

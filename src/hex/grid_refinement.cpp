@@ -43,7 +43,7 @@ double refinedFraction(const std::vector<long>& breaks, long fine) {
   return (static_cast<double>(x) + within) / q;
 }
 
-RefinedQuantization refineQuantization(const tmesh::TMesh& tm, const std::vector<long>& q,
+RefinedQuantization refineQuantization(const tmesh::TMesh& tm, const quant::Quantization& q,
                                        const HexConnectivity& coarse,
                                        const SheetDecomposition& sheets,
                                        const std::vector<long>& n) {
@@ -59,7 +59,7 @@ RefinedQuantization refineQuantization(const tmesh::TMesh& tm, const std::vector
   for (core::ArcId a : tm.arcs.ids()) {
     std::vector<long>& b = r.arc[a.index()];
     b.push_back(0);
-    if (q[a.index()] > 0) {
+    if (q[a] > 0) {
       const std::vector<HexVertexId> chain = coarse.arcChain(tm, a);
       for (std::size_t i = 0; i + 1 < chain.size(); ++i)
         b.push_back(b.back() + n[sheets.sheetOf(chain[i], chain[i + 1])]);
@@ -115,7 +115,7 @@ RefinedQuantization refineQuantization(const tmesh::TMesh& tm, const std::vector
   return out;
 }
 
-std::vector<std::uint32_t> coarseHexOf(const tmesh::TMesh& tm, const std::vector<long>& q,
+std::vector<std::uint32_t> coarseHexOf(const tmesh::TMesh& tm, const quant::Quantization& q,
                                        const HexConnectivity& coarse,
                                        const RefinedQuantization& refined,
                                        const HexConnectivity& fine) {

@@ -20,7 +20,7 @@ std::size_t pointIndex(const Vec3i& p, const Vec3i& e) {
 
 }  // namespace
 
-HexConnectivity buildHexConnectivity(const tmesh::TMesh& tm, const std::vector<long>& q) {
+HexConnectivity buildHexConnectivity(const tmesh::TMesh& tm, const quant::Quantization& q) {
   if (q.size() != tm.arcs.size())
     throw core::Error(core::ErrorCode::kInvalidArgument, "wrong number of arc lengths");
   UnionFind uf;
@@ -29,15 +29,15 @@ HexConnectivity buildHexConnectivity(const tmesh::TMesh& tm, const std::vector<l
   for (auto& p : nodePoint) p = uf.add();
   std::vector<std::vector<std::uint32_t>> arcPoints(tm.arcs.size());
   for (core::ArcId a : tm.arcs.ids()) {
-    const long n = std::max(0L, q[a.index()] - 1);
+    const long n = std::max(0L, q[a] - 1);
     for (long t = 0; t < n; ++t) arcPoints[a.index()].push_back(uf.add());
   }
   std::vector<std::pair<long, long>> patchSize(tm.patches.size());
   std::vector<std::vector<std::uint32_t>> patchPoints(tm.patches.size());
   for (core::PatchId p : tm.patches.ids()) {
     long w = 0, h = 0;
-    for (const tmesh::SideArc& sa : tm.patches[p].sides[0]) w += q[sa.arc.index()];
-    for (const tmesh::SideArc& sa : tm.patches[p].sides[1]) h += q[sa.arc.index()];
+    for (const tmesh::SideArc& sa : tm.patches[p].sides[0]) w += q[sa.arc];
+    for (const tmesh::SideArc& sa : tm.patches[p].sides[1]) h += q[sa.arc];
     patchSize[p.index()] = {w, h};
     const long n = std::max(0L, w - 1) * std::max(0L, h - 1);
     for (long k = 0; k < n; ++k) patchPoints[p.index()].push_back(uf.add());
@@ -146,19 +146,19 @@ std::vector<HexVertexId> HexConnectivity::arcChain(const tmesh::TMesh& tm, core:
   return chain;
 }
 
-HexVertexId HexConnectivity::patchPoint(const tmesh::TMesh& tm, const std::vector<long>& q,
+HexVertexId HexConnectivity::patchPoint(const tmesh::TMesh& tm, const quant::Quantization& q,
                                         core::PatchId p, long s, long t) const {
   const tmesh::Patch& patch = tm.patches[p];
   long w = 0, h = 0;
-  for (const tmesh::SideArc& sa : patch.sides[0]) w += q[sa.arc.index()];
-  for (const tmesh::SideArc& sa : patch.sides[1]) h += q[sa.arc.index()];
+  for (const tmesh::SideArc& sa : patch.sides[0]) w += q[sa.arc];
+  for (const tmesh::SideArc& sa : patch.sides[1]) h += q[sa.arc];
   if (s > 0 && s < w && t > 0 && t < h)
     return patchVertices[p.index()][static_cast<std::size_t>((s - 1) + (w - 1) * (t - 1))];
   // On the boundary: walk the side that contains (s, t).
   const int side = t == 0 ? 0 : s == w ? 1 : t == h ? 2 : 3;
   long pos = side == 0 || side == 2 ? s : t;
   for (const tmesh::SideArc& sa : patch.sides[side]) {
-    const long len = q[sa.arc.index()];
+    const long len = q[sa.arc];
     if (pos <= len) {
       const std::vector<HexVertexId> chain = arcChain(tm, sa.arc);
       return chain[static_cast<std::size_t>(sa.forward ? pos : len - pos)];

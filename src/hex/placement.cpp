@@ -35,7 +35,7 @@ Vec3d lerp(const Vec3d& a, const Vec3d& b, double f) {
 
 class Placer {
  public:
-  Placer(const mesh::SeamlessMap& map, const tmesh::TMesh& tm, const std::vector<long>& q,
+  Placer(const mesh::SeamlessMap& map, const tmesh::TMesh& tm, const quant::Quantization& q,
          const HexConnectivity& c, const GridRefinement* refinement)
       : map_(map),
         tm_(tm),
@@ -176,7 +176,7 @@ class Placer {
   long sideLength(core::PatchId p, int side) const {
     long n = 0;
     for (const tmesh::SideArc& sa : tm_.patches[p].sides[static_cast<std::size_t>(side)])
-      n += q_[sa.arc.index()];
+      n += q_[sa.arc];
     return n;
   }
 
@@ -199,7 +199,7 @@ class Placer {
     }
     const double fraction = refinement_
                                 ? refinedFraction(refinement_->arc[a.index()], static_cast<long>(t))
-                                : static_cast<double>(t) / static_cast<double>(q_[a.index()]);
+                                : static_cast<double>(t) / static_cast<double>(q_[a]);
     const double target = cumulative.back() * fraction;
     const std::size_t i = std::min<std::size_t>(
         static_cast<std::size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), target) -
@@ -313,7 +313,7 @@ class Placer {
 
   const mesh::SeamlessMap& map_;
   const tmesh::TMesh& tm_;
-  const std::vector<long>& q_;
+  const quant::Quantization& q_;
   const HexConnectivity& c_;
   const GridRefinement* refinement_;  ///< null: uniform t/q fractions
   std::vector<Rank> rank_;
@@ -334,7 +334,7 @@ class Placer {
 }  // namespace
 
 PlacedHexMesh placeHexMesh(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
-                           const std::vector<long>& q, const HexConnectivity& connectivity,
+                           const quant::Quantization& q, const HexConnectivity& connectivity,
                            const GridRefinement* refinement) {
   core::require(q.size() == tm.arcs.size(), "quantization has the wrong number of arcs");
   core::require(!refinement || (refinement->arc.size() == tm.arcs.size() &&

@@ -88,7 +88,7 @@ std::uint32_t SheetDecomposition::sheetOf(HexVertexId a, HexVertexId b) const {
 }
 
 SheetDecomposition findSheets(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
-                              const std::vector<long>& q, const HexConnectivity& coarse,
+                              const quant::Quantization& q, const HexConnectivity& coarse,
                               const std::vector<core::Vec3d>& layoutPositions) {
   core::require(coarse.hexBlock.size() == coarse.hexes.size(), "coarse connectivity incomplete");
   core::require(layoutPositions.size() == coarse.numVertices,
@@ -146,7 +146,7 @@ SheetDecomposition findSheets(const mesh::SeamlessMap& map, const tmesh::TMesh& 
   // Arc grid edges that no hex contains (a positive arc between collapsed blocks): their own
   // sheets, ℓ_arc / q_arc long.
   for (core::ArcId a : tm.arcs.ids()) {
-    const long qa = q[a.index()];
+    const long qa = q[a];
     if (qa <= 0) continue;
     const std::vector<HexVertexId> chain = coarse.arcChain(tm, a);
     const double step = core::toDouble(tm.arcs[a].length) / static_cast<double>(qa);

@@ -61,7 +61,7 @@ std::size_t countOf(const std::vector<std::pair<Key, std::size_t>>& runs, const 
 
 class Verifier {
  public:
-  Verifier(const mesh::SeamlessMap& map, const tmesh::TMesh& tm, const std::vector<long>& q,
+  Verifier(const mesh::SeamlessMap& map, const tmesh::TMesh& tm, const quant::Quantization& q,
            const VerifyOptions& o)
       : map_(map), tm_(tm), q_(q), o_(o), c_(buildHexConnectivity(tm, q)) {}
 
@@ -303,8 +303,8 @@ class Verifier {
       const tmesh::Patch& patch = tm_.patches[p];
       if (!patch.featureSurface.isValid()) continue;
       long w = 0, h = 0;
-      for (const tmesh::SideArc& sa : patch.sides[0]) w += q_[sa.arc.index()];
-      for (const tmesh::SideArc& sa : patch.sides[1]) h += q_[sa.arc.index()];
+      for (const tmesh::SideArc& sa : patch.sides[0]) w += q_[sa.arc];
+      for (const tmesh::SideArc& sa : patch.sides[1]) h += q_[sa.arc];
       std::size_t& count = surfaceQuads[patch.featureSurface.index()];
       for (long t = 0; t < h; ++t)
         for (long s = 0; s < w; ++s) {
@@ -445,7 +445,7 @@ class Verifier {
 
   const mesh::SeamlessMap& map_;
   const tmesh::TMesh& tm_;
-  const std::vector<long>& q_;
+  const quant::Quantization& q_;
   const VerifyOptions& o_;
   HexConnectivity c_;
   HexVerification r_;
@@ -458,7 +458,7 @@ class Verifier {
 }  // namespace
 
 HexVerification verifyQuantization(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
-                                   const std::vector<long>& q, const VerifyOptions& options) {
+                                   const quant::Quantization& q, const VerifyOptions& options) {
   return Verifier(map, tm, q, options).run();
 }
 

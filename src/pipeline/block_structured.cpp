@@ -35,7 +35,7 @@ BlockStructuredResult makeBlockStructuredMesh(const Prepared& input,
   watch = core::Stopwatch();
   std::optional<core::ProgressStage> stage;
   stage.emplace(progress, "refine");
-  const std::vector<long>& q = r.layout.quantization.q;
+  const quant::Quantization& q = r.layout.quantization.q;
   const hex::HexConnectivity coarse = hex::buildHexConnectivity(input.tm, q);
   r.sheets = hex::findSheets(input.map, input.tm, q, coarse, r.layout.mesh.mesh.positions);
   r.counts = hex::chooseSheetCounts(r.sheets, options.targetHexes);

@@ -96,7 +96,7 @@ hex::VerifyOptions verifyOptionsFor(const quant::QuantizeOptions& options) {
 void acceptVerifiedOnly(quant::QuantizeOptions& options) {
   const hex::VerifyOptions vo = verifyOptionsFor(options);
   options.accept = [vo](const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
-                        const std::vector<long>& q) {
+                        const quant::Quantization& q) {
     return hex::verifyQuantization(map, tm, q, vo).count == 0;
   };
 }

@@ -32,7 +32,7 @@ std::vector<SideNode> patchBoundaryNodes(const tmesh::TMesh& tm, const IntegerGr
     for (const tmesh::SideArc& sa : patch.sides[side]) {
       const tmesh::Arc& arc = tm.arcs[sa.arc];
       out.push_back({sa.forward ? arc.from : arc.to, s, t, ls, lt});
-      const long step = R * graph.q()[sa.arc.index()];
+      const long step = R * graph.q()[sa.arc];
       if (alongS) {
         s += step;
         ls += arc.length;
@@ -59,7 +59,7 @@ NodeId nearestNode(const tmesh::TMesh& tm, const IntegerGridGraph& graph, Elemen
       return graph.node(e);
     case ElementKind::kArc: {
       const ArcId a = graph.arc(e);
-      const double half = 0.5 * static_cast<double>(graph.resolution() * graph.q()[a.index()]);
+      const double half = 0.5 * static_cast<double>(graph.resolution() * graph.q()[a]);
       return centre(box, 0) <= half ? tm.arcs[a].from : tm.arcs[a].to;
     }
     case ElementKind::kPatch: {
@@ -187,6 +187,16 @@ std::vector<ArcId> arcPathOfSearchPath(const tmesh::TMesh& tm, const IntegerGrid
                                        const BundleSearch& search,
                                        const std::vector<std::int32_t>& states) {
   return arcPathOfLinkSteps(tm, graph, linkStepsOf(search, states));
+}
+
+std::vector<ArcId> zeroArcsOn(const std::vector<ArcId>& path, const Quantization& q,
+                              const std::vector<ArcId>& also) {
+  std::vector<ArcId> out = also;
+  for (ArcId a : path)
+    if (q[a] == 0) out.push_back(a);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
 }
 
 }  // namespace flexhex::quant

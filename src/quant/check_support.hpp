@@ -21,10 +21,7 @@ inline void finishViolation(StructureViolation& v, const tmesh::TMesh& tm,
                             const IntegerGridGraph& g, const BundleSearch& search,
                             const std::vector<std::int32_t>& path) {
   v.arcPath = arcPathOfSearchPath(tm, g, search, path);
-  for (ArcId a : v.arcPath)
-    if (g.q()[a.index()] == 0) v.zeroArcs.push_back(a);
-  std::sort(v.zeroArcs.begin(), v.zeroArcs.end());
-  v.zeroArcs.erase(std::unique(v.zeroArcs.begin(), v.zeroArcs.end()), v.zeroArcs.end());
+  v.zeroArcs = zeroArcsOn(v.arcPath, g.q());
 }
 
 /// Solid angle of the object at an interior point of element e (node, arc or patch).

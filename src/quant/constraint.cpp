@@ -26,13 +26,13 @@ std::string_view toString(ConstraintKind kind) {
   return "?";
 }
 
-long Constraint::lhs(const std::vector<long>& q) const {
+long Constraint::lhs(const Quantization& q) const {
   long s = 0;
-  for (const ArcTerm& t : terms) s += t.coeff * q[t.arc.index()];
+  for (const ArcTerm& t : terms) s += t.coeff * q[t.arc];
   return s;
 }
 
-bool Constraint::isSatisfied(const std::vector<long>& q) const {
+bool Constraint::isSatisfied(const Quantization& q) const {
   const long v = lhs(q);
   return sense == ConstraintSense::kEqual ? v == rhs : v >= rhs;
 }

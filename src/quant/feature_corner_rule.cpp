@@ -82,7 +82,7 @@ class Rule {
     const ArcId a = g_.arc(p.element);
     const tmesh::Arc& arc = tm_.arcs[a];
     const double f =
-        static_cast<double>(p.box.lo[0]) / static_cast<double>(g_.resolution() * g_.q()[a.index()]);
+        static_cast<double>(p.box.lo[0]) / static_cast<double>(g_.resolution() * g_.q()[a]);
     std::vector<double> cumulative{0};
     for (std::size_t k = 0; k + 1 < arc.vertices.size(); ++k) {
       const Vec3d d = map_.mesh.position(arc.vertices[k + 1]) - map_.mesh.position(arc.vertices[k]);

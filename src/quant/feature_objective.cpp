@@ -375,24 +375,25 @@ std::vector<solve::SquaredForm> featureForms(const FeatureObjective& objective,
 }
 
 double featureDistortion(const FeatureObjective& objective, const std::vector<double>& ell,
-                         const std::vector<long>& q) {
+                         const Quantization& q) {
   double d = 0;
   for (const FeaturePath& p : objective.paths) {
     for (int axis = 0; axis < 3; ++axis) {
       double sum = 0;
       for (const auto& [a, s] : p.arcs)
-        sum += s[static_cast<std::size_t>(axis)] *
-               (static_cast<double>(q[a.index()]) - ell[a.index()]);
+        sum += s[static_cast<std::size_t>(axis)] * (static_cast<double>(q[a]) - ell[a.index()]);
       d += p.weight * sum * sum;
     }
   }
   return d;
 }
 
-double arcDistortion(const std::vector<double>& ell, const std::vector<long>& q) {
+double arcDistortion(const std::vector<double>& ell, const Quantization& q) {
   double d = 0;
-  for (std::size_t a = 0; a < ell.size(); ++a)
-    d += (static_cast<double>(q[a]) - ell[a]) * (static_cast<double>(q[a]) - ell[a]);
+  for (ArcId a : q.ids()) {
+    const double e = static_cast<double>(q[a]) - ell[a.index()];
+    d += e * e;
+  }
   return d;
 }
 

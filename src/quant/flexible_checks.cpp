@@ -130,7 +130,7 @@ std::vector<StructureViolation> findIndexViolations(const tmesh::TMesh& tm,
 std::vector<StructureViolation> findPaddingViolations(const tmesh::TMesh& tm,
                                                       const IntegerGridGraph& g) {
   std::vector<StructureViolation> out;
-  const std::vector<long>& q = g.q();
+  const Quantization& q = g.q();
   std::vector<ElementIndex> starts;
   for (ArcId a : tm.arcs.ids())
     if (tmesh::isInteriorSingularArc(tm.arcs[a])) starts.push_back(g.arcElement(a));
@@ -148,22 +148,18 @@ std::vector<StructureViolation> findPaddingViolations(const tmesh::TMesh& tm,
     auto boundaryNode = [&](NodeId n) { return (tm.nodes[n].flags & tmesh::kNodeBoundary) != 0; };
     if (!c.closed) {
       if (boundaryNode(c.nodes.front()))
-        for (std::size_t i = 0; i <= m && (i == 0 || q[c.arcs[i - 1].index()] == 0); ++i)
-          pulled[i] = 1;
+        for (std::size_t i = 0; i <= m && (i == 0 || q[c.arcs[i - 1]] == 0); ++i) pulled[i] = 1;
       if (boundaryNode(c.nodes.back()))
-        for (std::size_t i = m + 1; i-- > 0 && (i == m || q[c.arcs[i].index()] == 0);)
-          pulled[i] = 1;
+        for (std::size_t i = m + 1; i-- > 0 && (i == m || q[c.arcs[i]] == 0);) pulled[i] = 1;
     }
     bool allZero = true;
-    for (ArcId a : c.arcs) allZero = allZero && q[a.index()] == 0;
+    for (ArcId a : c.arcs) allZero = allZero && q[a] == 0;
     if (allZero && !c.closed && (boundaryNode(c.nodes.front()) || boundaryNode(c.nodes.back()))) {
       StructureViolation v;
       v.kind = ConstraintKind::kSeparation;
       v.description = "an interior singular curve collapses onto the boundary (padding)";
       v.arcPath = c.arcs;
-      v.zeroArcs = c.arcs;
-      std::sort(v.zeroArcs.begin(), v.zeroArcs.end());
-      v.zeroArcs.erase(std::unique(v.zeroArcs.begin(), v.zeroArcs.end()), v.zeroArcs.end());
+      v.zeroArcs = zeroArcsOn(v.arcPath, q);  // all of them
       out.push_back(std::move(v));
       continue;
     }
@@ -263,11 +259,11 @@ std::vector<StructureViolation> findVertexViolations(const tmesh::TMesh& tm,
 
 std::vector<StructureViolation> findCollapsedSurfaces(const tmesh::TMesh& tm,
                                                       const CriticalEntities& ce,
-                                                      const std::vector<long>& q) {
+                                                      const Quantization& q) {
   std::vector<StructureViolation> out;
   auto sideLength = [&](const tmesh::Patch& p, int side) {
     long total = 0;
-    for (const tmesh::SideArc& sa : p.sides[side]) total += q[sa.arc.index()];
+    for (const tmesh::SideArc& sa : p.sides[side]) total += q[sa.arc];
     return total;
   };
   for (std::size_t i = 0; i < ce.entities.size(); ++i) {
@@ -289,12 +285,8 @@ std::vector<StructureViolation> findCollapsedSurfaces(const tmesh::TMesh& tm,
       v.kind = ConstraintKind::kCurveLength;
       v.entityA = v.entityB = static_cast<std::int32_t>(i);
       v.description = "feature surface " + std::to_string(i) + " collapsed (no patch with area)";
-      for (const tmesh::SideArc& sa : patch.sides[side]) {
-        v.arcPath.push_back(sa.arc);
-        v.zeroArcs.push_back(sa.arc);
-      }
-      std::sort(v.zeroArcs.begin(), v.zeroArcs.end());
-      v.zeroArcs.erase(std::unique(v.zeroArcs.begin(), v.zeroArcs.end()), v.zeroArcs.end());
+      for (const tmesh::SideArc& sa : patch.sides[side]) v.arcPath.push_back(sa.arc);
+      v.zeroArcs = zeroArcsOn(v.arcPath, q);  // all of them: the side has length 0
       out.push_back(std::move(v));
     }
   }

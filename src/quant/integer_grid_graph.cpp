@@ -13,8 +13,8 @@ using tmesh::Block;
 
 }  // namespace
 
-std::vector<Vec3i> blockNodeCoordinates(const tmesh::TMesh& tm, BlockId b,
-                                        const std::vector<long>& q, long resolution) {
+std::vector<Vec3i> blockNodeCoordinates(const tmesh::TMesh& tm, BlockId b, const Quantization& q,
+                                        long resolution) {
   const Block& block = tm.blocks[b];
   const std::size_t n = block.nodes.size();
   std::vector<std::vector<std::pair<std::uint32_t, bool>>> adjacent(
@@ -33,7 +33,7 @@ std::vector<Vec3i> blockNodeCoordinates(const tmesh::TMesh& tm, BlockId b,
     stack.pop_back();
     for (const auto& [k, isFrom] : adjacent[u]) {
       const tmesh::BlockArc& ba = block.arcs[k];
-      const long len = q[ba.arc.index()];
+      const long len = q[ba.arc];
       if (len < 0)
         throw core::Error(core::ErrorCode::kInvalidArgument,
                           "negative arc length in a quantization");
@@ -61,15 +61,15 @@ std::vector<Vec3i> blockNodeCoordinates(const tmesh::TMesh& tm, BlockId b,
   return coords;
 }
 
-Vec3i blockExtent(const tmesh::TMesh& tm, BlockId b, const std::vector<long>& q) {
+Vec3i blockExtent(const tmesh::TMesh& tm, BlockId b, const Quantization& q) {
   const Block& block = tm.blocks[b];
   Vec3i ext(0, 0, 0);
   for (int axis = 0; axis < 3; ++axis)
-    for (std::uint32_t k : block.boxEdges[4 * axis]) ext[axis] += q[block.arcs[k].arc.index()];
+    for (std::uint32_t k : block.boxEdges[4 * axis]) ext[axis] += q[block.arcs[k].arc];
   return ext;
 }
 
-long long hexCount(const tmesh::TMesh& tm, const std::vector<long>& q) {
+long long hexCount(const tmesh::TMesh& tm, const Quantization& q) {
   // Checked arithmetic: huge targets once wrapped around silently (1e20 gave 7.77e18 hexes,
   // 1e40 gave 3). quantize_limits.hpp refuses such targets up front; this is the backstop.
   long long total = 0;
@@ -87,8 +87,7 @@ long long hexCount(const tmesh::TMesh& tm, const std::vector<long>& q) {
   return total;
 }
 
-IntegerGridGraph::IntegerGridGraph(const tmesh::TMesh& tm, const std::vector<long>& q,
-                                   long resolution)
+IntegerGridGraph::IntegerGridGraph(const tmesh::TMesh& tm, const Quantization& q, long resolution)
     : resolution_(resolution),
       q_(q),
       numNodes_(static_cast<std::uint32_t>(tm.nodes.size())),
@@ -101,13 +100,12 @@ IntegerGridGraph::IntegerGridGraph(const tmesh::TMesh& tm, const std::vector<lon
   const std::size_t numElements = tm.nodes.size() + tm.arcs.size() + tm.patches.size();
   interior_.resize(numElements);
   for (NodeId n : tm.nodes.ids()) interior_[nodeElement(n)] = LocalBox{0, {0, 0}, {0, 0}};
-  for (ArcId a : tm.arcs.ids())
-    interior_[arcElement(a)] = LocalBox{1, {1, 0}, {R * q[a.index()] - 1, 0}};
+  for (ArcId a : tm.arcs.ids()) interior_[arcElement(a)] = LocalBox{1, {1, 0}, {R * q[a] - 1, 0}};
   patchSize_.resize(tm.patches.size());
   for (PatchId p : tm.patches.ids()) {
     long w = 0, h = 0;
-    for (const tmesh::SideArc& sa : tm.patches[p].sides[0]) w += q[sa.arc.index()];
-    for (const tmesh::SideArc& sa : tm.patches[p].sides[1]) h += q[sa.arc.index()];
+    for (const tmesh::SideArc& sa : tm.patches[p].sides[0]) w += q[sa.arc];
+    for (const tmesh::SideArc& sa : tm.patches[p].sides[1]) h += q[sa.arc];
     patchSize_[p.index()] = {w, h};
     interior_[patchElement(p)] = LocalBox{2, {1, 1}, {R * w - 1, R * h - 1}};
   }

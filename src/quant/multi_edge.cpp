@@ -23,7 +23,7 @@ Regions findRegions(const tmesh::TMesh& tm, const IntegerGridGraph& g) {
   r.ofNode.assign(tm.nodes.size(), -1);
   r.stateOfNode.assign(tm.nodes.size(), -1);
   r.ofMidpoint.assign(tm.arcs.size(), -1);
-  const std::vector<long>& q = g.q();
+  const Quantization& q = g.q();
   auto explore = [&](ElementIndex start) {
     auto search = std::make_unique<BundleSearch>(g);
     search->addStart(start, g.interior(start));
@@ -37,7 +37,7 @@ Regions findRegions(const tmesh::TMesh& tm, const IntegerGridGraph& g) {
           r.ofNode[n] = id;
           r.stateOfNode[n] = static_cast<std::int32_t>(i);
         }
-      } else if (g.kind(e) == ElementKind::kArc && q[g.arc(e).index()] == 1) {
+      } else if (g.kind(e) == ElementKind::kArc && q[g.arc(e)] == 1) {
         r.ofMidpoint[g.arc(e).index()] = id;
       }
     }
@@ -46,7 +46,7 @@ Regions findRegions(const tmesh::TMesh& tm, const IntegerGridGraph& g) {
   for (NodeId n : tm.nodes.ids())
     if (r.ofNode[n.index()] < 0) explore(g.nodeElement(n));
   for (ArcId a : tm.arcs.ids())
-    if (q[a.index()] == 1 && r.ofMidpoint[a.index()] < 0) explore(g.arcElement(a));
+    if (q[a] == 1 && r.ofMidpoint[a.index()] < 0) explore(g.arcElement(a));
   return r;
 }
 
@@ -62,7 +62,7 @@ std::vector<ArcId> pathInRegion(const tmesh::TMesh& tm, const IntegerGridGraph& 
 std::vector<StructureViolation> findMultiEdgeViolations(const tmesh::TMesh& tm,
                                                         const IntegerGridGraph& g) {
   std::vector<StructureViolation> out;
-  const std::vector<long>& q = g.q();
+  const Quantization& q = g.q();
   const Regions r = findRegions(tm, g);
   // Unit arcs by the unordered pair of end regions (a hex edge), then by midpoint region.
   std::map<std::pair<std::int32_t, std::int32_t>, std::map<std::int32_t, ArcId>> edges;
@@ -74,24 +74,20 @@ std::vector<StructureViolation> findMultiEdgeViolations(const tmesh::TMesh& tm,
     for (ArcId a : arcs)
       for (NodeId n : {tm.arcs[a].from, tm.arcs[a].to})
         for (ArcId b : pathInRegion(tm, g, r, n)) v.arcPath.push_back(b);
-    for (ArcId a : v.arcPath)
-      if (q[a.index()] == 0 || std::find(arcs.begin(), arcs.end(), a) != arcs.end())
-        v.zeroArcs.push_back(a);
-    std::sort(v.zeroArcs.begin(), v.zeroArcs.end());
-    v.zeroArcs.erase(std::unique(v.zeroArcs.begin(), v.zeroArcs.end()), v.zeroArcs.end());
+    v.zeroArcs = zeroArcsOn(v.arcPath, q, arcs);  // the loop's own arcs are 1 or 2 long
     v.description = what;
     out.push_back(std::move(v));
   };
   for (ArcId a : tm.arcs.ids()) {
     const std::int32_t x = r.ofNode[tm.arcs[a].from.index()];
     const std::int32_t y = r.ofNode[tm.arcs[a].to.index()];
-    if (q[a.index()] == 2 && x == y) {
+    if (q[a] == 2 && x == y) {
       // Two hex edges v–w, w–v: a loop of two edges on one arc (its ends merged).
       violation({a}, "arc " + std::to_string(a.index()) +
                          " of length 2 is a loop of two hex edges (its ends are one hex vertex)");
       continue;
     }
-    if (q[a.index()] != 1) continue;
+    if (q[a] != 1) continue;
     if (x == y) {
       // A loop of one hex edge (its two ends merged through zero arcs): as short as a loop
       // can get; it too must reach 3.

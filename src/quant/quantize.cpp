@@ -82,7 +82,7 @@ std::vector<StructureViolation> findViolations(const mesh::SeamlessMap& map, con
                                                const CriticalEntities& entities,
                                                const ObjectAngles& angles,
                                                const QuantizeOptions& options,
-                                               const std::vector<long>& q) {
+                                               const Quantization& q) {
   const IntegerGridGraph graph(tm, q, 2);
   std::vector<StructureViolation> found = findSeparationViolations(tm, entities, graph);
   for (StructureViolation& v : findCollapsedSurfaces(tm, entities, q))
@@ -267,7 +267,7 @@ QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh
   }
 
   std::unique_ptr<solve::Solver> solver = makeSolver(options);
-  std::vector<long> q(tm.arcs.size(), 0);
+  Quantization q(tm.arcs.size(), 0);
   for (int iteration = 1;; ++iteration) {
     if (iteration > options.maxIterations) {
       throw Error(ErrorCode::kInvalidStructure, "lazy quantization did not converge in " +
@@ -281,7 +281,7 @@ QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh
     core::Stopwatch watch;
     solve::SolveOptions so;
     so.timeLimitSeconds = std::max(1.0, options.timeLimitSeconds - r.solveSeconds);
-    so.warmStart = q;
+    so.warmStart = values(q);
     const solve::SolveResult sr = solver->solve(program, so);
     r.solveSeconds += watch.seconds();
     if (sr.status == solve::SolveStatus::kInfeasible || sr.status == solve::SolveStatus::kFailed) {
@@ -289,11 +289,11 @@ QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh
                                                     std::string(solve::toString(sr.status)) + ": " +
                                                     sr.message);
     }
-    q = sr.x;
+    q = toQuantization(sr.x);
     r.objective = sr.objective;
     r.lowerBound = sr.lowerBound;
     r.solverStatus = std::string(solve::toString(sr.status));
-    const std::string violation = solve::firstViolation(program, q);
+    const std::string violation = solve::firstViolation(program, values(q));
     if (!violation.empty())
       throw Error(ErrorCode::kInternal, "solver returned an infeasible point: " + violation);
 

@@ -72,10 +72,7 @@ std::vector<StructureViolation> findSeparationViolations(const tmesh::TMesh& tm,
       v.entityA = f;
       v.entityB = ownerOf(ce, g, search.state(index).element);
       v.arcPath = arcPathOfSearchPath(tm, g, search, search.pathTo(index));
-      for (ArcId a : v.arcPath)
-        if (g.q()[a.index()] == 0) v.zeroArcs.push_back(a);
-      std::sort(v.zeroArcs.begin(), v.zeroArcs.end());
-      v.zeroArcs.erase(std::unique(v.zeroArcs.begin(), v.zeroArcs.end()), v.zeroArcs.end());
+      v.zeroArcs = zeroArcsOn(v.arcPath, g.q());
       v.description = std::string(toString(F.kind)) + " " + std::to_string(f) + " meets " +
                       std::string(toString(ce.entities[static_cast<std::size_t>(v.entityB)].kind)) +
                       " " + std::to_string(v.entityB);

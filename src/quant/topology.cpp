@@ -378,10 +378,7 @@ std::vector<StructureViolation> findTopologyViolations(const mesh::SeamlessMap& 
               StructureViolation v;
               v.kind = ConstraintKind::kTopology;
               v.arcPath = arcPathOfLinkSteps(tm, g, steps);
-              for (ArcId a : v.arcPath)
-                if (g.q()[a.index()] == 0) v.zeroArcs.push_back(a);
-              std::sort(v.zeroArcs.begin(), v.zeroArcs.end());
-              v.zeroArcs.erase(std::unique(v.zeroArcs.begin(), v.zeroArcs.end()), v.zeroArcs.end());
+              v.zeroArcs = zeroArcsOn(v.arcPath, g.q());
               v.description = "a zero region closes a loop crossing " +
                               std::to_string(loop.size()) + " cut patch(es) (incontractible in M')";
               out.push_back(std::move(v));

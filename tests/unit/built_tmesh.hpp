@@ -5,6 +5,7 @@
 
 #include "flexhex/analysis/map_analysis.hpp"
 #include "flexhex/generate/shapes.hpp"
+#include "flexhex/quant/quantization.hpp"
 #include "flexhex/tmesh/build_from_walls.hpp"
 
 namespace flexhex::testing {
@@ -36,8 +37,8 @@ inline Built featureBox(int nx, int ny, int nz, std::vector<int> planesU = {}) {
 }
 
 /// The exact seamless arc lengths as a quantization (for maps whose lengths are integers).
-inline std::vector<long> seamlessLengths(const tmesh::TMesh& tm) {
-  std::vector<long> q;
+inline quant::Quantization seamlessLengths(const tmesh::TMesh& tm) {
+  quant::Quantization q;
   for (const tmesh::Arc& a : tm.arcs) q.push_back(a.length.get_num().get_si());
   return q;
 }

@@ -155,7 +155,7 @@ TEST(BlockStructured, FixedPrismAndPairLayouts) {
 
 /// Largest distance between a coarse grid point of an arc or patch, placed in the coarse
 /// mesh, and the same point of the refined mesh (fine index = the refinement's breakpoint).
-double coarsePointsMoved(const pipeline::Prepared& p, const std::vector<long>& q,
+double coarsePointsMoved(const pipeline::Prepared& p, const quant::Quantization& q,
                          const hex::HexConnectivity& coarse, const hex::PlacedHexMesh& coarseMesh,
                          const hex::RefinedQuantization& refined, const hex::HexConnectivity& fine,
                          const hex::PlacedHexMesh& fineMesh) {
@@ -166,7 +166,7 @@ double coarsePointsMoved(const pipeline::Prepared& p, const std::vector<long>& q
   };
   for (core::ArcId a : p.tm.arcs.ids()) {
     const auto& breaks = refined.refinement.arc[a.index()];
-    for (long t = 1; t < q[a.index()]; ++t)
+    for (long t = 1; t < q[a]; ++t)
       compare(coarse.arcVertices[a.index()][static_cast<std::size_t>(t - 1)],
               fine.arcVertices[a.index()]
                               [static_cast<std::size_t>(breaks[static_cast<std::size_t>(t)] - 1)]);
@@ -191,7 +191,7 @@ TEST(BlockStructured, FineVerticesAtCoarsePointsStayWhereTheLayoutHasThem) {
   const pipeline::Prepared p = box(3, {1, 2});
   quant::QuantizeOptions qo;
   qo.targetHexes = 12;
-  const std::vector<long> q = quant::quantize(p.map, p.tm, qo).q;
+  const quant::Quantization q = quant::quantize(p.map, p.tm, qo).q;
   const hex::HexConnectivity coarse = hex::buildHexConnectivity(p.tm, q);
   ASSERT_EQ(coarse.hexes.size(), 12u);
   const hex::PlacedHexMesh coarseMesh = hex::placeHexMesh(p.map, p.tm, q, coarse);
@@ -211,7 +211,7 @@ TEST(BlockStructured, FineVerticesAtCoarsePointsStayWhereTheLayoutHasThem) {
 
 TEST(BlockStructured, ZeroCountsAreRefused) {
   const pipeline::Prepared p = box(2, {1});
-  const std::vector<long> q = quant::quantize(p.map, p.tm, {}).q;
+  const quant::Quantization q = quant::quantize(p.map, p.tm, {}).q;
   const hex::HexConnectivity coarse = hex::buildHexConnectivity(p.tm, q);
   const hex::PlacedHexMesh layout = hex::placeHexMesh(p.map, p.tm, q, coarse);
   const hex::SheetDecomposition sheets =

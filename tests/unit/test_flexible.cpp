@@ -48,17 +48,17 @@ ArcPlace placeOf(const tmesh::TMesh& tm, ArcId a) {
   return {};
 }
 
-std::vector<long> seamless(const tmesh::TMesh& tm) {
+quant::Quantization seamless(const tmesh::TMesh& tm) {
   return flexhex::testing::seamlessLengths(tm);
 }
 
 /// q = seamless lengths with the arcs along `axis` whose start satisfies `pick` set to 0.
-std::vector<long> collapse(const tmesh::TMesh& tm, int axis,
-                           const std::function<bool(const core::Vec3Q&)>& pick) {
-  std::vector<long> q = seamless(tm);
+quant::Quantization collapse(const tmesh::TMesh& tm, int axis,
+                             const std::function<bool(const core::Vec3Q&)>& pick) {
+  quant::Quantization q = seamless(tm);
   for (ArcId a : tm.arcs.ids()) {
     const ArcPlace p = placeOf(tm, a);
-    if (p.axis == axis && pick(p.start)) q[a.index()] = 0;
+    if (p.axis == axis && pick(p.start)) q[a] = 0;
   }
   return q;
 }
@@ -79,7 +79,7 @@ TEST(FlexibleIndex, ConcaveAndConvexEdgesMayMerge) {
   const Built b = lShape();
   // Collapse the x-width of cell (1,0): the concave edge at (1,1) lands on the convex edge at
   // (2,1): index +1 − 1 = 0, inside the bounds.
-  const std::vector<long> q = collapse(b.tm, 0, [](const core::Vec3Q& p) { return p[0] == 1; });
+  const quant::Quantization q = collapse(b.tm, 0, [](const core::Vec3Q& p) { return p[0] == 1; });
   EXPECT_TRUE(quant::findIndexViolations(b.tm, quant::IntegerGridGraph(b.tm, q, 2), -1, 2).empty());
 }
 
@@ -87,7 +87,7 @@ TEST(FlexibleIndex, TwoConvexEdgesMustNotMerge) {
   const Built b = lShape();
   // Collapse the y-height of the bottom row: the convex edges at (2,0) and (2,1) coincide,
   // index −2 < −1.
-  const std::vector<long> q = collapse(b.tm, 1, [](const core::Vec3Q& p) { return p[1] == 0; });
+  const quant::Quantization q = collapse(b.tm, 1, [](const core::Vec3Q& p) { return p[1] == 0; });
   const auto found = quant::findIndexViolations(b.tm, quant::IntegerGridGraph(b.tm, q, 2), -1, 2);
   ASSERT_FALSE(found.empty());
   for (const auto& v : found) {
@@ -156,9 +156,9 @@ std::set<LayoutEdge> chord(const generate::QuadLayout& layout, LayoutEdge start)
 }
 
 /// q = seamless lengths with the horizontal arcs over `edges` set to 0; `zeroed` gets them.
-std::vector<long> collapseLayoutEdges(const Pair& p, const std::set<LayoutEdge>& edges,
-                                      std::set<ArcId>* zeroed = nullptr) {
-  std::vector<long> q = seamless(p.b.tm);
+quant::Quantization collapseLayoutEdges(const Pair& p, const std::set<LayoutEdge>& edges,
+                                        std::set<ArcId>* zeroed = nullptr) {
+  quant::Quantization q = seamless(p.b.tm);
   auto layoutPoint = [&](core::NodeId n) {
     const core::Vec3d x = p.b.map.mesh.position(p.b.tm.nodes[n].vertex);
     for (std::size_t i = 0; i < p.layout.points.size(); ++i)
@@ -171,7 +171,7 @@ std::vector<long> collapseLayoutEdges(const Pair& p, const std::set<LayoutEdge>&
     const core::Vec3d to = p.b.map.mesh.position(p.b.tm.nodes[arc.to].vertex);
     if (from[2] != to[2]) continue;  // vertical
     if (!edges.contains(layoutEdge(layoutPoint(arc.from), layoutPoint(arc.to)))) continue;
-    q[a.index()] = 0;
+    q[a] = 0;
     if (zeroed) zeroed->insert(a);
   }
   return q;
@@ -183,7 +183,7 @@ std::set<LayoutEdge> bothInnerChords(const Pair& p) {
   return edges;
 }
 
-hex::HexVerification verifyAs(const Built& b, const std::vector<long>& q,
+hex::HexVerification verifyAs(const Built& b, const quant::Quantization& q,
                               quant::SingularityMode mode) {
   hex::VerifyOptions vo;
   vo.mode = mode;
@@ -197,7 +197,7 @@ TEST(FlexibleIndex, InteriorValenceThreeAndFiveMayMerge) {
   ASSERT_GE(p.centreB, 0);
   // Collapsing the two chords through M moves both centres onto M: index −1 + 1 = 0 there.
   std::set<ArcId> zeroed;
-  const std::vector<long> q = collapseLayoutEdges(p, bothInnerChords(p), &zeroed);
+  const quant::Quantization q = collapseLayoutEdges(p, bothInnerChords(p), &zeroed);
   EXPECT_EQ(zeroed.size(), 2u * 6u);  // 3 layout edges per chord, top and bottom
   EXPECT_TRUE(
       quant::findIndexViolations(p.b.tm, quant::IntegerGridGraph(p.b.tm, q, 2), -1, 2).empty());
@@ -212,14 +212,14 @@ TEST(FlexibleIndex, InteriorValenceThreeAndFiveMayMerge) {
 TEST(FlexibleIndex, TwoInteriorValenceThreeMustNotMerge) {
   const Pair p = singularPair(3, 3);
   // One chord: the left centre moves onto M, a regular point; nothing merges.
-  const std::vector<long> one =
+  const quant::Quantization one =
       collapseLayoutEdges(p, chord(p.layout, layoutEdge(p.midpoint, p.centreA)));
   EXPECT_TRUE(
       quant::findIndexViolations(p.b.tm, quant::IntegerGridGraph(p.b.tm, one, 2), -1, 2).empty());
   EXPECT_TRUE(verifyAs(p.b, one, quant::SingularityMode::kFlexible).ok());
   // Both chords: the two valence-3 curves coincide on M, a valence-2 edge of index −2.
   std::set<ArcId> zeroed;
-  const std::vector<long> q = collapseLayoutEdges(p, bothInnerChords(p), &zeroed);
+  const quant::Quantization q = collapseLayoutEdges(p, bothInnerChords(p), &zeroed);
   const auto found =
       quant::findIndexViolations(p.b.tm, quant::IntegerGridGraph(p.b.tm, q, 2), -1, 2);
   ASSERT_FALSE(found.empty());
@@ -277,10 +277,10 @@ TEST(FlexibleSeparation, ParallelFeatureCurvesOnAThinSlabMustStayApart) {
   const Built b = featureBox(3, 3, 1);
   const quant::CriticalEntities ce =
       quant::findCriticalEntities(b.tm, quant::SingularityMode::kFlexible);
-  const std::vector<long> ok = seamless(b.tm);
+  const quant::Quantization ok = seamless(b.tm);
   EXPECT_TRUE(
       quant::findSeparationViolations(b.tm, ce, quant::IntegerGridGraph(b.tm, ok, 2)).empty());
-  const std::vector<long> flat = collapse(b.tm, 2, [](const core::Vec3Q&) { return true; });
+  const quant::Quantization flat = collapse(b.tm, 2, [](const core::Vec3Q&) { return true; });
   const auto found =
       quant::findSeparationViolations(b.tm, ce, quant::IntegerGridGraph(b.tm, flat, 2));
   bool curvesMerge = false;
@@ -300,7 +300,7 @@ TEST(FlexibleSurfaces, CollapsedFeatureSurfaceIsFound) {
       quant::findCriticalEntities(b.tm, quant::SingularityMode::kFlexible);
   EXPECT_TRUE(quant::findCollapsedSurfaces(b.tm, ce, seamless(b.tm)).empty());
   // Zero extent along x: the faces y = 0, y = 2, z = 0, z = 2 lose their area.
-  const std::vector<long> q = collapse(b.tm, 0, [](const core::Vec3Q&) { return true; });
+  const quant::Quantization q = collapse(b.tm, 0, [](const core::Vec3Q&) { return true; });
   const auto found = quant::findCollapsedSurfaces(b.tm, ce, q);
   EXPECT_EQ(found.size(), 4u);  // one side of the largest patch of each of the four faces
   for (const auto& v : found) {
@@ -360,7 +360,7 @@ TEST(FlexiblePadding, AnInteriorCurveMayNotVanishIntoTheBoundary) {
       quant::findPaddingViolations(b.tm, quant::IntegerGridGraph(b.tm, seamless(b.tm), 2)).empty());
   // Zero height: the curve has no grid point left inside any arc, so only the whole-curve
   // rule sees that it has collapsed onto a boundary point.
-  const std::vector<long> flat = collapse(b.tm, 2, [](const core::Vec3Q&) { return true; });
+  const quant::Quantization flat = collapse(b.tm, 2, [](const core::Vec3Q&) { return true; });
   const auto found = quant::findPaddingViolations(b.tm, quant::IntegerGridGraph(b.tm, flat, 2));
   std::vector<ArcId> axisArcs = axis.arcs;
   std::sort(axisArcs.begin(), axisArcs.end());
@@ -445,7 +445,7 @@ TEST(FlexibleGeometryRules, CollapsedSlabIsNoViolation) {
   bo.withWalls = true;
   bo.wallPlanesU = bo.wallPlanesV = {1};
   const Built box = build(generate::box(bo));
-  const std::vector<long> q =
+  const quant::Quantization q =
       collapse(box.tm, 0, [](const core::Vec3Q& start) { return start[0] == core::Rational(1); });
   const quant::IntegerGridGraph g(box.tm, q, 2);
   const quant::ObjectAngles a = quant::computeObjectAngles(box.map, box.tm);

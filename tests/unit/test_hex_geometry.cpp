@@ -22,13 +22,13 @@ using flexhex::testing::build;
 using flexhex::testing::Built;
 using flexhex::testing::featureBox;
 
-hex::PlacedHexMesh place(const Built& b, const std::vector<long>& q) {
+hex::PlacedHexMesh place(const Built& b, const quant::Quantization& q) {
   return hex::placeHexMesh(b.map, b.tm, q, hex::buildHexConnectivity(b.tm, q));
 }
 
 /// q = the seamless lengths times k (the box's identity map has integer lengths).
-std::vector<long> scaledLengths(const Built& b, long k) {
-  std::vector<long> q = flexhex::testing::seamlessLengths(b.tm);
+quant::Quantization scaledLengths(const Built& b, long k) {
+  quant::Quantization q = flexhex::testing::seamlessLengths(b.tm);
   for (long& x : q) x *= k;
   return q;
 }

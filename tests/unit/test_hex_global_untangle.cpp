@@ -22,7 +22,7 @@ using flexhex::testing::featureBox;
 
 /// The box's hex mesh at k hexes per unit length (its identity map has integer lengths).
 hex::PlacedHexMesh place(const Built& b, long k) {
-  std::vector<long> q = flexhex::testing::seamlessLengths(b.tm);
+  quant::Quantization q = flexhex::testing::seamlessLengths(b.tm);
   for (long& x : q) x *= k;
   return hex::placeHexMesh(b.map, b.tm, q, hex::buildHexConnectivity(b.tm, q));
 }

@@ -34,7 +34,7 @@ Built box(int nx, int ny, int nz, std::vector<int> planesU, std::vector<int> pla
 }
 
 /// Seamless lengths as q (exact integers for these maps).
-std::vector<long> seamless(const tmesh::TMesh& tm) {
+quant::Quantization seamless(const tmesh::TMesh& tm) {
   return flexhex::testing::seamlessLengths(tm);
 }
 
@@ -51,7 +51,7 @@ long uStartAlongU(const tmesh::TMesh& tm, ArcId a) {
 
 TEST(HexVerify, GridOfBoxesIsAValidHexMesh) {
   const Built b = box(2, 2, 2, {1}, {1}, {1});
-  const std::vector<long> q = seamless(b.tm);
+  const quant::Quantization q = seamless(b.tm);
   const hex::HexConnectivity c = hex::buildHexConnectivity(b.tm, q);
   EXPECT_EQ(c.hexes.size(), 8u);
   EXPECT_EQ(c.numVertices, 27u);  // the 3×3×3 grid points, each exactly once
@@ -70,9 +70,9 @@ TEST(HexVerify, GridOfBoxesIsAValidHexMesh) {
 
 TEST(HexVerify, ZeroBlockCollapsesExactly) {
   const Built b = box(3, 1, 1, {1, 2});
-  std::vector<long> q = seamless(b.tm);
+  quant::Quantization q = seamless(b.tm);
   for (ArcId a : b.tm.arcs.ids())
-    if (uStartAlongU(b.tm, a) == 1) q[a.index()] = 0;  // the middle block has width 0
+    if (uStartAlongU(b.tm, a) == 1) q[a] = 0;  // the middle block has width 0
   const hex::HexConnectivity c = hex::buildHexConnectivity(b.tm, q);
   EXPECT_EQ(c.hexes.size(), 2u);
   EXPECT_EQ(c.numVertices, 12u);  // a 2×1×1 grid of hexes
@@ -82,9 +82,9 @@ TEST(HexVerify, ZeroBlockCollapsesExactly) {
 
 TEST(HexVerify, CollapsedDomainIsRejected) {
   const Built b = box(3, 1, 1, {1, 2});
-  std::vector<long> q = seamless(b.tm);
+  quant::Quantization q = seamless(b.tm);
   for (ArcId a : b.tm.arcs.ids())
-    if (uStartAlongU(b.tm, a) >= 0) q[a.index()] = 0;  // all of u: no volume left
+    if (uStartAlongU(b.tm, a) >= 0) q[a] = 0;  // all of u: no volume left
   const hex::HexVerification v = hex::verifyQuantization(b.map, b.tm, q);
   EXPECT_FALSE(v.ok());
   EXPECT_EQ(v.hexes, 0u);
@@ -102,10 +102,10 @@ TEST(HexVerify, MergedParallelFeatureSurfacesAreRejected) {
     for (core::FaceId f : syn::planeFaces(map.mesh, 0, c)) map.features.faces.push_back(f);
   syn::sortUnique(map.features.faces);
   const Built b = build(std::move(map));
-  std::vector<long> q = seamless(b.tm);
+  quant::Quantization q = seamless(b.tm);
   EXPECT_TRUE(hex::verifyQuantization(b.map, b.tm, q).ok());
   for (ArcId a : b.tm.arcs.ids())
-    if (uStartAlongU(b.tm, a) == 1) q[a.index()] = 0;
+    if (uStartAlongU(b.tm, a) == 1) q[a] = 0;
   const hex::HexVerification v = hex::verifyQuantization(b.map, b.tm, q);
   EXPECT_FALSE(v.ok());
   bool shareVertex = false;
@@ -125,7 +125,7 @@ TEST(HexVerify, SingularPrismKeepsItsValence) {
     p.valence = k;
     p.withWalls = true;
     const Built b = build(generate::singularPrism(p));
-    const std::vector<long> q = seamless(b.tm);
+    const quant::Quantization q = seamless(b.tm);
     const hex::HexVerification v = hex::verifyQuantization(b.map, b.tm, q);
     EXPECT_TRUE(v.ok()) << (v.problems.empty() ? "" : v.problems.front());
     // The central chain (height 2) becomes 2 interior hex edges of valence k.

@@ -119,7 +119,7 @@ TEST(QuantLimits, HexCountOverflowIsAnErrorNotAWrapAround) {
   b.nx = b.ny = b.nz = 1;
   b.withWalls = true;
   const flexhex::testing::Built built = flexhex::testing::build(flexhex::generate::box(b));
-  std::vector<long> q(built.tm.arcs.size(), 1000);
+  quant::Quantization q(built.tm.arcs.size(), 1000);
   EXPECT_EQ(quant::hexCount(built.tm, q), 1000000000);
   // 2^22 per side: 2^66 hexes, which used to wrap around to a small number.
   std::fill(q.begin(), q.end(), 1L << 22);

@@ -31,7 +31,7 @@ Built extruded(const generate::QuadLayout& layout, bool rows = false) {
   return build(generate::extrudeQuadLayout(layout, e));
 }
 
-hex::HexVerification verifyAs(const Built& b, const std::vector<long>& q,
+hex::HexVerification verifyAs(const Built& b, const quant::Quantization& q,
                               quant::SingularityMode mode) {
   hex::VerifyOptions o;
   o.mode = mode;
@@ -48,8 +48,8 @@ core::Vec3d arcDirection(const Built& b, ArcId a) {
 /// blocks set to 0. The ring arcs are the horizontal arcs along x or y (radial arcs are
 /// diagonal, vertical ones along z); a block is named by the side of the ring it lies on.
 enum class RingSide { kBottom, kRight, kTop, kLeft };
-std::vector<long> ringLengths(const Built& b, std::initializer_list<RingSide> collapsed) {
-  std::vector<long> q(b.tm.arcs.size(), 1);
+quant::Quantization ringLengths(const Built& b, std::initializer_list<RingSide> collapsed) {
+  quant::Quantization q(b.tm.arcs.size(), 1);
   for (ArcId a : b.tm.arcs.ids()) {
     const core::Vec3d d = arcDirection(b, a);
     const core::Vec3d p = b.map.mesh.position(b.tm.arcs[a].vertices.front());
@@ -60,13 +60,13 @@ std::vector<long> ringLengths(const Built& b, std::initializer_list<RingSide> co
           (s == RingSide::kTop && alongX && p[1] > 0) ||
           (s == RingSide::kLeft && alongY && p[0] < 0) ||
           (s == RingSide::kRight && alongY && p[0] > 0))
-        q[a.index()] = 0;
+        q[a] = 0;
     }
   }
   return q;
 }
 
-std::vector<quant::StructureViolation> multiEdges(const Built& b, const std::vector<long>& q) {
+std::vector<quant::StructureViolation> multiEdges(const Built& b, const quant::Quantization& q) {
   return quant::findMultiEdgeViolations(b.tm, quant::IntegerGridGraph(b.tm, q, 2));
 }
 
@@ -77,7 +77,7 @@ constexpr std::array<quant::SingularityMode, 3> kModes{quant::SingularityMode::k
 TEST(MultiEdge, RingOfTwoHexesFiresAndTheVerifierAgrees) {
   const Built b = extruded(generate::ringLayout());
   ASSERT_EQ(b.tm.blocks.size(), 4u);
-  const std::vector<long> q = ringLengths(b, {RingSide::kBottom, RingSide::kTop});
+  const quant::Quantization q = ringLengths(b, {RingSide::kBottom, RingSide::kTop});
   ASSERT_EQ(quant::hexCount(b.tm, q), 2);
   const auto found = multiEdges(b, q);
   ASSERT_FALSE(found.empty());
@@ -94,7 +94,8 @@ TEST(MultiEdge, RingOfTwoHexesFiresAndTheVerifierAgrees) {
 
 TEST(MultiEdge, RingOfOneHexFires) {
   const Built b = extruded(generate::ringLayout());
-  const std::vector<long> q = ringLengths(b, {RingSide::kBottom, RingSide::kTop, RingSide::kLeft});
+  const quant::Quantization q =
+      ringLengths(b, {RingSide::kBottom, RingSide::kTop, RingSide::kLeft});
   ASSERT_EQ(quant::hexCount(b.tm, q), 1);
   const auto found = multiEdges(b, q);
   ASSERT_FALSE(found.empty());
@@ -105,15 +106,14 @@ TEST(MultiEdge, RingOfOneHexFires) {
 
 TEST(MultiEdge, RingOfOneBlockOfLengthTwoFires) {
   const Built b = extruded(generate::ringLayout());
-  std::vector<long> q = ringLengths(b, {RingSide::kBottom, RingSide::kTop, RingSide::kLeft});
-  const std::vector<long> one = q;
+  quant::Quantization q = ringLengths(b, {RingSide::kBottom, RingSide::kTop, RingSide::kLeft});
+  const quant::Quantization one = q;
   // The right block's ring arcs (the only ones still 1) become 2: the ring is one block of
   // length 2, its two ends merged.
   for (ArcId a : b.tm.arcs.ids()) {
     const core::Vec3d d = arcDirection(b, a);
-    if (one[a.index()] == 1 && std::abs(d[1]) > 0.5 && std::abs(d[0]) < 1e-9 &&
-        std::abs(d[2]) < 1e-9)
-      q[a.index()] = 2;
+    if (one[a] == 1 && std::abs(d[1]) > 0.5 && std::abs(d[0]) < 1e-9 && std::abs(d[2]) < 1e-9)
+      q[a] = 2;
   }
   ASSERT_EQ(quant::hexCount(b.tm, q), 2);
   const auto found = multiEdges(b, q);
@@ -125,8 +125,8 @@ TEST(MultiEdge, RingOfOneBlockOfLengthTwoFires) {
 
 TEST(MultiEdge, RingsOfThreeOrFourHexesDoNotFire) {
   const Built b = extruded(generate::ringLayout());
-  for (const std::vector<long>& q : {ringLengths(b, {}), ringLengths(b, {RingSide::kBottom}),
-                                     ringLengths(b, {RingSide::kRight})}) {
+  for (const quant::Quantization& q : {ringLengths(b, {}), ringLengths(b, {RingSide::kBottom}),
+                                       ringLengths(b, {RingSide::kRight})}) {
     EXPECT_TRUE(multiEdges(b, q).empty());
     EXPECT_TRUE(verifyAs(b, q, quant::SingularityMode::kFlexible).ok());
   }
@@ -222,7 +222,8 @@ TEST(QuantCoarsest, TakesTheFewestAcceptedHexesOverTheTargets) {
   o.geometryRules = false;  // with them the ring's loops need 3 hex edges a priori
   const long long atOne = quant::quantize(b.map, b.tm, o).hexes;
   o.coarsest = true;
-  o.accept = [](const mesh::SeamlessMap& map, const tmesh::TMesh& tm, const std::vector<long>& q) {
+  o.accept = [](const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
+                const quant::Quantization& q) {
     hex::VerifyOptions vo;
     vo.mode = quant::SingularityMode::kFlexible;
     return hex::verifyQuantization(map, tm, q, vo).ok();
@@ -233,7 +234,7 @@ TEST(QuantCoarsest, TakesTheFewestAcceptedHexesOverTheTargets) {
   EXPECT_EQ(r.hexes, 3);
   EXPECT_LT(r.target, 1.0);  // found below the paper's setting
   // Nothing accepted: an error, not a silently invalid layout.
-  o.accept = [](const mesh::SeamlessMap&, const tmesh::TMesh&, const std::vector<long>&) {
+  o.accept = [](const mesh::SeamlessMap&, const tmesh::TMesh&, const quant::Quantization&) {
     return false;
   };
   EXPECT_THROW((void)quant::quantize(b.map, b.tm, o), core::Error);

@@ -49,11 +49,11 @@ int arcAxis(const tmesh::TMesh& tm, ArcId a) {
 }
 
 /// q with a given value per axis, and optional per-arc overrides along u by the arc's u-start.
-std::vector<long> byAxis(const tmesh::TMesh& tm, long u, long v, long w) {
-  std::vector<long> q(tm.arcs.size());
+quant::Quantization byAxis(const tmesh::TMesh& tm, long u, long v, long w) {
+  quant::Quantization q(tm.arcs.size());
   for (ArcId a : tm.arcs.ids()) {
     const int axis = arcAxis(tm, a);
-    q[a.index()] = axis == 0 ? u : axis == 1 ? v : w;
+    q[a] = axis == 0 ? u : axis == 1 ? v : w;
   }
   return q;
 }
@@ -80,11 +80,11 @@ TEST(QuantConstraints, ConsistencyTwoPerPatchAndCurveLengths) {
     EXPECT_EQ(sum, 0);  // as many +1 as −1: opposite sides
   }
   // The seamless lengths satisfy every consistency row exactly (they are a witness).
-  std::vector<long> q(b.tm.arcs.size());
-  for (ArcId a : b.tm.arcs.ids()) q[a.index()] = b.tm.arcs[a].length.get_num().get_si();
+  quant::Quantization q(b.tm.arcs.size());
+  for (ArcId a : b.tm.arcs.ids()) q[a] = b.tm.arcs[a].length.get_num().get_si();
   for (const quant::Constraint& c : cons) EXPECT_TRUE(c.isSatisfied(q));
   // Breaking one arc breaks a row.
-  q[0] += 1;
+  q[ArcId(0)] += 1;
   EXPECT_FALSE(std::all_of(cons.begin(), cons.end(),
                            [&](const quant::Constraint& c) { return c.isSatisfied(q); }));
 
@@ -109,13 +109,13 @@ TEST(QuantConstraints, MakeConstraintMergesAndDropsZeros) {
   ASSERT_EQ(c.terms.size(), 1u);
   EXPECT_EQ(c.terms[0].arc, ArcId(1));
   EXPECT_EQ(c.terms[0].coeff, 3);
-  EXPECT_TRUE(c.isSatisfied({0, 1, 0, 0}));
-  EXPECT_FALSE(c.isSatisfied({0, 0, 0, 7}));
+  EXPECT_TRUE(c.isSatisfied(quant::toQuantization({0, 1, 0, 0})));
+  EXPECT_FALSE(c.isSatisfied(quant::toQuantization({0, 0, 0, 7})));
 }
 
 TEST(QuantGrid, BlockCoordinatesAndHexCount) {
   const Built b = slicedBox(3, 2, 1);
-  const std::vector<long> q = byAxis(b.tm, 2, 3, 1);
+  const quant::Quantization q = byAxis(b.tm, 2, 3, 1);
   // Every block is a 2×3×1 box of hexes: V_q = 3 · 6.
   EXPECT_EQ(quant::hexCount(b.tm, q), 18);
   for (core::BlockId bl : b.tm.blocks.ids()) {
@@ -123,8 +123,8 @@ TEST(QuantGrid, BlockCoordinatesAndHexCount) {
     const auto& block = b.tm.blocks[bl];
     EXPECT_EQ(coords[block.corners[7]], core::Vec3i(4, 6, 2));  // max corner at resolution 2
   }
-  std::vector<long> bad = q;
-  bad[0] += 1;  // breaks consistency
+  quant::Quantization bad = q;
+  bad[ArcId(0)] += 1;  // breaks consistency
   EXPECT_THROW(quant::blockNodeCoordinates(b.tm, core::BlockId(0), bad, 1), core::Error);
 }
 
@@ -135,7 +135,7 @@ TEST(QuantGrid, CoincidentPatchesAreLinkedOnlyWhenTheBlockBetweenCollapses) {
   for (core::PatchId p : b.tm.patches.ids())
     if (!b.tm.patches[p].isBoundary()) inner.push_back(p);
   ASSERT_EQ(inner.size(), 2u);
-  auto linked = [&](const std::vector<long>& q) {
+  auto linked = [&](const quant::Quantization& q) {
     const quant::IntegerGridGraph g(b.tm, q, 2);
     const quant::ElementIndex e0 = g.patchElement(inner[0]), e1 = g.patchElement(inner[1]);
     for (std::uint32_t i : g.incidencesOf(e0))
@@ -143,11 +143,11 @@ TEST(QuantGrid, CoincidentPatchesAreLinkedOnlyWhenTheBlockBetweenCollapses) {
         if (g.incidence(l.to).element == e1) return true;
     return false;
   };
-  std::vector<long> q = byAxis(b.tm, 1, 1, 1);
+  quant::Quantization q = byAxis(b.tm, 1, 1, 1);
   EXPECT_FALSE(linked(q));
   // Middle block of width 0: the two planes become one layer of hex vertices.
   for (ArcId a : b.tm.arcs.ids())
-    if (arcAxis(b.tm, a) == 0 && uStart(b.tm, a) == 1) q[a.index()] = 0;
+    if (arcAxis(b.tm, a) == 0 && uStart(b.tm, a) == 1) q[a] = 0;
   EXPECT_TRUE(linked(q));
   // The linked points are exactly the patch interiors (1×1 patches → one interior point at
   // resolution 2): boxes [1,1]×[1,1].
@@ -161,12 +161,12 @@ TEST(QuantSeparation, FiresWhenOppositeFacesMergeAndNotOtherwise) {
       quant::findCriticalEntities(b.tm, quant::SingularityMode::kFixed);
   // Entities: 8 corners, 12 edges, 6 faces.
   EXPECT_EQ(ce.entities.size(), 26u);
-  std::vector<long> q = byAxis(b.tm, 1, 1, 1);
+  quant::Quantization q = byAxis(b.tm, 1, 1, 1);
   EXPECT_TRUE(
       quant::findSeparationViolations(b.tm, ce, quant::IntegerGridGraph(b.tm, q, 2)).empty());
   // A zero middle block is fine: the faces u = 0 and u = 3 stay 2 apart.
   for (ArcId a : b.tm.arcs.ids())
-    if (arcAxis(b.tm, a) == 0 && uStart(b.tm, a) == 1) q[a.index()] = 0;
+    if (arcAxis(b.tm, a) == 0 && uStart(b.tm, a) == 1) q[a] = 0;
   EXPECT_TRUE(
       quant::findSeparationViolations(b.tm, ce, quant::IntegerGridGraph(b.tm, q, 2)).empty());
   // All of u zero (forbidden a priori by the curve lengths, but the check must see it too):
@@ -223,13 +223,13 @@ TEST(QuantTopology, CutSurfaceOfARingIsNonEmptyAndOfABoxEmpty) {
 TEST(QuantTopology, CollapsedRingLoopIsFoundAndAHealthyRingIsNot) {
   const Built ring = frame();
   // Healthy: every arc 1.
-  const std::vector<long> ones(ring.tm.arcs.size(), 1);
+  const quant::Quantization ones(ring.tm.arcs.size(), 1);
   EXPECT_TRUE(
       quant::findTopologyViolations(ring.map, ring.tm, quant::IntegerGridGraph(ring.tm, ones, 2))
           .empty());
   // Collapse u and v: the whole ring becomes one vertical segment; the bottom layer is one
   // hex vertex containing the loop around the hole.
-  const std::vector<long> q = byAxis(ring.tm, 0, 0, 1);
+  const quant::Quantization q = byAxis(ring.tm, 0, 0, 1);
   const auto found =
       quant::findTopologyViolations(ring.map, ring.tm, quant::IntegerGridGraph(ring.tm, q, 2));
   ASSERT_FALSE(found.empty());
@@ -243,7 +243,7 @@ TEST(QuantTopology, CollapsedRingLoopIsFoundAndAHealthyRingIsNot) {
   }
   // The same collapse of a box without a hole closes no incontractible loop.
   const Built box = slicedBox(3, 3, 1);
-  const std::vector<long> qb = byAxis(box.tm, 0, 0, 1);
+  const quant::Quantization qb = byAxis(box.tm, 0, 0, 1);
   EXPECT_TRUE(quant::findTopologyViolations(box.map, box.tm, quant::IntegerGridGraph(box.tm, qb, 2))
                   .empty());
 }
@@ -319,11 +319,11 @@ TEST(QuantFeatureObjective, BoxPathsJoinNeighbouringCorners) {
     }
   }
   // At q = ℓ (integral here) the distortion vanishes; stretching an arc increases it.
-  std::vector<long> q;
+  quant::Quantization q;
   for (double l : ell) q.push_back(std::lround(l));
   EXPECT_NEAR(quant::featureDistortion(fo, ell, q), 0.0, 1e-12);
   EXPECT_NEAR(quant::arcDistortion(ell, q), 0.0, 1e-12);
-  q[0] += 1;
+  q[ArcId(0)] += 1;
   EXPECT_GT(quant::arcDistortion(ell, q), 0.0);
   bool used = false;
   for (const quant::FeaturePath& p : fo.paths)
@@ -335,7 +335,7 @@ TEST(QuantFeatureObjective, BoxPathsJoinNeighbouringCorners) {
   solve::IntegerProgram prog;
   prog.numVars = ell.size();
   prog.objective = quant::featureForms(fo, ell);
-  EXPECT_NEAR(solve::evaluate(prog, q),
+  EXPECT_NEAR(solve::evaluate(prog, quant::values(q)),
               quant::featureDistortion(fo, ell, q) + fo.lambda * quant::arcDistortion(ell, q),
               1e-9);
 }

@@ -114,7 +114,7 @@ TEST(QuantSelfAdjacent, RingKeepsThreeHexesAroundIt) {
     EXPECT_EQ(v.volumeEuler, 0);  // still a solid torus
   }
   // One hex around the ring is degenerate and the verifier says so.
-  std::vector<long> one(tm.arcs.size(), 1);
+  quant::Quantization one(tm.arcs.size(), 1);
   EXPECT_FALSE(hex::verifyQuantization(map, tm, one).ok());
 }
 

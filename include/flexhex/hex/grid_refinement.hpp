@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "flexhex/hex/sheets.hpp"
+#include "flexhex/quant/quantization.hpp"
 
 namespace flexhex::hex {
 
@@ -27,7 +28,7 @@ struct GridRefinement {
 
 /// A fine quantization with the refinement that produced it.
 struct RefinedQuantization {
-  std::vector<long> q;  ///< per arc: Σ of n_s over the arc's coarse edges (0 stays 0)
+  quant::Quantization q;  ///< Σ of n_s over the arc's coarse edges (0 stays 0)
   GridRefinement refinement;
 };
 
@@ -35,14 +36,14 @@ struct RefinedQuantization {
 /// n (per sheet, each ≥ 1). Zero arcs stay zero, so the collapsed structure is kept, and since
 /// the breakpoints of every element come from the same sheets, opposite patch sides and every
 /// block's box edges agree (checked: core::Error(kInternal) otherwise).
-RefinedQuantization refineQuantization(const tmesh::TMesh& tm, const std::vector<long>& q,
+RefinedQuantization refineQuantization(const tmesh::TMesh& tm, const quant::Quantization& q,
                                        const HexConnectivity& coarse,
                                        const SheetDecomposition& sheets,
                                        const std::vector<long>& n);
 
 /// Per fine hex (fine = buildHexConnectivity(tm, refined.q)): the index of the coarse hex
 /// (layout block) it lies in, from its block and its cell in the block's fine grid.
-std::vector<std::uint32_t> coarseHexOf(const tmesh::TMesh& tm, const std::vector<long>& q,
+std::vector<std::uint32_t> coarseHexOf(const tmesh::TMesh& tm, const quant::Quantization& q,
                                        const HexConnectivity& coarse,
                                        const RefinedQuantization& refined,
                                        const HexConnectivity& fine);

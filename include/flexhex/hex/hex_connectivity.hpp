@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "flexhex/quant/quantization.hpp"
 #include "flexhex/tmesh/tmesh.hpp"
 
 namespace flexhex::hex {
@@ -36,12 +37,12 @@ struct HexConnectivity {
   /// Hex vertices of arc a from its from-node to its to-node (q + 1 entries).
   [[nodiscard]] std::vector<HexVertexId> arcChain(const tmesh::TMesh& tm, core::ArcId a) const;
   /// Vertex at patch-local grid point (s, t) ∈ [0, W] × [0, H] (boundary points included).
-  [[nodiscard]] HexVertexId patchPoint(const tmesh::TMesh& tm, const std::vector<long>& q,
+  [[nodiscard]] HexVertexId patchPoint(const tmesh::TMesh& tm, const quant::Quantization& q,
                                        core::PatchId p, long s, long t) const;
 };
 
 /// Builds the connectivity. Throws core::Error(kInvalidArgument) for an inconsistent or
 /// negative q, kInternal if a block boundary point lies on no element.
-HexConnectivity buildHexConnectivity(const tmesh::TMesh& tm, const std::vector<long>& q);
+HexConnectivity buildHexConnectivity(const tmesh::TMesh& tm, const quant::Quantization& q);
 
 }  // namespace flexhex::hex

@@ -27,6 +27,7 @@
 #include "flexhex/hex/hex_connectivity.hpp"
 #include "flexhex/mesh/hex_mesh.hpp"
 #include "flexhex/mesh/seamless_map.hpp"
+#include "flexhex/quant/quantization.hpp"
 #include "flexhex/tmesh/tmesh.hpp"
 
 namespace flexhex::hex {
@@ -56,7 +57,7 @@ struct PlacedHexMesh {
 /// (refinedFraction) instead of t/q: the fine mesh then subdivides each coarse cell where the
 /// seamless map puts that cell.
 PlacedHexMesh placeHexMesh(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
-                           const std::vector<long>& q, const HexConnectivity& connectivity,
+                           const quant::Quantization& q, const HexConnectivity& connectivity,
                            const GridRefinement* refinement = nullptr);
 
 }  // namespace flexhex::hex

@@ -19,6 +19,7 @@
 #include "flexhex/core/vec3.hpp"
 #include "flexhex/hex/hex_connectivity.hpp"
 #include "flexhex/mesh/seamless_map.hpp"
+#include "flexhex/quant/quantization.hpp"
 
 namespace flexhex::hex {
 
@@ -48,7 +49,7 @@ struct SheetDecomposition {
 /// edges linked through opposite hex edges; an arc's grid edge in no hex is a sheet of its own.
 /// layoutPositions: the layout's vertex positions (one per coarse vertex), for the lengths.
 SheetDecomposition findSheets(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
-                              const std::vector<long>& q, const HexConnectivity& coarse,
+                              const quant::Quantization& q, const HexConnectivity& coarse,
                               const std::vector<core::Vec3d>& layoutPositions);
 
 struct SheetCounts {

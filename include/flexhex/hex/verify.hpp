@@ -20,6 +20,7 @@
 
 #include "flexhex/hex/hex_connectivity.hpp"
 #include "flexhex/quant/critical_entities.hpp"
+#include "flexhex/quant/quantization.hpp"
 
 namespace flexhex::hex {
 
@@ -44,6 +45,6 @@ struct HexVerification {
 };
 
 HexVerification verifyQuantization(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
-                                   const std::vector<long>& q, const VerifyOptions& options = {});
+                                   const quant::Quantization& q, const VerifyOptions& options = {});
 
 }  // namespace flexhex::hex

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "flexhex/core/id.hpp"
+#include "flexhex/quant/quantization.hpp"
 
 namespace flexhex::quant {
 
@@ -40,8 +41,8 @@ struct Constraint {
   ConstraintKind kind = ConstraintKind::kConsistency;
 
   /// Value of Σ c_a q_a for arc lengths q (indexed by arc).
-  [[nodiscard]] long lhs(const std::vector<long>& q) const;
-  [[nodiscard]] bool isSatisfied(const std::vector<long>& q) const;
+  [[nodiscard]] long lhs(const Quantization& q) const;
+  [[nodiscard]] bool isSatisfied(const Quantization& q) const;
 };
 
 /// Builds a constraint from possibly repeated terms: merges coefficients, drops zeros, sorts.

@@ -20,6 +20,7 @@
 #include <array>
 #include <vector>
 
+#include "flexhex/quant/quantization.hpp"
 #include "flexhex/solve/integer_program.hpp"
 #include "flexhex/tmesh/tmesh.hpp"
 
@@ -53,9 +54,9 @@ std::vector<solve::SquaredForm> featureForms(const FeatureObjective& objective,
 
 /// d_feature(q, ℓ) (without the regulariser).
 double featureDistortion(const FeatureObjective& objective, const std::vector<double>& ell,
-                         const std::vector<long>& q);
+                         const Quantization& q);
 
 /// d_arc(q, ℓ) = Σ (q − ℓ)².
-double arcDistortion(const std::vector<double>& ell, const std::vector<long>& q);
+double arcDistortion(const std::vector<double>& ell, const Quantization& q);
 
 }  // namespace flexhex::quant

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "flexhex/quant/object_angles.hpp"
+#include "flexhex/quant/quantization.hpp"
 #include "flexhex/quant/structure_check.hpp"
 
 namespace flexhex::quant {
@@ -46,6 +47,6 @@ std::vector<StructureViolation> findVertexViolations(const tmesh::TMesh& tm,
 /// zero sides constrained to length ≥ 1.
 std::vector<StructureViolation> findCollapsedSurfaces(const tmesh::TMesh& tm,
                                                       const CriticalEntities& entities,
-                                                      const std::vector<long>& q);
+                                                      const Quantization& q);
 
 }  // namespace flexhex::quant

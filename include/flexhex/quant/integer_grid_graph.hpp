@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "flexhex/quant/grid_box.hpp"
+#include "flexhex/quant/quantization.hpp"
 #include "flexhex/tmesh/tmesh.hpp"
 
 namespace flexhex::quant {
@@ -49,11 +50,11 @@ class IntegerGridGraph {
   /// Builds the graph for arc lengths q (q[a] ≥ 0, consistent) at resolution R (1 or 2).
   /// Throws core::Error(kInvalidArgument) if q is inconsistent (node coordinates in a block
   /// disagree along different arc paths) or negative.
-  IntegerGridGraph(const tmesh::TMesh& tm, const std::vector<long>& q, long resolution = 2);
+  IntegerGridGraph(const tmesh::TMesh& tm, const Quantization& q, long resolution = 2);
 
   [[nodiscard]] long resolution() const { return resolution_; }
   /// The quantization the graph was built for.
-  [[nodiscard]] const std::vector<long>& q() const { return q_; }
+  [[nodiscard]] const Quantization& q() const { return q_; }
   [[nodiscard]] std::size_t numElements() const { return interior_.size(); }
   [[nodiscard]] ElementKind kind(ElementIndex e) const;
   [[nodiscard]] ElementIndex nodeElement(NodeId n) const { return n.index(); }
@@ -92,7 +93,7 @@ class IntegerGridGraph {
 
  private:
   long resolution_;
-  std::vector<long> q_;
+  Quantization q_;
   std::uint32_t numNodes_ = 0, numArcs_ = 0;
   std::vector<LocalBox> interior_;
   std::vector<Incidence> incidences_;
@@ -106,13 +107,13 @@ class IntegerGridGraph {
 
 /// Block-local integer coordinates (at resolution R) of every node incidence of block b,
 /// from the quantized arc lengths; origin at the block's min corner. Throws if inconsistent.
-std::vector<Vec3i> blockNodeCoordinates(const tmesh::TMesh& tm, BlockId b,
-                                        const std::vector<long>& q, long resolution);
+std::vector<Vec3i> blockNodeCoordinates(const tmesh::TMesh& tm, BlockId b, const Quantization& q,
+                                        long resolution);
 
 /// Quantized extents of a block (resolution 1): the sums of q along box edges 0, 4, 8.
-Vec3i blockExtent(const tmesh::TMesh& tm, BlockId b, const std::vector<long>& q);
+Vec3i blockExtent(const tmesh::TMesh& tm, BlockId b, const Quantization& q);
 
 /// V_q = Σ over blocks of the product of their quantized extents.
-long long hexCount(const tmesh::TMesh& tm, const std::vector<long>& q);
+long long hexCount(const tmesh::TMesh& tm, const Quantization& q);
 
 }  // namespace flexhex::quant

@@ -13,6 +13,7 @@
 #include "flexhex/core/progress.hpp"
 #include "flexhex/quant/constraint.hpp"
 #include "flexhex/quant/critical_entities.hpp"
+#include "flexhex/quant/quantization.hpp"
 #include "flexhex/solve/auto_solver.hpp"
 #include "flexhex/solve/exact_solver.hpp"
 #include "flexhex/solve/isp_solver.hpp"
@@ -90,8 +91,7 @@ struct QuantizeOptions {
   /// the independent verifier) takes; ties go to the largest target, whose arc (or feature)
   /// preference is the paper's setting. targetHexes is ignored then.
   bool coarsest = false;
-  std::function<bool(const mesh::SeamlessMap&, const tmesh::TMesh&, const std::vector<long>&)>
-      accept;
+  std::function<bool(const mesh::SeamlessMap&, const tmesh::TMesh&, const Quantization&)> accept;
   /// Every lazy iteration as it happens (ProgressEvent::kIteration, stage "quantize": its
   /// objective, the violations found and the rows added), and each coarsest target and relax
   /// trial. Empty: nothing reported.
@@ -105,7 +105,7 @@ struct QuantizeOptions {
 inline constexpr std::array<double, 3> kCoarsestTargets{1.0, 1e-2, 1e-4};
 
 struct QuantizationResult {
-  std::vector<long> q;  ///< per arc
+  Quantization q;
   double scale = 0, target = 0;
   long long hexes = 0;  ///< V_q
   double objective = 0;

@@ -46,4 +46,9 @@ std::vector<ArcId> arcPathOfSearchPath(const tmesh::TMesh& tm, const IntegerGrid
                                        const BundleSearch& search,
                                        const std::vector<std::int32_t>& states);
 
+/// The support of a lazy row on an arc path: the arcs of `path` that q sets to zero, and the
+/// arcs of `also` (arcs the row must lengthen although they are not zero), sorted, each once.
+std::vector<ArcId> zeroArcsOn(const std::vector<ArcId>& path, const Quantization& q,
+                              const std::vector<ArcId>& also = {});
+
 }  // namespace flexhex::quant
