@@ -34,8 +34,12 @@ io::HexMeshFormat checkedOutput(const std::string& path, bool ascii) {
   return *format;
 }
 
-std::vector<double> asDoubles(const std::vector<std::uint32_t>& v) {
-  return {v.begin(), v.end()};
+/// The layout hex of every fine hex as a cell field.
+std::vector<double> asDoubles(const core::IdVector<hex::HexId, hex::HexId>& block) {
+  std::vector<double> out;
+  out.reserve(block.size());
+  for (hex::HexId b : block) out.push_back(static_cast<double>(b.index()));
+  return out;
 }
 
 }  // namespace

@@ -95,6 +95,21 @@ add_test(NAME compile_fail.wrong_id_kind
   COMMAND ${CMAKE_COMMAND} -E echo "wrong id kind compiles: ${FLEXHEX_WRONG_ID_COMPILES}")
 set_tests_properties(compile_fail.wrong_id_kind PROPERTIES LABELS unit
   FAIL_REGULAR_EXPRESSION "compiles: TRUE")
+# The per-arc quantization: indexed by an ArcId it compiles, by a raw integer it must not.
+try_compile(FLEXHEX_QUANTIZATION_BY_ARC_COMPILES
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/quantization_index.cpp
+  CMAKE_FLAGS "-DINCLUDE_DIRECTORIES=${PROJECT_SOURCE_DIR}/include"
+  CXX_STANDARD 20)
+try_compile(FLEXHEX_QUANTIZATION_RAW_COMPILES
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/quantization_index.cpp
+  CMAKE_FLAGS "-DINCLUDE_DIRECTORIES=${PROJECT_SOURCE_DIR}/include"
+  COMPILE_DEFINITIONS -DFLEXHEX_RAW_INDEX
+  CXX_STANDARD 20)
+add_test(NAME compile_fail.quantization_raw_index
+  COMMAND ${CMAKE_COMMAND} -E echo
+    "by ArcId: ${FLEXHEX_QUANTIZATION_BY_ARC_COMPILES}; by raw index: ${FLEXHEX_QUANTIZATION_RAW_COMPILES}")
+set_tests_properties(compile_fail.quantization_raw_index PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "by ArcId: TRUE; by raw index: FALSE")
 
 # CLI-level checks: bad options, limits and messages, by exit code (tests/cli/).
 if(FLEXHEX_BUILD_CLI)

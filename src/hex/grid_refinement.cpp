@@ -12,10 +12,10 @@ namespace {
 
 /// Breakpoints along a patch side: its arcs' breakpoints in the side's running direction.
 std::vector<long> sideBreaks(const tmesh::Patch& patch, int side,
-                             const std::vector<std::vector<long>>& arcBreaks) {
+                             const core::IdVector<core::ArcId, std::vector<long>>& arcBreaks) {
   std::vector<long> out{0};
   for (const tmesh::SideArc& sa : patch.sides[static_cast<std::size_t>(side)]) {
-    const std::vector<long>& b = arcBreaks[sa.arc.index()];
+    const std::vector<long>& b = arcBreaks[sa.arc];
     const long offset = out.back();
     const std::size_t q = b.size() - 1;
     for (std::size_t i = 1; i <= q; ++i)
@@ -46,7 +46,7 @@ double refinedFraction(const std::vector<long>& breaks, long fine) {
 RefinedQuantization refineQuantization(const tmesh::TMesh& tm, const quant::Quantization& q,
                                        const HexConnectivity& coarse,
                                        const SheetDecomposition& sheets,
-                                       const std::vector<long>& n) {
+                                       const SheetCountVector& n) {
   core::require(q.size() == tm.arcs.size(), "refineQuantization: wrong number of arcs");
   core::require(n.size() == sheets.numSheets, "refineQuantization: one count per sheet");
   for (long v : n)
@@ -57,7 +57,7 @@ RefinedQuantization refineQuantization(const tmesh::TMesh& tm, const quant::Quan
   GridRefinement& r = out.refinement;
   r.arc.resize(tm.arcs.size());
   for (core::ArcId a : tm.arcs.ids()) {
-    std::vector<long>& b = r.arc[a.index()];
+    std::vector<long>& b = r.arc[a];
     b.push_back(0);
     if (q[a] > 0) {
       const std::vector<HexVertexId> chain = coarse.arcChain(tm, a);
@@ -77,14 +77,14 @@ RefinedQuantization refineQuantization(const tmesh::TMesh& tm, const quant::Quan
         throw core::Error(core::ErrorCode::kInternal,
                           "patch " + std::to_string(p.index()) +
                               ": opposite sides refine differently (sheets inconsistent)");
-      r.patch[p.index()][static_cast<std::size_t>(d)] = std::move(b);
+      r.patch[p][static_cast<std::size_t>(d)] = std::move(b);
     }
   }
   // Blocks: the width of every coarse column along each axis, from the hexes in it.
   r.block.resize(tm.blocks.size());
-  for (std::size_t h = 0; h < coarse.hexes.size(); ++h) {
+  for (HexId h : coarse.hexes.ids()) {
     const core::BlockId b = coarse.hexBlock[h];
-    auto& breaks = r.block[b.index()];
+    auto& breaks = r.block[b];
     if (breaks[0].empty()) {
       const core::Vec3i e = quant::blockExtent(tm, b, q);
       for (std::size_t a = 0; a < 3; ++a) breaks[a].assign(static_cast<std::size_t>(e[a]) + 1, 0);
@@ -101,7 +101,7 @@ RefinedQuantization refineQuantization(const tmesh::TMesh& tm, const quant::Quan
     }
   }
   for (core::BlockId b : tm.blocks.ids()) {
-    auto& breaks = r.block[b.index()];
+    auto& breaks = r.block[b];
     if (breaks[0].empty()) continue;
     const core::Vec3i fineExtent = quant::blockExtent(tm, b, out.q);
     for (std::size_t a = 0; a < 3; ++a) {
@@ -115,32 +115,33 @@ RefinedQuantization refineQuantization(const tmesh::TMesh& tm, const quant::Quan
   return out;
 }
 
-std::vector<std::uint32_t> coarseHexOf(const tmesh::TMesh& tm, const quant::Quantization& q,
-                                       const HexConnectivity& coarse,
-                                       const RefinedQuantization& refined,
-                                       const HexConnectivity& fine) {
+core::IdVector<HexId, HexId> coarseHexOf(const tmesh::TMesh& tm, const quant::Quantization& q,
+                                         const HexConnectivity& coarse,
+                                         const RefinedQuantization& refined,
+                                         const HexConnectivity& fine) {
   // The coarse hexes of a block are consecutive, x fastest (buildHexConnectivity's order).
-  std::vector<std::size_t> first(tm.blocks.size(), SIZE_MAX);
-  for (std::size_t h = coarse.hexes.size(); h-- > 0;) first[coarse.hexBlock[h].index()] = h;
-  std::vector<core::Vec3i> extent(tm.blocks.size());
-  for (core::BlockId b : tm.blocks.ids()) extent[b.index()] = quant::blockExtent(tm, b, q);
-  std::vector<std::uint32_t> out(fine.hexes.size());
-  for (std::size_t h = 0; h < fine.hexes.size(); ++h) {
+  core::IdVector<core::BlockId, std::size_t> first(tm.blocks.size(), SIZE_MAX);
+  for (std::size_t h = coarse.hexes.size(); h-- > 0;)
+    first[coarse.hexBlock[HexId::fromIndex(h)]] = h;
+  core::IdVector<core::BlockId, core::Vec3i> extent(tm.blocks.size());
+  for (core::BlockId b : tm.blocks.ids()) extent[b] = quant::blockExtent(tm, b, q);
+  core::IdVector<HexId, HexId> out(fine.hexes.size());
+  for (HexId h : fine.hexes.ids()) {
     const core::BlockId b = fine.hexBlock[h];
-    const auto& breaks = refined.refinement.block[b.index()];
-    if (first[b.index()] == SIZE_MAX || breaks[0].empty())
-      throw core::Error(core::ErrorCode::kInternal, "fine hex " + std::to_string(h) + " in block " +
-                                                        std::to_string(b.index()) +
+    const auto& breaks = refined.refinement.block[b];
+    if (first[b] == SIZE_MAX || breaks[0].empty())
+      throw core::Error(core::ErrorCode::kInternal, "fine hex " + std::to_string(h.index()) +
+                                                        " in block " + std::to_string(b.index()) +
                                                         ", which has no coarse hex");
-    const core::Vec3i& e = extent[b.index()];
+    const core::Vec3i& e = extent[b];
     core::Vec3i cell;
     for (std::size_t a = 0; a < 3; ++a)
       cell[a] = static_cast<long>(coarseIndex(breaks[a], fine.hexCell[h][a]));
-    const std::size_t c =
-        first[b.index()] + static_cast<std::size_t>(cell[0] + e[0] * (cell[1] + e[1] * cell[2]));
-    core::require(c < coarse.hexes.size() && coarse.hexBlock[c] == b && coarse.hexCell[c] == cell,
+    const HexId c = HexId::fromIndex(
+        first[b] + static_cast<std::size_t>(cell[0] + e[0] * (cell[1] + e[1] * cell[2])));
+    core::require(coarse.hexes.contains(c) && coarse.hexBlock[c] == b && coarse.hexCell[c] == cell,
                   "coarse hexes are not in block order");
-    out[h] = static_cast<std::uint32_t>(c);
+    out[h] = c;
   }
   return out;
 }

@@ -25,22 +25,22 @@ HexConnectivity buildHexConnectivity(const tmesh::TMesh& tm, const quant::Quanti
     throw core::Error(core::ErrorCode::kInvalidArgument, "wrong number of arc lengths");
   UnionFind uf;
   // Element points (resolution 1), in element-local order.
-  std::vector<std::uint32_t> nodePoint(tm.nodes.size());
+  core::IdVector<core::NodeId, std::uint32_t> nodePoint(tm.nodes.size());
   for (auto& p : nodePoint) p = uf.add();
-  std::vector<std::vector<std::uint32_t>> arcPoints(tm.arcs.size());
+  core::IdVector<core::ArcId, std::vector<std::uint32_t>> arcPoints(tm.arcs.size());
   for (core::ArcId a : tm.arcs.ids()) {
     const long n = std::max(0L, q[a] - 1);
-    for (long t = 0; t < n; ++t) arcPoints[a.index()].push_back(uf.add());
+    for (long t = 0; t < n; ++t) arcPoints[a].push_back(uf.add());
   }
-  std::vector<std::pair<long, long>> patchSize(tm.patches.size());
-  std::vector<std::vector<std::uint32_t>> patchPoints(tm.patches.size());
+  core::IdVector<core::PatchId, std::pair<long, long>> patchSize(tm.patches.size());
+  core::IdVector<core::PatchId, std::vector<std::uint32_t>> patchPoints(tm.patches.size());
   for (core::PatchId p : tm.patches.ids()) {
     long w = 0, h = 0;
     for (const tmesh::SideArc& sa : tm.patches[p].sides[0]) w += q[sa.arc];
     for (const tmesh::SideArc& sa : tm.patches[p].sides[1]) h += q[sa.arc];
-    patchSize[p.index()] = {w, h};
+    patchSize[p] = {w, h};
     const long n = std::max(0L, w - 1) * std::max(0L, h - 1);
-    for (long k = 0; k < n; ++k) patchPoints[p.index()].push_back(uf.add());
+    for (long k = 0; k < n; ++k) patchPoints[p].push_back(uf.add());
   }
 
   HexConnectivity out;
@@ -48,11 +48,11 @@ HexConnectivity buildHexConnectivity(const tmesh::TMesh& tm, const quant::Quanti
     Vec3i extent;
     std::vector<std::uint32_t> point;  // union-find id per grid point
   };
-  std::vector<BlockGrid> grids(tm.blocks.size());
+  core::IdVector<core::BlockId, BlockGrid> grids(tm.blocks.size());
   for (core::BlockId b : tm.blocks.ids()) {
     const tmesh::Block& block = tm.blocks[b];
     const std::vector<Vec3i> coords = quant::blockNodeCoordinates(tm, b, q, 1);
-    BlockGrid& grid = grids[b.index()];
+    BlockGrid& grid = grids[b];
     grid.extent = quant::blockExtent(tm, b, q);
     const Vec3i& e = grid.extent;
     const std::size_t n = static_cast<std::size_t>((e[0] + 1) * (e[1] + 1) * (e[2] + 1));
@@ -65,17 +65,17 @@ HexConnectivity buildHexConnectivity(const tmesh::TMesh& tm, const quant::Quanti
       covered[i] = 1;
     };
     for (std::uint32_t k = 0; k < block.nodes.size(); ++k)
-      attach(coords[k], nodePoint[block.nodes[k].node.index()]);
+      attach(coords[k], nodePoint[block.nodes[k].node]);
     for (const tmesh::BlockArc& ba : block.arcs) {
       const Vec3i d = ba.direction.vector<long>();
-      const auto& pts = arcPoints[ba.arc.index()];
+      const auto& pts = arcPoints[ba.arc];
       for (std::size_t t = 0; t < pts.size(); ++t)
         attach(coords[ba.from] + d * static_cast<long>(t + 1), pts[t]);
     }
     for (const tmesh::BlockPatch& bp : block.patches) {
-      const auto [w, h] = patchSize[bp.patch.index()];
+      const auto [w, h] = patchSize[bp.patch];
       const Vec3i ds = bp.dirS.vector<long>(), dt = bp.dirT.vector<long>();
-      const auto& pts = patchPoints[bp.patch.index()];
+      const auto& pts = patchPoints[bp.patch];
       for (long t = 1; t < h; ++t)
         for (long s = 1; s < w; ++s)
           attach(coords[bp.corner] + ds * s + dt * t,
@@ -95,31 +95,29 @@ HexConnectivity buildHexConnectivity(const tmesh::TMesh& tm, const quant::Quanti
   }
 
   // Compact the classes to vertex ids, remembering each vertex's lowest-dimensional origin.
-  std::vector<std::uint32_t> vertexOfRoot(uf.size(), UINT32_MAX);
+  std::vector<HexVertexId> vertexOfRoot(uf.size());
   auto vertexOf = [&](std::uint32_t id, VertexOrigin origin) {
-    const std::uint32_t r = uf.find(id);
-    if (vertexOfRoot[r] == UINT32_MAX) {
-      vertexOfRoot[r] = static_cast<std::uint32_t>(out.vertexOrigin.size());
-      out.vertexOrigin.push_back(origin);
-    } else if (origin < out.vertexOrigin[vertexOfRoot[r]]) {
-      out.vertexOrigin[vertexOfRoot[r]] = origin;
-    }
-    return vertexOfRoot[r];
+    HexVertexId& v = vertexOfRoot[uf.find(id)];
+    if (!v.isValid())
+      v = out.vertexOrigin.push_back(origin);
+    else if (origin < out.vertexOrigin[v])
+      out.vertexOrigin[v] = origin;
+    return v;
   };
   out.nodeVertex.resize(tm.nodes.size());
-  for (std::size_t n = 0; n < tm.nodes.size(); ++n)
+  for (core::NodeId n : tm.nodes.ids())
     out.nodeVertex[n] = vertexOf(nodePoint[n], VertexOrigin::kNode);
   out.arcVertices.resize(tm.arcs.size());
-  for (std::size_t a = 0; a < tm.arcs.size(); ++a)
+  for (core::ArcId a : tm.arcs.ids())
     for (std::uint32_t id : arcPoints[a])
       out.arcVertices[a].push_back(vertexOf(id, VertexOrigin::kArc));
   out.patchVertices.resize(tm.patches.size());
-  for (std::size_t p = 0; p < tm.patches.size(); ++p)
+  for (core::PatchId p : tm.patches.ids())
     for (std::uint32_t id : patchPoints[p])
       out.patchVertices[p].push_back(vertexOf(id, VertexOrigin::kPatch));
 
   for (core::BlockId b : tm.blocks.ids()) {
-    const BlockGrid& grid = grids[b.index()];
+    const BlockGrid& grid = grids[b];
     const Vec3i& e = grid.extent;
     auto at = [&](long x, long y, long z) {
       return vertexOf(grid.point[pointIndex(Vec3i(x, y, z), e)], VertexOrigin::kBlockInterior);
@@ -139,10 +137,10 @@ HexConnectivity buildHexConnectivity(const tmesh::TMesh& tm, const quant::Quanti
 }
 
 std::vector<HexVertexId> HexConnectivity::arcChain(const tmesh::TMesh& tm, core::ArcId a) const {
-  std::vector<HexVertexId> chain{nodeVertex[tm.arcs[a].from.index()]};
-  const auto& inner = arcVertices[a.index()];
+  std::vector<HexVertexId> chain{nodeVertex[tm.arcs[a].from]};
+  const auto& inner = arcVertices[a];
   chain.insert(chain.end(), inner.begin(), inner.end());
-  chain.push_back(nodeVertex[tm.arcs[a].to.index()]);
+  chain.push_back(nodeVertex[tm.arcs[a].to]);
   return chain;
 }
 
@@ -153,7 +151,7 @@ HexVertexId HexConnectivity::patchPoint(const tmesh::TMesh& tm, const quant::Qua
   for (const tmesh::SideArc& sa : patch.sides[0]) w += q[sa.arc];
   for (const tmesh::SideArc& sa : patch.sides[1]) h += q[sa.arc];
   if (s > 0 && s < w && t > 0 && t < h)
-    return patchVertices[p.index()][static_cast<std::size_t>((s - 1) + (w - 1) * (t - 1))];
+    return patchVertices[p][static_cast<std::size_t>((s - 1) + (w - 1) * (t - 1))];
   // On the boundary: walk the side that contains (s, t).
   const int side = t == 0 ? 0 : s == w ? 1 : t == h ? 2 : 3;
   long pos = side == 0 || side == 2 ? s : t;

@@ -56,23 +56,24 @@ class Placer {
       // Interior block points are met once per incident hex; take each position once.
       if (r == rank_[v] && !(r == kBlockRank && count_[v] > 0)) add(v, position());
     });
+    // The mesh keeps the connectivity's ids as its plain vertex and hex indices.
     out_.mesh.positions.resize(c_.numVertices);
     std::optional<FeatureProjectors> features;
-    for (HexVertexId v = 0; v < c_.numVertices; ++v) {
-      core::require(count_[v] > 0, "hex vertex " + std::to_string(v) + " was not placed");
+    for (HexVertexId v : count_.ids()) {
+      core::require(count_[v] > 0, "hex vertex " + std::to_string(v.index()) + " was not placed");
       Vec3d x = sum_[v] * (1.0 / count_[v]);
       // An average of several points of a curved feature lies off it: project it back.
       if (count_[v] > 1 && (rank_[v] == kFeatureCurveRank || rank_[v] == kSurfaceRank)) {
         if (!features) features.emplace(map_, tm_);
-        x = rank_[v] == kFeatureCurveRank ? features->onCurve(out_.curve[v], x)
-                                          : features->onSurface(out_.surface[v], x);
+        x = rank_[v] == kFeatureCurveRank ? features->onCurve(out_.curve[v.index()], x)
+                                          : features->onSurface(out_.surface[v.index()], x);
       }
-      out_.mesh.positions[v] = x;
+      out_.mesh.positions[v.index()] = x;
     }
     out_.mesh.hexes.reserve(c_.hexes.size());
-    for (std::size_t h = 0; h < c_.hexes.size(); ++h) {
+    for (HexId h : c_.hexes.ids()) {
       mesh::HexMesh::Hex hex{};
-      for (std::size_t k = 0; k < 8; ++k) hex[k] = c_.hexes[h][k];
+      for (std::size_t k = 0; k < 8; ++k) hex[k] = c_.hexes[h][k].index();
       out_.mesh.hexes.push_back(hex);
       out_.mesh.hexTag.push_back(static_cast<std::int32_t>(c_.hexBlock[h].index()));
     }
@@ -84,16 +85,16 @@ class Placer {
   template <class Visit>
   void forEachPoint(Visit&& visit) {
     for (core::NodeId n : tm_.nodes.ids()) {
-      const HexVertexId v = c_.nodeVertex[n.index()];
+      const HexVertexId v = c_.nodeVertex[n];
       visit(v, nodeRank(n, v), [&] { return map_.mesh.position(tm_.nodes[n].vertex); });
     }
     for (core::ArcId a : tm_.arcs.ids()) {
-      const std::vector<HexVertexId>& points = c_.arcVertices[a.index()];
+      const std::vector<HexVertexId>& points = c_.arcVertices[a];
       for (std::size_t t = 0; t < points.size(); ++t)
         visit(points[t], arcRank(a, points[t]), [&, t] { return arcPoint(a, t + 1); });
     }
     for (core::PatchId p : tm_.patches.ids()) {
-      const std::vector<HexVertexId>& points = c_.patchVertices[p.index()];
+      const std::vector<HexVertexId>& points = c_.patchVertices[p];
       if (points.empty()) continue;
       const long w = sideLength(p, 0);
       for (std::size_t k = 0; k < points.size(); ++k) {
@@ -102,7 +103,7 @@ class Placer {
         visit(points[k], patchRank(p, points[k]), [&, s, t] { return patchPoint(p, s, t); });
       }
     }
-    for (std::size_t h = 0; h < c_.hexes.size(); ++h) {
+    for (HexId h : c_.hexes.ids()) {
       for (std::size_t k = 0; k < 8; ++k) {
         const HexVertexId v = c_.hexes[h][k];
         if (c_.vertexOrigin[v] != VertexOrigin::kBlockInterior) continue;
@@ -155,20 +156,20 @@ class Placer {
 
   // Record the binding that goes with a rank if it is the best one seen so far.
   Rank bind(HexVertexId v, Rank r) {
-    if (r < rank_[v]) out_.constraint[v] = VertexConstraint::kFeatureNode;
+    if (r < rank_[v]) out_.constraint[v.index()] = VertexConstraint::kFeatureNode;
     return r;
   }
   Rank bindCurve(HexVertexId v, core::FeatureCurveId c) {
     if (kFeatureCurveRank < rank_[v]) {
-      out_.constraint[v] = VertexConstraint::kFeatureCurve;
-      out_.curve[v] = c;
+      out_.constraint[v.index()] = VertexConstraint::kFeatureCurve;
+      out_.curve[v.index()] = c;
     }
     return kFeatureCurveRank;
   }
   Rank bindSurface(HexVertexId v, core::FeatureSurfaceId s) {
     if (kSurfaceRank < rank_[v]) {
-      out_.constraint[v] = VertexConstraint::kSurface;
-      out_.surface[v] = s;
+      out_.constraint[v.index()] = VertexConstraint::kSurface;
+      out_.surface[v.index()] = s;
     }
     return kSurfaceRank;
   }
@@ -192,14 +193,13 @@ class Placer {
 
   Vec3d arcPoint(core::ArcId a, std::size_t t) {
     const tmesh::Arc& arc = tm_.arcs[a];
-    std::vector<double>& cumulative = arcCumulative_[a.index()];
+    std::vector<double>& cumulative = arcCumulative_[a];
     if (cumulative.empty()) {
       cumulative.push_back(0);
       for (core::EdgeId e : arc.edges) cumulative.push_back(cumulative.back() + edgeLength(e));
     }
-    const double fraction = refinement_
-                                ? refinedFraction(refinement_->arc[a.index()], static_cast<long>(t))
-                                : static_cast<double>(t) / static_cast<double>(q_[a]);
+    const double fraction = refinement_ ? refinedFraction(refinement_->arc[a], static_cast<long>(t))
+                                        : static_cast<double>(t) / static_cast<double>(q_[a]);
     const double target = cumulative.back() * fraction;
     const std::size_t i = std::min<std::size_t>(
         static_cast<std::size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), target) -
@@ -214,13 +214,13 @@ class Placer {
   /// Corners of tet t in the chart of its block, converted (exactly, then to double) once:
   /// a tet can serve a block locator and several patch locators.
   const std::array<Vec3d, 4>& blockChartCorners(core::TetId t) {
-    if (!chartCornersDone_[t.index()]) {
+    if (!chartCornersDone_[t]) {
       for (int c = 0; c < 4; ++c)
-        chartCorners_[t.index()][static_cast<std::size_t>(c)] =
+        chartCorners_[t][static_cast<std::size_t>(c)] =
             core::toDouble(tm_.tetToBlock.apply(t, map_.param(t, c)));
-      chartCornersDone_[t.index()] = 1;
+      chartCornersDone_[t] = 1;
     }
-    return chartCorners_[t.index()];
+    return chartCorners_[t];
   }
 
   Vec3d patchPoint(core::PatchId p, long s, long t) {
@@ -229,7 +229,7 @@ class Placer {
     const tmesh::BlockPatch& bp = block.patches[patch.blockPatch[0]];
     const auto axisS = static_cast<std::size_t>(core::axisIndex(bp.dirS.axis()));
     const auto axisT = static_cast<std::size_t>(core::axisIndex(bp.dirT.axis()));
-    std::optional<PatchLocation>& loc = patchLocators_[p.index()];
+    std::optional<PatchLocation>& loc = patchLocators_[p];
     if (!loc) {
       std::vector<SimplexLocator<2>::Simplex> triangles;
       std::vector<std::array<core::VertexId, 3>> vertices;
@@ -253,9 +253,9 @@ class Placer {
                                 sideLength(p, 0), sideLength(p, 1)});
     }
     const Vec3d corner = core::toDouble(block.nodes[bp.corner].position);
-    const double fs = refinement_ ? refinedFraction(refinement_->patch[p.index()][0], s)
+    const double fs = refinement_ ? refinedFraction(refinement_->patch[p][0], s)
                                   : static_cast<double>(s) / static_cast<double>(loc->width);
-    const double ft = refinement_ ? refinedFraction(refinement_->patch[p.index()][1], t)
+    const double ft = refinement_ ? refinedFraction(refinement_->patch[p][1], t)
                                   : static_cast<double>(t) / static_cast<double>(loc->height);
     const Vec3d x = corner + bp.dirS.vector<double>() * (fs * core::toDouble(patch.width)) +
                     bp.dirT.vector<double>() * (ft * core::toDouble(patch.height));
@@ -271,7 +271,7 @@ class Placer {
 
   Vec3d blockPoint(core::BlockId b, const core::Vec3i& g) {
     const tmesh::Block& block = tm_.blocks[b];
-    std::optional<BlockLocation>& loc = blockLocators_[b.index()];
+    std::optional<BlockLocation>& loc = blockLocators_[b];
     if (!loc) {
       std::vector<SimplexLocator<3>::Simplex> tets;
       for (core::TetId t : block.tets) {
@@ -287,7 +287,7 @@ class Placer {
     std::array<double, 3> x{};
     for (std::size_t a = 0; a < 3; ++a) {
       const double f = refinement_
-                           ? refinedFraction(refinement_->block[b.index()][a], g[a])
+                           ? refinedFraction(refinement_->block[b][a], g[a])
                            : static_cast<double>(g[a]) / static_cast<double>(loc->extent[a]);
       x[a] = lo[a] + (hi[a] - lo[a]) * f;
     }
@@ -316,18 +316,14 @@ class Placer {
   const quant::Quantization& q_;
   const HexConnectivity& c_;
   const GridRefinement* refinement_;  ///< null: uniform t/q fractions
-  std::vector<Rank> rank_;
-  std::vector<Vec3d> sum_;
-  std::vector<int> count_;
-  std::vector<std::vector<double>> arcCumulative_ =
-      std::vector<std::vector<double>>(tm_.arcs.size());
-  std::vector<std::optional<PatchLocation>> patchLocators_ =
-      std::vector<std::optional<PatchLocation>>(tm_.patches.size());
-  std::vector<std::optional<BlockLocation>> blockLocators_ =
-      std::vector<std::optional<BlockLocation>>(tm_.blocks.size());
-  std::vector<std::array<Vec3d, 4>> chartCorners_ =
-      std::vector<std::array<Vec3d, 4>>(map_.mesh.numTets());
-  std::vector<std::uint8_t> chartCornersDone_ = std::vector<std::uint8_t>(map_.mesh.numTets(), 0);
+  core::IdVector<HexVertexId, Rank> rank_;
+  core::IdVector<HexVertexId, Vec3d> sum_;
+  core::IdVector<HexVertexId, int> count_;
+  core::IdVector<core::ArcId, std::vector<double>> arcCumulative_{tm_.arcs.size()};
+  core::IdVector<core::PatchId, std::optional<PatchLocation>> patchLocators_{tm_.patches.size()};
+  core::IdVector<core::BlockId, std::optional<BlockLocation>> blockLocators_{tm_.blocks.size()};
+  core::IdVector<core::TetId, std::array<Vec3d, 4>> chartCorners_{map_.mesh.numTets()};
+  core::IdVector<core::TetId, std::uint8_t> chartCornersDone_{map_.mesh.numTets(), 0};
   PlacedHexMesh out_;
 };
 

@@ -16,7 +16,7 @@ namespace {
 
 std::uint64_t edgeKey(HexVertexId a, HexVertexId b) {
   if (a > b) std::swap(a, b);
-  return (static_cast<std::uint64_t>(a) << 32) | b;
+  return (static_cast<std::uint64_t>(a.index()) << 32) | b.index();
 }
 
 /// The 4 edges of a hex along local axis a, as corner pairs.
@@ -34,42 +34,41 @@ using detail::UnionFind;
 /// a time, the flip that brings the count nearer the target at the smallest increase of the
 /// objective Σ_e (n_s − λℓ_e)² (edges × the change of (n − λℓ_s)²), each sheet at most once.
 void roundTowardsTarget(const SheetDecomposition& sheets, double scale, double target,
-                        std::vector<long>& n) {
-  std::vector<std::vector<std::uint32_t>> hexesOf(sheets.numSheets);
-  for (std::uint32_t h = 0; h < sheets.hexSheet.size(); ++h)
-    for (std::uint32_t s : sheets.hexSheet[h])
+                        SheetCountVector& n) {
+  core::IdVector<SheetId, std::vector<HexId>> hexesOf(sheets.numSheets);
+  for (HexId h : sheets.hexSheet.ids())
+    for (SheetId s : sheets.hexSheet[h])
       if (hexesOf[s].empty() || hexesOf[s].back() != h) hexesOf[s].push_back(h);
-  auto product = [&](std::uint32_t h, std::uint32_t changed, long value) {
+  auto product = [&](HexId h, SheetId changed, long value) {
     double p = 1;
-    for (std::uint32_t s : sheets.hexSheet[h])
-      p *= static_cast<double>(s == changed ? value : n[s]);
+    for (SheetId s : sheets.hexSheet[h]) p *= static_cast<double>(s == changed ? value : n[s]);
     return p;
   };
   double hexes = static_cast<double>(refinedHexCount(sheets, n));
-  std::vector<std::uint8_t> flipped(sheets.numSheets, 0);
+  core::IdVector<SheetId, std::uint8_t> flipped(sheets.numSheets, 0);
   for (;;) {
     const double gap = std::abs(hexes - target);
-    std::size_t bestSheet = SIZE_MAX;
+    SheetId bestSheet;
     long bestValue = 0;
     double bestCost = 0, bestHexes = hexes;
-    for (std::uint32_t s = 0; s < sheets.numSheets; ++s) {
+    for (SheetId s : n.ids()) {
       if (flipped[s]) continue;
       const double x = scale * sheets.length[s];
       const long other = static_cast<double>(n[s]) < x ? n[s] + 1 : n[s] - 1;
       if (other < 1 || std::abs(static_cast<double>(other) - x) >= 1) continue;
       double h = hexes;
-      for (std::uint32_t hex : hexesOf[s]) h += product(hex, s, other) - product(hex, s, n[s]);
+      for (HexId hex : hexesOf[s]) h += product(hex, s, other) - product(hex, s, n[s]);
       if (std::abs(h - target) >= gap) continue;
       const double d0 = static_cast<double>(n[s]) - x, d1 = static_cast<double>(other) - x;
       const double cost = static_cast<double>(sheets.edges[s]) * (d1 * d1 - d0 * d0);
-      if (bestSheet == SIZE_MAX || cost < bestCost) {
+      if (!bestSheet.isValid() || cost < bestCost) {
         bestSheet = s;
         bestValue = other;
         bestCost = cost;
         bestHexes = h;
       }
     }
-    if (bestSheet == SIZE_MAX) return;
+    if (!bestSheet.isValid()) return;
     n[bestSheet] = bestValue;
     flipped[bestSheet] = 1;
     hexes = bestHexes;
@@ -78,11 +77,11 @@ void roundTowardsTarget(const SheetDecomposition& sheets, double scale, double t
 
 }  // namespace
 
-std::uint32_t SheetDecomposition::sheetOf(HexVertexId a, HexVertexId b) const {
+SheetId SheetDecomposition::sheetOf(HexVertexId a, HexVertexId b) const {
   const auto it = edgeSheet.find(edgeKey(a, b));
   if (it == edgeSheet.end())
-    throw core::Error(core::ErrorCode::kInternal, "vertices " + std::to_string(a) + " and " +
-                                                      std::to_string(b) +
+    throw core::Error(core::ErrorCode::kInternal, "vertices " + std::to_string(a.index()) +
+                                                      " and " + std::to_string(b.index()) +
                                                       " span no edge of the coarse layout");
   return it->second;
 }
@@ -107,7 +106,7 @@ SheetDecomposition findSheets(const mesh::SeamlessMap& map, const tmesh::TMesh& 
   };
   // Parametric units per object unit in each block (the map's local scale, so that a sizing
   // field in the map carries over): ∛(box volume / object volume of its tets).
-  std::vector<double> blockScale(tm.blocks.size(), 0.0);
+  core::IdVector<core::BlockId, double> blockScale(tm.blocks.size(), 0.0);
   for (core::BlockId b : tm.blocks.ids()) {
     const core::Vec3d size =
         core::toDouble(tm.blocks[b].boxMax) - core::toDouble(tm.blocks[b].boxMin);
@@ -121,23 +120,22 @@ SheetDecomposition findSheets(const mesh::SeamlessMap& map, const tmesh::TMesh& 
                 6.0;
     }
     const double param = size[0] * size[1] * size[2];
-    if (object > 0 && param > 0) blockScale[b.index()] = std::cbrt(param / object);
+    if (object > 0 && param > 0) blockScale[b] = std::cbrt(param / object);
   }
   double meanScale = 0;
   for (double s : blockScale) meanScale += s;
   meanScale = tm.blocks.empty() ? 1.0 : meanScale / static_cast<double>(tm.blocks.size());
-  std::vector<std::array<std::uint32_t, 3>> hexEdge(coarse.hexes.size());
-  for (std::size_t h = 0; h < coarse.hexes.size(); ++h) {
+  core::IdVector<HexId, std::array<std::uint32_t, 3>> hexEdge(coarse.hexes.size());
+  for (HexId h : coarse.hexes.ids()) {
     const Hex& hex = coarse.hexes[h];
-    const double scale = blockScale[coarse.hexBlock[h].index()] > 0
-                             ? blockScale[coarse.hexBlock[h].index()]
-                             : meanScale;
+    const double scale =
+        blockScale[coarse.hexBlock[h]] > 0 ? blockScale[coarse.hexBlock[h]] : meanScale;
     for (std::size_t a = 0; a < 3; ++a)
       for (const auto& [c0, c1] : kAxisEdges[a]) {
         const HexVertexId v0 = hex[static_cast<std::size_t>(c0)];
         const HexVertexId v1 = hex[static_cast<std::size_t>(c1)];
         const std::uint32_t id = idOf(v0, v1);
-        const core::Vec3d d = layoutPositions[v1] - layoutPositions[v0];
+        const core::Vec3d d = layoutPositions[v1.index()] - layoutPositions[v0.index()];
         lengthSum[id] += std::sqrt(core::dot(d, d)) * scale;
         ++lengthCount[id];
       }
@@ -160,7 +158,7 @@ SheetDecomposition findSheets(const mesh::SeamlessMap& map, const tmesh::TMesh& 
   }
 
   UnionFind uf(lengthSum.size());
-  for (std::size_t h = 0; h < coarse.hexes.size(); ++h) {
+  for (HexId h : coarse.hexes.ids()) {
     const Hex& hex = coarse.hexes[h];
     for (std::size_t a = 0; a < 3; ++a) {
       std::array<std::uint32_t, 4> ids{};
@@ -176,18 +174,17 @@ SheetDecomposition findSheets(const mesh::SeamlessMap& map, const tmesh::TMesh& 
 
   SheetDecomposition out;
   out.numEdges = lengthSum.size();
-  std::vector<std::uint32_t> sheetOfRoot(lengthSum.size(), UINT32_MAX);
-  std::vector<std::uint32_t> sheetOfEdge(lengthSum.size());
-  std::vector<double> sum;
-  std::vector<int> count;
+  std::vector<SheetId> sheetOfRoot(lengthSum.size());
+  std::vector<SheetId> sheetOfEdge(lengthSum.size());
+  core::IdVector<SheetId, double> sum;
+  core::IdVector<SheetId, int> count;
   for (std::uint32_t e = 0; e < lengthSum.size(); ++e) {
     const std::uint32_t r = uf.find(e);
-    if (sheetOfRoot[r] == UINT32_MAX) {
-      sheetOfRoot[r] = static_cast<std::uint32_t>(sum.size());
-      sum.push_back(0);
+    if (!sheetOfRoot[r].isValid()) {
+      sheetOfRoot[r] = sum.push_back(0);
       count.push_back(0);
     }
-    const std::uint32_t s = sheetOfRoot[r];
+    const SheetId s = sheetOfRoot[r];
     sheetOfEdge[e] = s;
     // Objective Σ_e (n − λ ℓ_e)²: its minimiser is λ times the plain mean over the edges.
     sum[s] += lengthSum[e] / lengthCount[e];
@@ -195,16 +192,19 @@ SheetDecomposition findSheets(const mesh::SeamlessMap& map, const tmesh::TMesh& 
   }
   out.numSheets = sum.size();
   out.length.resize(sum.size());
-  for (std::size_t s = 0; s < sum.size(); ++s) out.length[s] = sum[s] / count[s];
-  out.edges.assign(count.begin(), count.end());
+  out.edges.resize(sum.size());
+  for (SheetId s : sum.ids()) {
+    out.length[s] = sum[s] / count[s];
+    out.edges[s] = static_cast<std::size_t>(count[s]);
+  }
   for (const auto& [key, id] : edgeId) out.edgeSheet.emplace(key, sheetOfEdge[id]);
   out.hexSheet.resize(coarse.hexes.size());
-  for (std::size_t h = 0; h < coarse.hexes.size(); ++h)
+  for (HexId h : coarse.hexes.ids())
     for (std::size_t a = 0; a < 3; ++a) out.hexSheet[h][a] = sheetOfEdge[hexEdge[h][a]];
   return out;
 }
 
-long long refinedHexCount(const SheetDecomposition& sheets, const std::vector<long>& n) {
+long long refinedHexCount(const SheetDecomposition& sheets, const SheetCountVector& n) {
   long long total = 0;
   for (const auto& hs : sheets.hexSheet)
     total += static_cast<long long>(n[hs[0]]) * n[hs[1]] * n[hs[2]];
@@ -216,14 +216,13 @@ SheetCounts chooseSheetCounts(const SheetDecomposition& sheets, double targetHex
     throw core::Error(core::ErrorCode::kInvalidArgument,
                       "the fine target must be a positive finite number");
   auto countsAt = [&](double scale) {
-    std::vector<long> n(sheets.numSheets);
-    for (std::size_t s = 0; s < n.size(); ++s)
-      n[s] = std::max(1L, std::lround(scale * sheets.length[s]));
+    SheetCountVector n(sheets.numSheets);
+    for (SheetId s : n.ids()) n[s] = std::max(1L, std::lround(scale * sheets.length[s]));
     return n;
   };
   // The hex count as a double (no overflow while bracketing a large scale).
   auto hexesAt = [&](double scale) {
-    const std::vector<long> n = countsAt(scale);
+    const SheetCountVector n = countsAt(scale);
     double total = 0;
     for (const auto& hs : sheets.hexSheet)
       total += static_cast<double>(n[hs[0]]) * static_cast<double>(n[hs[1]]) *

@@ -93,22 +93,24 @@ class Verifier {
   void checkHexes() {
     std::vector<Hex> sorted;
     sorted.reserve(c_.hexes.size());
-    for (std::size_t h = 0; h < c_.hexes.size(); ++h) {
+    for (HexId h : c_.hexes.ids()) {
       Hex k = c_.hexes[h];
       std::sort(k.begin(), k.end());
       if (std::adjacent_find(k.begin(), k.end()) != k.end())
-        problem("hex " + std::to_string(h) + " (block " + std::to_string(c_.hexBlock[h].index()) +
+        problem("hex " + std::to_string(h.index()) + " (block " +
+                std::to_string(c_.hexBlock[h].index()) +
                 ") is degenerate: two corners are one vertex");
       sorted.push_back(k);
     }
     for (const auto& [k, n] : countRuns(std::move(sorted)))
       if (n > 1) problem(std::to_string(n) + " hexes have the same 8 vertices");
     // Every T-mesh node must survive as a vertex of some hex.
-    std::vector<std::uint8_t> used(c_.numVertices, 0);
+    core::IdVector<HexVertexId, std::uint8_t> used(c_.numVertices, 0);
     for (const Hex& h : c_.hexes)
       for (HexVertexId v : h) used[v] = 1;
-    for (std::size_t n = 0; n < c_.nodeVertex.size(); ++n)
-      if (!used[c_.nodeVertex[n]]) problem("T-mesh node " + std::to_string(n) + " is in no hex");
+    for (core::NodeId n : c_.nodeVertex.ids())
+      if (!used[c_.nodeVertex[n]])
+        problem("T-mesh node " + std::to_string(n.index()) + " is in no hex");
     usedVertices_ = static_cast<std::size_t>(std::count(used.begin(), used.end(), 1));
   }
 
@@ -161,14 +163,14 @@ class Verifier {
           }
       }
       if (!cycle || seen.size() != adj.size())
-        problem("the boundary is not a manifold at hex vertex " + std::to_string(v));
+        problem("the boundary is not a manifold at hex vertex " + std::to_string(v.index()));
     }
     // Components and Euler characteristics, compared with the input boundary.
     detail::UnionFind components(c_.numVertices);
-    auto find = [&](HexVertexId v) { return components.find(v); };
+    auto find = [&](HexVertexId v) { return components.find(v.index()); };
     for (const Quad& b : boundary_)
-      for (int i = 1; i < 4; ++i) components.unite(b[i], b[0]);
-    std::map<HexVertexId, std::array<long, 3>> vef;  // root → V, E, F
+      for (int i = 1; i < 4; ++i) components.unite(b[i].index(), b[0].index());
+    std::map<std::uint32_t, std::array<long, 3>> vef;  // root → V, E, F
     for (const auto& [v, p] : link) ++vef[find(v)][0];
     for (const auto& [e, n] : boundaryEdges_) ++vef[find(e[0])][1];
     for (const Quad& b : boundary_) ++vef[find(b[0])][2];
@@ -230,9 +232,9 @@ class Verifier {
         const auto it = arcIndex.find(e);
         const int expected = it == arcIndex.end() ? 0 : it->second;
         if (index != expected)
-          problem("fixed singularities: hex edge (" + std::to_string(e[0]) + ", " +
-                  std::to_string(e[1]) + ") has index " + std::to_string(index) + ", its arcs " +
-                  std::to_string(expected));
+          problem("fixed singularities: hex edge (" + std::to_string(e[0].index()) + ", " +
+                  std::to_string(e[1].index()) + ") has index " + std::to_string(index) +
+                  ", its arcs " + std::to_string(expected));
       }
     }
   }
@@ -249,7 +251,7 @@ class Verifier {
       if (valence != (onBoundary ? 2u : 4u)) irregular.push_back({e, valence, onBoundary});
     }
     // Edges join into one curve through a vertex with exactly two irregular edges of one kind.
-    std::unordered_map<std::uint32_t, std::vector<std::size_t>> incident;
+    std::unordered_map<HexVertexId, std::vector<std::size_t>> incident;
     for (std::size_t k = 0; k < irregular.size(); ++k)
       for (HexVertexId v : irregular[k].e) incident[v].push_back(k);
     detail::UnionFind curves(irregular.size());
@@ -329,7 +331,7 @@ class Verifier {
 
   void checkEntitySeparation() {
     const quant::CriticalEntities ce = quant::findCriticalEntities(tm_, o_.mode);
-    std::vector<std::vector<std::int32_t>> atVertex(c_.numVertices);
+    core::IdVector<HexVertexId, std::vector<std::int32_t>> atVertex(c_.numVertices);
     auto touch = [&](HexVertexId v, std::int32_t e) {
       auto& list = atVertex[v];
       if (list.empty() || list.back() != e) list.push_back(e);
@@ -337,17 +339,17 @@ class Verifier {
     for (std::size_t i = 0; i < ce.entities.size(); ++i) {
       const auto e = static_cast<std::int32_t>(i);
       const quant::CriticalEntity& ent = ce.entities[i];
-      for (core::NodeId n : ent.nodes) touch(c_.nodeVertex[n.index()], e);
+      for (core::NodeId n : ent.nodes) touch(c_.nodeVertex[n], e);
       for (core::ArcId a : ent.arcs)
         for (HexVertexId v : c_.arcChain(tm_, a)) touch(v, e);
       for (core::PatchId p : ent.patches) {
-        for (HexVertexId v : c_.patchVertices[p.index()]) touch(v, e);
+        for (HexVertexId v : c_.patchVertices[p]) touch(v, e);
         for (const auto& side : tm_.patches[p].sides)
           for (const tmesh::SideArc& sa : side)
             for (HexVertexId v : c_.arcChain(tm_, sa.arc)) touch(v, e);
       }
     }
-    for (std::size_t v = 0; v < atVertex.size(); ++v) {
+    for (HexVertexId v : atVertex.ids()) {
       auto& list = atVertex[v];
       std::sort(list.begin(), list.end());
       list.erase(std::unique(list.begin(), list.end()), list.end());
@@ -358,7 +360,7 @@ class Verifier {
                 std::string(quant::toString(ce.entities[static_cast<std::size_t>(list[a])].kind)) +
                 " " + std::to_string(list[a]) + " and " +
                 std::string(quant::toString(ce.entities[static_cast<std::size_t>(list[b])].kind)) +
-                " " + std::to_string(list[b]) + " share hex vertex " + std::to_string(v) +
+                " " + std::to_string(list[b]) + " share hex vertex " + std::to_string(v.index()) +
                 " but are not adjacent");
           }
     }
@@ -370,7 +372,7 @@ class Verifier {
   /// least one hex edge (otherwise it vanished into the boundary); no interior singular node is
   /// a boundary vertex.
   void checkPadding() {
-    std::vector<std::uint8_t> onBoundary(c_.numVertices, 0);
+    core::IdVector<HexVertexId, std::uint8_t> onBoundary(c_.numVertices, 0);
     for (const Quad& b : boundary_)
       for (HexVertexId v : b) onBoundary[v] = 1;
     auto boundaryNode = [&](core::NodeId n) {
@@ -390,7 +392,8 @@ class Verifier {
       const bool frontFree = !curve.closed && boundaryNode(curve.nodes.front());
       const bool backFree = !curve.closed && boundaryNode(curve.nodes.back());
       if (chain.size() == 1 && (frontFree || backFree)) {
-        problem(name + " collapses onto the boundary at hex vertex " + std::to_string(chain[0]));
+        problem(name + " collapses onto the boundary at hex vertex " +
+                std::to_string(chain[0].index()));
         continue;
       }
       bool reported = false;
@@ -403,15 +406,14 @@ class Verifier {
       for (std::size_t k = 0; k < chain.size() && !reported; ++k) {
         if ((k == 0 && frontFree) || (k + 1 == chain.size() && backFree)) continue;
         if (onBoundary[chain[k]]) {
-          problem(name + " reaches the boundary at hex vertex " + std::to_string(chain[k]));
+          problem(name + " reaches the boundary at hex vertex " + std::to_string(chain[k].index()));
           reported = true;
         }
       }
     }
     for (core::NodeId n : tm_.nodes.ids()) {
       const std::uint8_t f = tm_.nodes[n].flags;
-      if ((f & tmesh::kNodeSingular) && !(f & tmesh::kNodeBoundary) &&
-          onBoundary[c_.nodeVertex[n.index()]])
+      if ((f & tmesh::kNodeSingular) && !(f & tmesh::kNodeBoundary) && onBoundary[c_.nodeVertex[n]])
         problem("padding: interior singular node " + std::to_string(n.index()) +
                 " is on the boundary");
     }
@@ -422,21 +424,21 @@ class Verifier {
     // corner covers less than 2π, so it needs more than Ω / 2π corners. Ω is the smallest over
     // the T-mesh points merged into the vertex (where the vertex can at best be placed).
     const quant::ObjectAngles angles = quant::computeObjectAngles(map_, tm_);
-    std::vector<double> omega(c_.numVertices, 4 * 3.14159265358979323846);
+    core::IdVector<HexVertexId, double> omega(c_.numVertices, 4 * 3.14159265358979323846);
     auto lower = [&](HexVertexId v, double w) { omega[v] = std::min(omega[v], w); };
-    for (std::size_t n = 0; n < c_.nodeVertex.size(); ++n) lower(c_.nodeVertex[n], angles.node[n]);
-    for (std::size_t a = 0; a < c_.arcVertices.size(); ++a)
-      for (HexVertexId v : c_.arcVertices[a]) lower(v, angles.arc[a]);
-    for (std::size_t p = 0; p < c_.patchVertices.size(); ++p)
-      for (HexVertexId v : c_.patchVertices[p]) lower(v, angles.patch[p]);
-    std::vector<int> corners(c_.numVertices, 0);
+    for (core::NodeId n : c_.nodeVertex.ids()) lower(c_.nodeVertex[n], angles.node[n.index()]);
+    for (core::ArcId a : c_.arcVertices.ids())
+      for (HexVertexId v : c_.arcVertices[a]) lower(v, angles.arc[a.index()]);
+    for (core::PatchId p : c_.patchVertices.ids())
+      for (HexVertexId v : c_.patchVertices[p]) lower(v, angles.patch[p.index()]);
+    core::IdVector<HexVertexId, int> corners(c_.numVertices, 0);
     for (const Hex& h : c_.hexes)
       for (HexVertexId v : h) ++corners[v];
-    for (std::size_t v = 0; v < c_.numVertices; ++v) {
+    for (HexVertexId v : corners.ids()) {
       if (corners[v] == 0) continue;
       const int needed = quant::minimumHexCorners(omega[v]);
       if (corners[v] < needed) {
-        problem("hex vertex " + std::to_string(v) + " has " + std::to_string(corners[v]) +
+        problem("hex vertex " + std::to_string(v.index()) + " has " + std::to_string(corners[v]) +
                 " hex corner(s) for a solid angle of " + std::to_string(omega[v]) + " (needs " +
                 std::to_string(needed) + "): its hexes would be degenerate there");
       }

@@ -128,7 +128,7 @@ TEST_P(HexMeshSample, PlacedAndUntangled) {
   // Feature nodes sit on their input vertices.
   for (core::NodeId n : tm.nodes.ids()) {
     if (!(tm.nodes[n].flags & tmesh::kNodeFeature)) continue;
-    EXPECT_EQ(p.mesh.positions[c.nodeVertex[n.index()]], map.mesh.position(tm.nodes[n].vertex));
+    EXPECT_EQ(p.mesh.positions[c.nodeVertex[n].index()], map.mesh.position(tm.nodes[n].vertex));
   }
   // Constrained vertices of boundary features stay on the boundary (up to rounding).
   bool interiorFeatures = false;

@@ -20,15 +20,16 @@ inline void expectBlockStructure(const pipeline::BlockStructuredResult& r) {
   ASSERT_EQ(r.block.size(), r.mesh.mesh.numHexes());
   std::vector<std::size_t> hexesIn(blocks, 0);
   std::vector<std::set<std::uint32_t>> verticesIn(blocks);
-  for (std::size_t h = 0; h < r.block.size(); ++h) {
-    ASSERT_LT(r.block[h], blocks);
-    ++hexesIn[r.block[h]];
-    for (std::uint32_t v : r.mesh.mesh.hexes[h]) verticesIn[r.block[h]].insert(v);
+  for (hex::HexId h : r.block.ids()) {
+    const std::size_t b = r.block[h].index();
+    ASSERT_LT(b, blocks);
+    ++hexesIn[b];
+    for (std::uint32_t v : r.mesh.mesh.hexes[h.index()]) verticesIn[b].insert(v);
   }
-  const std::set<std::uint32_t> distinct(r.block.begin(), r.block.end());
+  const std::set<hex::HexId> distinct(r.block.begin(), r.block.end());
   EXPECT_EQ(distinct.size(), blocks);
   for (std::size_t b = 0; b < blocks; ++b) {
-    const auto& s = r.sheets.hexSheet[b];
+    const auto& s = r.sheets.hexSheet[hex::HexId::fromIndex(b)];
     const long nu = r.counts.n[s[0]], nv = r.counts.n[s[1]], nw = r.counts.n[s[2]];
     EXPECT_EQ(hexesIn[b], static_cast<std::size_t>(nu * nv * nw)) << "block " << b;
     EXPECT_EQ(verticesIn[b].size(), static_cast<std::size_t>((nu + 1) * (nv + 1) * (nw + 1)))

@@ -111,7 +111,7 @@ TEST(BlockStructured, CollapsedWallsAndTargetBelowTheLayout) {
   // so its count is about 1.5 times theirs.
   const pipeline::BlockStructuredResult fine =
       pipeline::makeBlockStructuredMesh(p, options(quant::SingularityMode::kFixed, 1, 600));
-  const auto& s = fine.sheets.hexSheet[0];
+  const auto& s = fine.sheets.hexSheet[hex::HexId(0)];
   EXPECT_NEAR(static_cast<double>(fine.counts.n[s[0]]) / static_cast<double>(fine.counts.n[s[1]]),
               1.5, 0.15);
   EXPECT_NEAR(static_cast<double>(fine.counts.hexes), 600, 0.15 * 600);
@@ -161,19 +161,19 @@ double coarsePointsMoved(const pipeline::Prepared& p, const quant::Quantization&
                          const hex::PlacedHexMesh& fineMesh) {
   double worst = 0;
   auto compare = [&](hex::HexVertexId c, hex::HexVertexId f) {
-    const core::Vec3d d = coarseMesh.mesh.positions[c] - fineMesh.mesh.positions[f];
+    const core::Vec3d d = coarseMesh.mesh.positions[c.index()] - fineMesh.mesh.positions[f.index()];
     worst = std::max(worst, std::sqrt(core::dot(d, d)));
   };
   for (core::ArcId a : p.tm.arcs.ids()) {
-    const auto& breaks = refined.refinement.arc[a.index()];
+    const auto& breaks = refined.refinement.arc[a];
     for (long t = 1; t < q[a]; ++t)
-      compare(coarse.arcVertices[a.index()][static_cast<std::size_t>(t - 1)],
-              fine.arcVertices[a.index()]
-                              [static_cast<std::size_t>(breaks[static_cast<std::size_t>(t)] - 1)]);
+      compare(
+          coarse.arcVertices[a][static_cast<std::size_t>(t - 1)],
+          fine.arcVertices[a][static_cast<std::size_t>(breaks[static_cast<std::size_t>(t)] - 1)]);
   }
   for (core::PatchId pa : p.tm.patches.ids()) {
-    const auto& bs = refined.refinement.patch[pa.index()][0];
-    const auto& bt = refined.refinement.patch[pa.index()][1];
+    const auto& bs = refined.refinement.patch[pa][0];
+    const auto& bt = refined.refinement.patch[pa][1];
     for (std::size_t s = 0; s < bs.size(); ++s)
       for (std::size_t t = 0; t < bt.size(); ++t)
         compare(coarse.patchPoint(p.tm, q, pa, static_cast<long>(s), static_cast<long>(t)),
@@ -197,8 +197,8 @@ TEST(BlockStructured, FineVerticesAtCoarsePointsStayWhereTheLayoutHasThem) {
   const hex::PlacedHexMesh coarseMesh = hex::placeHexMesh(p.map, p.tm, q, coarse);
   const hex::SheetDecomposition sheets =
       hex::findSheets(p.map, p.tm, q, coarse, coarseMesh.mesh.positions);
-  std::vector<long> n(sheets.numSheets);
-  for (std::size_t s = 0; s < n.size(); ++s) n[s] = 1 + static_cast<long>(s % 3);
+  hex::SheetCountVector n(sheets.numSheets);
+  for (hex::SheetId s : n.ids()) n[s] = 1 + static_cast<long>(s.index() % 3);
   const hex::RefinedQuantization refined = hex::refineQuantization(p.tm, q, coarse, sheets, n);
   const hex::HexConnectivity fine = hex::buildHexConnectivity(p.tm, refined.q);
   EXPECT_EQ(static_cast<long long>(fine.hexes.size()), hex::refinedHexCount(sheets, n));
@@ -216,9 +216,9 @@ TEST(BlockStructured, ZeroCountsAreRefused) {
   const hex::PlacedHexMesh layout = hex::placeHexMesh(p.map, p.tm, q, coarse);
   const hex::SheetDecomposition sheets =
       hex::findSheets(p.map, p.tm, q, coarse, layout.mesh.positions);
-  std::vector<long> n(sheets.numSheets, 1);
+  hex::SheetCountVector n(sheets.numSheets, 1);
   EXPECT_NO_THROW(hex::refineQuantization(p.tm, q, coarse, sheets, n));
-  n[0] = 0;
+  n[hex::SheetId(0)] = 0;
   try {
     hex::refineQuantization(p.tm, q, coarse, sheets, n);
     FAIL() << "a zero sheet count was accepted";

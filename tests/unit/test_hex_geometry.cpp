@@ -75,7 +75,7 @@ TEST(HexPlacement, PrismFeatureNodesAreExactAndHexesPositive) {
   std::size_t fixed = 0;
   for (core::NodeId n : b.tm.nodes.ids()) {
     if (!(b.tm.nodes[n].flags & tmesh::kNodeFeature)) continue;
-    const auto v = c.nodeVertex[n.index()];
+    const std::size_t v = c.nodeVertex[n].index();
     EXPECT_EQ(p.constraint[v], hex::VertexConstraint::kFeatureNode);
     EXPECT_EQ(p.mesh.positions[v], b.map.mesh.position(b.tm.nodes[n].vertex));
     ++fixed;

@@ -19,11 +19,11 @@ namespace flexhex::hex {
 
 struct GridRefinement {
   /// Per T-mesh arc (from → to).
-  std::vector<std::vector<long>> arc;
+  core::IdVector<core::ArcId, std::vector<long>> arc;
   /// Per T-mesh patch, along its running directions S (side 0) and T (side 3 ≡ side 1).
-  std::vector<std::array<std::vector<long>, 2>> patch;
+  core::IdVector<core::PatchId, std::array<std::vector<long>, 2>> patch;
   /// Per T-mesh block, along its chart axes u, v, w; empty for a block without hexes.
-  std::vector<std::array<std::vector<long>, 3>> block;
+  core::IdVector<core::BlockId, std::array<std::vector<long>, 3>> block;
 };
 
 /// A fine quantization with the refinement that produced it.
@@ -38,15 +38,14 @@ struct RefinedQuantization {
 /// block's box edges agree (checked: core::Error(kInternal) otherwise).
 RefinedQuantization refineQuantization(const tmesh::TMesh& tm, const quant::Quantization& q,
                                        const HexConnectivity& coarse,
-                                       const SheetDecomposition& sheets,
-                                       const std::vector<long>& n);
+                                       const SheetDecomposition& sheets, const SheetCountVector& n);
 
 /// Per fine hex (fine = buildHexConnectivity(tm, refined.q)): the index of the coarse hex
 /// (layout block) it lies in, from its block and its cell in the block's fine grid.
-std::vector<std::uint32_t> coarseHexOf(const tmesh::TMesh& tm, const quant::Quantization& q,
-                                       const HexConnectivity& coarse,
-                                       const RefinedQuantization& refined,
-                                       const HexConnectivity& fine);
+core::IdVector<HexId, HexId> coarseHexOf(const tmesh::TMesh& tm, const quant::Quantization& q,
+                                         const HexConnectivity& coarse,
+                                         const RefinedQuantization& refined,
+                                         const HexConnectivity& fine);
 
 /// Fraction (∈ [0, 1]) of the coarse length at fine position `fine` (0 ≤ fine ≤ breaks.back()),
 /// for breakpoints as in GridRefinement. The coarse grid points map to x / Q exactly.

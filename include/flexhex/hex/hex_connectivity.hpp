@@ -16,7 +16,12 @@
 
 namespace flexhex::hex {
 
-using HexVertexId = std::uint32_t;
+// Hex-mesh elements (DESIGN §2: one id kind per element kind, as for the tet mesh and the
+// T-mesh). Their indices are those of the mesh::HexMesh that placement builds.
+struct HexVertexTag {};
+struct HexTag {};
+using HexVertexId = core::Id<HexVertexTag>;
+using HexId = core::Id<HexTag>;
 using Hex = std::array<HexVertexId, 8>;  ///< VTK order: (0,0,0) (1,0,0) (1,1,0) (0,1,0), then z+1
 
 /// Where a hex vertex comes from: the lowest-dimensional T-mesh element it lies on.
@@ -24,16 +29,16 @@ enum class VertexOrigin : std::uint8_t { kNode, kArc, kPatch, kBlockInterior };
 
 struct HexConnectivity {
   std::size_t numVertices = 0;
-  std::vector<Hex> hexes;
-  std::vector<core::BlockId> hexBlock;  ///< per hex
-  std::vector<core::Vec3i> hexCell;     ///< per hex: its min corner in its block's grid
-  std::vector<VertexOrigin> vertexOrigin;
+  core::IdVector<HexId, Hex> hexes;
+  core::IdVector<HexId, core::BlockId> hexBlock;  ///< the block each hex lies in
+  core::IdVector<HexId, core::Vec3i> hexCell;     ///< each hex's min corner in its block's grid
+  core::IdVector<HexVertexId, VertexOrigin> vertexOrigin;
   /// Grid points of T-mesh elements (resolution 1, element-local order) → hex vertex.
   /// Node n: nodeVertex[n]. Arc a: arcVertices[a] lists t = 1 … q−1. Patch p: patchVertices[p]
   /// lists (s, t) ∈ [1, W−1] × [1, H−1], s fastest.
-  std::vector<HexVertexId> nodeVertex;
-  std::vector<std::vector<HexVertexId>> arcVertices;
-  std::vector<std::vector<HexVertexId>> patchVertices;
+  core::IdVector<core::NodeId, HexVertexId> nodeVertex;
+  core::IdVector<core::ArcId, std::vector<HexVertexId>> arcVertices;
+  core::IdVector<core::PatchId, std::vector<HexVertexId>> patchVertices;
   /// Hex vertices of arc a from its from-node to its to-node (q + 1 entries).
   [[nodiscard]] std::vector<HexVertexId> arcChain(const tmesh::TMesh& tm, core::ArcId a) const;
   /// Vertex at patch-local grid point (s, t) ∈ [0, W] × [0, H] (boundary points included).

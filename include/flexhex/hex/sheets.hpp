@@ -23,26 +23,31 @@
 
 namespace flexhex::hex {
 
+struct SheetTag {};
+using SheetId = core::Id<SheetTag>;
+/// One integer per sheet (the fine edge count n_s along it).
+using SheetCountVector = core::IdVector<SheetId, long>;
+
 struct SheetDecomposition {
   std::size_t numSheets = 0;
   std::size_t numEdges = 0;
   /// Per coarse hex: the sheet of its edges along its local axes 0, 1, 2 (= its block's chart
   /// axes u, v, w).
-  std::vector<std::array<std::uint32_t, 3>> hexSheet;
+  core::IdVector<HexId, std::array<SheetId, 3>> hexSheet;
   /// Per sheet: the mean length of its edges, in parametric units: an edge's length in the
   /// placed (and improved) layout, times the map's scale in the block of each hex that holds
   /// it (∛(parametric / object volume)), averaged over those hexes; an arc edge in no hex is
   /// ℓ_arc / q_arc long. (The layout's object-space length, not a parametric length in one
   /// chart: a coarse edge that absorbed collapsed zero arcs spans more than its own block's
   /// box — docs/design.md "Block-structured meshes".)
-  std::vector<double> length;
+  core::IdVector<SheetId, double> length;
   /// Per sheet: its number of coarse edges (the weight of its term in the objective).
-  std::vector<std::size_t> edges;
+  core::IdVector<SheetId, std::size_t> edges;
   /// Sheet of the coarse edge between two vertices (either order); throws
   /// core::Error(kInternal) if they span no coarse edge.
-  [[nodiscard]] std::uint32_t sheetOf(HexVertexId a, HexVertexId b) const;
+  [[nodiscard]] SheetId sheetOf(HexVertexId a, HexVertexId b) const;
 
-  std::unordered_map<std::uint64_t, std::uint32_t> edgeSheet;  ///< edge key → sheet
+  std::unordered_map<std::uint64_t, SheetId> edgeSheet;  ///< edge key → sheet
 };
 
 /// The sheets of the coarse connectivity of q (coarse = buildHexConnectivity(tm, q)): hex
@@ -53,7 +58,7 @@ SheetDecomposition findSheets(const mesh::SeamlessMap& map, const tmesh::TMesh& 
                               const std::vector<core::Vec3d>& layoutPositions);
 
 struct SheetCounts {
-  std::vector<long> n;  ///< per sheet, ≥ 1
+  SheetCountVector n;   ///< ≥ 1
   double scale = 0;     ///< λ
   long long hexes = 0;  ///< Σ over coarse hexes of n_u n_v n_w
 };
@@ -66,6 +71,6 @@ struct SheetCounts {
 SheetCounts chooseSheetCounts(const SheetDecomposition& sheets, double targetHexes);
 
 /// Fine hexes for the counts n (Σ_h Π_a n[hexSheet[h][a]]).
-long long refinedHexCount(const SheetDecomposition& sheets, const std::vector<long>& n);
+long long refinedHexCount(const SheetDecomposition& sheets, const SheetCountVector& n);
 
 }  // namespace flexhex::hex

@@ -34,13 +34,13 @@ struct BlockStructuredResult {
   HexMeshResult layout;
   hex::SheetDecomposition sheets;
   hex::SheetCounts counts;
-  hex::RefinedQuantization refined;        ///< the fine quantization of the T-mesh
-  hex::HexVerification fineVerification;   ///< of refined.q, independently
-  hex::PlacedHexMesh mesh;                 ///< the fine mesh
-  std::vector<std::uint32_t> block;        ///< per fine hex: its layout block (layout hex)
-  hex::HexQuality placedQuality, quality;  ///< of the fine mesh
-  hex::ImproveReport improve;              ///< of the fine mesh
-  std::size_t belowMinQuality = 0;         ///< fine hexes below minQuality
+  hex::RefinedQuantization refined;              ///< the fine quantization of the T-mesh
+  hex::HexVerification fineVerification;         ///< of refined.q, independently
+  hex::PlacedHexMesh mesh;                       ///< the fine mesh
+  core::IdVector<hex::HexId, hex::HexId> block;  ///< each fine hex's layout block (layout hex)
+  hex::HexQuality placedQuality, quality;        ///< of the fine mesh
+  hex::ImproveReport improve;                    ///< of the fine mesh
+  std::size_t belowMinQuality = 0;               ///< fine hexes below minQuality
   /// det J > 0 on the whole of every fine hex (as for HexMeshResult), required when
   /// minQuality > 0.
   hex::MeshJacobianCertificate certificate;
