@@ -426,11 +426,11 @@ class Verifier {
     const quant::ObjectAngles angles = quant::computeObjectAngles(map_, tm_);
     core::IdVector<HexVertexId, double> omega(c_.numVertices, 4 * 3.14159265358979323846);
     auto lower = [&](HexVertexId v, double w) { omega[v] = std::min(omega[v], w); };
-    for (core::NodeId n : c_.nodeVertex.ids()) lower(c_.nodeVertex[n], angles.node[n.index()]);
+    for (core::NodeId n : c_.nodeVertex.ids()) lower(c_.nodeVertex[n], angles.node[n]);
     for (core::ArcId a : c_.arcVertices.ids())
-      for (HexVertexId v : c_.arcVertices[a]) lower(v, angles.arc[a.index()]);
+      for (HexVertexId v : c_.arcVertices[a]) lower(v, angles.arc[a]);
     for (core::PatchId p : c_.patchVertices.ids())
-      for (HexVertexId v : c_.patchVertices[p]) lower(v, angles.patch[p.index()]);
+      for (HexVertexId v : c_.patchVertices[p]) lower(v, angles.patch[p]);
     core::IdVector<HexVertexId, int> corners(c_.numVertices, 0);
     for (const Hex& h : c_.hexes)
       for (HexVertexId v : h) ++corners[v];

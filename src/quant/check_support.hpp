@@ -29,11 +29,11 @@ inline double elementSolidAngle(const IntegerGridGraph& g, const ObjectAngles& a
                                 ElementIndex e) {
   switch (g.kind(e)) {
     case ElementKind::kNode:
-      return angles.node[g.node(e).index()];
+      return angles.node[g.node(e)];
     case ElementKind::kArc:
-      return angles.arc[g.arc(e).index()];
+      return angles.arc[g.arc(e)];
     case ElementKind::kPatch:
-      return angles.patch[g.patch(e).index()];
+      return angles.patch[g.patch(e)];
   }
   return 0;
 }

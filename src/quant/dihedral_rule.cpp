@@ -13,9 +13,9 @@ namespace {
 double edgeDemand(const IntegerGridGraph& g, const ObjectAngles& angles, ElementIndex e) {
   switch (g.kind(e)) {
     case ElementKind::kArc:
-      return angles.arcEdge[g.arc(e).index()];
+      return angles.arcEdge[g.arc(e)];
     case ElementKind::kPatch:
-      return angles.patchEdge[g.patch(e).index()];
+      return angles.patchEdge[g.patch(e)];
     case ElementKind::kNode:
       break;
   }

@@ -25,37 +25,38 @@ NodeId otherEnd(const tmesh::Arc& a, NodeId n) {
 
 /// Dijkstra over the node–arc graph restricted to `allowed` arcs, from several sources.
 struct ShortestPaths {
-  std::vector<double> dist;
-  std::vector<std::int32_t> source;  ///< index into the source list
-  std::vector<std::int64_t> viaArc;  ///< arc used to reach the node, −1 at sources
+  core::IdVector<NodeId, double> dist;
+  core::IdVector<NodeId, std::int32_t> source;  ///< index into the source list
+  core::IdVector<NodeId, ArcId> viaArc;         ///< arc used to reach the node, invalid at sources
 };
 
 ShortestPaths dijkstra(const TMesh& tm, const std::vector<double>& ell,
                        const std::vector<NodeId>& sources,
-                       const std::vector<std::uint8_t>* allowed) {
-  ShortestPaths sp{std::vector<double>(tm.nodes.size(), kInf),
-                   std::vector<std::int32_t>(tm.nodes.size(), -1),
-                   std::vector<std::int64_t>(tm.nodes.size(), -1)};
-  using Entry = std::pair<double, std::uint32_t>;
+                       const core::IdVector<ArcId, std::uint8_t>* allowed) {
+  ShortestPaths sp{core::IdVector<NodeId, double>(tm.nodes.size(), kInf),
+                   core::IdVector<NodeId, std::int32_t>(tm.nodes.size(), -1),
+                   core::IdVector<NodeId, ArcId>(tm.nodes.size())};
+  // Nodes ordered by (distance, id): ids compare as their indices.
+  using Entry = std::pair<double, NodeId>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
   for (std::size_t i = 0; i < sources.size(); ++i) {
-    sp.dist[sources[i].index()] = 0;
-    sp.source[sources[i].index()] = static_cast<std::int32_t>(i);
-    queue.push({0, sources[i].index()});
+    sp.dist[sources[i]] = 0;
+    sp.source[sources[i]] = static_cast<std::int32_t>(i);
+    queue.push({0, sources[i]});
   }
   while (!queue.empty()) {
     const auto [d, u] = queue.top();
     queue.pop();
     if (d > sp.dist[u]) continue;
-    for (ArcId a : tm.nodes[NodeId(u)].arcs) {
-      if (allowed != nullptr && !(*allowed)[a.index()]) continue;
-      const NodeId v = otherEnd(tm.arcs[a], NodeId(u));
+    for (ArcId a : tm.nodes[u].arcs) {
+      if (allowed != nullptr && !(*allowed)[a]) continue;
+      const NodeId v = otherEnd(tm.arcs[a], u);
       const double nd = d + ell[a.index()];
-      if (nd < sp.dist[v.index()]) {
-        sp.dist[v.index()] = nd;
-        sp.source[v.index()] = sp.source[u];
-        sp.viaArc[v.index()] = a.index();
-        queue.push({nd, v.index()});
+      if (nd < sp.dist[v]) {
+        sp.dist[v] = nd;
+        sp.source[v] = sp.source[u];
+        sp.viaArc[v] = a;
+        queue.push({nd, v});
       }
     }
   }
@@ -65,18 +66,18 @@ ShortestPaths dijkstra(const TMesh& tm, const std::vector<double>& ell,
 /// Greedy farthest-point pseudo seeds on one feature (given by its arcs) until it has
 /// `wanted` seeds.
 void addPseudoSeeds(const TMesh& tm, const std::vector<double>& ell, const std::vector<ArcId>& arcs,
-                    std::size_t wanted, std::vector<std::uint8_t>& isSeed,
+                    std::size_t wanted, core::IdVector<NodeId, std::uint8_t>& isSeed,
                     std::vector<NodeId>& seeds, std::size_t& added) {
-  std::vector<std::uint8_t> allowed(tm.arcs.size(), 0);
+  core::IdVector<ArcId, std::uint8_t> allowed(tm.arcs.size(), 0);
   std::set<NodeId> nodes;
   for (ArcId a : arcs) {
-    allowed[a.index()] = 1;
+    allowed[a] = 1;
     nodes.insert(tm.arcs[a].from);
     nodes.insert(tm.arcs[a].to);
   }
   std::vector<NodeId> local;
   for (NodeId n : nodes)
-    if (isSeed[n.index()]) local.push_back(n);
+    if (isSeed[n]) local.push_back(n);
   while (local.size() < wanted) {
     NodeId far;
     double best = -1;
@@ -85,13 +86,13 @@ void addPseudoSeeds(const TMesh& tm, const std::vector<double>& ell, const std::
     } else {
       const ShortestPaths sp = dijkstra(tm, ell, local, &allowed);
       for (NodeId n : nodes)
-        if (!isSeed[n.index()] && sp.dist[n.index()] < kInf && sp.dist[n.index()] > best) {
-          best = sp.dist[n.index()];
+        if (!isSeed[n] && sp.dist[n] < kInf && sp.dist[n] > best) {
+          best = sp.dist[n];
           far = n;
         }
       if (!far.isValid() || best <= 0) break;
     }
-    isSeed[far.index()] = 1;
+    isSeed[far] = 1;
     seeds.push_back(far);
     local.push_back(far);
     ++added;
@@ -105,8 +106,8 @@ class FrameTransport {
     for (PatchId p : tm.patches.ids())
       for (const auto& side : tm.patches[p].sides)
         for (const tmesh::SideArc& sa : side) {
-          patchesAt_[tm.arcs[sa.arc].from.index()].insert(p);
-          patchesAt_[tm.arcs[sa.arc].to.index()].insert(p);
+          patchesAt_[tm.arcs[sa.arc].from].insert(p);
+          patchesAt_[tm.arcs[sa.arc].to].insert(p);
         }
   }
 
@@ -114,12 +115,12 @@ class FrameTransport {
   /// path frame) updated to a block containing a: the nearest such block around n.
   std::optional<std::array<std::int8_t, 3>> step(ArcId a, NodeId n) {
     // Breadth-first over blocks around n, starting at the current block.
-    std::map<std::uint32_t, Rotation> frame{{block_.index(), rotation_}};
+    std::map<BlockId, Rotation> frame{{block_, rotation_}};
     std::deque<BlockId> queue{block_};
     while (!queue.empty()) {
       const BlockId b = queue.front();
       queue.pop_front();
-      const Rotation r = frame.at(b.index());
+      const Rotation r = frame.at(b);
       for (const tmesh::BlockArc& ba : tm_.blocks[b].arcs) {
         if (ba.arc != a) continue;
         const tmesh::Block& block = tm_.blocks[b];
@@ -134,17 +135,17 @@ class FrameTransport {
             static_cast<std::int8_t>(inFrame.sign());
         return s;
       }
-      for (PatchId p : patchesAt_[n.index()]) {
+      for (PatchId p : patchesAt_[n]) {
         const tmesh::Patch& patch = tm_.patches[p];
         if (patch.isBoundary()) continue;
         for (int side = 0; side < 2; ++side) {
           if (patch.blocks[side] != b) continue;
           const BlockId c = patch.blocks[1 - side];
-          if (frame.contains(c.index())) continue;
+          if (frame.contains(c)) continue;
           // transition: chart(blocks[0]) → chart(blocks[1]); directions of c into b's chart.
           const Rotation toB =
               side == 0 ? patch.transition.rotation().inverse() : patch.transition.rotation();
-          frame.emplace(c.index(), toB.then(r));
+          frame.emplace(c, toB.then(r));
           queue.push_back(c);
         }
       }
@@ -165,7 +166,7 @@ class FrameTransport {
 
  private:
   const TMesh& tm_;
-  std::vector<std::set<PatchId>> patchesAt_;
+  core::IdVector<NodeId, std::set<PatchId>> patchesAt_;
   BlockId block_;
   Rotation rotation_;
 };
@@ -231,11 +232,11 @@ FeatureObjective buildFeatureObjective(const TMesh& tm, const std::vector<double
   }
 
   // Seeds: feature nodes, then pseudo seeds on node-poor features.
-  std::vector<std::uint8_t> isSeed(tm.nodes.size(), 0);
+  core::IdVector<NodeId, std::uint8_t> isSeed(tm.nodes.size(), 0);
   std::vector<NodeId> seeds;
   for (NodeId n : tm.nodes.ids())
     if (tm.nodes[n].flags & tmesh::kNodeFeature) {
-      isSeed[n.index()] = 1;
+      isSeed[n] = 1;
       seeds.push_back(n);
     }
   std::map<std::uint32_t, std::vector<ArcId>> curves, surfaces;
@@ -267,8 +268,7 @@ FeatureObjective buildFeatureObjective(const TMesh& tm, const std::vector<double
     return x;
   };
   auto colours = [&](ArcId a) {
-    const std::int32_t ca = sp.source[tm.arcs[a].from.index()],
-                       cb = sp.source[tm.arcs[a].to.index()];
+    const std::int32_t ca = sp.source[tm.arcs[a].from], cb = sp.source[tm.arcs[a].to];
     return std::pair(std::min(ca, cb), std::max(ca, cb));
   };
   auto isInterface = [&](ArcId a) {
@@ -294,8 +294,8 @@ FeatureObjective buildFeatureObjective(const TMesh& tm, const std::vector<double
   FrameTransport transport(tm);
   auto treePath = [&](NodeId n) {  // arcs from the seed of n down to n
     std::vector<ArcId> arcs;
-    for (NodeId v = n; sp.viaArc[v.index()] >= 0;) {
-      const ArcId a = ArcId::fromIndex(static_cast<std::size_t>(sp.viaArc[v.index()]));
+    for (NodeId v = n; sp.viaArc[v].isValid();) {
+      const ArcId a = sp.viaArc[v];
       arcs.push_back(a);
       v = otherEnd(tm.arcs[a], v);
     }
@@ -307,8 +307,7 @@ FeatureObjective buildFeatureObjective(const TMesh& tm, const std::vector<double
     ArcId best;
     double bestCost = kInf;
     for (ArcId a : arcs) {
-      const double cost =
-          sp.dist[tm.arcs[a].from.index()] + ell[a.index()] + sp.dist[tm.arcs[a].to.index()];
+      const double cost = sp.dist[tm.arcs[a].from] + ell[a.index()] + sp.dist[tm.arcs[a].to];
       if (cost < bestCost) {
         bestCost = cost;
         best = a;
@@ -319,10 +318,10 @@ FeatureObjective buildFeatureObjective(const TMesh& tm, const std::vector<double
     path.push_back(best);
     std::vector<ArcId> back = treePath(mid.to);
     path.insert(path.end(), back.rbegin(), back.rend());
-    const NodeId start = seeds[static_cast<std::size_t>(sp.source[mid.from.index()])];
+    const NodeId start = seeds[static_cast<std::size_t>(sp.source[mid.from])];
     FeaturePath fp;
     fp.from = start;
-    fp.to = seeds[static_cast<std::size_t>(sp.source[mid.to.index()])];
+    fp.to = seeds[static_cast<std::size_t>(sp.source[mid.to])];
     NodeId at = start;
     transport.start(path.front(), at);
     bool ok = true;

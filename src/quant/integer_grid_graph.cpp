@@ -106,7 +106,7 @@ IntegerGridGraph::IntegerGridGraph(const tmesh::TMesh& tm, const Quantization& q
     long w = 0, h = 0;
     for (const tmesh::SideArc& sa : tm.patches[p].sides[0]) w += q[sa.arc];
     for (const tmesh::SideArc& sa : tm.patches[p].sides[1]) h += q[sa.arc];
-    patchSize_[p.index()] = {w, h};
+    patchSize_[p] = {w, h};
     interior_[patchElement(p)] = LocalBox{2, {1, 1}, {R * w - 1, R * h - 1}};
   }
 
@@ -115,17 +115,17 @@ IntegerGridGraph::IntegerGridGraph(const tmesh::TMesh& tm, const Quantization& q
   blockArcInc_.resize(tm.blocks.size());
   blockPatchInc_.resize(tm.blocks.size());
   std::vector<std::vector<std::uint32_t>> byElement(numElements);
-  std::vector<std::vector<std::uint32_t>> byBlock(tm.blocks.size());
+  core::IdVector<BlockId, std::vector<std::uint32_t>> byBlock(tm.blocks.size());
   for (BlockId b : tm.blocks.ids()) {
     const Block& block = tm.blocks[b];
-    nodeCoords_[b.index()] = blockNodeCoordinates(tm, b, q, R);
-    const std::vector<Vec3i>& coords = nodeCoords_[b.index()];
+    nodeCoords_[b] = blockNodeCoordinates(tm, b, q, R);
+    const std::vector<Vec3i>& coords = nodeCoords_[b];
     auto addIncidence = [&](Incidence inc) {
       const auto index = static_cast<std::uint32_t>(incidences_.size());
       inc.block = b;
       inc.box = inc.placement.toBlock(interior_[inc.element]);
       byElement[inc.element].push_back(index);
-      if (!interior_[inc.element].isEmpty()) byBlock[b.index()].push_back(index);
+      if (!interior_[inc.element].isEmpty()) byBlock[b].push_back(index);
       incidences_.push_back(inc);
       return index;
     };
@@ -135,7 +135,7 @@ IntegerGridGraph::IntegerGridGraph(const tmesh::TMesh& tm, const Quantization& q
       inc.local = k;
       inc.placement = Placement{0, coords[k], {}};
       inc.seamlessCentre = toDouble(block.nodes[k].position);
-      blockNodeInc_[b.index()].push_back(addIncidence(inc));
+      blockNodeInc_[b].push_back(addIncidence(inc));
     }
     for (std::uint32_t k = 0; k < block.arcs.size(); ++k) {
       const tmesh::BlockArc& ba = block.arcs[k];
@@ -146,7 +146,7 @@ IntegerGridGraph::IntegerGridGraph(const tmesh::TMesh& tm, const Quantization& q
       const core::Vec3Q mid = block.nodes[ba.from].position +
                               ba.direction.vector<core::Rational>() * (tm.arcs[ba.arc].length / 2);
       inc.seamlessCentre = toDouble(mid);
-      blockArcInc_[b.index()].push_back(addIncidence(inc));
+      blockArcInc_[b].push_back(addIncidence(inc));
     }
     for (std::uint32_t k = 0; k < block.patches.size(); ++k) {
       const tmesh::BlockPatch& bp = block.patches[k];
@@ -159,7 +159,7 @@ IntegerGridGraph::IntegerGridGraph(const tmesh::TMesh& tm, const Quantization& q
                                  bp.dirS.vector<core::Rational>() * (patch.width / 2) +
                                  bp.dirT.vector<core::Rational>() * (patch.height / 2);
       inc.seamlessCentre = toDouble(centre);
-      blockPatchInc_[b.index()].push_back(addIncidence(inc));
+      blockPatchInc_[b].push_back(addIncidence(inc));
     }
   }
 

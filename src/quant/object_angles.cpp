@@ -92,16 +92,17 @@ ObjectAngles computeObjectAngles(const mesh::SeamlessMap& map, const tmesh::TMes
                             : isFlat(mesh, p) ? std::numbers::pi
                                               : 0.0);
   }
-  for (const tmesh::Arc& a : tm.arcs) {
+  for (core::ArcId id : tm.arcs.ids()) {
+    const tmesh::Arc& a = tm.arcs[id];
     double demand = 2 * std::numbers::pi;
     if (a.onBoundary) {
-      const double dihedral = out.arc[out.arcEdge.size()] / 2;
+      const double dihedral = out.arc[id] / 2;
       if (std::abs(dihedral - std::numbers::pi) >= kCreaseAngle) {
         demand = dihedral;
       } else {
         demand = std::numbers::pi;
         for (core::PatchId p : a.patches)
-          if (tm.patches[p].isBoundary() && out.patchEdge[p.index()] == 0) demand = 0;
+          if (tm.patches[p].isBoundary() && out.patchEdge[p] == 0) demand = 0;
       }
     }
     out.arcEdge.push_back(demand);

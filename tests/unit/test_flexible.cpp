@@ -410,7 +410,7 @@ TEST(FlexibleGeometryRules, EdgeDemandsFollowTheShape) {
   const Built box = build(generate::box(bo));
   const quant::ObjectAngles a = quant::computeObjectAngles(box.map, box.tm);
   for (core::PatchId p : box.tm.patches.ids())
-    EXPECT_DOUBLE_EQ(a.patchEdge[p.index()],
+    EXPECT_DOUBLE_EQ(a.patchEdge[p],
                      box.tm.patches[p].isBoundary() ? std::numbers::pi : 2 * std::numbers::pi);
   for (core::ArcId e : box.tm.arcs.ids()) {
     const tmesh::Arc& arc = box.tm.arcs[e];
@@ -418,7 +418,7 @@ TEST(FlexibleGeometryRules, EdgeDemandsFollowTheShape) {
     const double expected = !arc.onBoundary ? 2 * std::numbers::pi
                             : crease        ? std::numbers::pi / 2
                                             : std::numbers::pi;
-    EXPECT_NEAR(a.arcEdge[e.index()], expected, 1e-9);
+    EXPECT_NEAR(a.arcEdge[e], expected, 1e-9);
   }
   const quant::IntegerGridGraph g(box.tm, seamless(box.tm), 2);
   EXPECT_TRUE(quant::findDihedralViolations(box.tm, g, a).empty());
@@ -429,7 +429,7 @@ TEST(FlexibleGeometryRules, EdgeDemandsFollowTheShape) {
   const quant::ObjectAngles pa = quant::computeObjectAngles(p.map, p.tm);
   std::size_t curved = 0;
   for (core::PatchId f : p.tm.patches.ids())
-    if (p.tm.patches[f].isBoundary() && pa.patchEdge[f.index()] == 0) ++curved;
+    if (p.tm.patches[f].isBoundary() && pa.patchEdge[f] == 0) ++curved;
   EXPECT_GT(curved, 0u);
   const quant::IntegerGridGraph pg(p.tm, seamless(p.tm), 2);
   EXPECT_TRUE(quant::findDihedralViolations(p.tm, pg, pa).empty());

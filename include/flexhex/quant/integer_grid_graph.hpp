@@ -76,19 +76,19 @@ class IntegerGridGraph {
 
   /// Integer coordinates of node incidence k of block b (at this resolution).
   [[nodiscard]] const Vec3i& nodeCoords(BlockId b, std::uint32_t k) const {
-    return nodeCoords_[b.index()][k];
+    return nodeCoords_[b][k];
   }
   /// Quantized patch size (W, H) at resolution 1.
-  [[nodiscard]] std::pair<long, long> patchSize(PatchId p) const { return patchSize_[p.index()]; }
+  [[nodiscard]] std::pair<long, long> patchSize(PatchId p) const { return patchSize_[p]; }
   /// Incidence index of block b's node/arc/patch incidence k.
   [[nodiscard]] std::uint32_t nodeIncidence(BlockId b, std::uint32_t k) const {
-    return blockNodeInc_[b.index()][k];
+    return blockNodeInc_[b][k];
   }
   [[nodiscard]] std::uint32_t arcIncidence(BlockId b, std::uint32_t k) const {
-    return blockArcInc_[b.index()][k];
+    return blockArcInc_[b][k];
   }
   [[nodiscard]] std::uint32_t patchIncidence(BlockId b, std::uint32_t k) const {
-    return blockPatchInc_[b.index()][k];
+    return blockPatchInc_[b][k];
   }
 
  private:
@@ -100,9 +100,9 @@ class IntegerGridGraph {
   std::vector<std::uint32_t> elementIncOffsets_, elementIncList_;
   std::vector<std::uint32_t> linkOffsets_;
   std::vector<Link> links_;
-  std::vector<std::vector<Vec3i>> nodeCoords_;
-  std::vector<std::pair<long, long>> patchSize_;
-  std::vector<std::vector<std::uint32_t>> blockNodeInc_, blockArcInc_, blockPatchInc_;
+  core::IdVector<BlockId, std::vector<Vec3i>> nodeCoords_;
+  core::IdVector<PatchId, std::pair<long, long>> patchSize_;
+  core::IdVector<BlockId, std::vector<std::uint32_t>> blockNodeInc_, blockArcInc_, blockPatchInc_;
 };
 
 /// Block-local integer coordinates (at resolution R) of every node incidence of block b,

@@ -12,15 +12,16 @@
 namespace flexhex::quant {
 
 struct ObjectAngles {
-  std::vector<double> node;   ///< per node: solid angle at its vertex
-  std::vector<double> arc;    ///< per arc: 2 × the dihedral angle around it (its interior points)
-  std::vector<double> patch;  ///< per patch: 2π on the boundary, 4π inside
+  core::IdVector<core::NodeId, double> node;  ///< solid angle at the node's vertex
+  core::IdVector<core::ArcId, double> arc;    ///< 2 × the dihedral angle around the arc's interior
+  core::IdVector<core::PatchId, double> patch;  ///< 2π on the boundary, 4π inside
   /// The dihedral angle a hex edge through an interior point of the element must share among
   /// its hexes (dihedral rule, dihedral_rule.hpp): 2π inside; on the boundary π where the
   /// surface is flat (patch: all its faces coplanar; arc: a non-crease arc between flat
   /// patches), the crease's dihedral on a feature-like arc (|α − π| ≥ kCreaseAngle), and 0 on
   /// curved boundary — hex edges there are chords, and their hexes' dihedrals can stay below π.
-  std::vector<double> arcEdge, patchEdge;
+  core::IdVector<core::ArcId, double> arcEdge;
+  core::IdVector<core::PatchId, double> patchEdge;
 };
 
 /// Dihedral angles within this of π count as a smooth (non-crease) boundary arc (radians).
