@@ -30,8 +30,7 @@ struct ShortestPaths {
   core::IdVector<NodeId, ArcId> viaArc;         ///< arc used to reach the node, invalid at sources
 };
 
-ShortestPaths dijkstra(const TMesh& tm, const std::vector<double>& ell,
-                       const std::vector<NodeId>& sources,
+ShortestPaths dijkstra(const TMesh& tm, const ArcLengths& ell, const std::vector<NodeId>& sources,
                        const core::IdVector<ArcId, std::uint8_t>* allowed) {
   ShortestPaths sp{core::IdVector<NodeId, double>(tm.nodes.size(), kInf),
                    core::IdVector<NodeId, std::int32_t>(tm.nodes.size(), -1),
@@ -51,7 +50,7 @@ ShortestPaths dijkstra(const TMesh& tm, const std::vector<double>& ell,
     for (ArcId a : tm.nodes[u].arcs) {
       if (allowed != nullptr && !(*allowed)[a]) continue;
       const NodeId v = otherEnd(tm.arcs[a], u);
-      const double nd = d + ell[a.index()];
+      const double nd = d + ell[a];
       if (nd < sp.dist[v]) {
         sp.dist[v] = nd;
         sp.source[v] = sp.source[u];
@@ -65,7 +64,7 @@ ShortestPaths dijkstra(const TMesh& tm, const std::vector<double>& ell,
 
 /// Greedy farthest-point pseudo seeds on one feature (given by its arcs) until it has
 /// `wanted` seeds.
-void addPseudoSeeds(const TMesh& tm, const std::vector<double>& ell, const std::vector<ArcId>& arcs,
+void addPseudoSeeds(const TMesh& tm, const ArcLengths& ell, const std::vector<ArcId>& arcs,
                     std::size_t wanted, core::IdVector<NodeId, std::uint8_t>& isSeed,
                     std::vector<NodeId>& seeds, std::size_t& added) {
   core::IdVector<ArcId, std::uint8_t> allowed(tm.arcs.size(), 0);
@@ -213,8 +212,7 @@ double dualArea(const TMesh& tm, ArcId a, double scale) {
 
 }  // namespace
 
-FeatureObjective buildFeatureObjective(const TMesh& tm, const std::vector<double>& ell,
-                                       double targetHexes) {
+FeatureObjective buildFeatureObjective(const TMesh& tm, const ArcLengths& ell, double targetHexes) {
   FeatureObjective out;
   // λ must keep λ·d_arc a tie-breaker at every target. The path weights w_e = A_e / (3‖e_ℓ‖)
   // are lengths in grid units (area over length, ∝ V_ℓ^{1/3}), d_arc is unitless, so λ must be
@@ -223,8 +221,8 @@ FeatureObjective buildFeatureObjective(const TMesh& tm, const std::vector<double
   // 10⁻³ V_ℓ^{1/3} equals the paper's value at its coarsest setting V_ℓ = 1.
   out.lambda = 1e-3 * std::cbrt(targetHexes);
   double scale = 0;
-  for (std::size_t a = 0; a < tm.arcs.size(); ++a) {
-    const double len = tm.arcs[ArcId::fromIndex(a)].length.get_d();
+  for (ArcId a : tm.arcs.ids()) {
+    const double len = tm.arcs[a].length.get_d();
     if (len > 0) {
       scale = ell[a] / len;
       break;
@@ -307,7 +305,7 @@ FeatureObjective buildFeatureObjective(const TMesh& tm, const std::vector<double
     ArcId best;
     double bestCost = kInf;
     for (ArcId a : arcs) {
-      const double cost = sp.dist[tm.arcs[a].from] + ell[a.index()] + sp.dist[tm.arcs[a].to];
+      const double cost = sp.dist[tm.arcs[a].from] + ell[a] + sp.dist[tm.arcs[a].to];
       if (cost < bestCost) {
         bestCost = cost;
         best = a;
@@ -338,7 +336,7 @@ FeatureObjective buildFeatureObjective(const TMesh& tm, const std::vector<double
     double length2 = 0;
     for (int axis = 0; axis < 3; ++axis) {
       double sum = 0;
-      for (const auto& [a, s] : fp.arcs) sum += s[static_cast<std::size_t>(axis)] * ell[a.index()];
+      for (const auto& [a, s] : fp.arcs) sum += s[static_cast<std::size_t>(axis)] * ell[a];
       length2 += sum * sum;
     }
     if (length2 <= 0) continue;
@@ -351,7 +349,7 @@ FeatureObjective buildFeatureObjective(const TMesh& tm, const std::vector<double
 }
 
 std::vector<solve::SquaredForm> featureForms(const FeatureObjective& objective,
-                                             const std::vector<double>& ell) {
+                                             const ArcLengths& ell) {
   std::vector<solve::SquaredForm> forms;
   for (const FeaturePath& p : objective.paths) {
     for (int axis = 0; axis < 3; ++axis) {
@@ -362,35 +360,34 @@ std::vector<solve::SquaredForm> featureForms(const FeatureObjective& objective,
         const int sign = s[static_cast<std::size_t>(axis)];
         if (sign == 0) continue;
         f.terms.push_back({a.index(), sign});
-        f.target += sign * ell[a.index()];
+        f.target += sign * ell[a];
       }
       if (!f.terms.empty()) forms.push_back(std::move(f));
     }
   }
   if (objective.lambda > 0)
-    for (std::uint32_t a = 0; a < ell.size(); ++a)
-      forms.push_back({{{a, 1}}, ell[a], objective.lambda});
+    for (ArcId a : ell.ids()) forms.push_back({{{a.index(), 1}}, ell[a], objective.lambda});
   return forms;
 }
 
-double featureDistortion(const FeatureObjective& objective, const std::vector<double>& ell,
+double featureDistortion(const FeatureObjective& objective, const ArcLengths& ell,
                          const Quantization& q) {
   double d = 0;
   for (const FeaturePath& p : objective.paths) {
     for (int axis = 0; axis < 3; ++axis) {
       double sum = 0;
       for (const auto& [a, s] : p.arcs)
-        sum += s[static_cast<std::size_t>(axis)] * (static_cast<double>(q[a]) - ell[a.index()]);
+        sum += s[static_cast<std::size_t>(axis)] * (static_cast<double>(q[a]) - ell[a]);
       d += p.weight * sum * sum;
     }
   }
   return d;
 }
 
-double arcDistortion(const std::vector<double>& ell, const Quantization& q) {
+double arcDistortion(const ArcLengths& ell, const Quantization& q) {
   double d = 0;
   for (ArcId a : q.ids()) {
-    const double e = static_cast<double>(q[a]) - ell[a.index()];
+    const double e = static_cast<double>(q[a]) - ell[a];
     d += e * e;
   }
   return d;

@@ -57,7 +57,7 @@ std::unique_ptr<solve::Solver> makeSolver(const QuantizeOptions& options) {
 
 }  // namespace
 
-std::vector<double> targetLengths(const tmesh::TMesh& tm, double targetHexes, double* scaleOut) {
+ArcLengths targetLengths(const tmesh::TMesh& tm, double targetHexes, double* scaleOut) {
   if (!std::isfinite(targetHexes) || !(targetHexes > 0))
     throw Error(ErrorCode::kInvalidArgument, "the target hex count must be finite and positive");
   core::Rational volume = 0;
@@ -67,7 +67,7 @@ std::vector<double> targetLengths(const tmesh::TMesh& tm, double targetHexes, do
   }
   const double scale = std::cbrt(targetHexes / volume.get_d());
   if (scaleOut != nullptr) *scaleOut = scale;
-  std::vector<double> ell;
+  ArcLengths ell;
   ell.reserve(tm.arcs.size());
   for (const tmesh::Arc& a : tm.arcs) ell.push_back(a.length.get_d() * scale);
   return ell;
@@ -231,20 +231,19 @@ QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh
   QuantizationResult r;
   r.target = options.targetHexes;
   r.solver = std::string(toString(options.solver));
-  const std::vector<double> ell = targetLengths(tm, options.targetHexes, &r.scale);
+  const ArcLengths ell = targetLengths(tm, options.targetHexes, &r.scale);
   const CriticalEntities entities = findCriticalEntities(tm, options.mode);
   const ObjectAngles angles = computeObjectAngles(map, tm);
 
   solve::IntegerProgram program;
   program.numVars = tm.arcs.size();
-  program.varTarget = ell;
+  program.varTarget = values(ell);
   // Both objectives are built: the chosen one drives the solver, both are reported.
   const FeatureObjective featureObjective = buildFeatureObjective(tm, ell, options.targetHexes);
   if (options.objective == ObjectiveKind::kFeature) {
     program.objective = featureForms(featureObjective, ell);
   } else {
-    for (std::uint32_t a = 0; a < tm.arcs.size(); ++a)
-      program.objective.push_back({{{a, 1}}, ell[a], 1.0});
+    for (ArcId a : ell.ids()) program.objective.push_back({{{a.index(), 1}}, ell[a], 1.0});
   }
 
   std::vector<Constraint> constraints = consistencyConstraints(tm);

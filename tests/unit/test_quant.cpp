@@ -305,7 +305,7 @@ TEST(QuantFeatureObjective, BoxPathsJoinNeighbouringCorners) {
   o.withFeatures = true;
   o.wallPlanesU = {1};
   const Built b = build(generate::box(o));
-  const std::vector<double> ell = quant::targetLengths(b.tm, 2.0);  // scale 1: ℓ = seamless lengths
+  const quant::ArcLengths ell = quant::targetLengths(b.tm, 2.0);  // scale 1: ℓ = seamless lengths
   const quant::FeatureObjective fo = quant::buildFeatureObjective(b.tm, ell, 2.0);
   EXPECT_GE(fo.seeds, 8u);  // the 8 box corners are feature nodes
   ASSERT_FALSE(fo.paths.empty());

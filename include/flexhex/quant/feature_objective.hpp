@@ -45,18 +45,18 @@ struct FeatureObjective {
 };
 
 /// Builds the path network for target lengths ℓ (scaled, per arc) and target hex count V_ℓ.
-FeatureObjective buildFeatureObjective(const tmesh::TMesh& tm, const std::vector<double>& ell,
+FeatureObjective buildFeatureObjective(const tmesh::TMesh& tm, const ArcLengths& ell,
                                        double targetHexes);
 
 /// The squared forms of d_feature + λ d_arc (one form per path and axis, one per arc).
 std::vector<solve::SquaredForm> featureForms(const FeatureObjective& objective,
-                                             const std::vector<double>& ell);
+                                             const ArcLengths& ell);
 
 /// d_feature(q, ℓ) (without the regulariser).
-double featureDistortion(const FeatureObjective& objective, const std::vector<double>& ell,
+double featureDistortion(const FeatureObjective& objective, const ArcLengths& ell,
                          const Quantization& q);
 
 /// d_arc(q, ℓ) = Σ (q − ℓ)².
-double arcDistortion(const std::vector<double>& ell, const Quantization& q);
+double arcDistortion(const ArcLengths& ell, const Quantization& q);
 
 }  // namespace flexhex::quant

@@ -13,6 +13,8 @@
 namespace flexhex::quant {
 
 using Quantization = core::IdVector<core::ArcId, long>;
+/// Real lengths per arc: the target lengths ℓ that a quantization rounds.
+using ArcLengths = core::IdVector<core::ArcId, double>;
 
 /// The quantization whose arc a has length x[a.index()].
 inline Quantization toQuantization(const std::vector<long>& x) {
@@ -21,9 +23,10 @@ inline Quantization toQuantization(const std::vector<long>& x) {
   return q;
 }
 
-/// The lengths in arc order, as a plain array.
-inline std::vector<long> values(const Quantization& q) {
-  return {q.begin(), q.end()};
+/// The lengths in arc order, as a plain array (a solver's variables or targets).
+template <class T>
+std::vector<T> values(const core::IdVector<core::ArcId, T>& perArc) {
+  return {perArc.begin(), perArc.end()};
 }
 
 }  // namespace flexhex::quant

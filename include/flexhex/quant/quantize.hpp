@@ -135,7 +135,6 @@ QuantizationResult quantize(const mesh::SeamlessMap& map, const tmesh::TMesh& tm
                             const QuantizeOptions& options);
 
 /// Target lengths ℓ (scaled) for a target hex count.
-std::vector<double> targetLengths(const tmesh::TMesh& tm, double targetHexes,
-                                  double* scaleOut = nullptr);
+ArcLengths targetLengths(const tmesh::TMesh& tm, double targetHexes, double* scaleOut = nullptr);
 
 }  // namespace flexhex::quant
