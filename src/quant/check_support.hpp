@@ -1,6 +1,6 @@
 #pragma once
-/// Helpers shared by the structure checks that judge a merged grid point by the object's
-/// angles there (vertex rule, dihedral rule). Internal to quant/.
+/// Helpers shared by the structure checks: per-element tables, and for the checks that judge a
+/// merged grid point by the object's angles there (vertex rule, dihedral rule). Internal to quant/.
 
 #include <algorithm>
 #include <array>
@@ -24,18 +24,25 @@ inline void finishViolation(StructureViolation& v, const tmesh::TMesh& tm,
   v.zeroArcs = zeroArcsOn(v.arcPath, g.q());
 }
 
+/// Element e's entry in the table of its kind (one table per node, arc and patch).
+template <class T>
+T ofElement(const IntegerGridGraph& g, ElementIndex e, const core::IdVector<NodeId, T>& perNode,
+            const core::IdVector<ArcId, T>& perArc, const core::IdVector<PatchId, T>& perPatch) {
+  switch (g.kind(e)) {
+    case ElementKind::kNode:
+      return perNode[g.node(e)];
+    case ElementKind::kArc:
+      return perArc[g.arc(e)];
+    case ElementKind::kPatch:
+      return perPatch[g.patch(e)];
+  }
+  return T();
+}
+
 /// Solid angle of the object at an interior point of element e (node, arc or patch).
 inline double elementSolidAngle(const IntegerGridGraph& g, const ObjectAngles& angles,
                                 ElementIndex e) {
-  switch (g.kind(e)) {
-    case ElementKind::kNode:
-      return angles.node[g.node(e)];
-    case ElementKind::kArc:
-      return angles.arc[g.arc(e)];
-    case ElementKind::kPatch:
-      return angles.patch[g.patch(e)];
-  }
-  return 0;
+  return ofElement(g, e, angles.node, angles.arc, angles.patch);
 }
 
 /// Whether a link touches some point of `point` (only such points can merge with others).

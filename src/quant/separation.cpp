@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <string>
 
+#include "check_support.hpp"
 #include "flexhex/quant/detail/arc_path.hpp"
 #include "flexhex/quant/structure_check.hpp"
 
@@ -8,15 +9,7 @@ namespace flexhex::quant {
 namespace {
 
 std::int32_t ownerOf(const CriticalEntities& ce, const IntegerGridGraph& g, ElementIndex e) {
-  switch (g.kind(e)) {
-    case ElementKind::kNode:
-      return ce.ownerOfNode[g.node(e)];
-    case ElementKind::kArc:
-      return ce.ownerOfArc[g.arc(e)];
-    case ElementKind::kPatch:
-      return ce.ownerOfPatch[g.patch(e)];
-  }
-  return kNoEntity;
+  return detail::ofElement(g, e, ce.ownerOfNode, ce.ownerOfArc, ce.ownerOfPatch);
 }
 
 void addEntityStarts(BundleSearch& search, const IntegerGridGraph& g, const CriticalEntity& ent) {
