@@ -68,13 +68,13 @@ CriticalEntities findCriticalEntities(const tmesh::TMesh& tm, SingularityMode mo
   if (fixed) {
     // Singular curves: connected chains of non-feature singular arcs through nodes that are
     // not critical themselves.
-    std::vector<std::uint8_t> done(tm.arcs.size(), 0);
+    core::IdVector<ArcId, std::uint8_t> done(tm.arcs.size(), 0);
     for (ArcId start : tm.arcs.ids()) {
       const tmesh::Arc& sa = tm.arcs[start];
-      if (!sa.isSingular() || sa.isFeature() || done[start.index()]) continue;
+      if (!sa.isSingular() || sa.isFeature() || done[start]) continue;
       const std::int32_t e = add(EntityKind::kSingularCurve);
       std::vector<ArcId> stack{start};
-      done[start.index()] = 1;
+      done[start] = 1;
       while (!stack.empty()) {
         const ArcId a = stack.back();
         stack.pop_back();
@@ -84,9 +84,9 @@ CriticalEntities findCriticalEntities(const tmesh::TMesh& tm, SingularityMode mo
           if (out.ownerOfNode[n] != kNoEntity) continue;  // a critical node ends the curve
           for (ArcId b : tm.nodes[n].arcs) {
             const tmesh::Arc& ab = tm.arcs[b];
-            if (!done[b.index()] && ab.isSingular() && !ab.isFeature() &&
+            if (!done[b] && ab.isSingular() && !ab.isFeature() &&
                 ab.singularIndex == sa.singularIndex) {
-              done[b.index()] = 1;
+              done[b] = 1;
               stack.push_back(b);
             }
           }
@@ -150,22 +150,23 @@ CriticalEntities findCriticalEntities(const tmesh::TMesh& tm, SingularityMode mo
 
   // Adjacency: entities whose closures share an element.
   const std::size_t m = out.entities.size();
-  std::vector<std::set<std::int32_t>> atNode(tm.nodes.size()), atArc(tm.arcs.size());
+  core::IdVector<NodeId, std::set<std::int32_t>> atNode(tm.nodes.size());
+  core::IdVector<ArcId, std::set<std::int32_t>> atArc(tm.arcs.size());
   for (std::size_t i = 0; i < m; ++i) {
     const auto e = static_cast<std::int32_t>(i);
     const CriticalEntity& ent = out.entities[i];
-    for (NodeId n : ent.nodes) atNode[n.index()].insert(e);
+    for (NodeId n : ent.nodes) atNode[n].insert(e);
     for (ArcId a : ent.arcs) {
-      atArc[a.index()].insert(e);
-      atNode[tm.arcs[a].from.index()].insert(e);
-      atNode[tm.arcs[a].to.index()].insert(e);
+      atArc[a].insert(e);
+      atNode[tm.arcs[a].from].insert(e);
+      atNode[tm.arcs[a].to].insert(e);
     }
     for (PatchId p : ent.patches) {
       for (const auto& side : tm.patches[p].sides) {
         for (const tmesh::SideArc& sa : side) {
-          atArc[sa.arc.index()].insert(e);
-          atNode[tm.arcs[sa.arc].from.index()].insert(e);
-          atNode[tm.arcs[sa.arc].to.index()].insert(e);
+          atArc[sa.arc].insert(e);
+          atNode[tm.arcs[sa.arc].from].insert(e);
+          atNode[tm.arcs[sa.arc].to].insert(e);
         }
       }
     }

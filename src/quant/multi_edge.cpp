@@ -15,7 +15,8 @@ namespace {
 /// the node points and of the midpoints of unit arcs: one search per region, kept for paths.
 struct Regions {
   std::vector<std::unique_ptr<BundleSearch>> searches;
-  std::vector<std::int32_t> ofNode, stateOfNode, ofMidpoint;
+  core::IdVector<NodeId, std::int32_t> ofNode, stateOfNode;
+  core::IdVector<ArcId, std::int32_t> ofMidpoint;
 };
 
 Regions findRegions(const tmesh::TMesh& tm, const IntegerGridGraph& g) {
@@ -32,29 +33,29 @@ Regions findRegions(const tmesh::TMesh& tm, const IntegerGridGraph& g) {
     for (std::size_t i = 0; i < search->numStates(); ++i) {
       const ElementIndex e = search->state(static_cast<std::int32_t>(i)).element;
       if (g.kind(e) == ElementKind::kNode) {
-        const std::size_t n = g.node(e).index();
+        const NodeId n = g.node(e);
         if (r.ofNode[n] < 0) {
           r.ofNode[n] = id;
           r.stateOfNode[n] = static_cast<std::int32_t>(i);
         }
       } else if (g.kind(e) == ElementKind::kArc && q[g.arc(e)] == 1) {
-        r.ofMidpoint[g.arc(e).index()] = id;
+        r.ofMidpoint[g.arc(e)] = id;
       }
     }
     r.searches.push_back(std::move(search));
   };
   for (NodeId n : tm.nodes.ids())
-    if (r.ofNode[n.index()] < 0) explore(g.nodeElement(n));
+    if (r.ofNode[n] < 0) explore(g.nodeElement(n));
   for (ArcId a : tm.arcs.ids())
-    if (q[a] == 1 && r.ofMidpoint[a.index()] < 0) explore(g.arcElement(a));
+    if (q[a] == 1 && r.ofMidpoint[a] < 0) explore(g.arcElement(a));
   return r;
 }
 
 /// Arcs of a path inside node n's zero region from the region's start to n.
 std::vector<ArcId> pathInRegion(const tmesh::TMesh& tm, const IntegerGridGraph& g, const Regions& r,
                                 NodeId n) {
-  const BundleSearch& s = *r.searches[static_cast<std::size_t>(r.ofNode[n.index()])];
-  return arcPathOfSearchPath(tm, g, s, s.pathTo(r.stateOfNode[n.index()]));
+  const BundleSearch& s = *r.searches[static_cast<std::size_t>(r.ofNode[n])];
+  return arcPathOfSearchPath(tm, g, s, s.pathTo(r.stateOfNode[n]));
 }
 
 }  // namespace
@@ -79,8 +80,8 @@ std::vector<StructureViolation> findMultiEdgeViolations(const tmesh::TMesh& tm,
     out.push_back(std::move(v));
   };
   for (ArcId a : tm.arcs.ids()) {
-    const std::int32_t x = r.ofNode[tm.arcs[a].from.index()];
-    const std::int32_t y = r.ofNode[tm.arcs[a].to.index()];
+    const std::int32_t x = r.ofNode[tm.arcs[a].from];
+    const std::int32_t y = r.ofNode[tm.arcs[a].to];
     if (q[a] == 2 && x == y) {
       // Two hex edges v–w, w–v: a loop of two edges on one arc (its ends merged).
       violation({a}, "arc " + std::to_string(a.index()) +
@@ -95,7 +96,7 @@ std::vector<StructureViolation> findMultiEdgeViolations(const tmesh::TMesh& tm,
                          " is a hex edge whose two ends are one hex vertex");
       continue;
     }
-    edges[{std::min(x, y), std::max(x, y)}].try_emplace(r.ofMidpoint[a.index()], a);
+    edges[{std::min(x, y), std::max(x, y)}].try_emplace(r.ofMidpoint[a], a);
   }
   for (const auto& [ends, byMidpoint] : edges) {
     if (byMidpoint.size() < 2) continue;

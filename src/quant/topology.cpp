@@ -44,7 +44,7 @@ bool isMPrimeInterior(const tmesh::Patch& p) {
 class StarCrossings {
  public:
   StarCrossings(const mesh::SeamlessMap& map, const tmesh::TMesh& tm, const IntegerGridGraph& g,
-                const std::vector<std::uint8_t>& cut)
+                const core::IdVector<PatchId, std::uint8_t>& cut)
       : map_(map), tm_(tm), g_(g), cut_(cut) {}
 
   /// The cut letters crossed moving from incidence `from` to `to` of element e inside M′, or
@@ -55,7 +55,7 @@ class StarCrossings {
       const PatchId p = g_.patch(e);
       const tmesh::Patch& patch = tm_.patches[p];
       if (!isMPrimeInterior(patch)) return std::nullopt;
-      if (!cut_[p.index()]) return Word{};
+      if (!cut_[p]) return Word{};
       const std::uint8_t half = patchHalf(from);
       return Word{half == 0 ? static_cast<int>(p.index() + 1) : -static_cast<int>(p.index() + 1)};
     }
@@ -164,7 +164,7 @@ class StarCrossings {
           continue;
         }
         int letter = 0;
-        if (cut_[p.index()]) {
+        if (cut_[p]) {
           const bool fromHalf0 = tm_.side0HalfFace[f] == h;
           letter = fromHalf0 ? static_cast<int>(p.index() + 1) : -static_cast<int>(p.index() + 1);
         }
@@ -210,7 +210,7 @@ class StarCrossings {
   const mesh::SeamlessMap& map_;
   const tmesh::TMesh& tm_;
   const IntegerGridGraph& g_;
-  const std::vector<std::uint8_t>& cut_;
+  const core::IdVector<PatchId, std::uint8_t>& cut_;
   std::unordered_map<ElementIndex, Star> cache_;
 };
 
@@ -240,25 +240,24 @@ std::vector<LinkStep> stepsTo(const std::vector<TState>& states, std::int32_t i)
 
 }  // namespace
 
-std::vector<std::uint8_t> cutSurface(const tmesh::TMesh& tm) {
-  const std::size_t nP = tm.patches.size();
-  std::vector<std::uint8_t> cut(nP, 1);
+core::IdVector<PatchId, std::uint8_t> cutSurface(const tmesh::TMesh& tm) {
+  core::IdVector<PatchId, std::uint8_t> cut(tm.patches.size(), 1);
   // Spanning forest of the block dual graph through M′-interior patches.
-  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> dual(
+  core::IdVector<BlockId, std::vector<std::pair<BlockId, PatchId>>> dual(
       tm.blocks.size());  // (block, patch)
   for (PatchId p : tm.patches.ids()) {
     const tmesh::Patch& patch = tm.patches[p];
     if (!isMPrimeInterior(patch)) continue;
-    dual[patch.blocks[0].index()].push_back({patch.blocks[1].index(), p.index()});
-    dual[patch.blocks[1].index()].push_back({patch.blocks[0].index(), p.index()});
+    dual[patch.blocks[0]].push_back({patch.blocks[1], p});
+    dual[patch.blocks[1]].push_back({patch.blocks[0], p});
   }
-  std::vector<std::uint8_t> seen(tm.blocks.size(), 0);
-  for (std::uint32_t root = 0; root < tm.blocks.size(); ++root) {
+  core::IdVector<BlockId, std::uint8_t> seen(tm.blocks.size(), 0);
+  for (BlockId root : tm.blocks.ids()) {
     if (seen[root]) continue;
     seen[root] = 1;
-    std::deque<std::uint32_t> queue{root};
+    std::deque<BlockId> queue{root};
     while (!queue.empty()) {
-      const std::uint32_t b = queue.front();
+      const BlockId b = queue.front();
       queue.pop_front();
       for (const auto& [c, p] : dual[b]) {
         if (seen[c]) continue;
@@ -269,28 +268,28 @@ std::vector<std::uint8_t> cutSurface(const tmesh::TMesh& tm) {
     }
   }
   // Prune dead ends: a cut patch with an arc that no other cut patch touches.
-  std::vector<int> cutAtArc(tm.arcs.size(), 0);
+  core::IdVector<ArcId, int> cutAtArc(tm.arcs.size(), 0);
   for (PatchId p : tm.patches.ids())
-    if (cut[p.index()])
+    if (cut[p])
       for (const auto& side : tm.patches[p].sides)
-        for (const tmesh::SideArc& sa : side) ++cutAtArc[sa.arc.index()];
+        for (const tmesh::SideArc& sa : side) ++cutAtArc[sa.arc];
   bool changed = true;
   while (changed) {
     changed = false;
     for (PatchId p : tm.patches.ids()) {
-      if (!cut[p.index()]) continue;
+      if (!cut[p]) continue;
       bool deadEnd = false;
       for (const auto& side : tm.patches[p].sides)
-        for (const tmesh::SideArc& sa : side) deadEnd = deadEnd || cutAtArc[sa.arc.index()] == 1;
+        for (const tmesh::SideArc& sa : side) deadEnd = deadEnd || cutAtArc[sa.arc] == 1;
       if (!deadEnd) continue;
-      cut[p.index()] = 0;
+      cut[p] = 0;
       changed = true;
       for (const auto& side : tm.patches[p].sides)
-        for (const tmesh::SideArc& sa : side) --cutAtArc[sa.arc.index()];
+        for (const tmesh::SideArc& sa : side) --cutAtArc[sa.arc];
     }
   }
   for (PatchId p : tm.patches.ids())
-    if (!isMPrimeInterior(tm.patches[p])) cut[p.index()] = 0;
+    if (!isMPrimeInterior(tm.patches[p])) cut[p] = 0;
   return cut;
 }
 
@@ -298,7 +297,7 @@ std::vector<StructureViolation> findTopologyViolations(const mesh::SeamlessMap& 
                                                        const tmesh::TMesh& tm,
                                                        const IntegerGridGraph& g) {
   std::vector<StructureViolation> out;
-  const std::vector<std::uint8_t> cut = cutSurface(tm);
+  const core::IdVector<PatchId, std::uint8_t> cut = cutSurface(tm);
   if (std::none_of(cut.begin(), cut.end(), [](std::uint8_t c) { return c != 0; })) return out;
   StarCrossings star(map, tm, g, cut);
   std::unordered_map<ElementIndex, std::vector<LocalBox>> analysed;
@@ -307,7 +306,7 @@ std::vector<StructureViolation> findTopologyViolations(const mesh::SeamlessMap& 
   // Roots: the cut patches' interiors and the arcs and nodes around them, seen from half 0.
   std::vector<std::pair<ElementIndex, std::uint32_t>> roots;
   for (PatchId p : tm.patches.ids()) {
-    if (!cut[p.index()]) continue;
+    if (!cut[p]) continue;
     const tmesh::Patch& patch = tm.patches[p];
     const BlockId b0 = patch.blocks[0];
     roots.push_back({g.patchElement(p), g.patchIncidence(b0, patch.blockPatch[0])});

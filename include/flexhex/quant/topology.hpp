@@ -21,7 +21,7 @@
 namespace flexhex::quant {
 
 /// Patches of the cut surface (1 = cut).
-std::vector<std::uint8_t> cutSurface(const tmesh::TMesh& tm);
+core::IdVector<PatchId, std::uint8_t> cutSurface(const tmesh::TMesh& tm);
 
 std::vector<StructureViolation> findTopologyViolations(const mesh::SeamlessMap& map,
                                                        const tmesh::TMesh& tm,
