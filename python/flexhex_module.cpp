@@ -244,10 +244,11 @@ PyHexMesh blockStructured(const HexMeshArgs& a) {
     prepared = pipeline::prepare(std::filesystem::path(a.input), po);
     context.prepareSeconds = watch.seconds();
     job = pipeline::makeBlockStructuredMesh(*prepared, options);
-    block.assign(job->block.begin(), job->block.end());
+    block.reserve(job->block.size());
+    for (hex::HexId b : job->block) block.push_back(static_cast<std::int32_t>(b.index()));
     watch.restart();
     if (a.output && (job->valid() || a.allowInvalid)) {
-      const std::vector<double> blockData(job->block.begin(), job->block.end());
+      const std::vector<double> blockData(block.begin(), block.end());
       io::writeHexMesh(job->mesh.mesh, *a.output, *format,
                        {{"scaled_jacobian", job->quality.scaledJacobian}, {"block", blockData}});
       context.output = a.output;
