@@ -15,7 +15,8 @@ namespace {
 /// the node points and of the midpoints of unit arcs: one search per region, kept for paths.
 struct Regions {
   std::vector<std::unique_ptr<BundleSearch>> searches;
-  std::vector<std::int32_t> ofNode, stateOfNode, ofMidpoint;
+  core::IdVector<NodeId, std::int32_t> ofNode, stateOfNode;
+  core::IdVector<ArcId, std::int32_t> ofMidpoint;
 };
 
 Regions findRegions(const tmesh::TMesh& tm, const IntegerGridGraph& g) {
@@ -23,7 +24,7 @@ Regions findRegions(const tmesh::TMesh& tm, const IntegerGridGraph& g) {
   r.ofNode.assign(tm.nodes.size(), -1);
   r.stateOfNode.assign(tm.nodes.size(), -1);
   r.ofMidpoint.assign(tm.arcs.size(), -1);
-  const std::vector<long>& q = g.q();
+  const Quantization& q = g.q();
   auto explore = [&](ElementIndex start) {
     auto search = std::make_unique<BundleSearch>(g);
     search->addStart(start, g.interior(start));
@@ -32,29 +33,29 @@ Regions findRegions(const tmesh::TMesh& tm, const IntegerGridGraph& g) {
     for (std::size_t i = 0; i < search->numStates(); ++i) {
       const ElementIndex e = search->state(static_cast<std::int32_t>(i)).element;
       if (g.kind(e) == ElementKind::kNode) {
-        const std::size_t n = g.node(e).index();
+        const NodeId n = g.node(e);
         if (r.ofNode[n] < 0) {
           r.ofNode[n] = id;
           r.stateOfNode[n] = static_cast<std::int32_t>(i);
         }
-      } else if (g.kind(e) == ElementKind::kArc && q[g.arc(e).index()] == 1) {
-        r.ofMidpoint[g.arc(e).index()] = id;
+      } else if (g.kind(e) == ElementKind::kArc && q[g.arc(e)] == 1) {
+        r.ofMidpoint[g.arc(e)] = id;
       }
     }
     r.searches.push_back(std::move(search));
   };
   for (NodeId n : tm.nodes.ids())
-    if (r.ofNode[n.index()] < 0) explore(g.nodeElement(n));
+    if (r.ofNode[n] < 0) explore(g.nodeElement(n));
   for (ArcId a : tm.arcs.ids())
-    if (q[a.index()] == 1 && r.ofMidpoint[a.index()] < 0) explore(g.arcElement(a));
+    if (q[a] == 1 && r.ofMidpoint[a] < 0) explore(g.arcElement(a));
   return r;
 }
 
 /// Arcs of a path inside node n's zero region from the region's start to n.
 std::vector<ArcId> pathInRegion(const tmesh::TMesh& tm, const IntegerGridGraph& g, const Regions& r,
                                 NodeId n) {
-  const BundleSearch& s = *r.searches[static_cast<std::size_t>(r.ofNode[n.index()])];
-  return arcPathOfSearchPath(tm, g, s, s.pathTo(r.stateOfNode[n.index()]));
+  const BundleSearch& s = *r.searches[static_cast<std::size_t>(r.ofNode[n])];
+  return arcPathOfSearchPath(tm, g, s, s.pathTo(r.stateOfNode[n]));
 }
 
 }  // namespace
@@ -62,7 +63,7 @@ std::vector<ArcId> pathInRegion(const tmesh::TMesh& tm, const IntegerGridGraph& 
 std::vector<StructureViolation> findMultiEdgeViolations(const tmesh::TMesh& tm,
                                                         const IntegerGridGraph& g) {
   std::vector<StructureViolation> out;
-  const std::vector<long>& q = g.q();
+  const Quantization& q = g.q();
   const Regions r = findRegions(tm, g);
   // Unit arcs by the unordered pair of end regions (a hex edge), then by midpoint region.
   std::map<std::pair<std::int32_t, std::int32_t>, std::map<std::int32_t, ArcId>> edges;
@@ -74,24 +75,20 @@ std::vector<StructureViolation> findMultiEdgeViolations(const tmesh::TMesh& tm,
     for (ArcId a : arcs)
       for (NodeId n : {tm.arcs[a].from, tm.arcs[a].to})
         for (ArcId b : pathInRegion(tm, g, r, n)) v.arcPath.push_back(b);
-    for (ArcId a : v.arcPath)
-      if (q[a.index()] == 0 || std::find(arcs.begin(), arcs.end(), a) != arcs.end())
-        v.zeroArcs.push_back(a);
-    std::sort(v.zeroArcs.begin(), v.zeroArcs.end());
-    v.zeroArcs.erase(std::unique(v.zeroArcs.begin(), v.zeroArcs.end()), v.zeroArcs.end());
+    v.zeroArcs = zeroArcsOn(v.arcPath, q, arcs);  // the loop's own arcs are 1 or 2 long
     v.description = what;
     out.push_back(std::move(v));
   };
   for (ArcId a : tm.arcs.ids()) {
-    const std::int32_t x = r.ofNode[tm.arcs[a].from.index()];
-    const std::int32_t y = r.ofNode[tm.arcs[a].to.index()];
-    if (q[a.index()] == 2 && x == y) {
+    const std::int32_t x = r.ofNode[tm.arcs[a].from];
+    const std::int32_t y = r.ofNode[tm.arcs[a].to];
+    if (q[a] == 2 && x == y) {
       // Two hex edges v–w, w–v: a loop of two edges on one arc (its ends merged).
       violation({a}, "arc " + std::to_string(a.index()) +
                          " of length 2 is a loop of two hex edges (its ends are one hex vertex)");
       continue;
     }
-    if (q[a.index()] != 1) continue;
+    if (q[a] != 1) continue;
     if (x == y) {
       // A loop of one hex edge (its two ends merged through zero arcs): as short as a loop
       // can get; it too must reach 3.
@@ -99,7 +96,7 @@ std::vector<StructureViolation> findMultiEdgeViolations(const tmesh::TMesh& tm,
                          " is a hex edge whose two ends are one hex vertex");
       continue;
     }
-    edges[{std::min(x, y), std::max(x, y)}].try_emplace(r.ofMidpoint[a.index()], a);
+    edges[{std::min(x, y), std::max(x, y)}].try_emplace(r.ofMidpoint[a], a);
   }
   for (const auto& [ends, byMidpoint] : edges) {
     if (byMidpoint.size() < 2) continue;

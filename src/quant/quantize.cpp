@@ -57,7 +57,7 @@ std::unique_ptr<solve::Solver> makeSolver(const QuantizeOptions& options) {
 
 }  // namespace
 
-std::vector<double> targetLengths(const tmesh::TMesh& tm, double targetHexes, double* scaleOut) {
+ArcLengths targetLengths(const tmesh::TMesh& tm, double targetHexes, double* scaleOut) {
   if (!std::isfinite(targetHexes) || !(targetHexes > 0))
     throw Error(ErrorCode::kInvalidArgument, "the target hex count must be finite and positive");
   core::Rational volume = 0;
@@ -67,7 +67,7 @@ std::vector<double> targetLengths(const tmesh::TMesh& tm, double targetHexes, do
   }
   const double scale = std::cbrt(targetHexes / volume.get_d());
   if (scaleOut != nullptr) *scaleOut = scale;
-  std::vector<double> ell;
+  ArcLengths ell;
   ell.reserve(tm.arcs.size());
   for (const tmesh::Arc& a : tm.arcs) ell.push_back(a.length.get_d() * scale);
   return ell;
@@ -82,7 +82,7 @@ std::vector<StructureViolation> findViolations(const mesh::SeamlessMap& map, con
                                                const CriticalEntities& entities,
                                                const ObjectAngles& angles,
                                                const QuantizeOptions& options,
-                                               const std::vector<long>& q) {
+                                               const Quantization& q) {
   const IntegerGridGraph graph(tm, q, 2);
   std::vector<StructureViolation> found = findSeparationViolations(tm, entities, graph);
   for (StructureViolation& v : findCollapsedSurfaces(tm, entities, q))
@@ -231,20 +231,19 @@ QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh
   QuantizationResult r;
   r.target = options.targetHexes;
   r.solver = std::string(toString(options.solver));
-  const std::vector<double> ell = targetLengths(tm, options.targetHexes, &r.scale);
+  const ArcLengths ell = targetLengths(tm, options.targetHexes, &r.scale);
   const CriticalEntities entities = findCriticalEntities(tm, options.mode);
   const ObjectAngles angles = computeObjectAngles(map, tm);
 
   solve::IntegerProgram program;
   program.numVars = tm.arcs.size();
-  program.varTarget = ell;
+  program.varTarget = values(ell);
   // Both objectives are built: the chosen one drives the solver, both are reported.
   const FeatureObjective featureObjective = buildFeatureObjective(tm, ell, options.targetHexes);
   if (options.objective == ObjectiveKind::kFeature) {
     program.objective = featureForms(featureObjective, ell);
   } else {
-    for (std::uint32_t a = 0; a < tm.arcs.size(); ++a)
-      program.objective.push_back({{{a, 1}}, ell[a], 1.0});
+    for (ArcId a : ell.ids()) program.objective.push_back({{{a.index(), 1}}, ell[a], 1.0});
   }
 
   std::vector<Constraint> constraints = consistencyConstraints(tm);
@@ -267,7 +266,7 @@ QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh
   }
 
   std::unique_ptr<solve::Solver> solver = makeSolver(options);
-  std::vector<long> q(tm.arcs.size(), 0);
+  Quantization q(tm.arcs.size(), 0);
   for (int iteration = 1;; ++iteration) {
     if (iteration > options.maxIterations) {
       throw Error(ErrorCode::kInvalidStructure, "lazy quantization did not converge in " +
@@ -281,7 +280,7 @@ QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh
     core::Stopwatch watch;
     solve::SolveOptions so;
     so.timeLimitSeconds = std::max(1.0, options.timeLimitSeconds - r.solveSeconds);
-    so.warmStart = q;
+    so.warmStart = values(q);
     const solve::SolveResult sr = solver->solve(program, so);
     r.solveSeconds += watch.seconds();
     if (sr.status == solve::SolveStatus::kInfeasible || sr.status == solve::SolveStatus::kFailed) {
@@ -289,11 +288,11 @@ QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh
                                                     std::string(solve::toString(sr.status)) + ": " +
                                                     sr.message);
     }
-    q = sr.x;
+    q = toQuantization(sr.x);
     r.objective = sr.objective;
     r.lowerBound = sr.lowerBound;
     r.solverStatus = std::string(solve::toString(sr.status));
-    const std::string violation = solve::firstViolation(program, q);
+    const std::string violation = solve::firstViolation(program, values(q));
     if (!violation.empty())
       throw Error(ErrorCode::kInternal, "solver returned an infeasible point: " + violation);
 

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <string>
 
+#include "check_support.hpp"
 #include "flexhex/quant/detail/arc_path.hpp"
 #include "flexhex/quant/structure_check.hpp"
 
@@ -8,15 +9,7 @@ namespace flexhex::quant {
 namespace {
 
 std::int32_t ownerOf(const CriticalEntities& ce, const IntegerGridGraph& g, ElementIndex e) {
-  switch (g.kind(e)) {
-    case ElementKind::kNode:
-      return ce.ownerOfNode[g.node(e)];
-    case ElementKind::kArc:
-      return ce.ownerOfArc[g.arc(e)];
-    case ElementKind::kPatch:
-      return ce.ownerOfPatch[g.patch(e)];
-  }
-  return kNoEntity;
+  return detail::ofElement(g, e, ce.ownerOfNode, ce.ownerOfArc, ce.ownerOfPatch);
 }
 
 void addEntityStarts(BundleSearch& search, const IntegerGridGraph& g, const CriticalEntity& ent) {
@@ -72,10 +65,7 @@ std::vector<StructureViolation> findSeparationViolations(const tmesh::TMesh& tm,
       v.entityA = f;
       v.entityB = ownerOf(ce, g, search.state(index).element);
       v.arcPath = arcPathOfSearchPath(tm, g, search, search.pathTo(index));
-      for (ArcId a : v.arcPath)
-        if (g.q()[a.index()] == 0) v.zeroArcs.push_back(a);
-      std::sort(v.zeroArcs.begin(), v.zeroArcs.end());
-      v.zeroArcs.erase(std::unique(v.zeroArcs.begin(), v.zeroArcs.end()), v.zeroArcs.end());
+      v.zeroArcs = zeroArcsOn(v.arcPath, g.q());
       v.description = std::string(toString(F.kind)) + " " + std::to_string(f) + " meets " +
                       std::string(toString(ce.entities[static_cast<std::size_t>(v.entityB)].kind)) +
                       " " + std::to_string(v.entityB);

@@ -111,7 +111,7 @@ TEST(BlockStructured, CollapsedWallsAndTargetBelowTheLayout) {
   // so its count is about 1.5 times theirs.
   const pipeline::BlockStructuredResult fine =
       pipeline::makeBlockStructuredMesh(p, options(quant::SingularityMode::kFixed, 1, 600));
-  const auto& s = fine.sheets.hexSheet[0];
+  const auto& s = fine.sheets.hexSheet[hex::HexId(0)];
   EXPECT_NEAR(static_cast<double>(fine.counts.n[s[0]]) / static_cast<double>(fine.counts.n[s[1]]),
               1.5, 0.15);
   EXPECT_NEAR(static_cast<double>(fine.counts.hexes), 600, 0.15 * 600);
@@ -155,25 +155,25 @@ TEST(BlockStructured, FixedPrismAndPairLayouts) {
 
 /// Largest distance between a coarse grid point of an arc or patch, placed in the coarse
 /// mesh, and the same point of the refined mesh (fine index = the refinement's breakpoint).
-double coarsePointsMoved(const pipeline::Prepared& p, const std::vector<long>& q,
+double coarsePointsMoved(const pipeline::Prepared& p, const quant::Quantization& q,
                          const hex::HexConnectivity& coarse, const hex::PlacedHexMesh& coarseMesh,
                          const hex::RefinedQuantization& refined, const hex::HexConnectivity& fine,
                          const hex::PlacedHexMesh& fineMesh) {
   double worst = 0;
   auto compare = [&](hex::HexVertexId c, hex::HexVertexId f) {
-    const core::Vec3d d = coarseMesh.mesh.positions[c] - fineMesh.mesh.positions[f];
+    const core::Vec3d d = coarseMesh.mesh.positions[c.index()] - fineMesh.mesh.positions[f.index()];
     worst = std::max(worst, std::sqrt(core::dot(d, d)));
   };
   for (core::ArcId a : p.tm.arcs.ids()) {
-    const auto& breaks = refined.refinement.arc[a.index()];
-    for (long t = 1; t < q[a.index()]; ++t)
-      compare(coarse.arcVertices[a.index()][static_cast<std::size_t>(t - 1)],
-              fine.arcVertices[a.index()]
-                              [static_cast<std::size_t>(breaks[static_cast<std::size_t>(t)] - 1)]);
+    const auto& breaks = refined.refinement.arc[a];
+    for (long t = 1; t < q[a]; ++t)
+      compare(
+          coarse.arcVertices[a][static_cast<std::size_t>(t - 1)],
+          fine.arcVertices[a][static_cast<std::size_t>(breaks[static_cast<std::size_t>(t)] - 1)]);
   }
   for (core::PatchId pa : p.tm.patches.ids()) {
-    const auto& bs = refined.refinement.patch[pa.index()][0];
-    const auto& bt = refined.refinement.patch[pa.index()][1];
+    const auto& bs = refined.refinement.patch[pa][0];
+    const auto& bt = refined.refinement.patch[pa][1];
     for (std::size_t s = 0; s < bs.size(); ++s)
       for (std::size_t t = 0; t < bt.size(); ++t)
         compare(coarse.patchPoint(p.tm, q, pa, static_cast<long>(s), static_cast<long>(t)),
@@ -191,14 +191,14 @@ TEST(BlockStructured, FineVerticesAtCoarsePointsStayWhereTheLayoutHasThem) {
   const pipeline::Prepared p = box(3, {1, 2});
   quant::QuantizeOptions qo;
   qo.targetHexes = 12;
-  const std::vector<long> q = quant::quantize(p.map, p.tm, qo).q;
+  const quant::Quantization q = quant::quantize(p.map, p.tm, qo).q;
   const hex::HexConnectivity coarse = hex::buildHexConnectivity(p.tm, q);
   ASSERT_EQ(coarse.hexes.size(), 12u);
   const hex::PlacedHexMesh coarseMesh = hex::placeHexMesh(p.map, p.tm, q, coarse);
   const hex::SheetDecomposition sheets =
       hex::findSheets(p.map, p.tm, q, coarse, coarseMesh.mesh.positions);
-  std::vector<long> n(sheets.numSheets);
-  for (std::size_t s = 0; s < n.size(); ++s) n[s] = 1 + static_cast<long>(s % 3);
+  hex::SheetCountVector n(sheets.numSheets);
+  for (hex::SheetId s : n.ids()) n[s] = 1 + static_cast<long>(s.index() % 3);
   const hex::RefinedQuantization refined = hex::refineQuantization(p.tm, q, coarse, sheets, n);
   const hex::HexConnectivity fine = hex::buildHexConnectivity(p.tm, refined.q);
   EXPECT_EQ(static_cast<long long>(fine.hexes.size()), hex::refinedHexCount(sheets, n));
@@ -211,14 +211,14 @@ TEST(BlockStructured, FineVerticesAtCoarsePointsStayWhereTheLayoutHasThem) {
 
 TEST(BlockStructured, ZeroCountsAreRefused) {
   const pipeline::Prepared p = box(2, {1});
-  const std::vector<long> q = quant::quantize(p.map, p.tm, {}).q;
+  const quant::Quantization q = quant::quantize(p.map, p.tm, {}).q;
   const hex::HexConnectivity coarse = hex::buildHexConnectivity(p.tm, q);
   const hex::PlacedHexMesh layout = hex::placeHexMesh(p.map, p.tm, q, coarse);
   const hex::SheetDecomposition sheets =
       hex::findSheets(p.map, p.tm, q, coarse, layout.mesh.positions);
-  std::vector<long> n(sheets.numSheets, 1);
+  hex::SheetCountVector n(sheets.numSheets, 1);
   EXPECT_NO_THROW(hex::refineQuantization(p.tm, q, coarse, sheets, n));
-  n[0] = 0;
+  n[hex::SheetId(0)] = 0;
   try {
     hex::refineQuantization(p.tm, q, coarse, sheets, n);
     FAIL() << "a zero sheet count was accepted";

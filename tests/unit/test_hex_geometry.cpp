@@ -22,13 +22,13 @@ using flexhex::testing::build;
 using flexhex::testing::Built;
 using flexhex::testing::featureBox;
 
-hex::PlacedHexMesh place(const Built& b, const std::vector<long>& q) {
+hex::PlacedHexMesh place(const Built& b, const quant::Quantization& q) {
   return hex::placeHexMesh(b.map, b.tm, q, hex::buildHexConnectivity(b.tm, q));
 }
 
 /// q = the seamless lengths times k (the box's identity map has integer lengths).
-std::vector<long> scaledLengths(const Built& b, long k) {
-  std::vector<long> q = flexhex::testing::seamlessLengths(b.tm);
+quant::Quantization scaledLengths(const Built& b, long k) {
+  quant::Quantization q = flexhex::testing::seamlessLengths(b.tm);
   for (long& x : q) x *= k;
   return q;
 }
@@ -75,7 +75,7 @@ TEST(HexPlacement, PrismFeatureNodesAreExactAndHexesPositive) {
   std::size_t fixed = 0;
   for (core::NodeId n : b.tm.nodes.ids()) {
     if (!(b.tm.nodes[n].flags & tmesh::kNodeFeature)) continue;
-    const auto v = c.nodeVertex[n.index()];
+    const std::size_t v = c.nodeVertex[n].index();
     EXPECT_EQ(p.constraint[v], hex::VertexConstraint::kFeatureNode);
     EXPECT_EQ(p.mesh.positions[v], b.map.mesh.position(b.tm.nodes[n].vertex));
     ++fixed;

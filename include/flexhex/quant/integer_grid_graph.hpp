@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "flexhex/quant/grid_box.hpp"
+#include "flexhex/quant/quantization.hpp"
 #include "flexhex/tmesh/tmesh.hpp"
 
 namespace flexhex::quant {
@@ -49,11 +50,11 @@ class IntegerGridGraph {
   /// Builds the graph for arc lengths q (q[a] ≥ 0, consistent) at resolution R (1 or 2).
   /// Throws core::Error(kInvalidArgument) if q is inconsistent (node coordinates in a block
   /// disagree along different arc paths) or negative.
-  IntegerGridGraph(const tmesh::TMesh& tm, const std::vector<long>& q, long resolution = 2);
+  IntegerGridGraph(const tmesh::TMesh& tm, const Quantization& q, long resolution = 2);
 
   [[nodiscard]] long resolution() const { return resolution_; }
   /// The quantization the graph was built for.
-  [[nodiscard]] const std::vector<long>& q() const { return q_; }
+  [[nodiscard]] const Quantization& q() const { return q_; }
   [[nodiscard]] std::size_t numElements() const { return interior_.size(); }
   [[nodiscard]] ElementKind kind(ElementIndex e) const;
   [[nodiscard]] ElementIndex nodeElement(NodeId n) const { return n.index(); }
@@ -75,44 +76,44 @@ class IntegerGridGraph {
 
   /// Integer coordinates of node incidence k of block b (at this resolution).
   [[nodiscard]] const Vec3i& nodeCoords(BlockId b, std::uint32_t k) const {
-    return nodeCoords_[b.index()][k];
+    return nodeCoords_[b][k];
   }
   /// Quantized patch size (W, H) at resolution 1.
-  [[nodiscard]] std::pair<long, long> patchSize(PatchId p) const { return patchSize_[p.index()]; }
+  [[nodiscard]] std::pair<long, long> patchSize(PatchId p) const { return patchSize_[p]; }
   /// Incidence index of block b's node/arc/patch incidence k.
   [[nodiscard]] std::uint32_t nodeIncidence(BlockId b, std::uint32_t k) const {
-    return blockNodeInc_[b.index()][k];
+    return blockNodeInc_[b][k];
   }
   [[nodiscard]] std::uint32_t arcIncidence(BlockId b, std::uint32_t k) const {
-    return blockArcInc_[b.index()][k];
+    return blockArcInc_[b][k];
   }
   [[nodiscard]] std::uint32_t patchIncidence(BlockId b, std::uint32_t k) const {
-    return blockPatchInc_[b.index()][k];
+    return blockPatchInc_[b][k];
   }
 
  private:
   long resolution_;
-  std::vector<long> q_;
+  Quantization q_;
   std::uint32_t numNodes_ = 0, numArcs_ = 0;
   std::vector<LocalBox> interior_;
   std::vector<Incidence> incidences_;
   std::vector<std::uint32_t> elementIncOffsets_, elementIncList_;
   std::vector<std::uint32_t> linkOffsets_;
   std::vector<Link> links_;
-  std::vector<std::vector<Vec3i>> nodeCoords_;
-  std::vector<std::pair<long, long>> patchSize_;
-  std::vector<std::vector<std::uint32_t>> blockNodeInc_, blockArcInc_, blockPatchInc_;
+  core::IdVector<BlockId, std::vector<Vec3i>> nodeCoords_;
+  core::IdVector<PatchId, std::pair<long, long>> patchSize_;
+  core::IdVector<BlockId, std::vector<std::uint32_t>> blockNodeInc_, blockArcInc_, blockPatchInc_;
 };
 
 /// Block-local integer coordinates (at resolution R) of every node incidence of block b,
 /// from the quantized arc lengths; origin at the block's min corner. Throws if inconsistent.
-std::vector<Vec3i> blockNodeCoordinates(const tmesh::TMesh& tm, BlockId b,
-                                        const std::vector<long>& q, long resolution);
+std::vector<Vec3i> blockNodeCoordinates(const tmesh::TMesh& tm, BlockId b, const Quantization& q,
+                                        long resolution);
 
 /// Quantized extents of a block (resolution 1): the sums of q along box edges 0, 4, 8.
-Vec3i blockExtent(const tmesh::TMesh& tm, BlockId b, const std::vector<long>& q);
+Vec3i blockExtent(const tmesh::TMesh& tm, BlockId b, const Quantization& q);
 
 /// V_q = Σ over blocks of the product of their quantized extents.
-long long hexCount(const tmesh::TMesh& tm, const std::vector<long>& q);
+long long hexCount(const tmesh::TMesh& tm, const Quantization& q);
 
 }  // namespace flexhex::quant
