@@ -8,16 +8,8 @@
 namespace flexhex::analysis {
 namespace {
 
-std::string edgeName(const mesh::TetMesh& mesh, EdgeId e) {
-  const auto& v = mesh.edgeVertices(e);
-  return "edge (" + std::to_string(v[0].index()) + ", " + std::to_string(v[1].index()) + ")";
-}
-
-std::string faceName(const mesh::TetMesh& mesh, FaceId f) {
-  const auto& v = mesh.faceVertices(f);
-  return "face (" + std::to_string(v[0].index()) + ", " + std::to_string(v[1].index()) + ", " +
-         std::to_string(v[2].index()) + ")";
-}
+using mesh::edgeName;
+using mesh::faceName;
 
 }  // namespace
 

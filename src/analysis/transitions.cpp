@@ -100,9 +100,7 @@ std::optional<FaceCornersInt> faceCornersInt(const std::array<const Vec3Q*, 6>& 
 }
 
 std::string describeFace(const mesh::TetMesh& mesh, FaceId f) {
-  const auto& v = mesh.faceVertices(f);
-  return "face (" + std::to_string(v[0].index()) + ", " + std::to_string(v[1].index()) + ", " +
-         std::to_string(v[2].index()) + ")";
+  return mesh::faceName(mesh, f);
 }
 
 }  // namespace

@@ -287,4 +287,15 @@ double TetMesh::signedVolume6(TetId t) const {
                              positions_[v[3]] - positions_[v[0]]);
 }
 
+std::string faceName(const TetMesh& mesh, FaceId f) {
+  const auto& v = mesh.faceVertices(f);
+  return "face (" + std::to_string(v[0].index()) + ", " + std::to_string(v[1].index()) + ", " +
+         std::to_string(v[2].index()) + ")";
+}
+
+std::string edgeName(const TetMesh& mesh, EdgeId e) {
+  const auto& v = mesh.edgeVertices(e);
+  return "edge (" + std::to_string(v[0].index()) + ", " + std::to_string(v[1].index()) + ")";
+}
+
 }  // namespace flexhex::mesh

@@ -21,16 +21,8 @@ using core::Rational;
 using core::Vec3d;
 using mesh::TetMesh;
 
-inline std::string faceName(const TetMesh& mesh, FaceId f) {
-  const auto& v = mesh.faceVertices(f);
-  return "face (" + std::to_string(v[0].index()) + ", " + std::to_string(v[1].index()) + ", " +
-         std::to_string(v[2].index()) + ")";
-}
-
-inline std::string edgeName(const TetMesh& mesh, EdgeId e) {
-  const auto& v = mesh.edgeVertices(e);
-  return "edge (" + std::to_string(v[0].index()) + ", " + std::to_string(v[1].index()) + ")";
-}
+using mesh::edgeName;
+using mesh::faceName;
 
 inline double maxAbs(const Vec3d& v) {
   return std::max({std::abs(v[0]), std::abs(v[1]), std::abs(v[2])});

@@ -7,14 +7,11 @@
 namespace flexhex::tmesh::detail {
 
 std::string BuildContext::edgeName(EdgeId e) const {
-  const auto& v = mesh().edgeVertices(e);
-  return "edge (" + std::to_string(v[0].index()) + ", " + std::to_string(v[1].index()) + ")";
+  return mesh::edgeName(mesh(), e);
 }
 
 std::string BuildContext::faceName(FaceId f) const {
-  const auto& v = mesh().faceVertices(f);
-  return "face (" + std::to_string(v[0].index()) + ", " + std::to_string(v[1].index()) + ", " +
-         std::to_string(v[2].index()) + ")";
+  return mesh::faceName(mesh(), f);
 }
 
 void BuildContext::fail(core::ErrorCode code, const std::string& message) const {

@@ -188,15 +188,8 @@ inline std::vector<int> interiorLocalFaces(const TetMesh& mesh, TetId t) {
 }
 
 /// "face (a, b, c)" / "edge (a, b)" as the library's messages name elements (ascending ids).
-inline std::string faceName(const TetMesh& mesh, FaceId f) {
-  const auto& v = mesh.faceVertices(f);
-  return "face (" + std::to_string(v[0].index()) + ", " + std::to_string(v[1].index()) + ", " +
-         std::to_string(v[2].index()) + ")";
-}
-inline std::string edgeName(const TetMesh& mesh, EdgeId e) {
-  const auto& v = mesh.edgeVertices(e);
-  return "edge (" + std::to_string(v[0].index()) + ", " + std::to_string(v[1].index()) + ")";
-}
+using mesh::edgeName;
+using mesh::faceName;
 
 /// The rotation with matrix rows m (u' = m·u).
 inline core::Rotation rotationOf(const core::IntMatrix3& m) {

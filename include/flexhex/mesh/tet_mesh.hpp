@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "flexhex/core/id.hpp"
@@ -133,5 +134,9 @@ class TetMesh {
   std::vector<std::uint32_t> vertexEdgeOffsets_;
   std::vector<EdgeId> vertexEdgeList_;
 };
+
+/// "face (a, b, c)" / "edge (a, b)": how messages name mesh elements (ascending vertex ids).
+[[nodiscard]] std::string faceName(const TetMesh& mesh, FaceId f);
+[[nodiscard]] std::string edgeName(const TetMesh& mesh, EdgeId e);
 
 }  // namespace flexhex::mesh
