@@ -34,14 +34,6 @@ io::HexMeshFormat checkedOutput(const std::string& path, bool ascii) {
   return *format;
 }
 
-/// The layout hex of every fine hex as a cell field.
-std::vector<double> asDoubles(const core::IdVector<hex::HexId, hex::HexId>& block) {
-  std::vector<double> out;
-  out.reserve(block.size());
-  for (hex::HexId b : block) out.push_back(static_cast<double>(b.index()));
-  return out;
-}
-
 }  // namespace
 
 ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
@@ -78,17 +70,12 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
   bool written = false, layoutWritten = false;
   if (valid || o.allowInvalid) {
     const core::ProgressStage stage(o.job->progress, "write");
-    io::writeHexMesh(
-        job.mesh.mesh, o.output, format,
-        {{"scaled_jacobian", job.quality.scaledJacobian}, {"block", asDoubles(job.block)}});
+    io::writeHexMesh(job.mesh.mesh, o.output, format, pipeline::fineCellData(job));
     written = true;
   }
   if (layoutFormat && (layoutValid || o.allowInvalid)) {
-    std::vector<double> ids(layout.mesh.mesh.numHexes());
-    for (std::size_t h = 0; h < ids.size(); ++h) ids[h] = static_cast<double>(h);
     const core::ProgressStage stage(o.job->progress, "write layout");
-    io::writeHexMesh(layout.mesh.mesh, o.layoutOut, *layoutFormat,
-                     {{"scaled_jacobian", layout.quality.scaledJacobian}, {"block", ids}});
+    io::writeHexMesh(layout.mesh.mesh, o.layoutOut, *layoutFormat, pipeline::layoutCellData(job));
     layoutWritten = true;
   }
   const double writeSeconds = watch.seconds();

@@ -248,16 +248,12 @@ PyHexMesh blockStructured(const HexMeshArgs& a) {
     for (hex::HexId b : job->block) block.push_back(static_cast<std::int32_t>(b.index()));
     watch.restart();
     if (a.output && (job->valid() || a.allowInvalid)) {
-      const std::vector<double> blockData(block.begin(), block.end());
-      io::writeHexMesh(job->mesh.mesh, *a.output, *format,
-                       {{"scaled_jacobian", job->quality.scaledJacobian}, {"block", blockData}});
+      io::writeHexMesh(job->mesh.mesh, *a.output, *format, pipeline::fineCellData(*job));
       context.output = a.output;
     }
     if (a.layoutOutput && (job->layoutValid() || a.allowInvalid)) {
-      std::vector<double> ids(job->layoutBlocks());
-      for (std::size_t h = 0; h < ids.size(); ++h) ids[h] = static_cast<double>(h);
       io::writeHexMesh(job->layout.mesh.mesh, *a.layoutOutput, *layoutFormat,
-                       {{"scaled_jacobian", job->layout.quality.scaledJacobian}, {"block", ids}});
+                       pipeline::layoutCellData(*job));
       context.layoutOutput = a.layoutOutput;
     }
     context.writeSeconds = watch.seconds();

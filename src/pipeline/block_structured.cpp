@@ -79,4 +79,17 @@ BlockStructuredResult makeBlockStructuredMesh(const Prepared& input,
   return r;
 }
 
+std::vector<io::HexCellField> fineCellData(const BlockStructuredResult& r) {
+  std::vector<double> block;
+  block.reserve(r.block.size());
+  for (hex::HexId b : r.block) block.push_back(static_cast<double>(b.index()));
+  return {{"scaled_jacobian", r.quality.scaledJacobian}, {"block", std::move(block)}};
+}
+
+std::vector<io::HexCellField> layoutCellData(const BlockStructuredResult& r) {
+  std::vector<double> ids(r.layoutBlocks());
+  for (std::size_t h = 0; h < ids.size(); ++h) ids[h] = static_cast<double>(h);
+  return {{"scaled_jacobian", r.layout.quality.scaledJacobian}, {"block", std::move(ids)}};
+}
+
 }  // namespace flexhex::pipeline

@@ -16,6 +16,7 @@
 
 #include "flexhex/hex/grid_refinement.hpp"
 #include "flexhex/hex/sheets.hpp"
+#include "flexhex/io/hex_mesh_writer.hpp"
 #include "flexhex/pipeline/hex_mesh_job.hpp"
 
 namespace flexhex::pipeline {
@@ -61,5 +62,11 @@ struct BlockStructuredResult {
 /// placement and improvement. An invalid fine mesh is returned with valid() false.
 BlockStructuredResult makeBlockStructuredMesh(const Prepared& input,
                                               const BlockStructuredOptions& options);
+
+/// The cell data `hexmesh --block-structured` writes (CLI and Python alike): for the fine mesh
+/// `scaled_jacobian` and `block` (its layout hex), for the layout `scaled_jacobian` and `block`
+/// (its own hex index, so that both files colour alike).
+[[nodiscard]] std::vector<io::HexCellField> fineCellData(const BlockStructuredResult& result);
+[[nodiscard]] std::vector<io::HexCellField> layoutCellData(const BlockStructuredResult& result);
 
 }  // namespace flexhex::pipeline
