@@ -26,7 +26,7 @@ std::size_t mergeBoxPairs(RefinableMesh& mesh, const BlockCharting& ch) {
     if (!mesh.alive(t)) continue;
     const Index b = ch.blockOf[t];
     for (const Vec3Q& p : mesh.params(t)) {
-      const Vec3Q q = ch.toBlock[t].apply(p);
+      const Vec3Q q = ch.apply(t, p);
       for (std::size_t k = 0; k < 3; ++k) {
         if (!seen[b] || q[k] < lo[b][k]) lo[b][k] = q[k];
         if (!seen[b] || q[k] > hi[b][k]) hi[b][k] = q[k];
@@ -45,10 +45,10 @@ std::size_t mergeBoxPairs(RefinableMesh& mesh, const BlockCharting& ch) {
     if (ch.blockOf[t] > ch.blockOf[u]) std::swap(t, u);
     const Index a = ch.blockOf[t], b = ch.blockOf[u];
     if (a == b) continue;  // a self-adjacent block keeps its wall
-    core::Transition toFirst = ch.toBlock[u]
+    core::Transition toFirst = ch.toBlockOf(u)
                                    .inverse()
                                    .then(mesh.transition(mesh.chart(u), mesh.chart(t)))
-                                   .then(ch.toBlock[t]);
+                                   .then(ch.toBlockOf(t));
     auto [it, inserted] = pairs.try_emplace({a, b});
     BlockPair& pair = it->second;
     if (inserted) {
@@ -60,9 +60,9 @@ std::size_t mergeBoxPairs(RefinableMesh& mesh, const BlockCharting& ch) {
     for (int i = 0; i < 3; ++i)
       if (mesh.edgeFlags(v[i], v[(i + 1) % 3]) & kEdgeBlocking) pair.blocked = true;
     // The face is axis-planar: its area is the one non-zero component of the cross product.
-    const Vec3Q p0 = ch.toBlock[t].apply(mesh.param(t, v[0]));
-    const Vec3Q n = core::cross(Vec3Q(ch.toBlock[t].apply(mesh.param(t, v[1])) - p0),
-                                Vec3Q(ch.toBlock[t].apply(mesh.param(t, v[2])) - p0));
+    const Vec3Q p0 = ch.apply(t, mesh.param(t, v[0]));
+    const Vec3Q n = core::cross(Vec3Q(ch.apply(t, mesh.param(t, v[1])) - p0),
+                                Vec3Q(ch.apply(t, mesh.param(t, v[2])) - p0));
     for (std::size_t k = 0; k < 3; ++k) pair.area += abs(n[k]) / 2;
     pair.faces.push_back(key);
   }

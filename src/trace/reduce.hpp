@@ -3,15 +3,23 @@
 
 #include <vector>
 
+#include "flexhex/core/transition_table.hpp"
 #include "refinable_mesh.hpp"
 
 namespace flexhex::trace::detail {
 
-/// Blocks of a RefinableMesh: the block of every live tet and its chart → block-chart map.
+/// Blocks of a RefinableMesh: the block of every live tet and its chart → block-chart map
+/// (stored compactly: tets of one block mostly share a few transitions, and a Transition per
+/// tet would cost three rationals each on 10^6-tet inputs).
 struct BlockCharting {
   std::vector<Index> blockOf;
-  std::vector<core::Transition> toBlock;
+  core::TransitionTable<core::TetId> toBlock;  ///< indexed by refined tet
   std::size_t blocks = 0;
+
+  [[nodiscard]] core::Transition toBlockOf(Index t) const { return toBlock[core::TetId(t)]; }
+  [[nodiscard]] Vec3Q apply(Index t, const Vec3Q& p) const {
+    return toBlock.apply(core::TetId(t), p);
+  }
 };
 
 /// A tet of a block whose charts disagree, and the axis (in that tet's chart) along which the

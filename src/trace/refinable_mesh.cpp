@@ -13,12 +13,14 @@ FaceKey faceKey(Index a, Index b, Index c) {
   return FaceKey{v};
 }
 
-RefinableMesh::RefinableMesh(const mesh::SeamlessMap& map, const analysis::MapAnalysis& analysis) {
+RefinableMesh::RefinableMesh(const mesh::SeamlessMap& map, const analysis::MapAnalysis& analysis)
+    : input_(map),
+      inputTransitions_(analysis.transitions),
+      numInputTets_(static_cast<Index>(map.mesh.numTets())) {
   const mesh::TetMesh& m = map.mesh;
   positions_.reserve(m.numVertices());
   for (core::VertexId v : m.vertices()) positions_.push_back(m.position(v));
   verts_.reserve(m.numTets());
-  params_.reserve(m.numTets());
   vertexTets_.resize(m.numVertices());
   for (core::TetId t : m.tets()) {
     std::array<Index, 4> tv{};
@@ -27,25 +29,16 @@ RefinableMesh::RefinableMesh(const mesh::SeamlessMap& map, const analysis::MapAn
       vertexTets_[tv[c]].push_back(t.index());
     }
     verts_.push_back(tv);
-    params_.push_back(map.params[t]);
     chart_.push_back(t.index());
     alive_.push_back(1);
     children_.push_back({kNone, kNone});
   }
   liveTets_ = verts_.size();
-  for (core::FaceId f : m.faces()) {
-    if (m.isBoundary(f)) continue;
-    const auto& hf = m.faceHalfFaces(f);
-    const Index t0 = mesh::TetMesh::tetOf(hf[0]).index();
-    const Index t1 = mesh::TetMesh::tetOf(hf[1]).index();
-    transitions_.emplace((std::uint64_t{t0} << 32) | t1, analysis.transitions.across(hf[0]));
-    transitions_.emplace((std::uint64_t{t1} << 32) | t0, analysis.transitions.across(hf[1]));
-  }
 }
 
 const Vec3Q& RefinableMesh::param(Index t, Index v) const {
   for (int c = 0; c < 4; ++c)
-    if (verts_[t][c] == v) return params_[t][c];
+    if (verts_[t][c] == v) return params(t)[c];
   throw core::Error(core::ErrorCode::kInternal, "trace: vertex is not a corner of the tet");
 }
 
@@ -96,7 +89,7 @@ Index RefinableMesh::splitEdge(Index a, Index b, const Rational& s) {
   std::vector<Index> thirdVertices;
   for (Index t : around) {
     const auto v = verts_[t];
-    const auto p = params_[t];
+    const mesh::TetParams p = params(t);
     int ca = -1, cb = -1;
     for (int c = 0; c < 4; ++c) {
       if (v[c] == a) ca = c;
@@ -148,12 +141,29 @@ Index RefinableMesh::splitEdge(Index a, Index b, const Rational& s) {
   return m;
 }
 
-const core::Transition& RefinableMesh::transition(Index c1, Index c2) const {
-  static const core::Transition kIdentity;
-  if (c1 == c2) return kIdentity;
-  const auto it = transitions_.find((std::uint64_t{c1} << 32) | c2);
-  core::require(it != transitions_.end(), "trace: transition between charts of non-adjacent tets");
-  return it->second;
+core::HalfFaceId RefinableMesh::halfFaceBetween(Index c1, Index c2) const {
+  const mesh::TetMesh& m = input_.mesh;
+  for (int lf = 0; lf < 4; ++lf) {
+    const core::HalfFaceId h = mesh::TetMesh::halfFace(core::TetId(c1), lf);
+    const core::HalfFaceId o = m.opposite(h);
+    if (o.isValid() && mesh::TetMesh::tetOf(o).index() == c2) return h;
+  }
+  throw core::Error(core::ErrorCode::kInternal,
+                    "trace: transition between charts of non-adjacent tets");
+}
+
+core::Transition RefinableMesh::transition(Index c1, Index c2) const {
+  if (c1 == c2) return core::Transition::identity();
+  return inputTransitions_.across(halfFaceBetween(c1, c2));
+}
+
+core::Rotation RefinableMesh::rotation(Index c1, Index c2) const {
+  if (c1 == c2) return {};
+  return inputTransitions_.rotationAcross(halfFaceBetween(c1, c2));
+}
+
+bool RefinableMesh::isIdentity(Index c1, Index c2) const {
+  return c1 == c2 || inputTransitions_.isIdentityAcross(halfFaceBetween(c1, c2));
 }
 
 FaceAttr* RefinableMesh::faceAttr(Index a, Index b, Index c) {

@@ -55,6 +55,8 @@ enum EdgeFlag : std::uint8_t { kEdgeBlocking = 1, kEdgeExplicitFeature = 2 };
 
 class RefinableMesh {
  public:
+  /// `map` and `analysis` must outlive the mesh (their parameters and transitions are read,
+  /// not copied).
   RefinableMesh(const mesh::SeamlessMap& map, const analysis::MapAnalysis& analysis);
 
   [[nodiscard]] std::size_t numTets() const { return verts_.size(); }
@@ -66,7 +68,11 @@ class RefinableMesh {
   [[nodiscard]] const std::array<Index, 2>& children(Index t) const { return children_[t]; }
   [[nodiscard]] const std::array<Index, 4>& tetVertices(Index t) const { return verts_[t]; }
   [[nodiscard]] Index chart(Index t) const { return chart_[t]; }
-  [[nodiscard]] const mesh::TetParams& params(Index t) const { return params_[t]; }
+  /// Input tets read the input's parameters (they are never changed, only replaced by
+  /// children), so tracing does not copy the map's exact parameters.
+  [[nodiscard]] const mesh::TetParams& params(Index t) const {
+    return t < numInputTets_ ? input_.params[core::TetId(t)] : params_[t - numInputTets_];
+  }
   /// Parameter of vertex v (a corner of t) in t's chart.
   [[nodiscard]] const Vec3Q& param(Index t, Index v) const;
   [[nodiscard]] const Vec3d& position(Index v) const { return positions_[v]; }
@@ -87,7 +93,10 @@ class RefinableMesh {
 
   /// Transition from chart c1 to chart c2 (input tets; identity if equal). Only defined for
   /// charts of tets that share a face, which is all that adjacent refined tets can have.
-  [[nodiscard]] const core::Transition& transition(Index c1, Index c2) const;
+  /// Read from the analysis' per-half-face table, not copied per face.
+  [[nodiscard]] core::Transition transition(Index c1, Index c2) const;
+  [[nodiscard]] core::Rotation rotation(Index c1, Index c2) const;
+  [[nodiscard]] bool isIdentity(Index c1, Index c2) const;
 
   FaceAttr* faceAttr(Index a, Index b, Index c);
   FaceAttr& faceAttrOrInsert(Index a, Index b, Index c) { return faces_[faceKey(a, b, c)]; }
@@ -102,9 +111,15 @@ class RefinableMesh {
   }
 
  private:
+  /// The input tet's half-face towards input tet c2 (c1 ≠ c2, adjacent).
+  [[nodiscard]] core::HalfFaceId halfFaceBetween(Index c1, Index c2) const;
+
+  const mesh::SeamlessMap& input_;
+  const analysis::FaceTransitions& inputTransitions_;
+  Index numInputTets_ = 0;
   std::vector<Vec3d> positions_;
   std::vector<std::array<Index, 4>> verts_;
-  std::vector<mesh::TetParams> params_;
+  std::vector<mesh::TetParams> params_;  ///< of the tets made by splits (index − numInputTets_)
   std::vector<Index> chart_;
   std::vector<std::uint8_t> alive_;
   std::vector<std::array<Index, 2>> children_;  ///< {kNone, kNone} while alive
@@ -113,7 +128,6 @@ class RefinableMesh {
   std::unordered_map<std::uint64_t, Index> splits_;
   std::unordered_map<FaceKey, FaceAttr, FaceKeyHash> faces_;
   std::unordered_map<std::uint64_t, std::uint8_t> edges_;
-  std::unordered_map<std::uint64_t, core::Transition> transitions_;
 };
 
 }  // namespace flexhex::trace::detail

@@ -29,7 +29,7 @@ detail::BlockCharting findBlocks(const RefinableMesh& mesh,
   witnesses.clear();
   detail::BlockCharting ch;
   ch.blockOf.assign(mesh.numTets(), kNone);
-  ch.toBlock.assign(mesh.numTets(), core::Transition::identity());
+  ch.toBlock.assignIdentity(mesh.numTets());
   std::vector<Index> stack;
   for (Index seed = 0; seed < mesh.numTets(); ++seed) {
     if (!mesh.alive(seed) || ch.blockOf[seed] != kNone) continue;
@@ -47,29 +47,41 @@ detail::BlockCharting findBlocks(const RefinableMesh& mesh,
         if (mesh.isWall(a, bb, c)) continue;
         const Index u = mesh.tetAcross(a, bb, c, t);
         if (u == kNone) continue;
-        core::Transition candidate =
-            mesh.transition(mesh.chart(u), mesh.chart(t)).then(ch.toBlock[t]);
+        const core::TetId tu(u), tt(t);
+        // Across most faces the charts agree: u gets t's transition, no rational arithmetic.
+        const bool sameChart = mesh.isIdentity(mesh.chart(u), mesh.chart(t));
         if (ch.blockOf[u] == kNone) {
           ch.blockOf[u] = b;
-          ch.toBlock[u] = std::move(candidate);
-          stack.push_back(u);
-        } else if (!reported && ch.toBlock[u] != candidate) {
-          // Going around the loop maps the block chart by this; cut across its translation.
-          const core::Transition loop = ch.toBlock[u].inverse().then(candidate);
-          int axis = 0;
-          Rational best = 0;
-          for (int i = 0; i < 3; ++i) {
-            const Rational m = abs(loop.translation()[static_cast<std::size_t>(i)]);
-            if (m > best) {
-              best = m;
-              axis = i;
-            }
+          if (sameChart) {
+            ch.toBlock.copy(tu, tt);
+          } else {
+            ch.toBlock.set(tu, mesh.transition(mesh.chart(u), mesh.chart(t)).then(ch.toBlock[tt]));
           }
-          const core::Direction inU = ch.toBlock[u].rotation().inverse().apply(
-              core::Direction(core::axisFromIndex(axis), true));
-          witnesses.push_back({u, core::axisIndex(inU.axis())});
-          reported = true;
+          stack.push_back(u);
+          continue;
         }
+        if (reported) continue;
+        if (sameChart ? ch.toBlock.sameAs(tu, tt)
+                      : ch.toBlock.equals(
+                            tu, mesh.transition(mesh.chart(u), mesh.chart(t)).then(ch.toBlock[tt])))
+          continue;
+        const core::Transition candidate =
+            mesh.transition(mesh.chart(u), mesh.chart(t)).then(ch.toBlock[tt]);
+        // Going around the loop maps the block chart by this; cut across its translation.
+        const core::Transition loop = ch.toBlock[tu].inverse().then(candidate);
+        int axis = 0;
+        Rational best = 0;
+        for (int i = 0; i < 3; ++i) {
+          const Rational m = abs(loop.translation()[static_cast<std::size_t>(i)]);
+          if (m > best) {
+            best = m;
+            axis = i;
+          }
+        }
+        const core::Direction inU = ch.toBlock.rotation(tu).inverse().apply(
+            core::Direction(core::axisFromIndex(axis), true));
+        witnesses.push_back({u, core::axisIndex(inU.axis())});
+        reported = true;
       }
     }
   }

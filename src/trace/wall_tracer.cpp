@@ -73,7 +73,7 @@ bool WallTracer::walkFan(Index a, Index b, Index t0, std::vector<FanTet>& fan) {
       }
     }
     if (next == kNone) return false;  // boundary edge
-    startToCur = startToCur.then(mesh_.transition(mesh_.chart(cur), mesh_.chart(next)).rotation());
+    startToCur = startToCur.then(mesh_.rotation(mesh_.chart(cur), mesh_.chart(next)));
     if (next == t0) return startToCur.isIdentity();
     const auto o = otherCorners(mesh_.tetVertices(next), a, b);
     x = y;
