@@ -3,6 +3,8 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstring>
+#include <ostream>
 #include <string>
 #include <system_error>
 
@@ -38,18 +40,48 @@ void appendIds(std::string& out, const std::array<core::VertexId, N>& ids) {
   }
 }
 
-}  // namespace
+/// Canonical mpq text ("num" or "num/den", the reader's exact syntax) appended in place: no
+/// temporary string per value (12 per tet).
+void appendRational(std::string& out, const core::Rational& q) {
+  const mpq_srcptr r = q.get_mpq_t();
+  const std::size_t bound =
+      mpz_sizeinbase(mpq_numref(r), 10) + mpz_sizeinbase(mpq_denref(r), 10) + 3;
+  const std::size_t old = out.size();
+  out.resize(old + bound);
+  mpq_get_str(out.data() + old, 10, r);
+  out.resize(old + std::strlen(out.data() + old));
+}
 
-std::string formatHexex(const mesh::SeamlessMap& map) {
+/// The text, either kept whole (formatHexex) or handed to a stream in ~1 MiB pieces, so that
+/// writing a 10^7-tet map does not hold its ~6 GB of text in memory.
+class Sink {
+ public:
+  explicit Sink(std::ostream* stream) : stream_(stream) {}
+  std::string& text() { return text_; }
+  /// At a line end: passes the text on once enough has gathered.
+  void lineDone() {
+    if (stream_ != nullptr && text_.size() >= kChunk) flush();
+  }
+  void flush() {
+    if (stream_ == nullptr) return;
+    stream_->write(text_.data(), static_cast<std::streamsize>(text_.size()));
+    text_.clear();
+  }
+
+ private:
+  static constexpr std::size_t kChunk = std::size_t{1} << 20;
+  std::ostream* stream_;
+  std::string text_;
+};
+
+void format(const mesh::SeamlessMap& map, Sink& sink) {
   const mesh::TetMesh& m = map.mesh;
   if (map.params.size() != m.numTets()) {
     throw Error(ErrorCode::kInvalidArgument, "map has " + std::to_string(map.params.size()) +
                                                  " parameter records for " +
                                                  std::to_string(m.numTets()) + " tets");
   }
-  std::string out;
-  // Rough size guess: ~60 bytes per vertex, ~120 per tet; avoids most reallocations.
-  out.reserve(64 * m.numVertices() + 128 * m.numTets() + 32 * map.walls.size());
+  std::string& out = sink.text();
 
   out += std::to_string(m.numVertices());
   out += '\n';
@@ -64,6 +96,7 @@ std::string formatHexex(const mesh::SeamlessMap& map) {
       appendDouble(out, p[k]);
     }
     out += '\n';
+    sink.lineDone();
   }
 
   out += std::to_string(m.numTets());
@@ -73,11 +106,11 @@ std::string formatHexex(const mesh::SeamlessMap& map) {
     for (const core::Vec3Q& q : map.params[t]) {
       for (std::size_t k = 0; k < 3; ++k) {
         out += ' ';
-        // Canonical mpq text is "num" or "num/den", exactly the reader's exact syntax.
-        out += q[k].get_str();
+        appendRational(out, q[k]);
       }
     }
     out += '\n';
+    sink.lineDone();
   }
 
   const mesh::ExplicitFeatures& fe = map.features;
@@ -95,7 +128,10 @@ std::string formatHexex(const mesh::SeamlessMap& map) {
   checkIds(fe.edges, m.numEdges(), "feature edge");
   checkIds(fe.faces, m.numFaces(), "feature face");
   const bool hasFeatures = !fe.vertices.empty() || !fe.edges.empty() || !fe.faces.empty();
-  if (!map.hasWallSection && map.walls.empty() && !hasFeatures) return out;
+  if (!map.hasWallSection && map.walls.empty() && !hasFeatures) {
+    sink.flush();
+    return;
+  }
 
   out += std::to_string(map.walls.size());
   out += '\n';
@@ -109,6 +145,7 @@ std::string formatHexex(const mesh::SeamlessMap& map) {
       out += '0';  // unknown
     }
     out += '\n';
+    sink.lineDone();
   }
   out += std::to_string(fe.vertices.size()) + ' ' + std::to_string(fe.edges.size()) + ' ' +
          std::to_string(fe.faces.size()) + '\n';
@@ -124,11 +161,27 @@ std::string formatHexex(const mesh::SeamlessMap& map) {
     appendIds(out, m.faceVertices(f));
     out += '\n';
   }
-  return out;
+  sink.flush();
+}
+
+}  // namespace
+
+std::string formatHexex(const mesh::SeamlessMap& map) {
+  Sink sink(nullptr);
+  // Rough size guess: ~60 bytes per vertex, ~120 per tet; avoids most reallocations.
+  sink.text().reserve(64 * map.mesh.numVertices() + 128 * map.mesh.numTets() +
+                      32 * map.walls.size());
+  format(map, sink);
+  return std::move(sink.text());
+}
+
+void writeHexex(const mesh::SeamlessMap& map, std::ostream& out) {
+  Sink sink(&out);
+  format(map, sink);
 }
 
 void writeHexex(const mesh::SeamlessMap& map, const std::filesystem::path& path) {
-  writeTextFile(path, formatHexex(map));
+  writeFileAtomically(path, [&](std::ostream& out) { writeHexex(map, out); });
 }
 
 }  // namespace flexhex::io

@@ -320,3 +320,23 @@ TEST(HexexWriter, RejectsMapsThatCannotBeReadBack) {
   badWall.walls.push_back(flexhex::core::FaceId::fromIndex(badWall.mesh.numFaces()));
   expectInvalid(badWall);
 }
+
+// The streaming writer hands the text on in ~1 MiB pieces; the pieces must join to exactly the
+// text formatHexex builds whole, including the wall and feature sections after the last piece.
+TEST(HexexWriter, StreamedTextEqualsFormattedText) {
+  flexhex::generate::BoxOptions o;
+  o.nx = 24;
+  o.ny = 20;
+  o.nz = 16;
+  o.scale = flexhex::core::Rational(7, 3);  // fractions: long parameter tokens
+  o.withWalls = true;
+  o.wallPlanesU = {5, 11};
+  o.withFeatures = true;
+  const SeamlessMap map = flexhex::generate::box(o);
+  const std::string whole = flexhex::io::formatHexex(map);
+  ASSERT_GT(whole.size(), std::size_t{3} << 20);  // several pieces
+  std::ostringstream streamed;
+  flexhex::io::writeHexex(map, streamed);
+  EXPECT_TRUE(streamed.str() == whole)
+      << "streamed " << streamed.str().size() << " bytes, formatted " << whole.size();
+}

@@ -17,6 +17,7 @@
 /// reader.
 
 #include <filesystem>
+#include <iosfwd>
 #include <string>
 
 #include "flexhex/mesh/seamless_map.hpp"
@@ -28,8 +29,13 @@ namespace flexhex::io {
 /// tet, or if a wall or feature id is not an element of map.mesh.
 std::string formatHexex(const mesh::SeamlessMap& map);
 
-/// Writes formatHexex(map) to `path` (replacing an existing file). Throws core::Error(kIo) if
-/// the file cannot be opened or written, and the errors of formatHexex.
+/// Streams formatHexex(map) to `out` in ~1 MiB pieces (the whole text is never held). Throws
+/// what formatHexex throws, possibly after part of the text has been written.
+void writeHexex(const mesh::SeamlessMap& map, std::ostream& out);
+
+/// Writes formatHexex(map) to `path` (replacing an existing file, atomically: on an error the
+/// previous file is kept). Throws core::Error(kIo) if the file cannot be opened or written, and
+/// the errors of formatHexex.
 void writeHexex(const mesh::SeamlessMap& map, const std::filesystem::path& path);
 
 }  // namespace flexhex::io
