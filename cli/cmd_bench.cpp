@@ -38,6 +38,7 @@ struct BenchOptions {
   double timeLimit = quant::QuantizeOptions{}.timeLimitSeconds;
   double maxHexes = quant::QuantizeOptions{}.maxHexes;
   int relaxTrials = quant::QuantizeOptions{}.relaxTrials;
+  int clusterBranches = quant::QuantizeOptions{}.clusterBranches;
   bool verify = true;
   bool hexmesh = false;            ///< run `hexmesh` (the whole job) instead of `quantize`
   double tolerance = -1;           ///< --tolerance, passed on (negative: not given)
@@ -221,7 +222,9 @@ ExitCode runBench(const BenchOptions& o, const std::string& self) {
                                   "--max-hexes",
                                   fmt::format("{}", o.maxHexes),
                                   "--relax",
-                                  fmt::format("{}", o.relaxTrials)};
+                                  fmt::format("{}", o.relaxTrials),
+                                  "--cluster-branches",
+                                  fmt::format("{}", o.clusterBranches)};
     if (o.tolerance >= 0) argv.insert(argv.end(), {"--tolerance", fmt::format("{}", o.tolerance)});
     if (o.hexmesh) {
       argv.insert(argv.end(), {"-o", meshPath});  // hexmesh always verifies
@@ -322,6 +325,9 @@ void addBenchCommand(CLI::App& app, CommandBody& selected, const std::string& se
       ->check(finiteNumber(1, quant::kMaxHexesCeiling));
   cmd->add_option("--relax", o->relaxTrials, "passed on: drop-and-rerun trials (quantize --relax)")
       ->check(finiteNumber(0, 10000));
+  cmd->add_option("--cluster-branches", o->clusterBranches,
+                  "passed on: cluster branches (quantize --cluster-branches)")
+      ->check(finiteNumber(-1, 10000));
   cmd->add_option("--solver", o->solver, "auto, isp, exact or brute")
       ->check(CLI::IsMember(quant::solverNames()));
   cmd->add_option("--objectives", o->objectives, "objectives: arc and/or feature")

@@ -89,6 +89,8 @@ ExitCode runQuantize(const QuantizeCommandOptions& o) {
     j["relax_trials"] = r.relaxTrials;
     j["relax_dropped"] = r.relaxDropped;
     j["objective_before_relax"] = r.objectiveBeforeRelax;
+    j["cluster_branches"] = r.clusterBranches;
+    j["cluster_branches_kept"] = r.clusterBranchesKept;
     j["constraints"] = r.constraints;
     j["constraints_by_kind"] = byKind;
     j["arcs"] = r.q.size();

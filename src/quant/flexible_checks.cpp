@@ -37,6 +37,7 @@ std::vector<StructureViolation> findIndexViolations(const tmesh::TMesh& tm,
                                                     const IntegerGridGraph& g, int low, int high) {
   std::vector<StructureViolation> out;
   std::set<std::pair<ElementIndex, long>> done;  // singular points already in an analysed cluster
+  std::int32_t clusters = 0;                     // out-of-bounds clusters found so far
   for (ArcId a : tm.arcs.ids()) {
     if (!tm.arcs[a].isSingular()) continue;
     const ElementIndex e = g.arcElement(a);
@@ -71,6 +72,11 @@ std::vector<StructureViolation> findIndexViolations(const tmesh::TMesh& tm,
       }
       const int delta = distanceToBounds(index, low, high);
       if (delta == 0) continue;
+      const std::int32_t cluster = clusters++;
+      std::vector<ArcId> memberArcs;
+      for (std::int32_t m : members) memberArcs.push_back(g.arc(search.state(m).element));
+      std::sort(memberArcs.begin(), memberArcs.end());
+      memberArcs.erase(std::unique(memberArcs.begin(), memberArcs.end()), memberArcs.end());
 
       // Prune the search tree to the members; chains are its paths between key vertices
       // (members and branch points).
@@ -116,6 +122,9 @@ std::vector<StructureViolation> findIndexViolations(const tmesh::TMesh& tm,
           continue;
         StructureViolation v;
         v.kind = ConstraintKind::kSingularIndex;
+        v.cluster = cluster;
+        v.clusterIndex = index;
+        v.clusterArcs = memberArcs;
         v.description = "singularity cluster of index " + std::to_string(index) + " (bounds " +
                         std::to_string(low) + " … " + std::to_string(high) + ") splits into " +
                         std::to_string(i1) + " and " + std::to_string(i2);

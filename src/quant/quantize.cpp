@@ -1,6 +1,7 @@
 #include "flexhex/quant/quantize.hpp"
 
 #include <cmath>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -9,6 +10,7 @@
 #include "flexhex/core/format.hpp"
 #include "flexhex/core/stopwatch.hpp"
 #include "flexhex/quant/apriori_constraints.hpp"
+#include "flexhex/quant/cluster_branches.hpp"
 #include "flexhex/quant/dihedral_rule.hpp"
 #include "flexhex/quant/feature_corner_rule.hpp"
 #include "flexhex/quant/feature_objective.hpp"
@@ -111,17 +113,119 @@ std::vector<StructureViolation> findViolations(const mesh::SeamlessMap& map, con
   return found;
 }
 
-QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
-                                const QuantizeOptions& options, std::vector<Constraint>& lazy);
+/// The rows of `lazy` (indices) that one lazy iteration added to split one out-of-bounds
+/// cluster, and the size of `lazy` after that iteration.
+struct ClusterGroup {
+  std::vector<std::size_t> rows;
+  std::size_t iterationStart = 0, iterationEnd = 0;
+  int index = 0;            ///< the cluster's index sum
+  std::vector<ArcId> arcs;  ///< its member arcs
+};
+using ClusterGroups = std::vector<ClusterGroup>;
 
-/// The lazy loop, then options.relaxTrials drop-and-rerun trials (QuantizeOptions::relaxTrials).
-/// A trial that throws (e.g. does not converge) is discarded.
+QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
+                                const QuantizeOptions& options, std::vector<Constraint>& lazy,
+                                ClusterGroups* clusterGroups = nullptr);
+
+/// Whether r beats best: a lower objective, or with fewerHexes (coarsest mode) fewer hexes
+/// first. The tolerance keeps a re-run that only reproduces best from counting as better.
+bool better(const QuantizationResult& r, const QuantizationResult& best, bool fewerHexes) {
+  if (fewerHexes && r.hexes != best.hexes) return r.hexes < best.hexes;
+  return r.objective < best.objective - 1e-9 * std::max(1.0, std::abs(best.objective));
+}
+
+/// Cluster branches (QuantizeOptions::clusterBranches): the other side of the index rule's
+/// disjunction. An out-of-bounds cluster becomes valid by splitting (the rows of its group)
+/// or by merging in a further singularity (cluster_branches.hpp). A branch re-runs the loop
+/// from the rows that were there before the cluster was split, with the cluster kept merged
+/// (Σ q = 0 over its rows' supports) and one extension row, and is kept if it beats `best`.
+/// Every check still runs in a branch, so its result is as valid as the loop's; a branch whose
+/// rows become infeasible (the extension cannot repair the cluster) is discarded.
+void branchClusters(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
+                    const QuantizeOptions& options, bool fewerHexes, const core::Stopwatch& total,
+                    const ClusterGroups& groups, QuantizationResult& best,
+                    std::vector<Constraint>& lazy) {
+  const std::vector<Constraint> base = lazy;
+  int tried = 0, kept = 0;
+  // Oldest first: the rows of the first iterations answer the solutions furthest from the end.
+  for (std::size_t gi = 0; gi < groups.size() && tried < options.clusterBranches; ++gi) {
+    const ClusterGroup& group = groups[gi];
+    const std::vector<Constraint> extensions =
+        clusterExtensions(tm, group.index, group.arcs, options.indexLow, options.indexHigh);
+    if (extensions.empty()) continue;
+    std::vector<std::uint8_t> inGroup(base.size(), 0);
+    std::set<std::uint32_t> mergedArcs;
+    for (std::size_t k : group.rows) {
+      inGroup[k] = 1;
+      for (const ArcTerm& t : base[k].terms) mergedArcs.insert(t.arc.index());
+    }
+    // The rows before the split, less any that keeping the cluster merged contradicts
+    // (support inside the merged arcs); the later rows answered solutions with the cluster
+    // split and often contradict it. Dropping rows never admits an invalid layout: the loop
+    // ends only when every check passes.
+    std::vector<Constraint> start;
+    for (std::size_t k = 0; k < group.iterationStart; ++k) {
+      bool inside = true;
+      for (const ArcTerm& t : base[k].terms) inside = inside && mergedArcs.contains(t.arc.index());
+      if (!inGroup[k] && !inside) start.push_back(base[k]);
+    }
+    std::vector<ArcTerm> merged;
+    for (std::uint32_t a : mergedArcs) merged.push_back({ArcId(a), 1});
+    start.push_back(makeConstraint(std::move(merged), ConstraintSense::kEqual, 0,
+                                   ConstraintKind::kSingularIndex));
+    for (const Constraint& extension : extensions) {
+      if (tried >= options.clusterBranches) break;
+      ++tried;
+      std::vector<Constraint> rows = start;
+      rows.push_back(extension);
+      QuantizeOptions o = options;
+      o.timeLimitSeconds = std::max(1.0, options.timeLimitSeconds - total.seconds());
+      const std::string label = "cluster branch " + std::to_string(tried) + " (index " +
+                                std::to_string(group.index) + "): ";
+      try {
+        QuantizationResult r = quantizeOnce(map, tm, o, rows);
+        core::reportIteration(options.progress, "quantize",
+                              label + std::to_string(r.hexes) + " hexes, objective " +
+                                  core::formatNumber(r.objective) + " (best " +
+                                  std::to_string(best.hexes) + ", " +
+                                  core::formatNumber(best.objective) + ")",
+                              total.seconds());
+        best.solveSeconds += r.solveSeconds;
+        best.checkSeconds += r.checkSeconds;
+        best.lazyIterations += r.lazyIterations;
+        if (better(r, best, fewerHexes)) {
+          r.solveSeconds = best.solveSeconds;
+          r.checkSeconds = best.checkSeconds;
+          r.lazyIterations = best.lazyIterations;
+          r.objectiveBeforeRelax = best.objectiveBeforeRelax;
+          best = std::move(r);
+          lazy = std::move(rows);
+          ++kept;
+        }
+      } catch (const Error& e) {
+        if (e.code() == ErrorCode::kInvalidArgument) throw;
+        core::reportIteration(options.progress, "quantize", label + "discarded (" + e.what() + ")",
+                              total.seconds());
+      }
+    }
+  }
+  best.clusterBranches = tried;
+  best.clusterBranchesKept = kept;
+}
+
+/// The lazy loop, then options.clusterBranches cluster branches and options.relaxTrials
+/// drop-and-rerun trials (QuantizeOptions::relaxTrials). A trial or branch that throws (e.g.
+/// does not converge) is discarded. fewerHexes: branches compare hexes first (coarsest mode).
 QuantizationResult quantizeRelaxed(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
-                                   const QuantizeOptions& options) {
+                                   const QuantizeOptions& options, bool fewerHexes = false) {
   core::Stopwatch total;
   std::vector<Constraint> lazy;
-  QuantizationResult best = quantizeOnce(map, tm, options, lazy);
+  ClusterGroups groups;
+  QuantizationResult best = quantizeOnce(map, tm, options, lazy, &groups);
   best.objectiveBeforeRelax = best.objective;
+  if (options.clusterBranches > 0)
+    branchClusters(map, tm, options, fewerHexes, total, groups, best, lazy);
+  const int branches = best.clusterBranches, branchesKept = best.clusterBranchesKept;
   int trials = 0, dropped = 0;
   double solveSeconds = best.solveSeconds, checkSeconds = best.checkSeconds;
   int iterations = best.lazyIterations;
@@ -157,6 +261,8 @@ QuantizationResult quantizeRelaxed(const mesh::SeamlessMap& map, const tmesh::TM
   }
   best.relaxTrials = trials;
   best.relaxDropped = dropped;
+  best.clusterBranches = branches;
+  best.clusterBranchesKept = branchesKept;
   best.solveSeconds = solveSeconds;
   best.checkSeconds = checkSeconds;
   best.lazyIterations = iterations;
@@ -177,6 +283,7 @@ QuantizationResult quantizeCoarsest(const mesh::SeamlessMap& map, const tmesh::T
     QuantizeOptions o = options;
     o.coarsest = false;
     o.targetHexes = target;
+    if (o.clusterBranches < 0) o.clusterBranches = kCoarsestClusterBranches;
     o.timeLimitSeconds = std::max(1.0, options.timeLimitSeconds - total.seconds());
     if (options.progress) {
       // The same events, said to belong to this target.
@@ -193,7 +300,7 @@ QuantizationResult quantizeCoarsest(const mesh::SeamlessMap& map, const tmesh::T
       // (valid structure rows for every target) was tried and cuts iterations, but changes the
       // lazy path and so the result, for better and worse (s05c_cube_sphere flexible 2 → 3,
       // femur-shell1 13 → 6); independent runs keep each count equal to `--target T`'s.
-      QuantizationResult r = quantizeRelaxed(map, tm, o);
+      QuantizationResult r = quantizeRelaxed(map, tm, o, true);
       solveSeconds += r.solveSeconds;
       checkSeconds += r.checkSeconds;
       const bool accepted = !options.accept || options.accept(map, tm, r.q);
@@ -225,7 +332,8 @@ QuantizationResult quantizeCoarsest(const mesh::SeamlessMap& map, const tmesh::T
 /// One lazy loop at options.targetHexes, starting with the rows in `lazy` (constraints an
 /// earlier run added); on return `lazy` also holds the rows this run added.
 QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
-                                const QuantizeOptions& options, std::vector<Constraint>& lazy) {
+                                const QuantizeOptions& options, std::vector<Constraint>& lazy,
+                                ClusterGroups* clusterGroups) {
   core::Stopwatch total;
   checkQuantizeOptions(options);  // before any allocation (quantize_limits.hpp)
   QuantizationResult r;
@@ -301,6 +409,8 @@ QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh
         findViolations(map, tm, entities, angles, options, q);
     r.checkSeconds += watch.seconds();
     std::size_t added = 0;
+    std::map<std::int32_t, std::size_t> groupOf;  // this iteration's clusters → their groups
+    const std::size_t iterationStart = lazy.size();
     for (const StructureViolation& v : found) {
       if (v.zeroArcs.empty()) {
         throw Error(
@@ -311,6 +421,15 @@ QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh
       constraints.push_back(constraintFor(v));
       lazy.push_back(constraints.back());
       ++added;
+      if (clusterGroups != nullptr && v.cluster >= 0) {
+        const auto [it, fresh] = groupOf.try_emplace(v.cluster, clusterGroups->size());
+        if (fresh) clusterGroups->push_back({{}, 0, 0, v.clusterIndex, v.clusterArcs});
+        (*clusterGroups)[it->second].rows.push_back(lazy.size() - 1);
+      }
+    }
+    for (const auto& [cluster, group] : groupOf) {
+      (*clusterGroups)[group].iterationStart = iterationStart;
+      (*clusterGroups)[group].iterationEnd = lazy.size();
     }
     core::reportIteration(options.progress, "quantize",
                           "lazy iteration " + std::to_string(iteration) + ": objective " +

@@ -169,3 +169,35 @@ TEST(QuantizeRelax, DroppingAnOverCuttingRowFindsALowerObjective) {
   vo.mode = o.mode;
   EXPECT_TRUE(hex::verifyQuantization(map, tm, relaxed.q, vo).ok());
 }
+
+// Cluster branches (QuantizeOptions::clusterBranches, docs/design.md "Non-greedy index
+// clusters"): on femur-shell1 (flexible, coarsest) keeping a −2 cluster merged and laying a
+// +1 curve onto it gives 10 hexes where the greedy split gave 13, with fewer singular curves;
+// the result is verified like every other.
+TEST(QuantizeClusterBranches, ExtendingAClusterBeatsSplittingIt) {
+  if (!testdata::haveSamples()) GTEST_SKIP() << "no shared data";
+  const mesh::SeamlessMap map =
+      io::readHexex(testdata::dataDir() / "samples" / "hexalab/2017_femur-shell1.hexex");
+  const analysis::MapAnalysis a = analysis::analyzeMap(map);
+  const tmesh::TMesh tm = tmesh::buildFromWalls(map, a);
+  quant::QuantizeOptions o;
+  o.mode = quant::SingularityMode::kFlexible;
+  o.coarsest = true;
+  hex::VerifyOptions vo;
+  vo.mode = o.mode;
+  o.accept = [&vo](const mesh::SeamlessMap& m, const tmesh::TMesh& t,
+                   const quant::Quantization& q) {
+    return hex::verifyQuantization(m, t, q, vo).ok();
+  };
+  o.clusterBranches = 0;  // off: the greedy loop alone
+  const quant::QuantizationResult plain = quant::quantize(map, tm, o);
+  EXPECT_EQ(plain.clusterBranches, 0);
+  o.clusterBranches = -1;  // the default: kCoarsestClusterBranches in coarsest mode
+  const quant::QuantizationResult branched = quant::quantize(map, tm, o);
+  EXPECT_GT(branched.clusterBranchesKept, 0);
+  EXPECT_LE(branched.clusterBranches, quant::kCoarsestClusterBranches);
+  EXPECT_LT(branched.hexes, plain.hexes);
+  const hex::HexVerification v = hex::verifyQuantization(map, tm, branched.q, vo);
+  EXPECT_TRUE(v.ok());
+  EXPECT_LT(v.singularCurves, hex::verifyQuantization(map, tm, plain.q, vo).singularCurves);
+}

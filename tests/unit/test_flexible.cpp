@@ -12,6 +12,7 @@
 #include "flexhex/generate/quad_layout.hpp"
 #include "flexhex/generate/shapes.hpp"
 #include "flexhex/hex/verify.hpp"
+#include "flexhex/quant/cluster_branches.hpp"
 #include "flexhex/quant/dihedral_rule.hpp"
 #include "flexhex/quant/feature_corner_rule.hpp"
 #include "flexhex/quant/flexible_checks.hpp"
@@ -98,6 +99,58 @@ TEST(FlexibleIndex, TwoConvexEdgesMustNotMerge) {
   }
   // With wider bounds the same merge is allowed.
   EXPECT_TRUE(quant::findIndexViolations(b.tm, quant::IntegerGridGraph(b.tm, q, 2), -2, 2).empty());
+}
+
+// Non-greedy clusters (cluster_branches.hpp): the −2 cluster of the two convex edges can also
+// be repaired by laying the concave +1 edge at (1,1) onto it — the x-width of cell (1,0) at
+// y = 1 collapsing — which is the only arc that brings it closer to the bounds.
+TEST(FlexibleIndex, ConvexPairCanBeExtendedByTheConcaveEdge) {
+  const Built b = lShape();
+  const quant::Quantization q = collapse(b.tm, 1, [](const core::Vec3Q& p) { return p[1] == 0; });
+  const auto found = quant::findIndexViolations(b.tm, quant::IntegerGridGraph(b.tm, q, 2), -1, 2);
+  // Clusters: the vertical convex edges at x = 2 and, on the top and bottom faces, the convex
+  // edges along x at y = 0 and y = 1; only a vertical arc can lengthen the vertical cluster.
+  std::set<std::int32_t> clusters;
+  const quant::StructureViolation* vertical = nullptr;
+  for (const auto& f : found) {
+    clusters.insert(f.cluster);
+    EXPECT_EQ(f.clusterIndex, -2);
+    ASSERT_EQ(f.clusterArcs.size(), 2u);
+    const int axis = placeOf(b.tm, f.clusterArcs.front()).axis;
+    EXPECT_EQ(placeOf(b.tm, f.clusterArcs.back()).axis, axis);
+    if (axis == 2) vertical = &f;
+    if (axis != 2) {  // along x: there is no +1 arc along x to lay onto them
+      EXPECT_TRUE(quant::clusterExtensions(b.tm, -2, f.clusterArcs, -1, 2).empty());
+    }
+  }
+  EXPECT_EQ(clusters.size(), 3u);
+  ASSERT_NE(vertical, nullptr);
+  const quant::StructureViolation& v = *vertical;
+  for (ArcId a : v.clusterArcs) EXPECT_EQ(placeOf(b.tm, a).start[0], core::Rational(2));
+  const std::vector<quant::Constraint> ext =
+      quant::clusterExtensions(b.tm, v.clusterIndex, v.clusterArcs, -1, 2);
+  ASSERT_FALSE(ext.empty());
+  bool widthAtY1 = false;  // the row that lays (1,1) onto (2,1): the two x-arcs of cell (1,0)
+  for (const quant::Constraint& c : ext) {
+    EXPECT_EQ(c.sense, quant::ConstraintSense::kEqual);
+    EXPECT_EQ(c.rhs, 0);
+    bool onlyWidth = c.terms.size() == 2;
+    for (const quant::ArcTerm& t : c.terms) {
+      const ArcPlace p = placeOf(b.tm, t.arc);
+      EXPECT_NE(p.axis, 2);  // transverse arcs only
+      onlyWidth = onlyWidth && p.axis == 0 && p.start[0] == 1 && p.start[1] == 1;
+    }
+    widthAtY1 = widthAtY1 || onlyWidth;
+  }
+  EXPECT_TRUE(widthAtY1);
+  // Inside the bounds there is nothing to repair.
+  EXPECT_TRUE(quant::clusterExtensions(b.tm, v.clusterIndex, v.clusterArcs, -2, 2).empty());
+  // Too high instead (bounds −4 … −3): only negative arcs could help, and the convex edges of
+  // the L's other corners do (they are −1) — but never the +1 concave edge.
+  for (const quant::Constraint& c :
+       quant::clusterExtensions(b.tm, v.clusterIndex, v.clusterArcs, -4, -3)) {
+    for (const quant::ArcTerm& t : c.terms) EXPECT_NE(placeOf(b.tm, t.arc).axis, 2);
+  }
 }
 
 // ---- interior singularity pairs -------------------------------------------------------
@@ -246,6 +299,27 @@ TEST(FlexibleIndex, TwoInteriorValenceThreeMustNotMerge) {
   const hex::HexVerification v = verifyAs(p.b, q, quant::SingularityMode::kFlexible);
   EXPECT_FALSE(v.ok());
   EXPECT_GT(v.interiorValence.count(2), 0u);
+}
+
+// The −2 cluster of two valence-3 curves has no extension: the only other singular arcs are
+// the convex boundary edges (−1), which would take it further out. The cluster branches then
+// try nothing and the loop's result is the greedy one.
+TEST(FlexibleIndex, ValenceThreePairHasNoExtension) {
+  const Pair p = singularPair(3, 3);
+  const quant::Quantization q = collapseLayoutEdges(p, bothInnerChords(p));
+  const auto found =
+      quant::findIndexViolations(p.b.tm, quant::IntegerGridGraph(p.b.tm, q, 2), -1, 2);
+  ASSERT_FALSE(found.empty());
+  EXPECT_EQ(found.front().clusterIndex, -2);
+  EXPECT_TRUE(quant::clusterExtensions(p.b.tm, -2, found.front().clusterArcs, -1, 2).empty());
+  quant::QuantizeOptions o;
+  o.mode = quant::SingularityMode::kFlexible;
+  o.targetHexes = 0.01;
+  const quant::QuantizationResult plain = quant::quantize(p.b.map, p.b.tm, o);
+  o.clusterBranches = 8;
+  const quant::QuantizationResult branched = quant::quantize(p.b.map, p.b.tm, o);
+  EXPECT_EQ(branched.clusterBranches, 0);
+  EXPECT_EQ(branched.q, plain.q);
 }
 
 TEST(FlexibleModes, PairOfValenceThreeAndFiveCancelsOnlyWhenFlexible) {

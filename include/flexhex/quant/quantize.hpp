@@ -86,6 +86,16 @@ struct QuantizeOptions {
   /// row can cut off a better layout that a later one would have handled differently.
   /// Deterministic (a trial count, not a time budget). 0: off.
   int relaxTrials = 0;
+  /// Cluster branches (ours, docs/design.md "Non-greedy index clusters"; paper §7.1): the index
+  /// rule always splits an out-of-bounds cluster, although merging a further singularity into
+  /// it could repair it too (cluster_branches.hpp). After the loop converges, up to this many
+  /// branches (clusters the loop split, oldest first, times their extensions) re-run it from
+  /// the rows before the split with the cluster kept merged and one extension row; a branch is
+  /// kept if it converges to a better result (a lower objective; in coarsest mode fewer hexes
+  /// first). Every check still runs in a branch. Runs before relaxation. Negative (default):
+  /// kCoarsestClusterBranches in coarsest mode, where a branch can only lower the count, and
+  /// off (0) for a single target, where each branch costs a whole loop at that target.
+  int clusterBranches = -1;
   /// Coarsest mode (`--coarsest`): instead of one target, run the lazy loop at every target of
   /// kCoarsestTargets and return the result with the fewest hexes that `accept` (if set, e.g.
   /// the independent verifier) takes; ties go to the largest target, whose arc (or feature)
@@ -103,6 +113,9 @@ struct QuantizeOptions {
 /// ratios and often finds fewer hexes (docs/results/quantize-coarsest.md); none of them is
 /// best on every model, hence the sweep.
 inline constexpr std::array<double, 3> kCoarsestTargets{1.0, 1e-2, 1e-4};
+/// Cluster branches per coarsest target by default (QuantizeOptions::clusterBranches): on the
+/// 47 samples 8 find every improvement that 32 find (docs/results/coarsest.md).
+inline constexpr int kCoarsestClusterBranches = 8;
 
 struct QuantizationResult {
   Quantization q;
@@ -125,6 +138,8 @@ struct QuantizationResult {
   std::vector<std::pair<double, long long>> coarsestRuns;
   /// Relaxation: trials run, rows dropped, and the objective before it.
   int relaxTrials = 0, relaxDropped = 0;
+  /// Cluster branches tried and kept (QuantizeOptions::clusterBranches).
+  int clusterBranches = 0, clusterBranchesKept = 0;
   double objectiveBeforeRelax = 0;
 };
 

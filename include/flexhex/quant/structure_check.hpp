@@ -23,6 +23,13 @@ struct StructureViolation {
   /// The constraint is Σ_{zeroArcs} q ≥ rhs: 1 for the paper's checks (the arcs must not all
   /// stay zero), more for rules that lengthen a loop (multi_edge.hpp).
   long rhs = 1;
+  /// Index violations (flexible_checks.hpp): which out-of-bounds cluster of this check's call
+  /// the row splits (0, 1, …), so that the rows of one cluster can be told apart from the
+  /// others' (QuantizeOptions::clusterBranches); −1 for every other check.
+  std::int32_t cluster = -1;
+  /// Index violations: the cluster's index sum and its member arcs (each once).
+  int clusterIndex = 0;
+  std::vector<ArcId> clusterArcs;
   std::string description;
 };
 
