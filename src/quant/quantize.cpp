@@ -139,14 +139,19 @@ bool better(const QuantizationResult& r, const QuantizationResult& best, bool fe
 /// or by merging in a further singularity (cluster_branches.hpp). A branch re-runs the loop
 /// from the rows that were there before the cluster was split, with the cluster kept merged
 /// (Σ q = 0 over its rows' supports) and one extension row, and is kept if it beats `best`.
-/// Every check still runs in a branch, so its result is as valid as the loop's; a branch whose
-/// rows become infeasible (the extension cannot repair the cluster) is discarded.
+/// Every check still runs in a branch, so its result is as valid as the loop's (and must pass
+/// options.accept if set); a branch whose rows become infeasible (the extension cannot repair
+/// the cluster) is discarded.
 void branchClusters(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
                     const QuantizeOptions& options, bool fewerHexes, const core::Stopwatch& total,
                     const ClusterGroups& groups, QuantizationResult& best,
                     std::vector<Constraint>& lazy) {
   const std::vector<Constraint> base = lazy;
   int tried = 0, kept = 0;
+  core::reportIteration(
+      options.progress, "quantize",
+      "cluster branches: " + std::to_string(groups.size()) + " cluster(s) split by the index rule",
+      total.seconds());
   // Oldest first: the rows of the first iterations answer the solutions furthest from the end.
   for (std::size_t gi = 0; gi < groups.size() && tried < options.clusterBranches; ++gi) {
     const ClusterGroup& group = groups[gi];
@@ -193,7 +198,9 @@ void branchClusters(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
         best.solveSeconds += r.solveSeconds;
         best.checkSeconds += r.checkSeconds;
         best.lazyIterations += r.lazyIterations;
-        if (better(r, best, fewerHexes)) {
+        // With a verifier (coarsest mode), a branch it rejects must not displace a result it
+        // might accept.
+        if (better(r, best, fewerHexes) && (!options.accept || options.accept(map, tm, r.q))) {
           r.solveSeconds = best.solveSeconds;
           r.checkSeconds = best.checkSeconds;
           r.lazyIterations = best.lazyIterations;

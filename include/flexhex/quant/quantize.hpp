@@ -103,8 +103,8 @@ struct QuantizeOptions {
   bool coarsest = false;
   std::function<bool(const mesh::SeamlessMap&, const tmesh::TMesh&, const Quantization&)> accept;
   /// Every lazy iteration as it happens (ProgressEvent::kIteration, stage "quantize": its
-  /// objective, the violations found and the rows added), and each coarsest target and relax
-  /// trial. Empty: nothing reported.
+  /// objective, the violations found and the rows added), and each coarsest target, cluster
+  /// branch and relax trial. Empty: nothing reported.
   core::ProgressSink progress;
 };
 
