@@ -84,6 +84,7 @@ ExitCode runQuantize(const QuantizeCommandOptions& o) {
     j["d_feature"] = r.featureDistortion;
     j["d_arc"] = r.arcDistortion;
     j["feature_paths"] = r.featurePaths;
+    j["thickness_paths"] = r.thicknessPaths;
     j["lower_bound"] = std::isfinite(r.lowerBound) ? Json(r.lowerBound) : Json(nullptr);
     j["lazy_iterations"] = r.lazyIterations;
     j["relax_trials"] = r.relaxTrials;
@@ -119,8 +120,9 @@ ExitCode runQuantize(const QuantizeCommandOptions& o) {
     std::cout << fmt::format("objective      {:.6g} ({} objective, solver {} → {})\n", r.objective,
                              o.objective, r.solver, r.solverStatus);
     std::cout << fmt::format(
-        "distortion     d_feature {:.6g} over {} feature paths, d_arc {:.6g} ({} singularities)\n",
-        r.featureDistortion, r.featurePaths, r.arcDistortion, o.mode);
+        "distortion     d_feature {:.6g} over {} feature and {} thickness paths, d_arc {:.6g} "
+        "({} singularities)\n",
+        r.featureDistortion, r.featurePaths, r.thicknessPaths, r.arcDistortion, o.mode);
     std::cout << fmt::format("arcs           {} arcs, {} of them zero\n", r.q.size(), r.zeroArcs);
     std::cout << fmt::format("constraints    {} after {} lazy iteration(s): {}\n", r.constraints,
                              r.lazyIterations, byKind.dump());

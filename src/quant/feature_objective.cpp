@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <functional>
 #include <limits>
 #include <map>
 #include <numeric>
 #include <queue>
 #include <set>
+
+#include "flexhex/quant/detail/feature_columns.hpp"
 
 namespace flexhex::quant {
 namespace {
@@ -210,6 +213,13 @@ double dualArea(const TMesh& tm, ArcId a, double scale) {
   return area * scale * scale;
 }
 
+/// The Voronoi network's paths, then the thickness paths.
+std::vector<std::reference_wrapper<const FeaturePath>> allPaths(const FeatureObjective& o) {
+  std::vector<std::reference_wrapper<const FeaturePath>> all(o.paths.begin(), o.paths.end());
+  all.insert(all.end(), o.thickness.begin(), o.thickness.end());
+  return all;
+}
+
 }  // namespace
 
 FeatureObjective buildFeatureObjective(const TMesh& tm, const ArcLengths& ell, double targetHexes) {
@@ -228,6 +238,8 @@ FeatureObjective buildFeatureObjective(const TMesh& tm, const ArcLengths& ell, d
       break;
     }
   }
+
+  out.thickness = thicknessPaths(tm, ell, scale);
 
   // Seeds: feature nodes, then pseudo seeds on node-poor features.
   core::IdVector<NodeId, std::uint8_t> isSeed(tm.nodes.size(), 0);
@@ -351,7 +363,7 @@ FeatureObjective buildFeatureObjective(const TMesh& tm, const ArcLengths& ell, d
 std::vector<solve::SquaredForm> featureForms(const FeatureObjective& objective,
                                              const ArcLengths& ell) {
   std::vector<solve::SquaredForm> forms;
-  for (const FeaturePath& p : objective.paths) {
+  for (const FeaturePath& p : allPaths(objective)) {
     for (int axis = 0; axis < 3; ++axis) {
       solve::SquaredForm f;
       f.weight = p.weight;
@@ -373,7 +385,7 @@ std::vector<solve::SquaredForm> featureForms(const FeatureObjective& objective,
 double featureDistortion(const FeatureObjective& objective, const ArcLengths& ell,
                          const Quantization& q) {
   double d = 0;
-  for (const FeaturePath& p : objective.paths) {
+  for (const FeaturePath& p : allPaths(objective)) {
     for (int axis = 0; axis < 3; ++axis) {
       double sum = 0;
       for (const auto& [a, s] : p.arcs)

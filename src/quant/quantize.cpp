@@ -334,6 +334,7 @@ QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh
   r.featureDistortion = featureDistortion(featureObjective, ell, q);
   r.arcDistortion = arcDistortion(ell, q);
   r.featurePaths = featureObjective.paths.size();
+  r.thicknessPaths = featureObjective.thickness.size();
   r.constraints = constraints.size();
   for (const Constraint& c : constraints) ++r.constraintsByKind[c.kind];
   for (long v : q) r.zeroArcs += v == 0;

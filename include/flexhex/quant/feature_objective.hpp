@@ -40,6 +40,9 @@ struct FeaturePath {
 
 struct FeatureObjective {
   std::vector<FeaturePath> paths;
+  /// Paths across the volume between opposite feature surfaces (detail/feature_columns.hpp);
+  /// from/to are invalid. They enter d_feature like `paths`.
+  std::vector<FeaturePath> thickness;
   double lambda = 0;
   std::size_t seeds = 0, pseudoSeeds = 0, interfaces = 0;
 };

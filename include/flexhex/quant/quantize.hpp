@@ -110,9 +110,10 @@ struct QuantizationResult {
   long long hexes = 0;  ///< V_q
   double objective = 0;
   /// Quality measures of the result (paper §6.3), whatever the objective: d_feature (eq. 7)
-  /// and d_arc (eq. 3), and the number of feature paths d_feature is measured on.
+  /// and d_arc (eq. 3), and the number of paths d_feature is measured on (Voronoi network,
+  /// thickness paths).
   double featureDistortion = 0, arcDistortion = 0;
-  std::size_t featurePaths = 0;
+  std::size_t featurePaths = 0, thicknessPaths = 0;
   std::string solver, solverStatus;
   int lazyIterations = 0;
   std::size_t constraints = 0;
