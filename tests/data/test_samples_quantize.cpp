@@ -106,6 +106,29 @@ TEST(QuantizeTetrahedron, VertexRuleKeepsTheNodeInside) {
   EXPECT_TRUE(hex::verifyQuantization(map, tm, ours.q, vo).ok());
 }
 
+// Issue #13: on 2012_ellipsoid-b at V_ℓ = 1 the fixed layout has 7 hexes (a core and six
+// slabs, 3 hexes across the middle) and the flexible one 1 hex; the seamless map is 0.68
+// across. The Voronoi network's paths run only along the rim, whose arcs are 1 in both, so
+// d_feature was 0.2531 for both; the thickness paths see the slabs.
+TEST(FeatureObjectiveSample, EllipsoidThicknessSeparatesTheLayouts) {
+  if (!testdata::haveSamples()) GTEST_SKIP() << "no shared data";
+  const mesh::SeamlessMap map =
+      io::readHexex(testdata::dataDir() / "samples" / "hexalab/2012_ellipsoid-b.hexex");
+  const analysis::MapAnalysis a = analysis::analyzeMap(map);
+  const tmesh::TMesh tm = tmesh::buildFromWalls(map, a);
+  quant::QuantizeOptions o;
+  o.targetHexes = 1;
+  o.objective = quant::ObjectiveKind::kFeature;
+  o.mode = quant::SingularityMode::kFixed;
+  const quant::QuantizationResult fixed = quant::quantize(map, tm, o);
+  o.mode = quant::SingularityMode::kFlexible;
+  const quant::QuantizationResult flexible = quant::quantize(map, tm, o);
+  ASSERT_EQ(fixed.hexes, 7);
+  ASSERT_EQ(flexible.hexes, 1);
+  EXPECT_GT(fixed.thicknessPaths, 0u);
+  EXPECT_GT(fixed.featureDistortion, 5 * flexible.featureDistortion);
+}
+
 INSTANTIATE_TEST_SUITE_P(Fixed, QuantizeSample,
                          ::testing::ValuesIn(params({1, 100, 10000},
                                                     quant::SingularityMode::kFixed)),

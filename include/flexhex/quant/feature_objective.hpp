@@ -13,6 +13,8 @@
 /// area of the interface (per interface arc and incident block: the quad of the arc midpoint,
 /// the two adjacent patch midpoints and the block midpoint),
 ///   d_feature = Σ_e w_e Σ_dir (Σ_i s_e,i,dir (q_i − ℓ_i))²,   w_e = A_e / (3 ‖e_ℓ‖),
+/// plus the same sum over thickness paths (straight walks between opposite feature surfaces,
+/// detail/feature_columns.hpp: our addition, the node-to-node paths miss them),
 /// and the solver minimises d_feature + λ Σ (q − ℓ)² (eq. 10) with λ = 10⁻³ V_ℓ^{1/3}: the
 /// paper suggests 10⁻³ V_ℓ, which lets the regulariser dominate at fine targets since w_e
 /// grows only like V_ℓ^{1/3} (docs/design.md "Objectives").
