@@ -134,7 +134,7 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
           "surface fit    {} boundary vertex(es) moved onto input vertices ({} input vertices "
           "off the mesh, {} moves refused){}\n",
           job.surfaceFit.moved, job.surfaceFit.candidates, job.surfaceFit.rejected,
-          job.surfaceFit.reverted ? "; undone: the re-optimised mesh was worse" : "");
+          job.surfaceFit.reverted ? "; undone: " + job.surfaceFit.revertReason : "");
     const hex::SurfaceDistance& sd = job.surfaceDistance;
     std::cout << fmt::format(
         "surface        distance to the input surface (of the bbox diagonal): Hausdorff {:.3f}% "

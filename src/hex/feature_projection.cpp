@@ -126,11 +126,12 @@ Vec3d SurfaceProjector::cellLow(const std::array<long, 3>& c) const {
                lo_[2] + static_cast<double>(c[2]) * cell_);
 }
 
-Vec3d SurfaceProjector::project(const Vec3d& p, Vec3d* normal) const {
+Vec3d SurfaceProjector::project(const Vec3d& p, Vec3d* normal, std::size_t* hint) const {
   if (normal) *normal = Vec3d();
   if (triangles_.empty()) return p;
   Vec3d best;
-  const std::size_t k = nearest(p, best);
+  const std::size_t k = nearest(p, best, hint ? *hint : kNoHint);
+  if (hint) *hint = k;
   if (normal) {
     const Triangle& t = triangles_[k];
     *normal = unit(core::cross(t[1] - t[0], t[2] - t[0]));
@@ -138,7 +139,7 @@ Vec3d SurfaceProjector::project(const Vec3d& p, Vec3d* normal) const {
   return best;
 }
 
-std::size_t SurfaceProjector::nearest(const Vec3d& p, Vec3d& point) const {
+std::size_t SurfaceProjector::nearest(const Vec3d& p, Vec3d& point, std::size_t hint) const {
   point = p;
   if (triangles_.empty()) return 0;
   const std::array<long, 3> center = cellOf(p);
@@ -152,6 +153,11 @@ std::size_t SurfaceProjector::nearest(const Vec3d& p, Vec3d& point) const {
   Vec3d best = p;
   double bestD = std::numeric_limits<double>::infinity();
   std::size_t bestTriangle = 0;
+  if (hint < triangles_.size()) {
+    best = closestOnTriangle(triangles_[hint], p);
+    bestD = norm2(best - p);
+    bestTriangle = hint;
+  }
   const long maxRing = std::max({cells_[0], cells_[1], cells_[2]});
   for (long r = 0; r <= maxRing; ++r) {
     for (long z = center[2] - r; z <= center[2] + r; ++z)
@@ -212,11 +218,13 @@ std::vector<Triangle> asTriangles(const std::vector<Segment>& segments) {
 PolylineProjector::PolylineProjector(std::vector<Segment> segments)
     : grid_(asTriangles(segments)) {}
 
-Vec3d PolylineProjector::project(const Vec3d& p, Vec3d* tangent) const {
+Vec3d PolylineProjector::project(const Vec3d& p, Vec3d* tangent, std::size_t* hint) const {
   if (tangent) *tangent = Vec3d();
   if (grid_.empty()) return p;
   Vec3d best;
-  const Triangle& t = grid_.triangle(grid_.nearest(p, best));
+  const std::size_t k = grid_.nearest(p, best, hint ? *hint : SurfaceProjector::kNoHint);
+  if (hint) *hint = k;
+  const Triangle& t = grid_.triangle(k);
   if (tangent) *tangent = unit(t[1] - t[0]);
   return best;
 }
@@ -247,19 +255,21 @@ FeatureProjectors::FeatureProjectors(const mesh::SeamlessMap& map, const tmesh::
   boundary_ = SurfaceProjector(std::move(boundary));
 }
 
-Vec3d FeatureProjectors::onCurve(core::FeatureCurveId c, const Vec3d& p, Vec3d* tangent) const {
+Vec3d FeatureProjectors::onCurve(core::FeatureCurveId c, const Vec3d& p, Vec3d* tangent,
+                                 std::size_t* hint) const {
   if (tangent) *tangent = Vec3d();
   if (!c.isValid()) return p;
   const auto it = curves_.find(static_cast<std::uint32_t>(c.index()));
-  return it == curves_.end() ? p : it->second.project(p, tangent);
+  return it == curves_.end() ? p : it->second.project(p, tangent, hint);
 }
 
-Vec3d FeatureProjectors::onSurface(core::FeatureSurfaceId s, const Vec3d& p, Vec3d* normal) const {
+Vec3d FeatureProjectors::onSurface(core::FeatureSurfaceId s, const Vec3d& p, Vec3d* normal,
+                                   std::size_t* hint) const {
   if (s.isValid()) {
     const auto it = surfaces_.find(static_cast<std::uint32_t>(s.index()));
-    if (it != surfaces_.end()) return it->second.project(p, normal);
+    if (it != surfaces_.end()) return it->second.project(p, normal, hint);
   }
-  return boundary_.project(p, normal);
+  return boundary_.project(p, normal, hint);
 }
 
 }  // namespace flexhex::hex

@@ -70,8 +70,9 @@ class MeshProblem final : public LbfgsProblem {
     weight_.assign(hexes.size(), 1.0);
     positive_.assign(hexes.size(), 0);
     frame_.resize(vars_.size());
+    hint_.assign(vars_.size(), SurfaceProjector::kNoHint);
     for (std::size_t i = 0; i < vars_.size(); ++i)
-      (void)project(vars_[i], p_.mesh.positions[vars_[i]], frame_[i]);
+      (void)project(i, p_.mesh.positions[vars_[i]], frame_[i]);
     trialFrame_ = frame_;
     gradient_.resize(vars_.size());
     minDet_ = computeMinDet();
@@ -115,7 +116,7 @@ class MeshProblem final : public LbfgsProblem {
         trialFrame_[i] = frame_[i];
         continue;
       }
-      setBlock(trial, i, project(vars_[i], block(x, i) + step, trialFrame_[i]));
+      setBlock(trial, i, project(i, block(x, i) + step, trialFrame_[i]));
     }
   }
 
@@ -166,10 +167,10 @@ class MeshProblem final : public LbfgsProblem {
     return t;
   }
 
-  [[nodiscard]] std::vector<double> qualities() const {
-    std::vector<double> q(p_.mesh.hexes.size());
-    for (std::size_t h = 0; h < q.size(); ++h) q[h] = scaledJacobian(corners(h));
-    return q;
+  /// Updates q (every hex's scaled Jacobian before this problem's moves) to the current
+  /// positions: only the hexes with a movable corner can have changed.
+  void updateQualities(std::vector<double>& q) const {
+    for (std::uint32_t h : active_) q[h] = scaledJacobian(corners(h));
   }
 
  private:
@@ -179,14 +180,17 @@ class MeshProblem final : public LbfgsProblem {
     return c;
   }
 
-  /// The nearest point of v's feature to p, and the feature's tangent (curve) or normal
-  /// (surface) there.
-  [[nodiscard]] Vec3d project(std::uint32_t v, const Vec3d& p, Vec3d& frame) const {
+  /// The nearest point of variable i's feature to p, and the feature's tangent (curve) or
+  /// normal (surface) there. The nearest feature element of the last call is the next call's
+  /// search hint: a vertex moves little per step, and the hint's distance prunes the search
+  /// (the retraction was about 40% of the untangler's time without it).
+  [[nodiscard]] Vec3d project(std::size_t i, const Vec3d& p, Vec3d& frame) {
+    const std::uint32_t v = vars_[i];
     switch (p_.constraint[v]) {
       case VertexConstraint::kFeatureCurve:
-        return features_.onCurve(p_.curve[v], p, &frame);
+        return features_.onCurve(p_.curve[v], p, &frame, &hint_[i]);
       case VertexConstraint::kSurface:
-        return features_.onSurface(p_.surface[v], p, &frame);
+        return features_.onSurface(p_.surface[v], p, &frame, &hint_[i]);
       case VertexConstraint::kFeatureNode:
       case VertexConstraint::kFree:
         break;
@@ -218,6 +222,7 @@ class MeshProblem final : public LbfgsProblem {
   std::vector<double> vertexSize_, weight_;
   std::vector<std::uint8_t> positive_;
   std::vector<Vec3d> frame_, trialFrame_, gradient_;
+  std::vector<std::size_t> hint_;  ///< per variable: its last nearest feature element
   double eps_ = kTinyEpsilon;
   bool guard_ = false;
   double minDet_ = 0, trialMinDet_ = 0;
@@ -321,13 +326,8 @@ std::string describeHex(const PlacedHexMesh& p, std::size_t h, double q) {
 
 void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
                     const std::vector<double>& referenceSizes, const ImproveOptions& o,
-                    ImproveReport& report) {
-  std::vector<double> q0(placed.mesh.hexes.size());
-  for (std::size_t h = 0; h < q0.size(); ++h) {
-    std::array<Vec3d, 8> c;
-    for (std::size_t k = 0; k < 8; ++k) c[k] = placed.mesh.positions[placed.mesh.hexes[h][k]];
-    q0[h] = scaledJacobian(c);
-  }
+                    ImproveReport& report, std::vector<double>& q) {
+  const std::vector<double>& q0 = q;
   const Score start = Score::of(q0);
   // Nothing to untangle and quality not wanted, or every hex already good: leave the mesh.
   if (start.inverted == 0 && (!o.optimizeQuality || start.min >= o.qualityThreshold)) return;
@@ -337,9 +337,9 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
   // Phase 2 takes every movable vertex on meshes of at most wholeMeshHexes hexes (the
   // optimum over the whole mesh is clearly better there), the region of poor hexes beyond.
   const bool whole = placed.mesh.hexes.size() <= o.wholeMeshHexes;
-  auto qualityRegion = [&](const std::vector<double>& q) {
+  auto qualityRegion = [&](const std::vector<double>& now) {
     return whole ? std::vector<std::uint8_t>(placed.mesh.positions.size(), 1)
-                 : regionAround(placed, q, o.qualityThreshold, o.regionRings);
+                 : regionAround(placed, now, o.qualityThreshold, o.regionRings);
   };
   std::unique_ptr<MeshProblem> problem = std::make_unique<MeshProblem>(
       placed, features, referenceSizes,
@@ -405,8 +405,8 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
     }
   }
   problem->store(x);
+  problem->updateQualities(q);
   if (!(dmin > 0)) {
-    const std::vector<double> q = problem->qualities();
     int listed = 0;
     for (std::size_t h = 0; h < q.size() && listed < 3; ++h)
       if (q[h] <= 0) {
@@ -418,19 +418,20 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
 
   // Phase 2: barrier minimisation over the quality region, no hex may invert.
   if (start.inverted > 0) {
-    problem = std::make_unique<MeshProblem>(placed, features, referenceSizes,
-                                            qualityRegion(problem->qualities()));
+    problem = std::make_unique<MeshProblem>(placed, features, referenceSizes, qualityRegion(q));
     x = problem->current();
   }
   problem->setEpsilon(kTinyEpsilon);
   problem->setGuard(true);
   // Best state as full positions: the phases below work on different variable sets.
   std::vector<Vec3d> best = placed.mesh.positions;
-  Score bestScore = Score::of(problem->qualities());
+  std::vector<double> bestQ = q;
+  Score bestScore = Score::of(q);
   {
     const LbfgsResult r = run(o.qualityIterations, 1e-6);
     problem->store(x);
-    const Score s = Score::of(problem->qualities());
+    problem->updateQualities(q);
+    const Score s = Score::of(q);
     report.phases.push_back("quality: " + std::to_string(r.iterations) + " it, " +
                             stopName(r.stop) + ", SJ min " + shortNumber(s.min) + " mean " +
                             shortNumber(s.mean));
@@ -438,6 +439,7 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
     if (s.betterThan(bestScore)) {
       bestScore = s;
       best = placed.mesh.positions;
+      bestQ = q;
     }
   }
 
@@ -445,8 +447,8 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
   // is minimised again, while that raises the minimum scaled Jacobian by 1e-3; keep the best.
   std::vector<double> weight(placed.mesh.hexes.size(), 1.0);
   placed.mesh.positions = best;
+  q = bestQ;
   for (int round = 0; round < o.maxMinRounds && budget > 0; ++round) {
-    const std::vector<double> q = problem->qualities();
     const double tau = std::min(bestScore.min + 0.15, 0.9);
     for (std::size_t h = 0; h < q.size(); ++h)
       if (q[h] < tau) {
@@ -462,7 +464,8 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
     x = problem->current();
     const LbfgsResult r = run(o.qualityIterations, 1e-6);
     problem->store(x);
-    const Score s = Score::of(problem->qualities());
+    problem->updateQualities(q);
+    const Score s = Score::of(q);
     report.phases.push_back("max-min " + std::to_string(round + 1) + ": " +
                             std::to_string(r.iterations) + " it, " + stopName(r.stop) +
                             ", SJ min " + shortNumber(s.min) + " mean " + shortNumber(s.mean));
@@ -471,8 +474,10 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
     if (!s.betterThan(bestScore)) break;
     bestScore = s;
     best = placed.mesh.positions;
+    bestQ = q;
   }
   placed.mesh.positions = best;
+  q = bestQ;
 }
 
 }  // namespace flexhex::hex

@@ -50,16 +50,22 @@ struct Accumulator {
   OneSidedDistance d;
   double weightSum = 0, weighted = 0;
   double bestSq = -1;
+  std::size_t element = 0, worstElement = 0;  ///< the element being sampled / the worst one
+
+  /// The last sample's nearest element: consecutive samples are close, so it bounds the
+  /// search well (the distances found are exact either way).
+  std::size_t hint = SurfaceProjector::kNoHint;
 
   void add(const Vec3d& p, double weight) {
     Vec3d q;
-    static_cast<void>(target.nearest(p, q));
+    hint = target.nearest(p, q, hint);
     const Vec3d e = q - p;
     const double sq = core::dot(e, e);
     if (sq > bestSq) {
       bestSq = sq;
       d.worst = p;
       d.worstTarget = q;
+      worstElement = element;
     }
     weighted += weight * std::sqrt(sq);
     weightSum += weight;
@@ -153,10 +159,15 @@ double SurfaceDistance::relative(double d) const {
 SurfaceDistance measureSurfaceDistance(const mesh::HexMesh& mesh,
                                        const std::vector<Triangle>& input,
                                        const SurfaceDistanceOptions& options) {
+  return measureSurfaceDistance(mesh, boundaryQuads(mesh), input, options);
+}
+
+SurfaceDistance measureSurfaceDistance(const mesh::HexMesh& mesh, const std::vector<Quad>& quads,
+                                       const std::vector<Triangle>& input,
+                                       const SurfaceDistanceOptions& options) {
   core::Stopwatch watch;
   SurfaceDistance r;
   r.inputTriangles = input.size();
-  const std::vector<Quad> quads = boundaryQuads(mesh);
   r.outputQuads = quads.size();
   if (input.empty() || quads.empty()) {
     r.seconds = watch.seconds();
@@ -200,12 +211,14 @@ SurfaceDistance measureSurfaceDistance(const mesh::HexMesh& mesh,
     sampleTriangle(t, perSide(longest, spacing, options), in);
   }
   for (const QuadCorners& c : corners) {
+    out.element = static_cast<std::size_t>(&c - corners.data());
     double longest = std::max(length(c[2] - c[0]), length(c[3] - c[1]));
     for (std::size_t k = 0; k < 4; ++k) longest = std::max(longest, length(c[(k + 1) % 4] - c[k]));
     sampleQuad(c, perSide(longest, spacing, options), out);
   }
   r.inToOut = in.finish();
   r.outToIn = out.finish();
+  r.worstOutputQuad = quads[out.worstElement];
   r.seconds = watch.seconds();
   return r;
 }

@@ -45,9 +45,9 @@ struct Incidence {
 
 class Fitter {
  public:
-  Fitter(PlacedHexMesh& placed, const std::vector<Triangle>& input, const SurfaceFitOptions& o)
-      : placed_(placed), mesh_(placed.mesh), options_(o), input_(input) {
-    quads_ = boundaryQuads(mesh_);
+  Fitter(PlacedHexMesh& placed, const std::vector<Quad>& quads, const std::vector<Triangle>& input,
+         const SurfaceFitOptions& o)
+      : placed_(placed), mesh_(placed.mesh), options_(o), input_(input), quads_(quads) {
     const std::size_t n = mesh_.numVertices();
     quadsAt_.build(n, quads_.size(), [&](std::size_t q, auto add) {
       for (Index v : quads_[q]) add(v);
@@ -235,7 +235,7 @@ class Fitter {
   SurfaceFitOptions options_;
   const std::vector<Triangle>& input_;
   mutable SurfaceProjector inputProjector_;
-  std::vector<Quad> quads_;
+  const std::vector<Quad>& quads_;
   Incidence quadsAt_, hexesAt_;
   std::vector<double> edge_;
   std::vector<bool> moved_;
@@ -245,8 +245,13 @@ class Fitter {
 
 SurfaceFitReport fitSurface(PlacedHexMesh& placed, const std::vector<Triangle>& input,
                             const SurfaceFitOptions& options) {
+  return fitSurface(placed, boundaryQuads(placed.mesh), input, options);
+}
+
+SurfaceFitReport fitSurface(PlacedHexMesh& placed, const std::vector<Quad>& quads,
+                            const std::vector<Triangle>& input, const SurfaceFitOptions& options) {
   core::Stopwatch watch;
-  SurfaceFitReport r = Fitter(placed, input, options).run();
+  SurfaceFitReport r = Fitter(placed, quads, input, options).run();
   r.seconds = watch.seconds();
   return r;
 }

@@ -228,6 +228,7 @@ ImproveReport improveHexMesh(PlacedHexMesh& placed, const mesh::SeamlessMap& map
   r.method = options.method;
   const std::vector<Vec3d> start = placed.mesh.positions;
   std::vector<double> sj = qualitiesOf(placed);
+  const std::vector<double> startQualities = sj;
   r.minScaledJacobianBefore = Improver::minOf(sj);
   r.meanScaledJacobianBefore = meanOf(sj);
   r.invertedBefore = Improver::countNonPositive(sj);
@@ -236,25 +237,26 @@ ImproveReport improveHexMesh(PlacedHexMesh& placed, const mesh::SeamlessMap& map
   const FeatureProjectors features(map, tm);
   const std::vector<double> sizes = hexReferenceSizes(placed, map, tm);
   if (options.method == UntangleMethod::kGlobal) {
-    globalUntangle(placed, features, sizes, options, r);
+    globalUntangle(placed, features, sizes, options, r, sj);
     // The Gauss–Seidel pass as a polish where the global result is valid but still has poor
     // hexes (not where hexes stay inverted: there it has never helped, and is slow): it
     // works on them alone and keeps its best state, so it can only help (on
     // 2012_ellipsoid-c @ 10⁴ the global phases end at min SJ 0.20, Gauss–Seidel alone at 0.30).
-    const std::vector<double> q = qualitiesOf(placed);
-    const double worst = Improver::minOf(q);
-    if (options.polishLocally && worst > 0 && worst < options.goodScaledJacobian)
+    const double worst = Improver::minOf(sj);
+    if (options.polishLocally && worst > 0 && worst < options.goodScaledJacobian) {
       Improver(placed, features, sizes, options).run(r);
+      sj = qualitiesOf(placed);
+    }
   } else {
     Improver(placed, features, sizes, options).run(r);
+    sj = qualitiesOf(placed);
   }
-  sj = qualitiesOf(placed);
   // Never return a worse mesh than the placement (fewer inverted hexes, then a larger minimum).
   const auto inverted = Improver::countNonPositive(sj);
   if (inverted > r.invertedBefore ||
       (inverted == r.invertedBefore && Improver::minOf(sj) < r.minScaledJacobianBefore)) {
     placed.mesh.positions = start;
-    sj = qualitiesOf(placed);
+    sj = startQualities;
     r.notes.push_back("no improvement on the placement: kept it");
   }
   r.minScaledJacobianAfter = Improver::minOf(sj);

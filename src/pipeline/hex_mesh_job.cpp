@@ -2,6 +2,8 @@
 #include "flexhex/pipeline/hex_mesh_job.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 
 #include "flexhex/core/error.hpp"
 #include "flexhex/core/stopwatch.hpp"
@@ -103,39 +105,116 @@ void acceptVerifiedOnly(quant::QuantizeOptions& options) {
 
 namespace {
 
-/// The surface-fitting pass, then the untangler again with the moved vertices pinned where
-/// the pass put them. Undone unless the result has no non-positive hex, every hex certified
-/// positive (jacobian_certificate.hpp), a minimum scaled
-/// Jacobian of at least min(its value before, keepMinScaledJacobian), and a smaller two-sided
-/// Hausdorff estimate than before (the re-optimisation also slides the other surface vertices,
-/// which can cost more than the pulled vertices gain). Fills r.surfaceDistance with the kept
-/// state's distance.
+using VertexIndex = mesh::HexMesh::VertexIndex;
+
+/// One flag per vertex: the seeds and the vertices of the hexes within `rings` layers of them
+/// (layer 1: the hexes with a seed corner).
+std::vector<std::uint8_t> verticesAround(const mesh::HexMesh& m,
+                                         const std::vector<VertexIndex>& seeds, int rings) {
+  std::vector<std::uint8_t> mark(m.numVertices(), 0);
+  for (const VertexIndex v : seeds) mark[v] = 1;
+  for (int r = 0; r < rings; ++r) {
+    std::vector<std::uint8_t> next = mark;
+    for (const auto& hex : m.hexes) {
+      bool touches = false;
+      for (const VertexIndex v : hex) touches = touches || mark[v] != 0;
+      if (touches)
+        for (const VertexIndex v : hex) next[v] = 1;
+    }
+    mark.swap(next);
+  }
+  return mark;
+}
+
+bool touches(const hex::Quad& q, const std::vector<std::uint8_t>& region) {
+  return std::any_of(q.begin(), q.end(), [&](VertexIndex v) { return region[v] != 0; });
+}
+
+/// A lower bound of the two-sided distance (as measureSurfaceDistance defines it, without its
+/// sampling) of the mesh now, from `before`, measured when only vertices in `region` have
+/// moved since. The worst out → in sample of `before`, on a quad with no vertex in the region,
+/// is still a boundary point at the same distance from the input. The worst in → out sample x
+/// was exactly `before.inToOut.max` from the nearest quad fan, so the unchanged quads are no
+/// closer to it now: its distance now is the smaller of that and its distance to the fans of
+/// the quads that touch the region.
+double hausdorffLowerBound(const mesh::HexMesh& m, const std::vector<hex::Quad>& quads,
+                           const std::vector<std::uint8_t>& region,
+                           const hex::SurfaceDistance& before) {
+  double bound = 0;
+  if (!touches(before.worstOutputQuad, region)) bound = before.outToIn.max;
+  const core::Vec3d& x = before.inToOut.worst;
+  double nearest = before.inToOut.max;
+  for (const hex::Quad& q : quads) {
+    if (!touches(q, region)) continue;
+    const auto& p = m.positions;
+    const core::Vec3d c = (p[q[0]] + p[q[1]] + p[q[2]] + p[q[3]]) * 0.25;
+    for (std::size_t k = 0; k < 4; ++k) {
+      const core::Vec3d d = hex::closestOnTriangle({p[q[k]], p[q[(k + 1) % 4]], c}, x) - x;
+      nearest = std::min(nearest, std::sqrt(core::dot(d, d)));
+    }
+  }
+  return std::max(bound, nearest);
+}
+
+/// The surface-fitting pass, then the untangler again around the moved vertices
+/// (SurfaceFitOptions::reimproveRings; the rest of the mesh is pinned, the moved vertices too).
+/// Undone unless the result has no non-positive hex, every hex certified positive
+/// (jacobian_certificate.hpp), a minimum scaled Jacobian of at least min(its value before,
+/// keepMinScaledJacobian), and a smaller two-sided Hausdorff estimate than before. The cheap
+/// checks come first: if hausdorffLowerBound already shows that the distance cannot have gone
+/// down — before the re-optimisation when the worst out → in sample is outside the region
+/// and attains the maximum — neither the re-optimisation nor the second measurement runs.
+/// Fills r.surfaceDistance with the kept state's distance.
 void fitSurfaceAndReimprove(HexMeshResult& r, const Prepared& input,
                             const std::vector<hex::Triangle>& surface,
                             const HexMeshOptions& options) {
   const std::vector<core::Vec3d> positions = r.mesh.mesh.positions;
-  const double minBefore = hex::measureQuality(r.mesh.mesh).minScaledJacobian;
+  const std::vector<hex::Quad> quads = hex::boundaryQuads(r.mesh.mesh);
   const hex::SurfaceDistance distanceBefore =
-      hex::measureSurfaceDistance(r.mesh.mesh, surface, options.surfaceDistance);
+      hex::measureSurfaceDistance(r.mesh.mesh, quads, surface, options.surfaceDistance);
   r.surfaceDistance = distanceBefore;
-  r.surfaceFit = hex::fitSurface(r.mesh, surface, options.surfaceFit);
+  r.surfaceFit = hex::fitSurface(r.mesh, quads, surface, options.surfaceFit);
   if (r.surfaceFit.moved == 0) return;
+  auto revert = [&](const char* reason) {
+    r.mesh.mesh.positions = positions;
+    r.surfaceFit.reverted = true;
+    r.surfaceFit.revertReason = reason;
+  };
+  const std::vector<std::uint8_t> region =
+      verticesAround(r.mesh.mesh, r.surfaceFit.movedVertices, options.surfaceFit.reimproveRings);
+  const double before = distanceBefore.hausdorff();
+  if (!touches(distanceBefore.worstOutputQuad, region) && distanceBefore.outToIn.max >= before) {
+    revert("the worst boundary point is out of the moves' reach");
+    return;
+  }
+  const double minBefore = r.improve.minScaledJacobianAfter;
   const std::vector<hex::VertexConstraint> constraints = r.mesh.constraint;
+  for (std::size_t v = 0; v < region.size(); ++v)
+    if (region[v] == 0) r.mesh.constraint[v] = hex::VertexConstraint::kFeatureNode;
   for (const auto v : r.surfaceFit.movedVertices)
     r.mesh.constraint[v] = hex::VertexConstraint::kFeatureNode;
   hex::ImproveOptions again = options.improveOptions;
   again.maxIterations = std::max(1, again.maxIterations / 2);
   const hex::ImproveReport second = hex::improveHexMesh(r.mesh, input.map, input.tm, again);
   r.mesh.constraint = constraints;
-  const hex::HexQuality after = hex::measureQuality(r.mesh.mesh);
+  if (hausdorffLowerBound(r.mesh.mesh, quads, region, distanceBefore) >= before) {
+    revert("the two-sided distance cannot have gone down (bound from its worst points)");
+    return;
+  }
+  if (second.invertedAfter > 0 ||
+      second.minScaledJacobianAfter <
+          std::min(minBefore, options.surfaceFit.keepMinScaledJacobian)) {
+    revert("the re-optimised mesh's minimum scaled Jacobian fell");
+    return;
+  }
+  if (!hex::certifyMeshJacobians(r.mesh.mesh, options.certificate).allCertified()) {
+    revert("a re-optimised hex is not certified positive");
+    return;
+  }
   const hex::SurfaceDistance distanceAfter =
-      hex::measureSurfaceDistance(r.mesh.mesh, surface, options.surfaceDistance);
-  if (after.nonPositive > 0 ||
-      !hex::certifyMeshJacobians(r.mesh.mesh, options.certificate).allCertified() ||
-      after.minScaledJacobian < std::min(minBefore, options.surfaceFit.keepMinScaledJacobian) ||
-      distanceAfter.hausdorff() >= distanceBefore.hausdorff()) {
-    r.mesh.mesh.positions = positions;
-    r.surfaceFit.reverted = true;
+      hex::measureSurfaceDistance(r.mesh.mesh, quads, surface, options.surfaceDistance);
+  if (distanceAfter.hausdorff() >= before) {
+    revert("the two-sided distance did not go down");
     return;
   }
   r.surfaceDistance = distanceAfter;

@@ -119,7 +119,8 @@ Json hexMeshReport(const Prepared& p, const HexMeshOptions& options, const HexMe
                       {"candidates", job.surfaceFit.candidates},
                       {"moved", job.surfaceFit.moved},
                       {"rejected", job.surfaceFit.rejected},
-                      {"reverted", job.surfaceFit.reverted}};
+                      {"reverted", job.surfaceFit.reverted},
+                      {"reverted_because", job.surfaceFit.revertReason}};
   j["valid"] = job.valid();
   j["seconds"] = {
       {"prepare", p.seconds},           {"quantize", job.seconds.quantize + job.seconds.verify},

@@ -29,11 +29,17 @@ class SurfaceProjector {
  public:
   explicit SurfaceProjector(std::vector<Triangle> triangles = {});
   /// Nearest point; if `normal` is given, it receives the unit normal of the nearest triangle.
-  [[nodiscard]] core::Vec3d project(const core::Vec3d& p, core::Vec3d* normal = nullptr) const;
+  /// `hint`, if given, is used as nearest()'s hint and receives the nearest triangle.
+  [[nodiscard]] core::Vec3d project(const core::Vec3d& p, core::Vec3d* normal = nullptr,
+                                    std::size_t* hint = nullptr) const;
   [[nodiscard]] bool empty() const { return triangles_.empty(); }
   /// The nearest triangle (index into the constructor's list; none if empty) and the nearest
-  /// point on it.
-  [[nodiscard]] std::size_t nearest(const core::Vec3d& p, core::Vec3d& point) const;
+  /// point on it. A `hint` (a triangle index, e.g. the answer for a nearby point) only speeds
+  /// the search up: its distance bounds the search from the start, so that far buckets and
+  /// triangles are skipped; on a tie the hint wins.
+  [[nodiscard]] std::size_t nearest(const core::Vec3d& p, core::Vec3d& point,
+                                    std::size_t hint = kNoHint) const;
+  static constexpr std::size_t kNoHint = static_cast<std::size_t>(-1);
   [[nodiscard]] const Triangle& triangle(std::size_t k) const { return triangles_[k]; }
 
  private:
@@ -53,7 +59,8 @@ class PolylineProjector {
   explicit PolylineProjector(std::vector<Segment> segments = {});
   /// Nearest point; if `tangent` is given, it receives the unit direction of the nearest
   /// segment (the tangent space a vertex sliding on the curve moves in).
-  [[nodiscard]] core::Vec3d project(const core::Vec3d& p, core::Vec3d* tangent = nullptr) const;
+  [[nodiscard]] core::Vec3d project(const core::Vec3d& p, core::Vec3d* tangent = nullptr,
+                                    std::size_t* hint = nullptr) const;
   [[nodiscard]] bool empty() const { return grid_.empty(); }
 
  private:
@@ -68,11 +75,14 @@ class FeatureProjectors {
   FeatureProjectors(const mesh::SeamlessMap& map, const tmesh::TMesh& tm);
   /// Nearest point on the curve / surface; p itself if the id has no projector. The optional
   /// outputs receive the curve's unit tangent / the surface's unit normal there (zero if there
-  /// is no projector), for optimisers that move vertices in the tangent space.
+  /// is no projector), for optimisers that move vertices in the tangent space. `hint`: as in
+  /// SurfaceProjector::project, for callers that project the same vertex again and again.
   [[nodiscard]] core::Vec3d onCurve(core::FeatureCurveId c, const core::Vec3d& p,
-                                    core::Vec3d* tangent = nullptr) const;
+                                    core::Vec3d* tangent = nullptr,
+                                    std::size_t* hint = nullptr) const;
   [[nodiscard]] core::Vec3d onSurface(core::FeatureSurfaceId s, const core::Vec3d& p,
-                                      core::Vec3d* normal = nullptr) const;
+                                      core::Vec3d* normal = nullptr,
+                                      std::size_t* hint = nullptr) const;
 
  private:
   std::map<std::uint32_t, PolylineProjector> curves_;

@@ -59,6 +59,8 @@ struct SurfaceDistance {
   OneSidedDistance outToIn;  ///< from the hex mesh's boundary to the input surface
   double diagonal = 0;       ///< the input surface's bounding-box diagonal
   std::size_t inputTriangles = 0, outputQuads = 0;
+  /// The boundary quad outToIn.worst lies on (its vertices; all 0 if there are no samples).
+  Quad worstOutputQuad{};
   double seconds = 0;
 
   /// max(inToOut.max, outToIn.max): the two-sided Hausdorff estimate.
@@ -72,6 +74,10 @@ struct SurfaceDistance {
 /// The two-sided distance between `mesh`'s boundary quads and `input`'s triangles. Empty
 /// surfaces give zero distances (and zero sample counts).
 SurfaceDistance measureSurfaceDistance(const mesh::HexMesh& mesh,
+                                       const std::vector<Triangle>& input,
+                                       const SurfaceDistanceOptions& options = {});
+/// The same with the mesh's boundaryQuads already known (they cost a sort of all hex faces).
+SurfaceDistance measureSurfaceDistance(const mesh::HexMesh& mesh, const std::vector<Quad>& quads,
                                        const std::vector<Triangle>& input,
                                        const SurfaceDistanceOptions& options = {});
 

@@ -21,10 +21,12 @@
 /// the distance: it helps where one vertex can reach the missing point.
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "flexhex/hex/feature_projection.hpp"
 #include "flexhex/hex/placement.hpp"
+#include "flexhex/hex/surface_distance.hpp"
 
 namespace flexhex::hex {
 
@@ -40,6 +42,10 @@ struct SurfaceFitOptions {
   /// mesh's minimum stays at least min(its minimum before, keepMinScaledJacobian).
   double minScaledJacobian = 0.02;
   double keepMinScaledJacobian = 0.5;
+  /// The caller's re-optimisation moves only the vertices of the hexes within this many
+  /// layers (through shared vertices) of the moved vertices; the rest of the mesh, already
+  /// optimised, stays as it is.
+  int reimproveRings = 3;
 };
 
 struct SurfaceFitReport {
@@ -50,12 +56,18 @@ struct SurfaceFitReport {
   /// Set by the caller: the re-optimised mesh fell below the quality bound, so every move was
   /// undone (moved counts the moves made before that).
   bool reverted = false;
+  /// Set by the caller with `reverted`: which check undid the moves.
+  std::string revertReason;
   double seconds = 0;
 };
 
 /// Runs the pass on `placed` (positions updated in place; constraints unchanged).
 /// `input` is the input's boundary surface (boundaryTriangles of its tet mesh).
 SurfaceFitReport fitSurface(PlacedHexMesh& placed, const std::vector<Triangle>& input,
+                            const SurfaceFitOptions& options = {});
+/// The same with `placed.mesh`'s boundaryQuads already known.
+SurfaceFitReport fitSurface(PlacedHexMesh& placed, const std::vector<Quad>& quads,
+                            const std::vector<Triangle>& input,
                             const SurfaceFitOptions& options = {});
 
 }  // namespace flexhex::hex

@@ -26,8 +26,10 @@ namespace flexhex::hex {
 
 /// Runs the phases on `placed` (positions updated in place, never to a state worse than the
 /// start by the order above) and fills report.iterations, epsilonUpdates, hitCap and notes.
+/// `quality` holds every hex's scaled Jacobian at the start and receives them at the end
+/// (kept up to date per phase for the hexes that can move, not recomputed for the whole mesh).
 void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
                     const std::vector<double>& referenceSizes, const ImproveOptions& options,
-                    ImproveReport& report);
+                    ImproveReport& report, std::vector<double>& quality);
 
 }  // namespace flexhex::hex
