@@ -3,8 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
-#include <tuple>
 
 #include "flexhex/core/stopwatch.hpp"
 
@@ -102,33 +102,42 @@ void sampleQuad(const QuadCorners& q, int n, Accumulator& acc) {
 }  // namespace
 
 std::vector<Quad> boundaryQuads(const mesh::HexMesh& mesh) {
-  // (sorted vertex set, hex, local face): a face listed once is on the boundary.
-  using Key = std::array<mesh::HexMesh::VertexIndex, 4>;
-  std::vector<std::tuple<Key, std::uint32_t, std::uint8_t>> faces;
-  faces.reserve(6 * mesh.numHexes());
-  for (std::size_t h = 0; h < mesh.numHexes(); ++h)
-    for (std::size_t f = 0; f < 6; ++f) {
-      Key k;
-      for (std::size_t c = 0; c < 4; ++c)
-        k[c] = mesh.hexes[h][static_cast<std::size_t>(mesh::kHexFaces[f][c])];
-      std::sort(k.begin(), k.end());
-      faces.emplace_back(k, static_cast<std::uint32_t>(h), static_cast<std::uint8_t>(f));
-    }
-  std::sort(faces.begin(), faces.end());
-  std::vector<std::pair<std::uint32_t, std::uint8_t>> once;
-  for (std::size_t i = 0; i < faces.size();) {
-    std::size_t j = i + 1;
-    while (j < faces.size() && std::get<0>(faces[j]) == std::get<0>(faces[i])) ++j;
-    if (j == i + 1) once.emplace_back(std::get<1>(faces[i]), std::get<2>(faces[i]));
-    i = j;
+  // Faces bucketed by their smallest vertex (a counting sort of face numbers 6h + f, 4 bytes
+  // each): equal faces share a bucket, and a bucket holds a few faces, compared pairwise.
+  // Sorting all faces' vertex sets instead cost a 24-byte record per face and a third of a
+  // second at 10⁶ hexes.
+  const std::size_t faces = 6 * mesh.numHexes();
+  auto key = [&](std::size_t face) {
+    Quad k;
+    for (std::size_t c = 0; c < 4; ++c)
+      k[c] = mesh.hexes[face / 6][static_cast<std::size_t>(mesh::kHexFaces[face % 6][c])];
+    std::sort(k.begin(), k.end());
+    return k;
+  };
+  std::vector<std::uint32_t> offsets(mesh.numVertices() + 1, 0);
+  for (std::size_t face = 0; face < faces; ++face) ++offsets[key(face)[0] + 1];
+  for (std::size_t v = 0; v < mesh.numVertices(); ++v) offsets[v + 1] += offsets[v];
+  std::vector<std::uint32_t> order(faces);
+  {
+    std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
+    for (std::size_t face = 0; face < faces; ++face)
+      order[fill[key(face)[0]]++] = static_cast<std::uint32_t>(face);
   }
-  std::sort(once.begin(), once.end());
+  std::vector<std::uint8_t> once(faces, 0);
+  std::vector<Quad> keys;
+  for (std::size_t v = 0; v < mesh.numVertices(); ++v) {
+    keys.clear();
+    for (std::uint32_t i = offsets[v]; i < offsets[v + 1]; ++i) keys.push_back(key(order[i]));
+    for (std::size_t i = 0; i < keys.size(); ++i)
+      once[order[offsets[v] + i]] =
+          std::count(keys.begin(), keys.end(), keys[i]) == 1 ? std::uint8_t{1} : std::uint8_t{0};
+  }
   std::vector<Quad> quads;
-  quads.reserve(once.size());
-  for (const auto& [h, f] : once) {
+  for (std::size_t face = 0; face < faces; ++face) {
+    if (!once[face]) continue;
     Quad q;
     for (std::size_t c = 0; c < 4; ++c)
-      q[c] = mesh.hexes[h][static_cast<std::size_t>(mesh::kHexFaces[f][c])];
+      q[c] = mesh.hexes[face / 6][static_cast<std::size_t>(mesh::kHexFaces[face % 6][c])];
     quads.push_back(q);
   }
   return quads;
