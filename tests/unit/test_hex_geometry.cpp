@@ -99,6 +99,15 @@ TEST(HexProjection, ClosestPointsAgreeWithBruteForce) {
     for (const hex::Triangle& t : tris)
       best = std::min(best, distance(hex::closestOnTriangle(t, p), p));
     EXPECT_NEAR(distance(surface.project(p), p), best, 1e-12);
+    // A hint (any triangle, even a far one) changes nothing but the search's cost.
+    Vec3d hinted;
+    const std::size_t hint = static_cast<std::size_t>(k) % tris.size();
+    const std::size_t nearest = surface.nearest(p, hinted, hint);
+    EXPECT_NEAR(distance(hinted, p), best, 1e-12);
+    EXPECT_NEAR(distance(hex::closestOnTriangle(tris[nearest], p), p), best, 1e-12);
+    std::size_t again = nearest;
+    EXPECT_NEAR(distance(surface.project(p, nullptr, &again), p), best, 1e-12);
+    EXPECT_EQ(again, nearest);  // the answer as its own hint wins the tie
   }
   // The closest point of a triangle: inside, on an edge, at a vertex.
   const hex::Triangle t{Vec3d(0, 0, 0), Vec3d(1, 0, 0), Vec3d(0, 1, 0)};

@@ -2,6 +2,7 @@
 // (hex/surface_distance.hpp), on generated boxes whose exact distances are known.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -108,6 +109,9 @@ TEST(SurfaceDistance, ADisplacedBoundaryVertexRaisesIt) {
   // The displaced vertex is a quad corner, a sample: 0.1 above the top face.
   EXPECT_NEAR(out.outToIn.max, 0.1, 1e-12);
   EXPECT_NEAR(out.outToIn.worst[2], 1.1, 1e-12);
+  // ... on one of the four boundary quads around it.
+  EXPECT_NE(std::find(out.worstOutputQuad.begin(), out.worstOutputQuad.end(), top),
+            out.worstOutputQuad.end());
   // The input's top face below the tent is off the mesh too, by less than 0.1.
   EXPECT_GT(out.inToOut.max, 0.01);
   EXPECT_LT(out.inToOut.max, 0.1);
