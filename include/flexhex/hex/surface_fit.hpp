@@ -43,9 +43,12 @@ struct SurfaceFitOptions {
   double minScaledJacobian = 0.02;
   double keepMinScaledJacobian = 0.5;
   /// The caller's re-optimisation moves only the vertices of the hexes within this many
-  /// layers (through shared vertices) of the moved vertices; the rest of the mesh, already
-  /// optimised, stays as it is.
-  int reimproveRings = 3;
+  /// layers (through shared vertices) of the moved vertices; the rest of the mesh stays as it
+  /// is. Wide, because where the first untangler run left a good placement alone (every hex
+  /// ≥ its quality threshold) this run is the only smoothing the region gets: with 3 layers
+  /// the mean SJ of such meshes ended up to 0.014 lower than with the old whole-mesh re-run,
+  /// with 12 within 0.002 of it (2017_femur-shell0, n12c, s09c @ 10⁴).
+  int reimproveRings = 12;
 };
 
 struct SurfaceFitReport {
