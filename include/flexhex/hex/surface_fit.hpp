@@ -21,10 +21,12 @@
 /// the distance: it helps where one vertex can reach the missing point.
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "flexhex/hex/feature_projection.hpp"
 #include "flexhex/hex/placement.hpp"
+#include "flexhex/hex/surface_distance.hpp"
 
 namespace flexhex::hex {
 
@@ -40,6 +42,13 @@ struct SurfaceFitOptions {
   /// mesh's minimum stays at least min(its minimum before, keepMinScaledJacobian).
   double minScaledJacobian = 0.02;
   double keepMinScaledJacobian = 0.5;
+  /// The caller's re-optimisation moves only the vertices of the hexes within this many
+  /// layers (through shared vertices) of the moved vertices; the rest of the mesh stays as it
+  /// is. Wide, because where the first untangler run left a good placement alone (every hex
+  /// ≥ its quality threshold) this run is the only smoothing the region gets: with 3 layers
+  /// the mean SJ of such meshes ended up to 0.014 lower than with the old whole-mesh re-run,
+  /// with 12 within 0.002 of it (2017_femur-shell0, n12c, s09c @ 10⁴).
+  int reimproveRings = 12;
 };
 
 struct SurfaceFitReport {
@@ -50,12 +59,18 @@ struct SurfaceFitReport {
   /// Set by the caller: the re-optimised mesh fell below the quality bound, so every move was
   /// undone (moved counts the moves made before that).
   bool reverted = false;
+  /// Set by the caller with `reverted`: which check undid the moves.
+  std::string revertReason;
   double seconds = 0;
 };
 
 /// Runs the pass on `placed` (positions updated in place; constraints unchanged).
 /// `input` is the input's boundary surface (boundaryTriangles of its tet mesh).
 SurfaceFitReport fitSurface(PlacedHexMesh& placed, const std::vector<Triangle>& input,
+                            const SurfaceFitOptions& options = {});
+/// The same with `placed.mesh`'s boundaryQuads already known.
+SurfaceFitReport fitSurface(PlacedHexMesh& placed, const std::vector<Quad>& quads,
+                            const std::vector<Triangle>& input,
                             const SurfaceFitOptions& options = {});
 
 }  // namespace flexhex::hex
