@@ -106,13 +106,16 @@ std::uint32_t nodeOnIncidence(const tmesh::TMesh& tm, const IntegerGridGraph& gr
   throw core::Error(core::ErrorCode::kInternal, "node not found on the element incidence");
 }
 
-std::vector<ArcId> shortestArcPathInBlock(const tmesh::TMesh& tm, BlockId b, std::uint32_t fromNode,
-                                          std::uint32_t toNode) {
-  if (fromNode == toNode) return {};
-  const tmesh::Block& block = tm.blocks[b];
+std::optional<std::vector<ArcId>> shortestArcPathInBlockAvoiding(const tmesh::TMesh& tm,
+                                                                 const tmesh::Block& block,
+                                                                 std::uint32_t fromNode,
+                                                                 std::uint32_t toNode,
+                                                                 std::optional<core::Axis> avoid) {
+  if (fromNode == toNode) return std::vector<ArcId>{};
   const std::size_t n = block.nodes.size();
   std::vector<std::vector<std::uint32_t>> adjacent(n);
   for (std::uint32_t k = 0; k < block.arcs.size(); ++k) {
+    if (avoid && block.arcs[k].direction.axis() == *avoid) continue;
     adjacent[block.arcs[k].from].push_back(k);
     adjacent[block.arcs[k].to].push_back(k);
   }
@@ -138,7 +141,7 @@ std::vector<ArcId> shortestArcPathInBlock(const tmesh::TMesh& tm, BlockId b, std
       }
     }
   }
-  if (via[toNode] < 0) throw core::Error(core::ErrorCode::kInternal, "no arc path inside a block");
+  if (via[toNode] < 0) return std::nullopt;
   std::vector<ArcId> path;
   for (std::uint32_t v = toNode; v != fromNode;) {
     const tmesh::BlockArc& ba = block.arcs[static_cast<std::size_t>(via[v])];
@@ -147,6 +150,14 @@ std::vector<ArcId> shortestArcPathInBlock(const tmesh::TMesh& tm, BlockId b, std
   }
   std::reverse(path.begin(), path.end());
   return path;
+}
+
+std::vector<ArcId> shortestArcPathInBlock(const tmesh::TMesh& tm, BlockId b, std::uint32_t fromNode,
+                                          std::uint32_t toNode) {
+  std::optional<std::vector<ArcId>> path =
+      shortestArcPathInBlockAvoiding(tm, tm.blocks[b], fromNode, toNode, std::nullopt);
+  if (!path) throw core::Error(core::ErrorCode::kInternal, "no arc path inside a block");
+  return std::move(*path);
 }
 
 std::vector<LinkStep> linkStepsOf(const BundleSearch& search,

@@ -1,5 +1,7 @@
 #include "flexhex/quant/cluster_branches.hpp"
 
+#include "flexhex/quant/detail/arc_path.hpp"
+
 #include <algorithm>
 #include <limits>
 #include <optional>
@@ -13,45 +15,6 @@ int distanceToBounds(int index, int low, int high) {
   if (index < low) return low - index;
   if (index > high) return index - high;
   return 0;
-}
-
-/// The parametrically shortest path of block arcs between two node incidences that uses no
-/// arc along `axis` (so both ends have the same `axis` coordinate); empty optional if none.
-std::optional<std::vector<ArcId>> transversePath(const tmesh::TMesh& tm, const tmesh::Block& block,
-                                                 core::Axis axis, std::uint32_t from,
-                                                 std::uint32_t to) {
-  const std::size_t n = block.nodes.size();
-  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
-  std::vector<std::int64_t> via(n, -1);
-  using Entry = std::pair<double, std::uint32_t>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
-  dist[from] = 0;
-  queue.push({0, from});
-  while (!queue.empty()) {
-    const auto [d, u] = queue.top();
-    queue.pop();
-    if (d > dist[u]) continue;
-    if (u == to) break;
-    for (std::uint32_t k = 0; k < block.arcs.size(); ++k) {
-      const tmesh::BlockArc& ba = block.arcs[k];
-      if (ba.direction.axis() == axis || (ba.from != u && ba.to != u)) continue;
-      const std::uint32_t v = ba.from == u ? ba.to : ba.from;
-      const double nd = d + tm.arcs[ba.arc].length.get_d();
-      if (nd < dist[v]) {
-        dist[v] = nd;
-        via[v] = k;
-        queue.push({nd, v});
-      }
-    }
-  }
-  if (from != to && via[to] < 0) return std::nullopt;
-  std::vector<ArcId> path;
-  for (std::uint32_t v = to; v != from;) {
-    const tmesh::BlockArc& ba = block.arcs[static_cast<std::size_t>(via[v])];
-    path.push_back(ba.arc);
-    v = ba.from == v ? ba.to : ba.from;
-  }
-  return path;
 }
 
 }  // namespace
@@ -73,8 +36,10 @@ std::vector<Constraint> clusterExtensions(const tmesh::TMesh& tm, int index,
           continue;
         // Both arcs as running +axis: lay B's ends onto A's through transverse arcs only.
         const bool same = a.direction == b.direction;
-        const auto p = transversePath(tm, block, a.direction.axis(), a.from, same ? b.from : b.to);
-        const auto q = transversePath(tm, block, a.direction.axis(), a.to, same ? b.to : b.from);
+        const auto p = shortestArcPathInBlockAvoiding(tm, block, a.from, same ? b.from : b.to,
+                                                      a.direction.axis());
+        const auto q = shortestArcPathInBlockAvoiding(tm, block, a.to, same ? b.to : b.from,
+                                                      a.direction.axis());
         if (!p || !q) continue;
         std::vector<ArcTerm> terms;
         for (ArcId x : *p) terms.push_back({x, 1});

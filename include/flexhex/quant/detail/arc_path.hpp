@@ -5,6 +5,7 @@
 /// are handled one by one, so the arc path is homotopic to the link path even when it visits
 /// a block twice.
 
+#include <optional>
 #include <vector>
 
 #include "flexhex/quant/bundle_search.hpp"
@@ -22,6 +23,14 @@ std::uint32_t nodeOnIncidence(const tmesh::TMesh& tm, const IntegerGridGraph& gr
 /// Parametrically shortest path of arcs of block b between two of its node incidences.
 std::vector<ArcId> shortestArcPathInBlock(const tmesh::TMesh& tm, BlockId b, std::uint32_t fromNode,
                                           std::uint32_t toNode);
+
+/// The same path through arcs not along `avoid` only (so both ends have the same `avoid`
+/// coordinate); nullopt if there is none.
+std::optional<std::vector<ArcId>> shortestArcPathInBlockAvoiding(const tmesh::TMesh& tm,
+                                                                 const tmesh::Block& block,
+                                                                 std::uint32_t fromNode,
+                                                                 std::uint32_t toNode,
+                                                                 std::optional<core::Axis> avoid);
 
 /// One link of a link path: from a box of one element incidence to a box of another
 /// incidence of the same block.
