@@ -2,7 +2,10 @@
 #include "reduce.hpp"
 
 #include <algorithm>
+#include <array>
 #include <map>
+
+#include "flexhex/core/error.hpp"
 
 namespace flexhex::trace::detail {
 
@@ -22,18 +25,20 @@ std::size_t mergeBoxPairs(RefinableMesh& mesh, const BlockCharting& ch) {
   const std::size_t nb = ch.blocks;
   std::vector<Vec3Q> lo(nb), hi(nb);
   std::vector<std::uint8_t> seen(nb, 0);
-  for (Index t = 0; t < mesh.numTets(); ++t) {
-    if (!mesh.alive(t)) continue;
+  // A block's box from its wall faces only: every face bounding a block is a wall (the boundary
+  // is one from the start), and a coordinate's extremes over the block's tets lie on its
+  // boundary, so this is the box the tets span at O(walls) instead of O(tets) per round.
+  const auto extend = [&](Index t, const std::array<Index, 3>& corners) {
     const Index b = ch.blockOf[t];
-    for (const Vec3Q& p : mesh.params(t)) {
-      const Vec3Q q = ch.apply(t, p);
+    for (Index v : corners) {
+      const Vec3Q q = ch.apply(t, mesh.param(t, v));
       for (std::size_t k = 0; k < 3; ++k) {
         if (!seen[b] || q[k] < lo[b][k]) lo[b][k] = q[k];
         if (!seen[b] || q[k] > hi[b][k]) hi[b][k] = q[k];
       }
       seen[b] = 1;
     }
-  }
+  };
 
   std::map<std::pair<Index, Index>, BlockPair> pairs;
   for (const auto& [key, attr] : mesh.faces()) {
@@ -41,6 +46,8 @@ std::size_t mergeBoxPairs(RefinableMesh& mesh, const BlockCharting& ch) {
     const auto& v = key.v;
     Index t = mesh.tetAcross(v[0], v[1], v[2], kNone);
     Index u = t == kNone ? kNone : mesh.tetAcross(v[0], v[1], v[2], t);
+    if (t != kNone) extend(t, v);
+    if (u != kNone) extend(u, v);
     if (u == kNone) continue;  // boundary (or an attribute of a face split away)
     if (ch.blockOf[t] > ch.blockOf[u]) std::swap(t, u);
     const Index a = ch.blockOf[t], b = ch.blockOf[u];
@@ -67,6 +74,8 @@ std::size_t mergeBoxPairs(RefinableMesh& mesh, const BlockCharting& ch) {
     pair.faces.push_back(key);
   }
 
+  core::require(std::all_of(seen.begin(), seen.end(), [](std::uint8_t x) { return x != 0; }),
+                "trace: a block without wall faces");
   std::vector<std::uint8_t> used(nb, 0);
   std::size_t merges = 0;
   for (const auto& [blocks, pair] : pairs) {
