@@ -49,12 +49,12 @@ void addQuantizeOptions(CLI::App* cmd, QuantizeCliOptions& o) {
   cmd->add_option("--relax", o.quantize.relaxTrials,
                   "after the lazy loop: try dropping up to N of its rows (newest first) and keep "
                   "a drop whose re-run converges to a lower objective (0: off)")
-      ->check(finiteNumber(0, 10000));
+      ->check(finiteNumber(0, quant::kMaxRetrials));
   cmd->add_option("--cluster-branches", o.quantize.clusterBranches,
                   "flexible/padded, after the lazy loop: up to N branches that keep a cluster "
                   "it split merged and lay a further singularity onto it instead, keeping a "
                   "better result (-1: 8 with --coarsest, else 0; 0: off)")
-      ->check(finiteNumber(-1, 10000));
+      ->check(finiteNumber(-1, quant::kMaxRetrials));
   addPrepareOptions(cmd, o.prepare, o.tolerance);
 }
 

@@ -102,6 +102,7 @@ struct HexMeshArgs {
   std::pair<int, int> indexBounds;
   bool vertexRule = true, geometryRules = true, improve = true, retrace = false, sanitize = true;
   int maxSweeps = 0, maxIterations = 0;
+  int relax = 0, clusterBranches = -1;
   std::optional<std::string> output;
   bool allowInvalid = false;
   /// block_structured: the layout's target (a number) or "coarsest"; none: a plain hex mesh.
@@ -132,6 +133,8 @@ pipeline::HexMeshOptions toOptions(const HexMeshArgs& a) {
   qo.indexHigh = a.indexBounds.second;
   qo.vertexRule = a.vertexRule;
   qo.geometryRules = a.geometryRules;
+  qo.relaxTrials = a.relax;
+  qo.clusterBranches = a.clusterBranches;
   qo.maxHexes = a.maxHexes;
   // As the CLI: the target is refused before the input is read if it exceeds maxHexes or the
   // memory the whole job would need.
@@ -397,9 +400,9 @@ PYBIND11_MODULE(flexhex, m) {
       [](const std::string& path, std::optional<double> target, const std::string& mode,
          const std::string& objective, const std::string& solver, bool coarsest, double maxHexes,
          double timeLimit, std::pair<int, int> indexBounds, bool vertexRule, bool geometryRules,
-         bool improve, const std::string& untangler, int maxSweeps, int maxIterations,
-         double minQuality, std::optional<std::string> output, bool allowInvalid, bool retrace,
-         bool sanitize, const py::object& blockStructuredLayout,
+         int relax, int clusterBranches, bool improve, const std::string& untangler, int maxSweeps,
+         int maxIterations, double minQuality, std::optional<std::string> output, bool allowInvalid,
+         bool retrace, bool sanitize, const py::object& blockStructuredLayout,
          std::optional<std::string> layoutOutput, double tolerance) {
         HexMeshArgs a{.input = path,
                       .target = target,
@@ -419,6 +422,8 @@ PYBIND11_MODULE(flexhex, m) {
                       .sanitize = sanitize,
                       .maxSweeps = maxSweeps,
                       .maxIterations = maxIterations,
+                      .relax = relax,
+                      .clusterBranches = clusterBranches,
                       .output = std::move(output),
                       .allowInvalid = allowInvalid,
                       .blockStructured = std::nullopt,
@@ -438,6 +443,7 @@ PYBIND11_MODULE(flexhex, m) {
       py::arg("max_hexes") = qd.maxHexes, py::arg("time_limit") = qd.timeLimitSeconds,
       py::arg("index_bounds") = std::pair<int, int>{qd.indexLow, qd.indexHigh},
       py::arg("vertex_rule") = qd.vertexRule, py::arg("geometry_rules") = qd.geometryRules,
+      py::arg("relax") = qd.relaxTrials, py::arg("cluster_branches") = qd.clusterBranches,
       py::arg("improve") = hd.improve, py::arg("untangler") = hex::untangleMethodName(id.method),
       py::arg("max_sweeps") = id.maxSweeps, py::arg("max_iterations") = id.maxIterations,
       py::arg("min_quality") = hd.minQuality, py::arg("output") = py::none(),

@@ -82,6 +82,10 @@ Json hexMeshReport(const Prepared& p, const HexMeshOptions& options, const HexMe
   j["d_feature"] = r.featureDistortion;
   j["d_arc"] = r.arcDistortion;
   j["lazy_iterations"] = r.lazyIterations;
+  j["relax_trials"] = r.relaxTrials;
+  j["relax_dropped"] = r.relaxDropped;
+  j["cluster_branches"] = r.clusterBranches;
+  j["cluster_branches_kept"] = r.clusterBranchesKept;
   j["constraints"] = r.constraints;
   j["arcs"] = r.q.size();
   j["zero_arcs"] = r.zeroArcs;

@@ -71,6 +71,17 @@ void checkQuantizeOptions(const QuantizeOptions& options) {
   if (options.maxIterations < 1) {
     throw Error(ErrorCode::kInvalidArgument, "the iteration limit must be at least 1");
   }
+  // The CLI's ranges, for callers of the library and the Python module.
+  if (options.relaxTrials < 0 || options.relaxTrials > kMaxRetrials) {
+    throw Error(ErrorCode::kInvalidArgument, "the relax trials must be 0 … " +
+                                                 std::to_string(kMaxRetrials) + ", not " +
+                                                 std::to_string(options.relaxTrials));
+  }
+  if (options.clusterBranches < -1 || options.clusterBranches > kMaxRetrials) {
+    throw Error(ErrorCode::kInvalidArgument, "the cluster branches must be −1 (default) … " +
+                                                 std::to_string(kMaxRetrials) + ", not " +
+                                                 std::to_string(options.clusterBranches));
+  }
 }
 
 }  // namespace flexhex::quant

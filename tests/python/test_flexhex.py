@@ -136,6 +136,23 @@ def test_bad_options(prism):
     assert e.value.code == flexhex.ErrorCode.INVALID_ARGUMENT
     with pytest.raises(flexhex.Error):
         flexhex.hexmesh(prism, target=1e13)  # above max_hexes: refused before reading
+    with pytest.raises(flexhex.Error) as e:
+        flexhex.hexmesh(prism, coarsest=True, mode="flexible", cluster_branches=-5)
+    assert e.value.code == flexhex.ErrorCode.INVALID_ARGUMENT
+    with pytest.raises(flexhex.Error) as e:
+        flexhex.hexmesh(prism, target=TARGET, relax=-1)
+    assert e.value.code == flexhex.ErrorCode.INVALID_ARGUMENT
+
+
+def test_branch_and_relax_report(prism):
+    # The keys of `quantize --json`, in the hexmesh report too; the prism's lazy loop adds no
+    # row, so no relax trial or cluster branch can run (the refusals above show that the
+    # keywords reach the options).
+    r = flexhex.hexmesh(prism, coarsest=True, mode="flexible", cluster_branches=0, relax=1)
+    assert r.report["cluster_branches"] == 0
+    assert r.report["cluster_branches_kept"] == 0
+    assert r.report["relax_trials"] == 0
+    assert r.report["relax_dropped"] == 0
 
 
 def test_generate_prism_valence(tmp_path):

@@ -96,6 +96,17 @@ TEST(QuantLimits, RefusesBadLimitsAndOtherOptions) {
   o = {};
   o.targetHexes = 1e20;
   EXPECT_TRUE(contains(refusal([&] { quant::checkQuantizeOptions(o); }), "exceeds the limit"));
+  // Out of the CLI's ranges (the library and Python took them silently: −5 meant "off").
+  o = {};
+  o.relaxTrials = -1;
+  EXPECT_TRUE(contains(refusal([&] { quant::checkQuantizeOptions(o); }), "relax trials"));
+  o = {};
+  o.clusterBranches = -5;
+  EXPECT_TRUE(contains(refusal([&] { quant::checkQuantizeOptions(o); }), "cluster branches"));
+  o.clusterBranches = quant::kMaxRetrials + 1;
+  EXPECT_TRUE(contains(refusal([&] { quant::checkQuantizeOptions(o); }), "cluster branches"));
+  o.clusterBranches = -1;
+  EXPECT_NO_THROW(quant::checkQuantizeOptions(o));
 }
 
 TEST(QuantLimits, QuantizeRefusesAbsurdTargetsBeforeWork) {

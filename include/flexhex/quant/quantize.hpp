@@ -116,6 +116,9 @@ inline constexpr std::array<double, 3> kCoarsestTargets{1.0, 1e-2, 1e-4};
 /// Cluster branches per coarsest target by default (QuantizeOptions::clusterBranches): on the
 /// 47 samples 8 find every improvement that 32 find (docs/results/coarsest.md).
 inline constexpr int kCoarsestClusterBranches = 8;
+/// Upper bound of QuantizeOptions::relaxTrials and ::clusterBranches (each trial re-runs the
+/// lazy loop; the CLI's range).
+inline constexpr int kMaxRetrials = 10000;
 
 struct QuantizationResult {
   Quantization q;
