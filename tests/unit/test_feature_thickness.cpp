@@ -5,10 +5,10 @@
 #include <algorithm>
 
 #include "built_tmesh.hpp"
+#include "feature_objective_check.hpp"
 #include "flexhex/quant/detail/feature_columns.hpp"
 #include "flexhex/quant/feature_objective.hpp"
 #include "flexhex/quant/quantize.hpp"
-#include "flexhex/solve/integer_program.hpp"
 
 namespace {
 
@@ -51,12 +51,7 @@ TEST(FeatureThickness, StretchingABlockCostsItsColumn) {
   for (const tmesh::BlockArc& ba : block.arcs)
     if (ba.direction.axis() == core::Axis::kU) q[ba.arc] = 2;
   EXPECT_NEAR(quant::featureDistortion(onlyThickness, ell, q), 0.5, 1e-12);
-  solve::IntegerProgram prog;
-  prog.numVars = ell.size();
-  prog.objective = quant::featureForms(fo, ell);
-  EXPECT_NEAR(solve::evaluate(prog, quant::values(q)),
-              quant::featureDistortion(fo, ell, q) + fo.lambda * quant::arcDistortion(ell, q),
-              1e-9);
+  testsupport::expectFormsReproduceObjective(fo, ell, q);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "built_tmesh.hpp"
+#include "feature_objective_check.hpp"
 #include "flexhex/analysis/map_analysis.hpp"
 #include "flexhex/core/error.hpp"
 #include "flexhex/generate/shapes.hpp"
@@ -15,7 +16,6 @@
 #include "flexhex/quant/quantize.hpp"
 #include "flexhex/quant/structure_check.hpp"
 #include "flexhex/quant/topology.hpp"
-#include "flexhex/solve/integer_program.hpp"
 #include "flexhex/tmesh/build_from_walls.hpp"
 #include "synthetic_maps.hpp"
 
@@ -332,12 +332,7 @@ TEST(QuantFeatureObjective, BoxPathsJoinNeighbouringCorners) {
     EXPECT_GT(quant::featureDistortion(fo, ell, q), 0.0);
   }
   // The forms reproduce d_feature + λ d_arc.
-  solve::IntegerProgram prog;
-  prog.numVars = ell.size();
-  prog.objective = quant::featureForms(fo, ell);
-  EXPECT_NEAR(solve::evaluate(prog, quant::values(q)),
-              quant::featureDistortion(fo, ell, q) + fo.lambda * quant::arcDistortion(ell, q),
-              1e-9);
+  testsupport::expectFormsReproduceObjective(fo, ell, q);
 }
 
 TEST(QuantFeatureObjective, DrivesTheLazyLoop) {
