@@ -179,7 +179,7 @@ constexpr const char* kCsvHeader =
     "d_arc,placed_min_sj,placed_non_positive,min_sj,mean_sj,below_min_quality,valid_mesh,"
     "improve_seconds,certified_hexes,uncertified_hexes,negative_hexes,prepare_seconds,"
     "quantize_seconds,verify_seconds,place_seconds,certify_seconds,write_seconds,cpu_seconds,"
-    "singular_curves,interior_singular_curves,input_singular_curves,message\n";
+    "singular_curves,interior_singular_curves,input_singular_curves,arc_candidate_taken,message\n";
 
 ExitCode runBench(const BenchOptions& o, const std::string& self) {
   std::vector<fs::path> inputs;
@@ -284,7 +284,7 @@ ExitCode runBench(const BenchOptions& o, const std::string& self) {
         << v.stage("certify") << ',' << v.stage("write") << ','
         << fmt::format("{:.3f}", r.cpuSeconds) << ',' << v.nested("singular_curves", "all") << ','
         << v.nested("singular_curves", "interior") << ',' << v.field("input_singular_curves") << ','
-        << csvField(message) << '\n';
+        << v.nested("arc_candidate", "taken") << ',' << csvField(message) << '\n';
     csv.flush();
     if (!o.quiet)
       std::cerr << fmt::format("[row {}/{}] {} {} {} target {}: {} {} ({:.2f} s)\n", row + 1,

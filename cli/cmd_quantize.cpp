@@ -92,6 +92,8 @@ ExitCode runQuantize(const QuantizeCommandOptions& o) {
     j["objective_before_relax"] = r.objectiveBeforeRelax;
     j["cluster_branches"] = r.clusterBranches;
     j["cluster_branches_kept"] = r.clusterBranchesKept;
+    j["arc_candidate"] = {{"run", r.arcCandidateRun}, {"taken", r.arcCandidateTaken}};
+    j["feature_objective"] = r.featureObjective;
     j["constraints"] = r.constraints;
     j["constraints_by_kind"] = byKind;
     j["arcs"] = r.q.size();

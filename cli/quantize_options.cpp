@@ -50,6 +50,9 @@ void addQuantizeOptions(CLI::App* cmd, QuantizeCliOptions& o) {
                   "after the lazy loop: try dropping up to N of its rows (newest first) and keep "
                   "a drop whose re-run converges to a lower objective (0: off)")
       ->check(finiteNumber(0, quant::kMaxRetrials));
+  cmd->add_flag("!--no-arc-candidate", o.quantize.arcCandidate,
+                "feature objective: do not also run the arc objective's loop and take its "
+                "layout when it scores lower on the feature objective");
   cmd->add_option("--cluster-branches", o.quantize.clusterBranches,
                   "flexible/padded, after the lazy loop: up to N branches that keep a cluster "
                   "it split merged and lay a further singularity onto it instead, keeping a "

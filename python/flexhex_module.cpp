@@ -103,6 +103,7 @@ struct HexMeshArgs {
   bool vertexRule = true, geometryRules = true, improve = true, retrace = false, sanitize = true;
   int maxSweeps = 0, maxIterations = 0;
   int relax = 0, clusterBranches = -1;
+  bool arcCandidate = true;
   std::optional<std::string> output;
   bool allowInvalid = false;
   /// block_structured: the layout's target (a number) or "coarsest"; none: a plain hex mesh.
@@ -135,6 +136,7 @@ pipeline::HexMeshOptions toOptions(const HexMeshArgs& a) {
   qo.geometryRules = a.geometryRules;
   qo.relaxTrials = a.relax;
   qo.clusterBranches = a.clusterBranches;
+  qo.arcCandidate = a.arcCandidate;
   qo.maxHexes = a.maxHexes;
   // As the CLI: the target is refused before the input is read if it exceeds maxHexes or the
   // memory the whole job would need.
@@ -400,10 +402,11 @@ PYBIND11_MODULE(flexhex, m) {
       [](const std::string& path, std::optional<double> target, const std::string& mode,
          const std::string& objective, const std::string& solver, bool coarsest, double maxHexes,
          double timeLimit, std::pair<int, int> indexBounds, bool vertexRule, bool geometryRules,
-         int relax, int clusterBranches, bool improve, const std::string& untangler, int maxSweeps,
-         int maxIterations, double minQuality, std::optional<std::string> output, bool allowInvalid,
-         bool retrace, bool sanitize, const py::object& blockStructuredLayout,
-         std::optional<std::string> layoutOutput, double tolerance) {
+         int relax, int clusterBranches, bool arcCandidate, bool improve,
+         const std::string& untangler, int maxSweeps, int maxIterations, double minQuality,
+         std::optional<std::string> output, bool allowInvalid, bool retrace, bool sanitize,
+         const py::object& blockStructuredLayout, std::optional<std::string> layoutOutput,
+         double tolerance) {
         HexMeshArgs a{.input = path,
                       .target = target,
                       .mode = mode,
@@ -424,6 +427,7 @@ PYBIND11_MODULE(flexhex, m) {
                       .maxIterations = maxIterations,
                       .relax = relax,
                       .clusterBranches = clusterBranches,
+                      .arcCandidate = arcCandidate,
                       .output = std::move(output),
                       .allowInvalid = allowInvalid,
                       .blockStructured = std::nullopt,
@@ -444,7 +448,8 @@ PYBIND11_MODULE(flexhex, m) {
       py::arg("index_bounds") = std::pair<int, int>{qd.indexLow, qd.indexHigh},
       py::arg("vertex_rule") = qd.vertexRule, py::arg("geometry_rules") = qd.geometryRules,
       py::arg("relax") = qd.relaxTrials, py::arg("cluster_branches") = qd.clusterBranches,
-      py::arg("improve") = hd.improve, py::arg("untangler") = hex::untangleMethodName(id.method),
+      py::arg("arc_candidate") = qd.arcCandidate, py::arg("improve") = hd.improve,
+      py::arg("untangler") = hex::untangleMethodName(id.method),
       py::arg("max_sweeps") = id.maxSweeps, py::arg("max_iterations") = id.maxIterations,
       py::arg("min_quality") = hd.minQuality, py::arg("output") = py::none(),
       py::arg("allow_invalid") = false, py::arg("retrace") = false, py::arg("sanitize") = true,

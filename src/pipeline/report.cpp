@@ -86,6 +86,8 @@ Json hexMeshReport(const Prepared& p, const HexMeshOptions& options, const HexMe
   j["relax_dropped"] = r.relaxDropped;
   j["cluster_branches"] = r.clusterBranches;
   j["cluster_branches_kept"] = r.clusterBranchesKept;
+  j["arc_candidate"] = {{"run", r.arcCandidateRun}, {"taken", r.arcCandidateTaken}};
+  j["feature_objective"] = r.featureObjective;
   j["constraints"] = r.constraints;
   j["arcs"] = r.q.size();
   j["zero_arcs"] = r.zeroArcs;

@@ -220,6 +220,54 @@ void branchClusters(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
   best.clusterBranchesKept = kept;
 }
 
+/// Arc candidate (QuantizeOptions::arcCandidate): the arc objective's loop, scored on the
+/// feature objective; it replaces `best` (a feature-objective result) if it is better there.
+/// Its result passed every check of its own loop, so the choice never admits an invalid
+/// layout. A candidate whose loop throws (e.g. does not converge) is ignored.
+void tryArcCandidate(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
+                     const QuantizeOptions& options, bool fewerHexes, const core::Stopwatch& total,
+                     QuantizationResult& best) {
+  QuantizeOptions o = options;
+  o.objective = ObjectiveKind::kArc;
+  o.relaxTrials = 0;  // the candidate is a second opinion, not a second search
+  o.timeLimitSeconds = std::max(1.0, options.timeLimitSeconds - total.seconds());
+  best.arcCandidateRun = true;
+  try {
+    std::vector<Constraint> rows;
+    ClusterGroups groups;
+    QuantizationResult r = quantizeOnce(map, tm, o, rows, &groups);
+    if (o.clusterBranches > 0) branchClusters(map, tm, o, fewerHexes, total, groups, r, rows);
+    r.objective = r.featureObjective;  // compared, and reported, in the feature objective
+    core::reportIteration(options.progress, "quantize",
+                          "arc candidate: " + std::to_string(r.hexes) +
+                              " hexes, feature objective " + core::formatNumber(r.objective) +
+                              " (best " + std::to_string(best.hexes) + ", " +
+                              core::formatNumber(best.objective) + ")",
+                          total.seconds());
+    best.solveSeconds += r.solveSeconds;
+    best.checkSeconds += r.checkSeconds;
+    best.lazyIterations += r.lazyIterations;
+    if (better(r, best, fewerHexes) && (!options.accept || options.accept(map, tm, r.q))) {
+      r.solveSeconds = best.solveSeconds;
+      r.checkSeconds = best.checkSeconds;
+      r.lazyIterations = best.lazyIterations;
+      r.objectiveBeforeRelax = best.objectiveBeforeRelax;
+      r.relaxTrials = best.relaxTrials;
+      r.relaxDropped = best.relaxDropped;
+      r.clusterBranches += best.clusterBranches;
+      r.clusterBranchesKept += best.clusterBranchesKept;
+      r.arcCandidateRun = true;
+      r.arcCandidateTaken = true;
+      best = std::move(r);
+    }
+  } catch (const Error& e) {
+    if (e.code() == ErrorCode::kInvalidArgument) throw;
+    core::reportIteration(options.progress, "quantize",
+                          std::string("arc candidate: discarded (") + e.what() + ")",
+                          total.seconds());
+  }
+}
+
 /// The lazy loop, then options.clusterBranches cluster branches and options.relaxTrials
 /// drop-and-rerun trials (QuantizeOptions::relaxTrials). A trial or branch that throws (e.g.
 /// does not converge) is discarded. fewerHexes: branches compare hexes first (coarsest mode).
@@ -273,6 +321,8 @@ QuantizationResult quantizeRelaxed(const mesh::SeamlessMap& map, const tmesh::TM
   best.solveSeconds = solveSeconds;
   best.checkSeconds = checkSeconds;
   best.lazyIterations = iterations;
+  if (options.objective == ObjectiveKind::kFeature && options.arcCandidate)
+    tryArcCandidate(map, tm, options, fewerHexes, total, best);
   best.seconds = total.seconds();
   return best;
 }
@@ -459,6 +509,7 @@ QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh
   r.hexes = hexCount(tm, q);
   r.featureDistortion = featureDistortion(featureObjective, ell, q);
   r.arcDistortion = arcDistortion(ell, q);
+  r.featureObjective = r.featureDistortion + featureObjective.lambda * r.arcDistortion;
   r.featurePaths = featureObjective.paths.size();
   r.thicknessPaths = featureObjective.thickness.size();
   r.constraints = constraints.size();

@@ -129,6 +129,35 @@ TEST(FeatureObjectiveSample, EllipsoidThicknessSeparatesTheLayouts) {
   EXPECT_GT(fixed.featureDistortion, 5 * flexible.featureDistortion);
 }
 
+// Issue #13 item 2, the lazy rows over-cutting: on n02c_skijump (flexible, V_ℓ = 10⁴) one row
+// of the feature loop's second iteration cuts off the arc objective's layout (feature
+// objective 77.3) and the loop ends at 105.0. The arc candidate takes the arc layout back.
+TEST(FeatureObjectiveSample, ArcCandidateUndoesOverCutting) {
+  if (!testdata::haveSamples()) GTEST_SKIP() << "no shared data";
+  const mesh::SeamlessMap map =
+      io::readHexex(testdata::dataDir() / "samples" / "hexme/n02c_skijump_anti_box_cyl.hexex");
+  const analysis::MapAnalysis a = analysis::analyzeMap(map);
+  const tmesh::TMesh tm = tmesh::buildFromWalls(map, a);
+  quant::QuantizeOptions o;
+  o.targetHexes = 10000;
+  o.mode = quant::SingularityMode::kFlexible;
+  const quant::QuantizationResult arc = quant::quantize(map, tm, o);
+  o.objective = quant::ObjectiveKind::kFeature;
+  o.arcCandidate = false;
+  const quant::QuantizationResult alone = quant::quantize(map, tm, o);
+  o.arcCandidate = true;
+  const quant::QuantizationResult with = quant::quantize(map, tm, o);
+  EXPECT_LE(with.objective, alone.objective + 1e-9 * alone.objective);
+  EXPECT_LE(with.objective, arc.featureObjective + 1e-9 * arc.featureObjective);
+  hex::VerifyOptions vo;
+  vo.mode = o.mode;
+  EXPECT_TRUE(hex::verifyQuantization(map, tm, with.q, vo).ok());
+  // Where the loop alone over-cuts (it did when this test was written), the candidate is taken.
+  if (alone.objective > arc.featureObjective) {
+    EXPECT_TRUE(with.arcCandidateTaken);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Fixed, QuantizeSample,
                          ::testing::ValuesIn(params({1, 100, 10000},
                                                     quant::SingularityMode::kFixed)),

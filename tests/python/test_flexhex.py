@@ -155,6 +155,16 @@ def test_branch_and_relax_report(prism):
     assert r.report["relax_dropped"] == 0
 
 
+def test_arc_candidate_keyword(prism):
+    # The feature objective runs the arc candidate unless told not to; the arc objective never.
+    on = flexhex.hexmesh(prism, target=TARGET, objective="feature")
+    off = flexhex.hexmesh(prism, target=TARGET, objective="feature", arc_candidate=False)
+    arc = flexhex.hexmesh(prism, target=TARGET)
+    assert on.report["arc_candidate"]["run"] and not off.report["arc_candidate"]["run"]
+    assert not arc.report["arc_candidate"]["run"]
+    assert on.report["feature_objective"] <= off.report["feature_objective"] + 1e-9
+
+
 def test_generate_prism_valence(tmp_path):
     path = tmp_path / "p5.hexex"
     flexhex.generate_prism(str(path), 5)

@@ -96,6 +96,13 @@ struct QuantizeOptions {
   /// kCoarsestClusterBranches in coarsest mode, where a branch can only lower the count, and
   /// off (0) for a single target, where each branch costs a whole loop at that target.
   int clusterBranches = -1;
+  /// Arc candidate (issue #13 item 2): with the feature objective, also run the loop with the
+  /// arc objective and return that result if it scores lower on the feature objective (or, in
+  /// coarsest mode, has fewer hexes). Both loops enforce every rule, so either result is
+  /// valid; the rows one loop collects are sufficient, not necessary, so the feature loop can
+  /// end above the arc layout it could have taken (n02c_skijump flexible at 10⁴: d_feature
+  /// 104.7 against the arc layout's 77.0). Costs one arc loop; ignored for the arc objective.
+  bool arcCandidate = true;
   /// Coarsest mode (`--coarsest`): instead of one target, run the lazy loop at every target of
   /// kCoarsestTargets and return the result with the fewest hexes that `accept` (if set, e.g.
   /// the independent verifier) takes; ties go to the largest target, whose arc (or feature)
@@ -145,6 +152,10 @@ struct QuantizationResult {
   /// Cluster branches tried and kept (QuantizeOptions::clusterBranches).
   int clusterBranches = 0, clusterBranchesKept = 0;
   double objectiveBeforeRelax = 0;
+  /// The feature objective (d_feature + λ d_arc) at q, whatever objective drove the solver.
+  double featureObjective = 0;
+  /// Arc candidate (QuantizeOptions::arcCandidate): whether it ran, and whether it was taken.
+  bool arcCandidateRun = false, arcCandidateTaken = false;
 };
 
 /// Runs the lazy loop (or, with options.coarsest, one per kCoarsestTargets). Throws
