@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "flexhex/hex/detail/union_find.hpp"
+#include "flexhex/hex/detail/vertex_key_counts.hpp"
 #include "flexhex/mesh/components.hpp"
 #include "flexhex/quant/integer_grid_graph.hpp"
 #include "flexhex/quant/object_angles.hpp"
@@ -15,6 +16,8 @@ namespace {
 
 using Edge = std::array<HexVertexId, 2>;
 using Quad = std::array<HexVertexId, 4>;
+using EdgeCounts = detail::VertexKeyCounts<2>;
+using QuadCounts = detail::VertexKeyCounts<4>;
 
 constexpr std::array<std::array<int, 4>, 6> kHexQuads{
     {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}}};
@@ -35,7 +38,15 @@ Edge edgeKey(HexVertexId a, HexVertexId b) {
   return a < b ? Edge{a, b} : Edge{b, a};
 }
 Quad quadKey(Quad q) {
-  std::sort(q.begin(), q.end());
+  // A sorting network: 6 M keys at 10⁶ hexes, each built twice (VertexKeyCounts).
+  auto order = [&q](std::size_t i, std::size_t j) {
+    if (q[j] < q[i]) std::swap(q[i], q[j]);
+  };
+  order(0, 1);
+  order(2, 3);
+  order(0, 2);
+  order(1, 3);
+  order(1, 2);
   return q;
 }
 
@@ -52,18 +63,11 @@ std::vector<std::pair<Key, std::size_t>> countRuns(std::vector<Key> keys) {
   return out;
 }
 
-template <class Key>
-std::size_t countOf(const std::vector<std::pair<Key, std::size_t>>& runs, const Key& k) {
-  const auto it = std::lower_bound(runs.begin(), runs.end(), std::pair<Key, std::size_t>{k, 0},
-                                   [](const auto& a, const auto& b) { return a.first < b.first; });
-  return it != runs.end() && it->first == k ? it->second : 0;
-}
-
 class Verifier {
  public:
   Verifier(const mesh::SeamlessMap& map, const tmesh::TMesh& tm, const quant::Quantization& q,
-           const VerifyOptions& o)
-      : map_(map), tm_(tm), q_(q), o_(o), c_(buildHexConnectivity(tm, q)) {}
+           const HexConnectivity& c, const VerifyOptions& o)
+      : map_(map), tm_(tm), q_(q), o_(o), c_(c) {}
 
   HexVerification run() {
     r_.hexes = c_.hexes.size();
@@ -91,8 +95,6 @@ class Verifier {
   }
 
   void checkHexes() {
-    std::vector<Hex> sorted;
-    sorted.reserve(c_.hexes.size());
     for (HexId h : c_.hexes.ids()) {
       Hex k = c_.hexes[h];
       std::sort(k.begin(), k.end());
@@ -100,10 +102,16 @@ class Verifier {
         problem("hex " + std::to_string(h.index()) + " (block " +
                 std::to_string(c_.hexBlock[h].index()) +
                 ") is degenerate: two corners are one vertex");
-      sorted.push_back(k);
     }
-    for (const auto& [k, n] : countRuns(std::move(sorted)))
+    const detail::VertexKeyCounts<8> sorted(c_.numVertices, [&](auto sink) {
+      for (Hex k : c_.hexes) {
+        std::sort(k.begin(), k.end());
+        sink(k);
+      }
+    });
+    sorted.forEach([&](const Hex&, std::size_t n) {
       if (n > 1) problem(std::to_string(n) + " hexes have the same 8 vertices");
+    });
     // Every T-mesh node must survive as a vertex of some hex.
     core::IdVector<HexVertexId, std::uint8_t> used(c_.numVertices, 0);
     for (const Hex& h : c_.hexes)
@@ -115,29 +123,30 @@ class Verifier {
   }
 
   void checkQuadsAndBoundary() {
-    std::vector<Quad> keys;
-    keys.reserve(6 * c_.hexes.size());
-    for (const Hex& h : c_.hexes)
-      for (const auto& f : kHexQuads) keys.push_back(quadKey({h[f[0]], h[f[1]], h[f[2]], h[f[3]]}));
-    quads_ = countRuns(std::move(keys));
+    quads_ = QuadCounts(c_.numVertices, [&](auto sink) {
+      for (const Hex& h : c_.hexes)
+        for (const auto& f : kHexQuads) sink(quadKey({h[f[0]], h[f[1]], h[f[2]], h[f[3]]}));
+    });
     r_.quads = quads_.size();
-    for (const auto& [k, n] : quads_)
+    quads_.forEach([&](const Quad&, std::size_t n) {
       if (n > 2) problem("a quad is shared by " + std::to_string(n) + " hexes");
+    });
     // Boundary quads, with their cyclic corner order (from the hex).
     for (const Hex& h : c_.hexes)
       for (const auto& f : kHexQuads) {
         const Quad cyc{h[f[0]], h[f[1]], h[f[2]], h[f[3]]};
-        if (countOf(quads_, quadKey(cyc)) == 1) boundary_.push_back(cyc);
+        if (quads_.count(quadKey(cyc)) == 1) boundary_.push_back(cyc);
       }
     r_.boundaryQuads = boundary_.size();
-    std::vector<Edge> bEdges;
-    for (const Quad& b : boundary_)
-      for (int i = 0; i < 4; ++i) bEdges.push_back(edgeKey(b[i], b[(i + 1) % 4]));
-    boundaryEdges_ = countRuns(bEdges);
-    for (const auto& [e, n] : boundaryEdges_)
+    boundaryEdges_ = EdgeCounts(c_.numVertices, [&](auto sink) {
+      for (const Quad& b : boundary_)
+        for (int i = 0; i < 4; ++i) sink(edgeKey(b[i], b[(i + 1) % 4]));
+    });
+    boundaryEdges_.forEach([&](const Edge&, std::size_t n) {
       if (n != 2)
         problem("a boundary edge is in " + std::to_string(n) +
                 " boundary quads (not a closed 2-manifold)");
+    });
     // Vertex links: the boundary quads around a vertex form one cycle.
     std::unordered_map<HexVertexId, std::vector<Edge>> link;
     for (const Quad& b : boundary_)
@@ -172,7 +181,7 @@ class Verifier {
       for (int i = 1; i < 4; ++i) components.unite(b[i].index(), b[0].index());
     std::map<std::uint32_t, std::array<long, 3>> vef;  // root → V, E, F
     for (const auto& [v, p] : link) ++vef[find(v)][0];
-    for (const auto& [e, n] : boundaryEdges_) ++vef[find(e[0])][1];
+    boundaryEdges_.forEach([&](const Edge& e, std::size_t) { ++vef[find(e[0])][1]; });
     for (const Quad& b : boundary_) ++vef[find(b[0])][2];
     for (const auto& [root, c] : vef) r_.boundaryEuler.push_back(c[0] - c[1] + c[2]);
     std::sort(r_.boundaryEuler.begin(), r_.boundaryEuler.end());
@@ -190,11 +199,10 @@ class Verifier {
   }
 
   void checkEdges() {
-    std::vector<Edge> keys;
-    keys.reserve(12 * c_.hexes.size());
-    for (const Hex& h : c_.hexes)
-      for (const auto& e : kHexEdges) keys.push_back(edgeKey(h[e[0]], h[e[1]]));
-    edges_ = countRuns(std::move(keys));
+    edges_ = EdgeCounts(c_.numVertices, [&](auto sink) {
+      for (const Hex& h : c_.hexes)
+        for (const auto& e : kHexEdges) sink(edgeKey(h[e[0]], h[e[1]]));
+    });
     r_.edges = edges_.size();
     // Volume Euler characteristic against the tet mesh's.
     r_.volumeEuler = static_cast<long>(usedVertices_) - static_cast<long>(edges_.size()) +
@@ -219,8 +227,8 @@ class Verifier {
             arcIndex[edgeKey(chain[k], chain[k + 1])] += tm_.arcs[a].singularIndex;
       }
     }
-    for (const auto& [e, valence] : edges_) {
-      const bool onBoundary = countOf(boundaryEdges_, e) > 0;
+    edges_.forEach([&](const Edge& e, std::size_t valence) {
+      const bool onBoundary = boundaryEdges_.count(e) > 0;
       const int index = static_cast<int>(valence) - (onBoundary ? 2 : 4);
       ++(onBoundary ? r_.boundaryValence : r_.interiorValence)[static_cast<int>(valence)];
       if (index < o_.indexLow || index > o_.indexHigh) {
@@ -236,7 +244,7 @@ class Verifier {
                   std::to_string(e[1].index()) + ") has index " + std::to_string(index) +
                   ", its arcs " + std::to_string(expected));
       }
-    }
+    });
   }
 
   void countSingularCurves() {
@@ -246,10 +254,10 @@ class Verifier {
       bool boundary;
     };
     std::vector<Irregular> irregular;
-    for (const auto& [e, valence] : edges_) {
-      const bool onBoundary = countOf(boundaryEdges_, e) > 0;
+    edges_.forEach([&](const Edge& e, std::size_t valence) {
+      const bool onBoundary = boundaryEdges_.count(e) > 0;
       if (valence != (onBoundary ? 2u : 4u)) irregular.push_back({e, valence, onBoundary});
-    }
+    });
     // Edges join into one curve through a vertex with exactly two irregular edges of one kind.
     std::unordered_map<HexVertexId, std::vector<std::size_t>> incident;
     for (std::size_t k = 0; k < irregular.size(); ++k)
@@ -313,7 +321,7 @@ class Verifier {
           const Quad quad{c_.patchPoint(tm_, q_, p, s, t), c_.patchPoint(tm_, q_, p, s + 1, t),
                           c_.patchPoint(tm_, q_, p, s + 1, t + 1),
                           c_.patchPoint(tm_, q_, p, s, t + 1)};
-          const std::size_t n = countOf(quads_, quadKey(quad));
+          const std::size_t n = quads_.count(quadKey(quad));
           if (n == 0)
             problem("a quad of feature surface " + std::to_string(patch.featureSurface.index()) +
                     " is no hex face");
@@ -398,7 +406,7 @@ class Verifier {
       }
       bool reported = false;
       for (std::size_t k = 0; k + 1 < chain.size() && !reported; ++k) {
-        if (countOf(boundaryEdges_, edgeKey(chain[k], chain[k + 1])) > 0) {
+        if (boundaryEdges_.count(edgeKey(chain[k], chain[k + 1])) > 0) {
           problem(name + " lies on a boundary hex edge");
           reported = true;
         }
@@ -449,11 +457,11 @@ class Verifier {
   const tmesh::TMesh& tm_;
   const quant::Quantization& q_;
   const VerifyOptions& o_;
-  HexConnectivity c_;
+  const HexConnectivity& c_;
   HexVerification r_;
   std::size_t usedVertices_ = 0;
-  std::vector<std::pair<Quad, std::size_t>> quads_;
-  std::vector<std::pair<Edge, std::size_t>> edges_, boundaryEdges_;
+  QuadCounts quads_;
+  EdgeCounts edges_, boundaryEdges_;
   std::vector<Quad> boundary_;
 };
 
@@ -461,7 +469,13 @@ class Verifier {
 
 HexVerification verifyQuantization(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
                                    const quant::Quantization& q, const VerifyOptions& options) {
-  return Verifier(map, tm, q, options).run();
+  return Verifier(map, tm, q, buildHexConnectivity(tm, q), options).run();
+}
+
+HexVerification verifyQuantization(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
+                                   const quant::Quantization& q, const HexConnectivity& c,
+                                   const VerifyOptions& options) {
+  return Verifier(map, tm, q, c, options).run();
 }
 
 }  // namespace flexhex::hex

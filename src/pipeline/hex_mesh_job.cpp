@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 
 #include "flexhex/core/error.hpp"
 #include "flexhex/core/stopwatch.hpp"
@@ -242,9 +243,12 @@ HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options) 
   }
   r.seconds.quantize = watch.seconds();
   watch = core::Stopwatch();
+  // One connectivity for the verification and the placement (built once: 0.4 s at 10⁶ hexes).
+  std::optional<hex::HexConnectivity> connectivity;
   {
     const core::ProgressStage stage(options.progress, "verify");
-    r.verification = hex::verifyQuantization(input.map, input.tm, r.quantization.q,
+    connectivity.emplace(hex::buildHexConnectivity(input.tm, r.quantization.q));
+    r.verification = hex::verifyQuantization(input.map, input.tm, r.quantization.q, *connectivity,
                                              verifyOptionsFor(options.quantize));
   }
   r.seconds.verify = watch.seconds();
@@ -256,8 +260,8 @@ HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options) 
   watch = core::Stopwatch();
   {
     const core::ProgressStage stage(options.progress, "place");
-    const hex::HexConnectivity connectivity = hex::buildHexConnectivity(input.tm, r.quantization.q);
-    r.mesh = hex::placeHexMesh(input.map, input.tm, r.quantization.q, connectivity);
+    r.mesh = hex::placeHexMesh(input.map, input.tm, r.quantization.q, *connectivity);
+    connectivity.reset();
     r.placedQuality = hex::measureQuality(r.mesh.mesh);
   }
   r.seconds.place = watch.seconds();

@@ -46,5 +46,10 @@ struct HexVerification {
 
 HexVerification verifyQuantization(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
                                    const quant::Quantization& q, const VerifyOptions& options = {});
+/// The same checks on a connectivity already built from (tm, q) by buildHexConnectivity
+/// (the hexmesh job builds it once for the verification and the placement).
+HexVerification verifyQuantization(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
+                                   const quant::Quantization& q, const HexConnectivity& c,
+                                   const VerifyOptions& options);
 
 }  // namespace flexhex::hex
