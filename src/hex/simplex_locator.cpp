@@ -10,28 +10,43 @@
 namespace flexhex::hex {
 namespace {
 
-/// Solves the D×D system M x = b by Gaussian elimination with partial pivoting; false if M is
-/// (numerically) singular.
+/// Gaussian elimination with partial pivoting of M (D×D), split into the factorisation, done
+/// once per simplex, and its application to a right-hand side, done per query point: the
+/// right-hand side sees exactly the operations of eliminating [M | b] in one go, so the
+/// coordinates are bit for bit those of a full solve, at a third of its cost.
 template <int D>
-bool solve(std::array<std::array<double, D>, D> m, std::array<double, D>& b) {
+typename SimplexLocator<D>::Factor factor(std::array<std::array<double, D>, D> m) {
+  typename SimplexLocator<D>::Factor out{};
   for (int c = 0; c < D; ++c) {
     int pivot = c;
     for (int r = c + 1; r < D; ++r)
       if (std::abs(m[r][c]) > std::abs(m[pivot][c])) pivot = r;
-    if (m[pivot][c] == 0) return false;
+    if (m[pivot][c] == 0) {
+      out.singular = true;
+      return out;
+    }
     std::swap(m[c], m[pivot]);
-    std::swap(b[c], b[pivot]);
+    out.pivot[c] = pivot;
     for (int r = c + 1; r < D; ++r) {
       const double f = m[r][c] / m[c][c];
       for (int k = c; k < D; ++k) m[r][k] -= f * m[c][k];
-      b[r] -= f * b[c];
+      out.multiplier[c][r] = f;
     }
   }
-  for (int c = D - 1; c >= 0; --c) {
-    for (int k = c + 1; k < D; ++k) b[c] -= m[c][k] * b[k];
-    b[c] /= m[c][c];
+  out.upper = m;
+  return out;
+}
+
+template <int D>
+void applyFactor(const typename SimplexLocator<D>::Factor& fa, std::array<double, D>& b) {
+  for (int c = 0; c < D; ++c) {
+    std::swap(b[c], b[fa.pivot[c]]);
+    for (int r = c + 1; r < D; ++r) b[r] -= fa.multiplier[c][r] * b[c];
   }
-  return true;
+  for (int c = D - 1; c >= 0; --c) {
+    for (int k = c + 1; k < D; ++k) b[c] -= fa.upper[c][k] * b[k];
+    b[c] /= fa.upper[c][c];
+  }
 }
 
 }  // namespace
@@ -40,6 +55,27 @@ template <int D>
 SimplexLocator<D>::SimplexLocator(std::vector<Simplex> simplices)
     : simplices_(std::move(simplices)) {
   if (simplices_.empty()) return;
+  factors_.reserve(simplices_.size());
+  boxes_.reserve(simplices_.size());
+  for (const Simplex& x : simplices_) {
+    std::array<std::array<double, D>, D> m{};
+    for (int r = 0; r < D; ++r)
+      for (int c = 0; c < D; ++c) m[r][c] = x[c + 1][r] - x[0][r];
+    factors_.push_back(factor<D>(m));
+    std::array<Point, 2> box{x[0], x[0]};
+    for (const Point& p : x)
+      for (int a = 0; a < D; ++a) {
+        box[0][a] = std::min(box[0][a], p[a]);
+        box[1][a] = std::max(box[1][a], p[a]);
+      }
+    double size = 0;
+    for (int a = 0; a < D; ++a) size = std::max(size, box[1][a] - box[0][a]);
+    for (int a = 0; a < D; ++a) {
+      box[0][a] -= 1e-7 * size;
+      box[1][a] += 1e-7 * size;
+    }
+    boxes_.push_back(box);
+  }
   lo_.fill(std::numeric_limits<double>::infinity());
   hi_.fill(-std::numeric_limits<double>::infinity());
   for (const Simplex& s : simplices_)
@@ -101,17 +137,14 @@ std::array<long, D> SimplexLocator<D>::cellOf(const Point& p) const {
 template <int D>
 std::array<double, D + 1> SimplexLocator<D>::barycentric(std::size_t s, const Point& p) const {
   const Simplex& x = simplices_[s];
-  std::array<std::array<double, D>, D> m{};
   std::array<double, D> b{};
-  for (int r = 0; r < D; ++r) {
-    for (int c = 0; c < D; ++c) m[r][c] = x[c + 1][r] - x[0][r];
-    b[r] = p[r] - x[0][r];
-  }
+  for (int r = 0; r < D; ++r) b[r] = p[r] - x[0][r];
   std::array<double, D + 1> w{};
-  if (!solve<D>(m, b)) {
+  if (factors_[s].singular) {
     w.fill(-std::numeric_limits<double>::infinity());
     return w;
   }
+  applyFactor<D>(factors_[s], b);
   w[0] = 1;
   for (int c = 0; c < D; ++c) {
     w[c + 1] = b[c];
@@ -126,8 +159,30 @@ typename SimplexLocator<D>::Hit SimplexLocator<D>::locate(const Point& p) const 
   if (simplices_.empty()) return best;
   best.outside = std::numeric_limits<double>::infinity();
   const std::array<long, D> center = cellOf(p);
+  std::size_t own = 0;
+  for (int a = D - 1; a >= 0; --a)
+    own = own * static_cast<std::size_t>(cells_[a]) + static_cast<std::size_t>(center[a]);
+  // Fast path: only the own bucket's simplices whose box (widened by 1e-7 of its size) holds
+  // p. A simplex whose widened box misses p has p outside by a barycentric weight of at least
+  // 1e-7 / D (see `boxes_`), far from the 1e-12 below, so if one of the boxed simplices holds p
+  // the full scan would choose the same one (the first with the least `outside`).
+  for (std::uint32_t k = offsets_[own]; k < offsets_[own + 1]; ++k) {
+    const std::uint32_t s = items_[k];
+    bool inBox = true;
+    for (int a = 0; a < D; ++a) inBox = inBox && p[a] >= boxes_[s][0][a] && p[a] <= boxes_[s][1][a];
+    if (!inBox) continue;
+    const std::array<double, D + 1> w = barycentric(s, p);
+    const double out = -*std::min_element(w.begin(), w.end());
+    if (out < best.outside) {
+      best.outside = out;
+      best.simplex = s;
+      best.weights = w;
+    }
+  }
+  const bool found = best.outside <= 1e-12;
+  if (!found) best = Hit{-1, {}, std::numeric_limits<double>::infinity()};
   // Own bucket first; widen to the neighbours only if p is in none of its simplices.
-  for (long radius = 0; radius <= 1; ++radius) {
+  for (long radius = 0; radius <= 1 && !found; ++radius) {
     std::array<long, D> c0{}, c1{};
     for (int a = 0; a < D; ++a) {
       c0[a] = std::max(0L, center[a] - radius);

@@ -33,11 +33,24 @@ class SimplexLocator {
 
   [[nodiscard]] std::size_t size() const { return simplices_.size(); }
 
+  /// A simplex's edge matrix after elimination with partial pivoting (simplex_locator.cpp).
+  struct Factor {
+    std::array<std::array<double, D>, D> upper{};       ///< the triangular factor
+    std::array<std::array<double, D>, D> multiplier{};  ///< [column][row] elimination factors
+    std::array<int, D> pivot{};                         ///< row swapped into place per column
+    bool singular = false;
+  };
+
  private:
   [[nodiscard]] std::array<double, D + 1> barycentric(std::size_t s, const Point& p) const;
   [[nodiscard]] std::array<long, D> cellOf(const Point& p) const;
 
   std::vector<Simplex> simplices_;
+  std::vector<Factor> factors_;
+  /// Per simplex its bounding box widened by 1e-7 of its largest extent E. A point beyond the
+  /// box by δ along an axis where the corners span e ≤ E has its negative weights sum to at
+  /// least δ / e, so one of them is ≤ −δ / (D e) ≤ −1e-7 / D.
+  std::vector<std::array<Point, 2>> boxes_;
   Point lo_{}, hi_{};
   std::array<long, D> cells_{};
   std::vector<std::uint32_t> offsets_, items_;
