@@ -109,12 +109,19 @@ Corners hexCorners(const mesh::HexMesh& mesh, std::size_t h) {
 }
 
 HexQuality measureQuality(const mesh::HexMesh& mesh) {
+  std::vector<double> q;
+  q.reserve(mesh.numHexes());
+  for (std::size_t h = 0; h < mesh.numHexes(); ++h)
+    q.push_back(scaledJacobian(hexCorners(mesh, h)));
+  return summarizeQuality(std::move(q));
+}
+
+HexQuality summarizeQuality(std::vector<double> scaledJacobians) {
   HexQuality r;
-  r.scaledJacobian.reserve(mesh.numHexes());
+  r.scaledJacobian = std::move(scaledJacobians);
   double sum = 0;
-  for (std::size_t h = 0; h < mesh.numHexes(); ++h) {
-    const double q = scaledJacobian(hexCorners(mesh, h));
-    r.scaledJacobian.push_back(q);
+  for (std::size_t h = 0; h < r.scaledJacobian.size(); ++h) {
+    const double q = r.scaledJacobian[h];
     sum += q;
     r.minScaledJacobian = h == 0 ? q : std::min(r.minScaledJacobian, q);
     if (q <= 0) ++r.nonPositive;

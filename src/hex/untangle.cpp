@@ -8,6 +8,7 @@
 #include <limits>
 #include <string>
 
+#include "flexhex/core/error.hpp"
 #include "flexhex/core/stopwatch.hpp"
 #include "flexhex/hex/detail/global_untangle.hpp"
 #include "flexhex/hex/detail/hex_energy.hpp"
@@ -223,12 +224,20 @@ const char* untangleMethodName(UntangleMethod m) {
 
 ImproveReport improveHexMesh(PlacedHexMesh& placed, const mesh::SeamlessMap& map,
                              const tmesh::TMesh& tm, const ImproveOptions& options) {
+  return improveHexMesh(placed, map, tm, options, qualitiesOf(placed));
+}
+
+ImproveReport improveHexMesh(PlacedHexMesh& placed, const mesh::SeamlessMap& map,
+                             const tmesh::TMesh& tm, const ImproveOptions& options,
+                             std::vector<double> startQualities) {
   core::Stopwatch clock;
   ImproveReport r;
   r.method = options.method;
+  core::require(startQualities.size() == placed.mesh.hexes.size(),
+                "improveHexMesh: one start quality per hex expected");
   const std::vector<Vec3d> start = placed.mesh.positions;
-  std::vector<double> sj = qualitiesOf(placed);
-  const std::vector<double> startQualities = sj;
+  std::vector<double> sj = std::move(startQualities);
+  const std::vector<double> startSj = sj;
   r.minScaledJacobianBefore = Improver::minOf(sj);
   r.meanScaledJacobianBefore = meanOf(sj);
   r.invertedBefore = Improver::countNonPositive(sj);
@@ -256,7 +265,7 @@ ImproveReport improveHexMesh(PlacedHexMesh& placed, const mesh::SeamlessMap& map
   if (inverted > r.invertedBefore ||
       (inverted == r.invertedBefore && Improver::minOf(sj) < r.minScaledJacobianBefore)) {
     placed.mesh.positions = start;
-    sj = startQualities;
+    sj = startSj;
     r.notes.push_back("no improvement on the placement: kept it");
   }
   r.minScaledJacobianAfter = Improver::minOf(sj);
@@ -269,6 +278,7 @@ ImproveReport improveHexMesh(PlacedHexMesh& placed, const mesh::SeamlessMap& map
       fixed = fixed && placed.constraint[v] == VertexConstraint::kFeatureNode;
     if (fixed) ++r.unrepairable;
   }
+  r.scaledJacobians = std::move(sj);
   r.seconds = clock.seconds();
   return r;
 }

@@ -196,7 +196,16 @@ void fitSurfaceAndReimprove(HexMeshResult& r, const Prepared& input,
     r.mesh.constraint[v] = hex::VertexConstraint::kFeatureNode;
   hex::ImproveOptions again = options.improveOptions;
   again.maxIterations = std::max(1, again.maxIterations / 2);
-  const hex::ImproveReport second = hex::improveHexMesh(r.mesh, input.map, input.tm, again);
+  // The qualities before the re-optimisation: the untangler's, except at the fit's moves.
+  std::vector<double> fitted = r.improve.scaledJacobians;
+  for (std::size_t h = 0; h < fitted.size(); ++h) {
+    const auto& hex = r.mesh.mesh.hexes[h];
+    if (std::any_of(hex.begin(), hex.end(),
+                    [&](VertexIndex v) { return r.mesh.mesh.positions[v] != positions[v]; }))
+      fitted[h] = hex::scaledJacobian(hex::hexCorners(r.mesh.mesh, h));
+  }
+  hex::ImproveReport second =
+      hex::improveHexMesh(r.mesh, input.map, input.tm, again, std::move(fitted));
   r.mesh.constraint = constraints;
   if (hausdorffLowerBound(r.mesh.mesh, quads, region, distanceBefore) >= before) {
     revert("the two-sided distance cannot have gone down (bound from its worst points)");
@@ -219,6 +228,7 @@ void fitSurfaceAndReimprove(HexMeshResult& r, const Prepared& input,
     return;
   }
   r.surfaceDistance = distanceAfter;
+  r.improve.scaledJacobians = std::move(second.scaledJacobians);
   r.improve.iterations += second.iterations;
   r.improve.sweeps += second.sweeps;
   r.improve.seconds += second.seconds;
@@ -270,7 +280,8 @@ HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options) 
                                                  : std::vector<hex::Triangle>{};
   if (options.improve) {
     const core::ProgressStage stage(options.progress, "improve");
-    r.improve = hex::improveHexMesh(r.mesh, input.map, input.tm, options.improveOptions);
+    r.improve = hex::improveHexMesh(r.mesh, input.map, input.tm, options.improveOptions,
+                                    r.placedQuality.scaledJacobian);
     r.seconds.improve = r.improve.seconds;
     if (options.fitSurface) {
       core::Stopwatch fitWatch;
@@ -278,7 +289,8 @@ HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options) 
       r.seconds.fit = fitWatch.seconds();
       r.seconds.surface = r.surfaceDistance.seconds;
     }
-    r.quality = hex::measureQuality(r.mesh.mesh);
+    // The untangler's per-hex values are those of the kept state (measureQuality's).
+    r.quality = hex::summarizeQuality(std::move(r.improve.scaledJacobians));
   } else {
     r.quality = r.placedQuality;
   }

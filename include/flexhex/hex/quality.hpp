@@ -61,5 +61,7 @@ struct HexQuality {
 [[nodiscard]] std::array<core::Vec3d, 8> hexCorners(const mesh::HexMesh& mesh, std::size_t h);
 
 [[nodiscard]] HexQuality measureQuality(const mesh::HexMesh& mesh);
+/// The summary of per-hex scaled Jacobians already computed (as measureQuality computes it).
+[[nodiscard]] HexQuality summarizeQuality(std::vector<double> scaledJacobians);
 
 }  // namespace flexhex::hex

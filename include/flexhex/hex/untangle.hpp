@@ -85,6 +85,8 @@ struct ImproveReport {
   std::vector<std::string> phases;
   std::size_t movableVertices = 0;
   double seconds = 0;
+  /// Every hex's scaled Jacobian at the end (the values measureQuality gives).
+  std::vector<double> scaledJacobians;
 };
 
 /// "global" / "local".
@@ -92,5 +94,10 @@ struct ImproveReport {
 
 ImproveReport improveHexMesh(PlacedHexMesh& placed, const mesh::SeamlessMap& map,
                              const tmesh::TMesh& tm, const ImproveOptions& options = {});
+/// The same, given every hex's scaled Jacobian of `placed` now (measureQuality's values; saves
+/// a pass over the mesh, 0.2 s at 10⁶ hexes).
+ImproveReport improveHexMesh(PlacedHexMesh& placed, const mesh::SeamlessMap& map,
+                             const tmesh::TMesh& tm, const ImproveOptions& options,
+                             std::vector<double> startQualities);
 
 }  // namespace flexhex::hex
