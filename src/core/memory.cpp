@@ -3,6 +3,9 @@
 #include <gmp.h>
 #include <sys/resource.h>
 #include <unistd.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include <algorithm>
 #include <array>
@@ -10,6 +13,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <new>
 #include <string>
 
@@ -133,6 +137,15 @@ std::size_t availableMemoryBytes() {
   lowerTo(limit, rlimitBytes(RLIMIT_DATA));
   lowerTo(limit, cgroupBytes());
   return limit;
+}
+
+void keepFreedMemory() {
+#if defined(__GLIBC__)
+  // Large blocks from the heap rather than one mmap each (glibc falls back to mmap if the
+  // heap cannot grow), and the heap's free top kept rather than trimmed.
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
+#endif
 }
 
 std::string formatBytes(double bytes) {
