@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 
 #include "flexhex/core/error.hpp"
 #include "flexhex/core/stopwatch.hpp"
@@ -195,7 +196,16 @@ void fitSurfaceAndReimprove(HexMeshResult& r, const Prepared& input,
     r.mesh.constraint[v] = hex::VertexConstraint::kFeatureNode;
   hex::ImproveOptions again = options.improveOptions;
   again.maxIterations = std::max(1, again.maxIterations / 2);
-  const hex::ImproveReport second = hex::improveHexMesh(r.mesh, input.map, input.tm, again);
+  // The qualities before the re-optimisation: the untangler's, except at the fit's moves.
+  std::vector<double> fitted = r.improve.scaledJacobians;
+  for (std::size_t h = 0; h < fitted.size(); ++h) {
+    const auto& hex = r.mesh.mesh.hexes[h];
+    if (std::any_of(hex.begin(), hex.end(),
+                    [&](VertexIndex v) { return r.mesh.mesh.positions[v] != positions[v]; }))
+      fitted[h] = hex::scaledJacobian(hex::hexCorners(r.mesh.mesh, h));
+  }
+  hex::ImproveReport second =
+      hex::improveHexMesh(r.mesh, input.map, input.tm, again, std::move(fitted));
   r.mesh.constraint = constraints;
   if (hausdorffLowerBound(r.mesh.mesh, quads, region, distanceBefore) >= before) {
     revert("the two-sided distance cannot have gone down (bound from its worst points)");
@@ -218,6 +228,7 @@ void fitSurfaceAndReimprove(HexMeshResult& r, const Prepared& input,
     return;
   }
   r.surfaceDistance = distanceAfter;
+  r.improve.scaledJacobians = std::move(second.scaledJacobians);
   r.improve.iterations += second.iterations;
   r.improve.sweeps += second.sweeps;
   r.improve.seconds += second.seconds;
@@ -242,9 +253,12 @@ HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options) 
   }
   r.seconds.quantize = watch.seconds();
   watch = core::Stopwatch();
+  // One connectivity for the verification and the placement (built once: 0.4 s at 10⁶ hexes).
+  std::optional<hex::HexConnectivity> connectivity;
   {
     const core::ProgressStage stage(options.progress, "verify");
-    r.verification = hex::verifyQuantization(input.map, input.tm, r.quantization.q,
+    connectivity.emplace(hex::buildHexConnectivity(input.tm, r.quantization.q));
+    r.verification = hex::verifyQuantization(input.map, input.tm, r.quantization.q, *connectivity,
                                              verifyOptionsFor(options.quantize));
   }
   r.seconds.verify = watch.seconds();
@@ -256,8 +270,8 @@ HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options) 
   watch = core::Stopwatch();
   {
     const core::ProgressStage stage(options.progress, "place");
-    const hex::HexConnectivity connectivity = hex::buildHexConnectivity(input.tm, r.quantization.q);
-    r.mesh = hex::placeHexMesh(input.map, input.tm, r.quantization.q, connectivity);
+    r.mesh = hex::placeHexMesh(input.map, input.tm, r.quantization.q, *connectivity);
+    connectivity.reset();
     r.placedQuality = hex::measureQuality(r.mesh.mesh);
   }
   r.seconds.place = watch.seconds();
@@ -266,7 +280,8 @@ HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options) 
                                                  : std::vector<hex::Triangle>{};
   if (options.improve) {
     const core::ProgressStage stage(options.progress, "improve");
-    r.improve = hex::improveHexMesh(r.mesh, input.map, input.tm, options.improveOptions);
+    r.improve = hex::improveHexMesh(r.mesh, input.map, input.tm, options.improveOptions,
+                                    r.placedQuality.scaledJacobian);
     r.seconds.improve = r.improve.seconds;
     if (options.fitSurface) {
       core::Stopwatch fitWatch;
@@ -274,7 +289,8 @@ HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options) 
       r.seconds.fit = fitWatch.seconds();
       r.seconds.surface = r.surfaceDistance.seconds;
     }
-    r.quality = hex::measureQuality(r.mesh.mesh);
+    // The untangler's per-hex values are those of the kept state (measureQuality's).
+    r.quality = hex::summarizeQuality(std::move(r.improve.scaledJacobians));
   } else {
     r.quality = r.placedQuality;
   }
