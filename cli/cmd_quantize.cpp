@@ -107,6 +107,7 @@ ExitCode runQuantize(const QuantizeCommandOptions& o) {
       Json valence = Json::object();
       for (const auto& [v, n] : verification.interiorValence) valence[std::to_string(v)] = n;
       j["interior_edge_valence"] = valence;
+      j["input_out_of_bounds_edges"] = verification.inputOutOfBoundsEdges;
       j["singular_curves"] = {{"all", verification.singularCurves},
                               {"interior", verification.interiorSingularCurves}};
       j["seconds_detail"]["verify"] = verifySeconds;

@@ -207,26 +207,39 @@ class Verifier {
     if (r_.volumeEuler != tetEuler)
       problem("the hex mesh's Euler characteristic " + std::to_string(r_.volumeEuler) +
               " differs from the input's " + std::to_string(tetEuler));
-    // Expected valence (fixed mode): a hex edge carries the summed index of the arcs that map
-    // onto it (a singular arc may collapse onto a regular one; two singular arcs merging is a
-    // separation failure and shows up as a wrong sum), every other hex edge none.
-    std::map<Edge, int> arcIndex;
-    if (o_.mode == quant::SingularityMode::kFixed) {
-      for (core::ArcId a : tm_.arcs.ids()) {
-        const std::vector<HexVertexId> chain = c_.arcChain(tm_, a);
-        for (std::size_t k = 0; k + 1 < chain.size(); ++k)
-          if (chain[k] != chain[k + 1])
-            arcIndex[edgeKey(chain[k], chain[k + 1])] += tm_.arcs[a].singularIndex;
+    // Per hex edge, the summed index of the arcs that map onto it (fixed mode: its expected
+    // index — a singular arc may collapse onto a regular one; two singular arcs merging is a
+    // separation failure and shows up as a wrong sum) and how far outside the bounds the
+    // worst of its singular arcs already is in the input.
+    std::map<Edge, int> arcIndex, inputExcess;
+    for (core::ArcId a : tm_.arcs.ids()) {
+      const int arcIdx = tm_.arcs[a].singularIndex;
+      if (arcIdx == 0) continue;
+      const int excess = outsideBounds(arcIdx);
+      const std::vector<HexVertexId> chain = c_.arcChain(tm_, a);
+      for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
+        if (chain[k] == chain[k + 1]) continue;
+        const Edge e = edgeKey(chain[k], chain[k + 1]);
+        arcIndex[e] += arcIdx;
+        int& worst = inputExcess[e];
+        worst = std::max(worst, excess);
       }
     }
     for (const auto& [e, valence] : edges_) {
       const bool onBoundary = countOf(boundaryEdges_, e) > 0;
       const int index = static_cast<int>(valence) - (onBoundary ? 2 : 4);
       ++(onBoundary ? r_.boundaryValence : r_.interiorValence)[static_cast<int>(valence)];
-      if (index < o_.indexLow || index > o_.indexHigh) {
-        problem(std::string(onBoundary ? "boundary" : "interior") + " hex edge of valence " +
-                std::to_string(valence) + " (index " + std::to_string(index) +
-                ") is outside the index bounds");
+      if (const int excess = outsideBounds(index); excess > 0) {
+        // Paper §4.3.2: singularities that are out of bounds in the input may stay so, but
+        // never get worse — a hex edge may be as far out as the worst input arc on it.
+        const auto it = inputExcess.find(e);
+        if (it != inputExcess.end() && excess <= it->second) {
+          ++r_.inputOutOfBoundsEdges;
+        } else {
+          problem(std::string(onBoundary ? "boundary" : "interior") + " hex edge of valence " +
+                  std::to_string(valence) + " (index " + std::to_string(index) +
+                  ") is outside the index bounds");
+        }
       }
       if (o_.mode == quant::SingularityMode::kFixed) {
         const auto it = arcIndex.find(e);
@@ -237,6 +250,12 @@ class Verifier {
                   ", its arcs " + std::to_string(expected));
       }
     }
+  }
+
+  /// Distance of an index (quarter turns) to [indexLow, indexHigh]; 0 inside.
+  [[nodiscard]] int outsideBounds(int index) const {
+    return index < o_.indexLow ? o_.indexLow - index
+                               : (index > o_.indexHigh ? index - o_.indexHigh : 0);
   }
 
   void countSingularCurves() {

@@ -44,7 +44,10 @@ std::vector<StructureViolation> findIndexViolations(const tmesh::TMesh& tm,
     const LocalBox& interior = g.interior(e);
     for (long t = interior.lo[0]; t <= interior.hi[0]; ++t) {
       if (t % 2 == 0 || done.contains({e, t})) continue;  // odd t: hex-edge midpoints
-      // A point no link touches is a cluster of one: nothing merges there.
+      // A point no link touches is a cluster of one: nothing merges there, so its index is its
+      // arc's. That may be out of bounds only if the input is (e.g. every convex edge with
+      // bounds 0 … 2), and the paper lets such singularities stay as they are (§4.3.2: they
+      // never get worse); the verifier judges them the same way.
       bool linked = false;
       for (std::uint32_t i : g.incidencesOf(e)) {
         const Box3 p = g.incidence(i).placement.toBlock(LocalBox{1, {t, 0}, {t, 0}});

@@ -145,6 +145,15 @@ fi
 grep -q "quantize: target 0.01, lazy iteration 1" "$WORK/err" ||
   { echo "FAIL: coarsest progress does not name the target"; failures=$((failures + 1)); }
 
+# Index bounds the input breaks (issue #10): with 0 … 2 every valence-3 curve and convex edge
+# is out of bounds by itself; such singularities may stay (paper §4.3.2), only not get worse.
+# Both ran into exit 5 (the verifier refused every layout); now verified layouts, exit 0.
+for args in "3 3|--coarsest --index-bounds 0 2" "6 6|--target 0.01 --mode padded --index-bounds -1 1"; do
+  "$FLEXHEX" generate pair --pair ${args%%|*} -o "$WORK/pair.hexex" >/dev/null
+  # shellcheck disable=SC2086
+  expect 0 "" quantize "$WORK/pair.hexex" ${args#*|} --verify --quiet
+done
+
 # Out of memory is exit 8, not an internal error: a 64³ box needs GBs; give it 300 MB.
 ( ulimit -v 300000 && exec "$FLEXHEX" generate box --size 64 64 64 -o "$WORK/huge.hexex" ) \
   >"$WORK/out" 2>"$WORK/err"

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <deque>
 #include <set>
+#include <tuple>
 #include <utility>
 
 #include "built_tmesh.hpp"
@@ -320,6 +321,49 @@ TEST(FlexibleIndex, ValenceThreePairHasNoExtension) {
   const quant::QuantizationResult branched = quant::quantize(p.b.map, p.b.tm, o);
   EXPECT_EQ(branched.clusterBranches, 0);
   EXPECT_EQ(branched.q, plain.q);
+}
+
+// Bounds that the input itself breaks (issue #10 leftover): with 0 … 2 every valence-3 curve
+// and convex edge (−1) is out of bounds on its own. A lone one cannot be split, so the paper
+// lets it stay (§4.3.2: such singularities never get worse) — the loop adds nothing and the
+// verifier accepts it, where it used to refuse every layout (exit 5) — but two of them merging
+// (−2) is worse, and both the index rule and the verifier still catch that. Likewise two
+// valence-6 curves (+2 each, bounds −1 … 1).
+TEST(FlexibleIndex, OutOfBoundsInputsMayStayButNotWorsen) {
+  for (const auto& [valence, low, high] : {std::tuple{3, 0, 2}, std::tuple{6, -1, 1}}) {
+    SCOPED_TRACE(valence);
+    const Pair p = singularPair(valence, valence);
+    hex::VerifyOptions vo;
+    vo.mode = quant::SingularityMode::kFlexible;
+    vo.indexLow = low;
+    vo.indexHigh = high;
+    const std::set<LayoutEdge> one = chord(p.layout, layoutEdge(p.midpoint, p.centreA));
+    for (const quant::Quantization& lone : {seamless(p.b.tm), collapseLayoutEdges(p, one)}) {
+      EXPECT_TRUE(
+          quant::findIndexViolations(p.b.tm, quant::IntegerGridGraph(p.b.tm, lone, 2), low, high)
+              .empty());
+      const hex::HexVerification v = hex::verifyQuantization(p.b.map, p.b.tm, lone, vo);
+      EXPECT_TRUE(v.ok()) << (v.problems.empty() ? "" : v.problems.front());
+      EXPECT_GT(v.inputOutOfBoundsEdges, 0u);
+    }
+    const quant::Quantization merged = collapseLayoutEdges(p, bothInnerChords(p));
+    const auto found =
+        quant::findIndexViolations(p.b.tm, quant::IntegerGridGraph(p.b.tm, merged, 2), low, high);
+    ASSERT_FALSE(found.empty());
+    EXPECT_EQ(found.front().clusterIndex, -2 * (4 - valence));
+    const hex::HexVerification v = hex::verifyQuantization(p.b.map, p.b.tm, merged, vo);
+    EXPECT_FALSE(v.ok());
+    EXPECT_GT(v.interiorValence.count(2 * valence - 4), 0u);
+    // The whole loop ends on a layout the verifier accepts.
+    quant::QuantizeOptions o;
+    o.mode = quant::SingularityMode::kFlexible;
+    o.indexLow = low;
+    o.indexHigh = high;
+    o.targetHexes = 0.01;
+    const quant::QuantizationResult r = quant::quantize(p.b.map, p.b.tm, o);
+    const hex::HexVerification rv = hex::verifyQuantization(p.b.map, p.b.tm, r.q, vo);
+    EXPECT_TRUE(rv.ok()) << (rv.problems.empty() ? "" : rv.problems.front());
+  }
 }
 
 TEST(FlexibleModes, PairOfValenceThreeAndFiveCancelsOnlyWhenFlexible) {

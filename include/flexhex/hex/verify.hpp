@@ -11,7 +11,9 @@
 ///    closed curve) and every feature surface a non-empty set of quads;
 ///  - critical entities that are not adjacent in the input share no hex vertex;
 ///  - every hex edge's valence is within the index bounds (interior valence 3 ↔ −1 … 6 ↔ +2,
-///    boundary valence 1 ↔ −1 …); in fixed-singularity mode every hex edge on an input arc has
+///    boundary valence 1 ↔ −1 …), or no farther outside them than the worst input singular
+///    arc that maps onto it (paper §4.3.2: out-of-bounds input singularities may remain, but
+///    never get worse); in fixed-singularity mode every hex edge on an input arc has
 ///    exactly the valence of the arc's singularity and every other hex edge is regular.
 
 #include <map>
@@ -37,6 +39,9 @@ struct HexVerification {
   std::vector<long> boundaryEuler;  ///< sorted
   long volumeEuler = 0;
   std::map<int, std::size_t> interiorValence, boundaryValence;  ///< valence → hex edges
+  /// Hex edges outside the index bounds that were accepted because an input singular arc on
+  /// them is already that far outside (e.g. convex edges, index −1, with bounds 0 … 2).
+  std::size_t inputOutOfBoundsEdges = 0;
   /// Singular curves of the hex mesh, counted as analysis::computeSingularities counts the
   /// input's: maximal chains of irregular hex edges (interior valence ≠ 4, boundary ≠ 2), broken
   /// where a vertex has other than two such edges or the two differ in valence or side.

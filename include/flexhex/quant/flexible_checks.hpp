@@ -15,7 +15,9 @@ namespace flexhex::quant {
 /// hex edge. Its index is the sum of its members' indices (quarter turns, boundary arcs in the
 /// boundary convention). A cluster outside [low, high] is split by constraining — over their
 /// zero arcs — exactly the cluster chains (tree paths of links between two members) whose
-/// removal brings the worse sub-cluster strictly closer to the bounds (the ΔI rule).
+/// removal brings the worse sub-cluster strictly closer to the bounds (the ΔI rule). A lone
+/// singular point (no link) is left alone: out of bounds only where the input already is,
+/// which the paper allows to remain (its ΔI cannot be improved by a split).
 std::vector<StructureViolation> findIndexViolations(const tmesh::TMesh& tm,
                                                     const IntegerGridGraph& graph, int low,
                                                     int high);
