@@ -106,6 +106,40 @@ TEST(QuantizeTetrahedron, VertexRuleKeepsTheNodeInside) {
   EXPECT_TRUE(hex::verifyQuantization(map, tm, ours.q, vo).ok());
 }
 
+// Index bounds 0 … 2 (issue #10): every convex edge and valence-3 curve is out of bounds by
+// itself and may stay (paper §4.3.2: never worse). The verifier refused every layout of these
+// (exit 5); each mode's loop must now end verified, with such edges accepted as the input's.
+TEST(QuantizeIndexBounds, OutOfBoundsInputSingularitiesMayStay) {
+  if (!testdata::haveSamples()) GTEST_SKIP() << "no shared data";
+  for (const char* file : {"hexme/s01c_cube.hexex", "hexme/s04c_tetrahedron.hexex",
+                           "hexme/s07c_notch.hexex", "hexalab/2017_femur-shell0.hexex"}) {
+    const mesh::SeamlessMap map = io::readHexex(testdata::dataDir() / "samples" / file);
+    const tmesh::TMesh tm = tmesh::buildFromWalls(map, analysis::analyzeMap(map));
+    for (quant::SingularityMode mode :
+         {quant::SingularityMode::kFixed, quant::SingularityMode::kFlexible,
+          quant::SingularityMode::kPadded}) {
+      SCOPED_TRACE(std::string(file) + " mode " + std::to_string(static_cast<int>(mode)));
+      quant::QuantizeOptions o;
+      o.mode = mode;
+      o.indexLow = 0;
+      o.indexHigh = 2;
+      o.coarsest = true;
+      hex::VerifyOptions vo;
+      vo.mode = mode;
+      vo.indexLow = 0;
+      vo.indexHigh = 2;
+      o.accept = [&vo](const mesh::SeamlessMap& m, const tmesh::TMesh& t,
+                       const quant::Quantization& q) {
+        return hex::verifyQuantization(m, t, q, vo).ok();
+      };
+      const quant::QuantizationResult r = quant::quantize(map, tm, o);
+      const hex::HexVerification v = hex::verifyQuantization(map, tm, r.q, vo);
+      EXPECT_TRUE(v.ok()) << (v.problems.empty() ? "" : v.problems.front());
+      EXPECT_GT(v.inputOutOfBoundsEdges, 0u);
+    }
+  }
+}
+
 // Issue #13: on 2012_ellipsoid-b at V_ℓ = 1 the fixed layout has 7 hexes (a core and six
 // slabs, 3 hexes across the middle) and the flexible one 1 hex; the seamless map is 0.68
 // across. The Voronoi network's paths run only along the rim, whose arcs are 1 in both, so
