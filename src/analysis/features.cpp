@@ -89,6 +89,7 @@ Features computeFeatures(const mesh::SeamlessMap& map, const FaceTransitions& tr
   out.edgeFlags.assign(mesh.numEdges(), 0);
   out.vertexFlags.assign(mesh.numVertices(), 0);
   out.isCurveBreak.assign(mesh.numVertices(), 0);
+  out.isSingularBreak.assign(mesh.numVertices(), 0);
   out.curveOfEdge.assign(mesh.numEdges(), FeatureCurveId::invalid());
   out.surfaceOfFace.assign(mesh.numFaces(), FeatureSurfaceId::invalid());
 
@@ -155,16 +156,16 @@ Features computeFeatures(const mesh::SeamlessMap& map, const FaceTransitions& tr
   for (VertexId v : mesh.vertices()) {
     const auto& fe = featureEdgesAt[v];
     if (fe.empty()) continue;
-    bool isBreak = out.vertexFlags[v] != 0;
-    if (!isBreak) {
-      for (EdgeId e : mesh.vertexEdges(v)) {
-        if (sing.index[e] != 0 && out.edgeFlags[e] == 0) {
-          isBreak = true;
-          break;
-        }
+    const bool featureVertex = out.vertexFlags[v] != 0;
+    bool singularTouch = false;
+    for (EdgeId e : mesh.vertexEdges(v)) {
+      if (sing.index[e] != 0 && out.edgeFlags[e] == 0) {
+        singularTouch = true;
+        break;
       }
     }
-    if (!isBreak && fe.size() == 2) {
+    bool axisChange = false, sameAxis = false;
+    if (!featureVertex && fe.size() == 2) {
       // Compare the two edges' axes in a common chart.
       const TetId t0 = mesh.edgeFan(fe[0]).front();
       const auto d0 = edgeDirection(map, fe[0], t0);
@@ -172,9 +173,14 @@ Features computeFeatures(const mesh::SeamlessMap& map, const FaceTransitions& tr
                                           [&](TetId t) { return mesh.localEdge(t, fe[1]) >= 0; });
       if (d0 && reached) {
         const auto d1 = edgeDirection(map, fe[1], reached->first);
-        if (d1 && d0->axis() != rotateAxis(reached->second, d1->axis())) isBreak = true;
+        if (d1) {
+          axisChange = d0->axis() != rotateAxis(reached->second, d1->axis());
+          sameAxis = !axisChange;
+        }
       }
     }
+    const bool isBreak = featureVertex || singularTouch || axisChange;
+    if (singularTouch && sameAxis) out.isSingularBreak[v] = 1;
     if (isBreak) {
       out.isCurveBreak[v] = 1;
       out.curveBreaks.push_back(v);

@@ -289,17 +289,20 @@ class Verifier {
   }
 
   void checkFeatures() {
-    // Curves: the hex edges along the arcs of each feature curve form one chain.
+    // Curves: the hex edges along the arcs of each feature curve form one chain. A curve is a
+    // critical entity: in flexible modes the parts of a curve broken only where a singular
+    // edge touches it are one (quant/critical_entities.hpp).
+    const quant::CriticalEntities ce = quant::findCriticalEntities(tm_, o_.mode);
     std::map<std::uint32_t, std::vector<Edge>> curveEdges;
     for (core::ArcId a : tm_.arcs.ids()) {
       if (!tm_.arcs[a].isFeature()) continue;
-      auto& list = curveEdges[tm_.arcs[a].featureCurve.index()];
+      auto& list = curveEdges[static_cast<std::uint32_t>(ce.ownerOfArc[a])];  // always owned
       const std::vector<HexVertexId> chain = c_.arcChain(tm_, a);
       for (std::size_t k = 0; k + 1 < chain.size(); ++k)
         if (chain[k] != chain[k + 1]) list.push_back(edgeKey(chain[k], chain[k + 1]));
     }
     for (const auto& [curve, list] : curveEdges) {
-      const std::string name = "feature curve " + std::to_string(curve);
+      const std::string name = "feature curve (entity " + std::to_string(curve) + ")";
       if (list.empty()) {
         problem(name + " collapsed to a point");
         continue;

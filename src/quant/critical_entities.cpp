@@ -38,10 +38,30 @@ CriticalEntities findCriticalEntities(const tmesh::TMesh& tm, SingularityMode mo
     return static_cast<std::int32_t>(out.entities.size() - 1);
   };
 
+  // A feature curve broken only where a singular edge touches it is one curve when
+  // singularities may move: its break node is no feature node and its two parts share the
+  // length row (in fixed mode the touching curve's end is a critical singular node anyway).
+  auto singularBreak = [&](NodeId n) {
+    return !fixed && (tm.nodes[n].flags & tmesh::kNodeSingularBreak) != 0;
+  };
+  std::map<std::uint32_t, std::uint32_t> joined;  // feature curve → representative
+  auto representative = [&](std::uint32_t c) {
+    while (joined.contains(c) && joined[c] != c) c = joined[c];
+    return c;
+  };
+  for (NodeId n : tm.nodes.ids()) {
+    if (!singularBreak(n)) continue;
+    std::vector<std::uint32_t> curves;
+    for (ArcId a : tm.nodes[n].arcs)
+      if (tm.arcs[a].isFeature()) curves.push_back(representative(tm.arcs[a].featureCurve.index()));
+    for (std::uint32_t c : curves) joined.try_emplace(c, c);
+    for (std::uint32_t c : curves) joined[representative(c)] = representative(curves.front());
+  }
+
   // 0D: feature nodes, then (fixed mode) singular nodes.
   for (NodeId n : tm.nodes.ids()) {
     const std::uint8_t f = tm.nodes[n].flags;
-    const bool feature = f & tmesh::kNodeFeature;
+    const bool feature = (f & tmesh::kNodeFeature) && !singularBreak(n);
     const bool singular = fixed && (f & tmesh::kNodeSingular);
     if (!feature && !singular) continue;
     const std::int32_t e = add(feature ? EntityKind::kFeatureNode : EntityKind::kSingularNode);
@@ -56,7 +76,8 @@ CriticalEntities findCriticalEntities(const tmesh::TMesh& tm, SingularityMode mo
     const tmesh::Arc& arc = tm.arcs[a];
     std::int32_t e = kNoEntity;
     if (arc.isFeature()) {
-      auto [it, inserted] = featureCurve.try_emplace(arc.featureCurve.index(), kNoEntity);
+      auto [it, inserted] =
+          featureCurve.try_emplace(representative(arc.featureCurve.index()), kNoEntity);
       if (inserted) it->second = add(EntityKind::kFeatureCurve);
       e = it->second;
     }

@@ -68,6 +68,7 @@ void buildArcsAndNodes(BuildContext& ctx) {
     Node n;
     n.vertex = v;
     if (feat.isFeature(v) || feat.isCurveBreak[v]) n.flags |= kNodeFeature;
+    if (feat.isSingularBreak[v]) n.flags |= kNodeSingularBreak;
     if (sing.isNode[v]) n.flags |= kNodeSingular;
     if (mesh.isBoundary(v)) n.flags |= kNodeBoundary;
     tm.nodeOfVertex[v] = tm.nodes.push_back(std::move(n));

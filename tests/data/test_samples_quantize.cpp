@@ -4,6 +4,7 @@
 // independent hex-connectivity verification.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <tuple>
 
@@ -138,6 +139,28 @@ TEST(QuantizeIndexBounds, OutOfBoundsInputSingularitiesMayStay) {
       EXPECT_GT(v.inputOutOfBoundsEdges, 0u);
     }
   }
+}
+
+// 2019_fandisk (issue #10): one of its crease curves is broken only where an interior
+// singular edge touches it. Kept as a feature node with two curves of length ≥ 1 each, the
+// flexible layout at the paper's setting had 19 hexes (coarsest 18; the paper: 14); joined
+// into one curve in flexible modes, where that singularity may move, it has the paper's 14.
+TEST(QuantizeFandisk, SingularBreakIsNoFeatureNodeWhenFlexible) {
+  if (!testdata::haveSamples()) GTEST_SKIP() << "no shared data";
+  const mesh::SeamlessMap map =
+      io::readHexex(testdata::dataDir() / "samples" / "hexalab/2019_fandisk.hexex");
+  const analysis::MapAnalysis a = analysis::analyzeMap(map);
+  EXPECT_EQ(std::count(a.features.isSingularBreak.begin(), a.features.isSingularBreak.end(), 1), 1);
+  const tmesh::TMesh tm = tmesh::buildFromWalls(map, a);
+  quant::QuantizeOptions o;
+  o.mode = quant::SingularityMode::kFlexible;
+  o.targetHexes = 1;
+  const quant::QuantizationResult r = quant::quantize(map, tm, o);
+  EXPECT_EQ(r.hexes, 14);
+  hex::VerifyOptions vo;
+  vo.mode = o.mode;
+  const hex::HexVerification v = hex::verifyQuantization(map, tm, r.q, vo);
+  EXPECT_TRUE(v.ok()) << (v.problems.empty() ? "" : v.problems.front());
 }
 
 // Issue #13: on 2012_ellipsoid-b at V_ℓ = 1 the fixed layout has 7 hexes (a core and six

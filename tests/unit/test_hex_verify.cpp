@@ -1,6 +1,8 @@
 // Hex connectivity from a quantization and its independent verification.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "built_tmesh.hpp"
 #include "flexhex/analysis/map_analysis.hpp"
 #include "flexhex/generate/shapes.hpp"
@@ -135,6 +137,58 @@ TEST(HexVerify, SingularPrismKeepsItsValence) {
     // curves, counted the same way, one of them interior.
     EXPECT_EQ(v.interiorSingularCurves, 1u);
     EXPECT_EQ(v.singularCurves, b.analysis.singularities.curves.size());
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// A feature curve broken only where a non-feature singular edge touches it (seen on
+// 2019_fandisk, docs/results/coarsest.md): in fixed mode the break node is a feature node and
+// the two parts are two curves, each of length ≥ 1; in flexible and padded mode, where the
+// touching singularity may move, they are one curve and the node lies inside it. Simulated on
+// a feature box's edge through the node of a wall at u = 1.
+TEST(CriticalEntities, SingularBreakJoinsTheCurveOnlyInFlexibleModes) {
+  flexhex::testing::Built b = flexhex::testing::featureBox(2, 1, 1, {1});
+  tmesh::TMesh& tm = b.tm;
+  // A node inside a feature curve: two arcs of one curve meet there.
+  core::NodeId middle;
+  ArcId left, right;
+  for (core::NodeId n : tm.nodes.ids()) {
+    std::vector<ArcId> on;
+    for (ArcId a : tm.nodes[n].arcs)
+      if (tm.arcs[a].isFeature()) on.push_back(a);
+    if (on.size() == 2 && tm.arcs[on[0]].featureCurve == tm.arcs[on[1]].featureCurve &&
+        !(tm.nodes[n].flags & tmesh::kNodeFeature)) {
+      middle = n;
+      left = on[0];
+      right = on[1];
+      break;
+    }
+  }
+  ASSERT_TRUE(left.isValid() && right.isValid());
+  ASSERT_EQ(tm.arcs[left].featureCurve, tm.arcs[right].featureCurve);
+  std::uint32_t unused = 0;
+  for (const tmesh::Arc& a : tm.arcs)
+    if (a.isFeature()) unused = std::max(unused, a.featureCurve.index() + 1);
+  tm.arcs[right].featureCurve = core::FeatureCurveId(unused);
+  tm.nodes[middle].flags |= tmesh::kNodeFeature | tmesh::kNodeSingularBreak;
+
+  const quant::CriticalEntities fixed =
+      quant::findCriticalEntities(tm, quant::SingularityMode::kFixed);
+  EXPECT_NE(fixed.ownerOfArc[left], fixed.ownerOfArc[right]);
+  ASSERT_NE(fixed.ownerOfNode[middle], quant::kNoEntity);
+  EXPECT_EQ(fixed.entities[static_cast<std::size_t>(fixed.ownerOfNode[middle])].kind,
+            quant::EntityKind::kFeatureNode);
+  for (quant::SingularityMode mode :
+       {quant::SingularityMode::kFlexible, quant::SingularityMode::kPadded}) {
+    const quant::CriticalEntities ce = quant::findCriticalEntities(tm, mode);
+    EXPECT_EQ(ce.ownerOfArc[left], ce.ownerOfArc[right]);
+    EXPECT_EQ(ce.ownerOfNode[middle], ce.ownerOfArc[left]);
+    EXPECT_EQ(ce.entities[static_cast<std::size_t>(ce.ownerOfArc[left])].kind,
+              quant::EntityKind::kFeatureCurve);
+    EXPECT_EQ(ce.entities.size() + 2, fixed.entities.size());  // no feature node, one curve
   }
 }
 

@@ -57,6 +57,11 @@ struct Features {
   /// points (ascending).
   std::vector<VertexId> curveBreaks;
   core::IdVector<VertexId, std::uint8_t> isCurveBreak;
+  /// Break points that end two feature curves of one axis only because a non-feature
+  /// singular edge touches them there (no feature vertex, no axis change). Singularities may
+  /// move in flexible modes, so there the two curves are one critical curve
+  /// (quant/critical_entities.hpp).
+  core::IdVector<VertexId, std::uint8_t> isSingularBreak;
 
   core::IdVector<FeatureCurveId, FeatureCurve> curves;
   core::IdVector<EdgeId, FeatureCurveId> curveOfEdge;

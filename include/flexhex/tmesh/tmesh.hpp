@@ -38,6 +38,9 @@ enum NodeFlag : std::uint8_t {
   kNodeSingular = 2,   ///< singular node (curve end or branch point)
   kNodeBoundary = 4,   ///< on the domain boundary
   kNodeTJunction = 8,  ///< an arc ends on the straight continuation of two others
+  /// A feature-curve break only because a non-feature singular edge touches the curve
+  /// (analysis::Features::isSingularBreak); also kNodeFeature.
+  kNodeSingularBreak = 16,
 };
 
 struct Node {
