@@ -4,6 +4,7 @@
 // independent hex-connectivity verification.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <tuple>
 
@@ -104,6 +105,62 @@ TEST(QuantizeTetrahedron, VertexRuleKeepsTheNodeInside) {
   const quant::QuantizationResult ours = quant::quantize(map, tm, o);
   EXPECT_EQ(ours.hexes, 4);
   EXPECT_TRUE(hex::verifyQuantization(map, tm, ours.q, vo).ok());
+}
+
+// Index bounds 0 … 2 (issue #10): every convex edge and valence-3 curve is out of bounds by
+// itself and may stay (paper §4.3.2: never worse). The verifier refused every layout of these
+// (exit 5); each mode's loop must now end verified, with such edges accepted as the input's.
+TEST(QuantizeIndexBounds, OutOfBoundsInputSingularitiesMayStay) {
+  if (!testdata::haveSamples()) GTEST_SKIP() << "no shared data";
+  for (const char* file : {"hexme/s01c_cube.hexex", "hexme/s04c_tetrahedron.hexex",
+                           "hexme/s07c_notch.hexex", "hexalab/2017_femur-shell0.hexex"}) {
+    const mesh::SeamlessMap map = io::readHexex(testdata::dataDir() / "samples" / file);
+    const tmesh::TMesh tm = tmesh::buildFromWalls(map, analysis::analyzeMap(map));
+    for (quant::SingularityMode mode :
+         {quant::SingularityMode::kFixed, quant::SingularityMode::kFlexible,
+          quant::SingularityMode::kPadded}) {
+      SCOPED_TRACE(std::string(file) + " mode " + std::to_string(static_cast<int>(mode)));
+      quant::QuantizeOptions o;
+      o.mode = mode;
+      o.indexLow = 0;
+      o.indexHigh = 2;
+      o.coarsest = true;
+      hex::VerifyOptions vo;
+      vo.mode = mode;
+      vo.indexLow = 0;
+      vo.indexHigh = 2;
+      o.accept = [&vo](const mesh::SeamlessMap& m, const tmesh::TMesh& t,
+                       const quant::Quantization& q) {
+        return hex::verifyQuantization(m, t, q, vo).ok();
+      };
+      const quant::QuantizationResult r = quant::quantize(map, tm, o);
+      const hex::HexVerification v = hex::verifyQuantization(map, tm, r.q, vo);
+      EXPECT_TRUE(v.ok()) << (v.problems.empty() ? "" : v.problems.front());
+      EXPECT_GT(v.inputOutOfBoundsEdges, 0u);
+    }
+  }
+}
+
+// 2019_fandisk (issue #10): one of its crease curves is broken only where an interior
+// singular edge touches it. Kept as a feature node with two curves of length ≥ 1 each, the
+// flexible layout at the paper's setting had 19 hexes (coarsest 18; the paper: 14); joined
+// into one curve in flexible modes, where that singularity may move, it has the paper's 14.
+TEST(QuantizeFandisk, SingularBreakIsNoFeatureNodeWhenFlexible) {
+  if (!testdata::haveSamples()) GTEST_SKIP() << "no shared data";
+  const mesh::SeamlessMap map =
+      io::readHexex(testdata::dataDir() / "samples" / "hexalab/2019_fandisk.hexex");
+  const analysis::MapAnalysis a = analysis::analyzeMap(map);
+  EXPECT_EQ(std::count(a.features.isSingularBreak.begin(), a.features.isSingularBreak.end(), 1), 1);
+  const tmesh::TMesh tm = tmesh::buildFromWalls(map, a);
+  quant::QuantizeOptions o;
+  o.mode = quant::SingularityMode::kFlexible;
+  o.targetHexes = 1;
+  const quant::QuantizationResult r = quant::quantize(map, tm, o);
+  EXPECT_EQ(r.hexes, 14);
+  hex::VerifyOptions vo;
+  vo.mode = o.mode;
+  const hex::HexVerification v = hex::verifyQuantization(map, tm, r.q, vo);
+  EXPECT_TRUE(v.ok()) << (v.problems.empty() ? "" : v.problems.front());
 }
 
 // Issue #13: on 2012_ellipsoid-b at V_ℓ = 1 the fixed layout has 7 hexes (a core and six
