@@ -43,8 +43,9 @@ class MeshProblem final : public LbfgsProblem {
  public:
   /// The variables are the movable vertices in `region` (one flag per vertex).
   MeshProblem(PlacedHexMesh& placed, const FeatureProjectors& features,
-              const std::vector<double>& sizes, const std::vector<std::uint8_t>& region)
-      : p_(placed), features_(features), size_(sizes) {
+              const std::vector<double>& sizes, const std::vector<std::uint8_t>& region,
+              EnergyPoints points)
+      : p_(placed), features_(features), size_(sizes), points_(points) {
     const auto& hexes = p_.mesh.hexes;
     const std::size_t n = p_.mesh.positions.size();
     std::vector<std::uint8_t> used(n, 0);
@@ -94,7 +95,8 @@ class MeshProblem final : public LbfgsProblem {
   /// From now on a step may not make a hex that is not inverted now inverted.
   void setGuard(bool on) {
     guard_ = on;
-    for (std::uint32_t h : active_) positive_[h] = hexMinNormalizedDet(corners(h), size_[h]) > 0;
+    for (std::uint32_t h : active_)
+      positive_[h] = hexMinNormalizedDet(corners(h), size_[h], points_) > 0;
   }
   std::vector<double>& weights() { return weight_; }
 
@@ -104,7 +106,8 @@ class MeshProblem final : public LbfgsProblem {
 
   [[nodiscard]] double computeMinDet() const {
     double m = std::numeric_limits<double>::infinity();
-    for (std::uint32_t h : active_) m = std::min(m, hexMinNormalizedDet(corners(h), size_[h]));
+    for (std::uint32_t h : active_)
+      m = std::min(m, hexMinNormalizedDet(corners(h), size_[h], points_));
     return m;
   }
 
@@ -128,7 +131,7 @@ class MeshProblem final : public LbfgsProblem {
     std::array<Vec3d, 8> hg;
     for (std::uint32_t h : active_) {
       double md = 0;
-      const double eh = hexEnergy(corners(h), size_[h], eps_, &hg, &md);
+      const double eh = hexEnergy(corners(h), size_[h], eps_, &hg, &md, points_);
       if (guard_ && positive_[h] && !(md > 0)) return std::numeric_limits<double>::infinity();
       dmin = std::min(dmin, md);
       const double w = weight_[h];
@@ -217,6 +220,7 @@ class MeshProblem final : public LbfgsProblem {
   PlacedHexMesh& p_;
   const FeatureProjectors& features_;
   const std::vector<double>& size_;
+  EnergyPoints points_;
   std::vector<std::int64_t> varOf_;
   std::vector<std::uint32_t> vars_, active_;
   std::vector<double> vertexSize_, weight_;
@@ -328,6 +332,8 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
                     const std::vector<double>& referenceSizes, const ImproveOptions& o,
                     ImproveReport& report, std::vector<double>& q) {
   const std::vector<double>& q0 = q;
+  const EnergyPoints points =
+      o.interiorPoints ? EnergyPoints::kLattice : EnergyPoints::kCornersAndCentre;
   const Score start = Score::of(q0);
   // Nothing to untangle and quality not wanted, or every hex already good: leave the mesh.
   if (start.inverted == 0 && (!o.optimizeQuality || start.min >= o.qualityThreshold)) return;
@@ -343,7 +349,8 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
   };
   std::unique_ptr<MeshProblem> problem = std::make_unique<MeshProblem>(
       placed, features, referenceSizes,
-      start.inverted > 0 ? regionAround(placed, q0, 1e-12, o.regionRings) : qualityRegion(q0));
+      start.inverted > 0 ? regionAround(placed, q0, 1e-12, o.regionRings) : qualityRegion(q0),
+      points);
   if (problem->numVars() == 0) return;
   VectorXd x = problem->current();
   int budget = o.maxIterations;
@@ -418,7 +425,8 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
 
   // Phase 2: barrier minimisation over the quality region, no hex may invert.
   if (start.inverted > 0) {
-    problem = std::make_unique<MeshProblem>(placed, features, referenceSizes, qualityRegion(q));
+    problem =
+        std::make_unique<MeshProblem>(placed, features, referenceSizes, qualityRegion(q), points);
     x = problem->current();
   }
   problem->setEpsilon(kTinyEpsilon);
@@ -456,7 +464,7 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
         weight[h] *= 1 + 9 * r;
       }
     problem = std::make_unique<MeshProblem>(placed, features, referenceSizes,
-                                            regionAround(placed, q, tau, 2));
+                                            regionAround(placed, q, tau, 2), points);
     if (problem->numVars() == 0) break;
     problem->weights() = weight;
     problem->setEpsilon(kTinyEpsilon);

@@ -46,10 +46,55 @@ double pointEnergy(const Columns& j, double eps, Columns* g, double& det) {
   return f;
 }
 
+/// The trilinear map's partial derivatives at a point t of the unit cube as weights of the
+/// corners: column a = Σ_k w[a][k] x_k, w[a][k] = ±1 (by corner k's offset along a) × the
+/// linear weights of k along the other two axes at t.
+using PointWeights = std::array<std::array<double, 8>, 3>;
+
+PointWeights pointWeights(const std::array<double, 3>& t) {
+  PointWeights w{};
+  for (std::size_t a = 0; a < 3; ++a)
+    for (std::size_t k = 0; k < 8; ++k) {
+      double c = axisSign(k, a);
+      for (std::size_t b = 0; b < 3; ++b)
+        if (b != a) c *= mesh::kHexCornerOffsets[k][b] ? t[b] : 1 - t[b];
+      w[a][k] = c;
+    }
+  return w;
+}
+
+/// The 18 points of the 3×3×3 lattice {0, ½, 1}³ that are neither corners nor the centre: the
+/// 12 edge midpoints and the 6 face centres.
+const std::array<PointWeights, 18>& interiorPointWeights() {
+  static const std::array<PointWeights, 18> table = [] {
+    std::array<PointWeights, 18> out{};
+    std::size_t n = 0;
+    for (int i = 0; i < 27; ++i) {
+      const std::array<int, 3> d{i % 3, (i / 3) % 3, i / 9};
+      const int halves = (d[0] == 1) + (d[1] == 1) + (d[2] == 1);
+      if (halves == 0 || halves == 3) continue;
+      out[n++] = pointWeights({0.5 * d[0], 0.5 * d[1], 0.5 * d[2]});
+    }
+    return out;
+  }();
+  return table;
+}
+
+Columns columnsAt(const PointWeights& w, const std::array<Vec3d, 8>& corners, double inv) {
+  Columns j;
+  for (std::size_t a = 0; a < 3; ++a) {
+    Vec3d c(0, 0, 0);
+    for (std::size_t k = 0; k < 8; ++k)
+      if (w[a][k] != 0) c += corners[k] * w[a][k];
+    j[a] = c * inv;
+  }
+  return j;
+}
+
 }  // namespace
 
 double hexEnergy(const std::array<Vec3d, 8>& corners, double size, double eps,
-                 std::array<Vec3d, 8>* gradient, double* minDet) {
+                 std::array<Vec3d, 8>* gradient, double* minDet, EnergyPoints points) {
   const double inv = 1.0 / size;
   HexJacobians j = hexJacobians(corners);
   for (std::size_t i = 0; i < 3; ++i) j[8][i] *= 0.25;  // principal axes → derivatives
@@ -76,6 +121,17 @@ double hexEnergy(const std::array<Vec3d, 8>& corners, double size, double eps,
         for (std::size_t k = 0; k < 8; ++k) (*gradient)[k] += g[a] * (axisSign(k, a) * 0.25 * inv);
     }
   }
+  if (points == EnergyPoints::kLattice) {
+    for (const PointWeights& w : interiorPointWeights()) {
+      double det = 0;
+      e += pointEnergy(columnsAt(w, corners, inv), eps, gradient ? &g : nullptr, det);
+      smallest = std::min(smallest, det);
+      if (!gradient) continue;
+      for (std::size_t a = 0; a < 3; ++a)
+        for (std::size_t k = 0; k < 8; ++k)
+          if (w[a][k] != 0) (*gradient)[k] += g[a] * (w[a][k] * inv);
+    }
+  }
   if (minDet) *minDet = smallest;
   return e;
 }
@@ -96,7 +152,7 @@ std::vector<double> hexReferenceSizes(const PlacedHexMesh& placed, const mesh::S
   return size;
 }
 
-double hexMinNormalizedDet(const std::array<Vec3d, 8>& corners, double size) {
+double hexMinNormalizedDet(const std::array<Vec3d, 8>& corners, double size, EnergyPoints points) {
   HexJacobians j = hexJacobians(corners);
   const double inv = 1.0 / size;
   double m = std::numeric_limits<double>::infinity();
@@ -104,6 +160,11 @@ double hexMinNormalizedDet(const std::array<Vec3d, 8>& corners, double size) {
     const double scale = (p < 8 ? inv : 0.25 * inv);
     m = std::min(m, core::tripleProduct(j[p][0], j[p][1], j[p][2]) * (scale * scale * scale));
   }
+  if (points == EnergyPoints::kLattice)
+    for (const PointWeights& w : interiorPointWeights()) {
+      const Columns c = columnsAt(w, corners, inv);
+      m = std::min(m, core::tripleProduct(c[0], c[1], c[2]));
+    }
   return m;
 }
 

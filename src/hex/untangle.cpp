@@ -94,14 +94,18 @@ class Improver {
 
   [[nodiscard]] double energyOf(std::size_t h, double eps,
                                 std::array<Vec3d, 8>* gradient = nullptr) const {
-    return hexEnergy(cornersOf(h), size_[h], eps, gradient);
+    return hexEnergy(cornersOf(h), size_[h], eps, gradient, nullptr, points());
+  }
+
+  [[nodiscard]] EnergyPoints points() const {
+    return o_.interiorPoints ? EnergyPoints::kLattice : EnergyPoints::kCornersAndCentre;
   }
 
   /// Smallest determinant of the normalised Jacobians over the mesh.
   [[nodiscard]] double minNormalizedDet() const {
     double m = std::numeric_limits<double>::infinity();
     for (std::size_t h = 0; h < p_.mesh.hexes.size(); ++h)
-      m = std::min(m, hexMinNormalizedDet(cornersOf(h), size_[h]));
+      m = std::min(m, hexMinNormalizedDet(cornersOf(h), size_[h], points()));
     return m;
   }
 

@@ -9,6 +9,7 @@
 #include "flexhex/hex/detail/hex_energy.hpp"
 #include "flexhex/hex/feature_projection.hpp"
 #include "flexhex/hex/hex_connectivity.hpp"
+#include "flexhex/hex/jacobian_certificate.hpp"
 #include "flexhex/hex/placement.hpp"
 #include "flexhex/hex/quality.hpp"
 #include "flexhex/hex/untangle.hpp"
@@ -131,19 +132,28 @@ TEST(HexEnergy, GradientMatchesFiniteDifferences) {
                    mesh::kHexCornerOffsets[k][1] + jitter(rng),
                    mesh::kHexCornerOffsets[k][2] + jitter(rng));
     const double size = 0.8, eps = trial % 2 ? 1e-2 : 0.3;
-    std::array<Vec3d, 8> g;
-    const double e = hex::hexEnergy(x, size, eps, &g);
-    EXPECT_DOUBLE_EQ(e, hex::hexEnergy(x, size, eps));
-    for (std::size_t k = 0; k < 8; ++k)
-      for (std::size_t a = 0; a < 3; ++a) {
-        const double h = 1e-6;
-        std::array<Vec3d, 8> p = x, m = x;
-        p[k][a] += h;
-        m[k][a] -= h;
-        const double fd = (hex::hexEnergy(p, size, eps) - hex::hexEnergy(m, size, eps)) / (2 * h);
-        EXPECT_NEAR(g[k][a], fd, 1e-5 * std::max(1.0, std::abs(fd)))
-            << trial << " " << k << " " << a;
-      }
+    // Both point sets: the 9 of the scaled Jacobian, and the 27 of the lattice {0, ½, 1}³.
+    for (const hex::EnergyPoints points :
+         {hex::EnergyPoints::kCornersAndCentre, hex::EnergyPoints::kLattice}) {
+      std::array<Vec3d, 8> g;
+      double minDet = 0;
+      const double e = hex::hexEnergy(x, size, eps, &g, &minDet, points);
+      EXPECT_DOUBLE_EQ(e, hex::hexEnergy(x, size, eps, nullptr, nullptr, points));
+      EXPECT_NEAR(minDet, hex::hexMinNormalizedDet(x, size, points), 1e-12);
+      auto energy = [&](const std::array<Vec3d, 8>& y) {
+        return hex::hexEnergy(y, size, eps, nullptr, nullptr, points);
+      };
+      for (std::size_t k = 0; k < 8; ++k)
+        for (std::size_t a = 0; a < 3; ++a) {
+          const double h = 1e-6;
+          std::array<Vec3d, 8> p = x, m = x;
+          p[k][a] += h;
+          m[k][a] -= h;
+          const double fd = (energy(p) - energy(m)) / (2 * h);
+          EXPECT_NEAR(g[k][a], fd, 1e-5 * std::max(1.0, std::abs(fd)))
+              << trial << " " << k << " " << a;
+        }
+    }
   }
   // A unit cube of reference size 1: every normalised Jacobian is the identity.
   std::array<Vec3d, 8> cube;
@@ -151,6 +161,24 @@ TEST(HexEnergy, GradientMatchesFiniteDifferences) {
     cube[k] = Vec3d(mesh::kHexCornerOffsets[k][0], mesh::kHexCornerOffsets[k][1],
                     mesh::kHexCornerOffsets[k][2]);
   EXPECT_NEAR(hex::hexMinNormalizedDet(cube, 1.0), 1.0, 1e-15);
+  EXPECT_NEAR(hex::hexMinNormalizedDet(cube, 1.0, hex::EnergyPoints::kLattice), 1.0, 1e-15);
+}
+
+TEST(HexEnergy, LatticePointsSeeAHexInvertedInside) {
+  // A unit cube with corners 2 and 3 moved: det J is positive at the 8 corners and the centre
+  // (the scaled Jacobian's points; smallest 0.1875) but −1/16 at the midpoints (1, ½, 0) and
+  // (0, 1, ½) of the edges 1–2 and 3–7: the certificate refuses it, and the lattice's edge
+  // midpoints see it.
+  std::array<Vec3d, 8> x;
+  for (std::size_t k = 0; k < 8; ++k)
+    x[k] = Vec3d(mesh::kHexCornerOffsets[k][0], mesh::kHexCornerOffsets[k][1],
+                 mesh::kHexCornerOffsets[k][2]);
+  x[2] = Vec3d(0, 0.25, 0.5);
+  x[3] = Vec3d(1, 0.5, 0.75);
+  EXPECT_NEAR(hex::hexMinNormalizedDet(x, 1.0), 0.1875, 1e-12);
+  EXPECT_GT(hex::scaledJacobian(x), 0);
+  EXPECT_NEAR(hex::hexMinNormalizedDet(x, 1.0, hex::EnergyPoints::kLattice), -0.0625, 1e-12);
+  EXPECT_EQ(hex::certifyHexJacobian(x).verdict, hex::JacobianVerdict::kNonPositive);
 }
 
 TEST(HexUntangle, RepairsInvertedHexesAndKeepsFeatures) {

@@ -62,6 +62,12 @@ struct ImproveOptions {
   /// kGlobal: afterwards, run the kLocal pass too if no hex is inverted but one is still below
   /// goodScaledJacobian.
   bool polishLocally = true;
+  /// Both methods: the energy, the untangling's stopping test and the no-inversion guard also
+  /// at the 18 edge midpoints and face centres of every hex (hex_energy.hpp), not only at its
+  /// 8 corners and centre: a hex can be inverted inside with those 9 positive, and the
+  /// Jacobian certificate refuses it. About 3× the energy's cost; the block-structured fine
+  /// mesh turns it on (its hexes at layout corners on smooth geometry are nearly flat).
+  bool interiorPoints = false;
   /// kGlobal: run the quality phases after untangling (off: stop as soon as nothing is
   /// inverted).
   bool optimizeQuality = true;

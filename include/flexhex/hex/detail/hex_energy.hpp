@@ -3,7 +3,11 @@
 /// nine points where the scaled Jacobian is measured — the 8 corners (edge matrices) and the
 /// centre (principal axes / 4) — of
 ///     f(J) = |J|²_F / (6 χ^{2/3}) + (det² J + 1) / (4 χ),   χ = (det J + √(det² J + 4ε²)) / 2,
-/// with J divided by the hex's reference size.
+/// with J divided by the hex's reference size. EnergyPoints::kLattice adds the other 18 points
+/// of the lattice {0, ½, 1}³ (edge midpoints and face centres; J = the trilinear map's
+/// derivatives there): a hex can be inverted inside with its 9 points positive, and the
+/// Jacobian certificate (jacobian_certificate.hpp) refuses it; the barrier at 27 points keeps
+/// det J positive on a much finer sample of the hex.
 
 #include <array>
 #include <vector>
@@ -15,11 +19,15 @@
 
 namespace flexhex::hex {
 
+enum class EnergyPoints { kCornersAndCentre, kLattice };
+
 /// Energy of a hex with the given corners (VTK order), reference size and ε; if `gradient` is
 /// given, it receives ∂E/∂corner for each of the 8 corners; if `minDet` is given, the smallest
-/// of the nine normalised determinants (as hexMinNormalizedDet, without a second pass).
+/// of the nine normalised determinants (as hexMinNormalizedDet, without a second pass; of all
+/// 27 with kLattice).
 double hexEnergy(const std::array<core::Vec3d, 8>& corners, double size, double eps,
-                 std::array<core::Vec3d, 8>* gradient = nullptr, double* minDet = nullptr);
+                 std::array<core::Vec3d, 8>* gradient = nullptr, double* minDet = nullptr,
+                 EnergyPoints points = EnergyPoints::kCornersAndCentre);
 
 /// Reference size of every hex: s_h = ∛(object volume of the hex's block / hexes of the block),
 /// so that the volume term asks each block's hexes to share its volume equally.
@@ -27,7 +35,8 @@ double hexEnergy(const std::array<core::Vec3d, 8>& corners, double size, double 
                                                     const mesh::SeamlessMap& map,
                                                     const tmesh::TMesh& tm);
 
-/// The smallest determinant among the nine normalised Jacobians.
-double hexMinNormalizedDet(const std::array<core::Vec3d, 8>& corners, double size);
+/// The smallest determinant among the nine (kLattice: 27) normalised Jacobians.
+double hexMinNormalizedDet(const std::array<core::Vec3d, 8>& corners, double size,
+                           EnergyPoints points = EnergyPoints::kCornersAndCentre);
 
 }  // namespace flexhex::hex
