@@ -32,6 +32,8 @@ struct HexMeshCliOptions : QuantizeCliOptions {
   bool quiet = false;
   /// --block-structured LAYOUT_TARGET (a number or "coarsest"; empty: off) and --layout-out.
   std::string blockStructured, layoutOut;
+  /// --layout-retries: the block-structured fallback ladder (default the library's).
+  int layoutRetries = pipeline::BlockStructuredOptions{}.layoutRetries;
 };
 
 constexpr std::array<hex::UntangleMethod, 2> kUntanglers{hex::UntangleMethod::kGlobal,
@@ -43,8 +45,8 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
   for (hex::UntangleMethod m : kUntanglers)  // --untangler was checked against these names
     if (o.untangler == hex::untangleMethodName(m)) options.improveOptions.method = m;
   if (!o.blockStructured.empty()) {
-    return runBlockStructured(
-        {&o, o.blockStructured, o.output, o.layoutOut, &options, o.allowInvalid, o.json, o.ascii});
+    return runBlockStructured({&o, o.blockStructured, o.output, o.layoutOut, &options,
+                               o.allowInvalid, o.json, o.ascii, o.layoutRetries});
   }
   core::Stopwatch total, watch;
   std::optional<io::HexMeshFormat> format = io::hexMeshFormatFromPath(o.output);
@@ -212,6 +214,11 @@ void addHexMeshCommand(CLI::App& app, CommandBody& selected) {
           ->check(targetValue());
   cmd->add_option("--layout-output", o->layoutOut,
                   "with --block-structured: also write the layout itself as a hex mesh")
+      ->needs(blocks);
+  cmd->add_option("--layout-retries", o->layoutRetries,
+                  "with --block-structured: if the mesh is refused, retry at most this many "
+                  "times with a layout target 10 times the last (reported; 0: never)")
+      ->check(nonNegativeNumber())
       ->needs(blocks);
   // Deprecated spelling, hidden from --help.
   cmd->add_option("--layout-out", o->layoutOut)->group("")->needs(blocks);

@@ -56,6 +56,7 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
   layoutCli.target = layoutCli.quantize.coarsest ? 0 : std::stod(o.layoutTarget);
   options.layout = *o.job;
   options.layout.quantize = toQuantizeOptions(layoutCli, quant::kHexMeshBytesPerHex, "hex meshing");
+  options.layoutRetries = o.layoutRetries;
 
   pipeline::PrepareOptions po = toPrepareOptions(qc);
   po.progress = o.job->progress;
@@ -92,10 +93,16 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
     printJson(pipeline::blockStructuredReport(p, options, job, context));
   } else {
     std::cout << prepareText(p.report);
+    for (std::size_t k = 0; k + 1 < job.attempts.size(); ++k)
+      std::cout << fmt::format("refused layout target {:g}, {} blocks: {}\n",
+                               job.attempts[k].layoutTarget, job.attempts[k].layoutBlocks,
+                               job.attempts[k].refusal);
     std::cout << fmt::format(
         "layout         {} blocks ({} mode, target {}), scaled Jacobian min {:.3f}{}\n",
-        job.layoutBlocks(), qc.mode, o.layoutTarget, layout.quality.minScaledJacobian,
-        layoutValid ? "" : " (INVALID)");
+        job.layoutBlocks(), qc.mode,
+        job.fellBack() ? fmt::format("{:g}, fallback", job.attempts.back().layoutTarget)
+                       : o.layoutTarget,
+        layout.quality.minScaledJacobian, layoutValid ? "" : " (INVALID)");
     long minN = 0, maxN = 0;
     if (!job.counts.n.empty()) {
       minN = *std::min_element(job.counts.n.begin(), job.counts.n.end());
@@ -128,6 +135,15 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
       std::cout << fmt::format("written        {} (layout){}\n", o.layoutOut,
                                layoutValid ? "" : " (INVALID: --allow-invalid)");
   }
+  // Never silent: a mesh from a finer layout than asked for says so on stderr too.
+  if (job.fellBack())
+    std::cerr << fmt::format(
+                     "flexhex: the layout at target {} was refused ({}); {} with the layout at "
+                     "target {:g} ({} blocks, attempt {} of {})",
+                     o.layoutTarget, job.attempts.front().refusal,
+                     valid ? "meshed" : "also refused", job.attempts.back().layoutTarget,
+                     job.layoutBlocks(), job.attempts.size(), o.layoutRetries + 1)
+              << std::endl;
   const char* suffix = "no mesh written (--allow-invalid writes it anyway)";
   if (!valid) {
     std::cerr << fmt::format(

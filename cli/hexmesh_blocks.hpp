@@ -18,7 +18,8 @@ struct BlockStructuredCliOptions {
   const pipeline::HexMeshOptions* job = nullptr;
   bool allowInvalid = false;
   bool json = false;
-  bool ascii = false;  ///< .vtk as ASCII text (hexmesh --ascii)
+  bool ascii = false;     ///< .vtk as ASCII text (hexmesh --ascii)
+  int layoutRetries = 0;  ///< --layout-retries (BlockStructuredOptions::layoutRetries)
 };
 
 ExitCode runBlockStructured(const BlockStructuredCliOptions& o);

@@ -109,6 +109,7 @@ struct HexMeshArgs {
   std::optional<std::string> blockStructured;
   std::optional<std::string> layoutOutput;
   double tolerance = -1;
+  int layoutRetries = 0;  ///< block_structured's fallback ladder (layout_retries)
 };
 
 pipeline::HexMeshOptions toOptions(const HexMeshArgs& a) {
@@ -232,6 +233,8 @@ PyHexMesh blockStructured(const HexMeshArgs& a) {
     layout.target = t;
   }
   options.layout = toOptions(layout);
+  if (a.layoutRetries < 0) invalidArgument("layout_retries must be >= 0");
+  options.layoutRetries = a.layoutRetries;
   const std::optional<io::HexMeshFormat> format = outputFormat(a.output);
   const std::optional<io::HexMeshFormat> layoutFormat = outputFormat(a.layoutOutput);
   const pipeline::PrepareOptions po = prepareOptions(a);
@@ -403,7 +406,7 @@ PYBIND11_MODULE(flexhex, m) {
          int relax, int clusterBranches, bool improve, const std::string& untangler, int maxSweeps,
          int maxIterations, double minQuality, std::optional<std::string> output, bool allowInvalid,
          bool retrace, bool sanitize, const py::object& blockStructuredLayout,
-         std::optional<std::string> layoutOutput, double tolerance) {
+         std::optional<std::string> layoutOutput, double tolerance, int layoutRetries) {
         HexMeshArgs a{.input = path,
                       .target = target,
                       .mode = mode,
@@ -428,7 +431,8 @@ PYBIND11_MODULE(flexhex, m) {
                       .allowInvalid = allowInvalid,
                       .blockStructured = std::nullopt,
                       .layoutOutput = std::move(layoutOutput),
-                      .tolerance = tolerance};
+                      .tolerance = tolerance,
+                      .layoutRetries = layoutRetries};
         if (blockStructuredLayout.is_none()) {
           if (a.layoutOutput) invalidArgument("layout_output needs block_structured");
           return hexmesh(a);
@@ -450,6 +454,7 @@ PYBIND11_MODULE(flexhex, m) {
       py::arg("allow_invalid") = false, py::arg("retrace") = false, py::arg("sanitize") = true,
       py::arg("block_structured") = py::none(), py::arg("layout_output") = py::none(),
       py::arg("tolerance") = -1.0,
+      py::arg("layout_retries") = pipeline::BlockStructuredOptions{}.layoutRetries,
       R"doc(The whole job on a .hexex map: prepare (read, sanitize, trace walls if it has none,
 T-mesh), quantize for `target` hexes (or coarsest=True) in `mode` ("fixed", "flexible",
 "padded"), verify, place, untangle, measure and certify. Returns a HexMesh (vertices, hexes,
@@ -458,7 +463,8 @@ valid False (report["valid"]); `output` (.vtk, .vtu, .mesh, .msh) is written onl
 is valid or allow_invalid. block_structured=LAYOUT (a hex count or "coarsest"): the
 block-structured mesh of `flexhex hexmesh --block-structured LAYOUT --target N` — `block` is
 then the layout hex of every hex, the report has layout_blocks, and layout_output writes the
-layout. tolerance >= 0: seam residuals up to it are rounding (as --tolerance). Raises
+layout; a refused mesh is retried with the layout target x10 at most layout_retries times
+(report["layout_attempts"], as --layout-retries). tolerance >= 0: seam residuals up to it are rounding (as --tolerance). Raises
 flexhex.Error for bad input or options.)doc");
 
   m.def("info", &info, py::arg("path"), py::arg("tolerance") = -1.0,

@@ -17,7 +17,7 @@ import time
 
 COLUMNS = ["file", "exit", "layout_blocks", "layout_valid", "layout_min_sj", "sheets",
            "max_sheet_count", "hexes", "verified", "valid", "below_min_quality", "placed_min_sj",
-           "min_sj", "mean_sj", "seconds", "message"]
+           "min_sj", "mean_sj", "seconds", "message", "layout_target", "fallback", "attempts"]
 
 
 def main():
@@ -49,12 +49,16 @@ def main():
                 j = {}
             q, lq, pq = j.get("quality", {}), j.get("layout_quality", {}), j.get("placed", {})
             lines = err.strip().splitlines()
+            # The fallback ladder's attempts: "target:blocks:valid" each, the kept one last.
+            attempts = " ".join(f"{a['layout_target']}:{a['layout_blocks']}:{a['valid']}"
+                                for a in j.get("layout_attempts", []))
             rows.append([f, code, j.get("layout_blocks"), j.get("layout_valid"),
                          lq.get("min_scaled_jacobian"), j.get("sheets"), j.get("max_sheet_count"),
                          j.get("hexes"), j.get("verified"), j.get("valid"),
                          j.get("below_min_quality"), pq.get("min_scaled_jacobian"),
                          q.get("min_scaled_jacobian"), q.get("mean_scaled_jacobian"),
-                         round(time.time() - start, 2), lines[0] if lines else ""])
+                         round(time.time() - start, 2), lines[-1] if lines else "",
+                         j.get("layout_target"), j.get("layout_fallback"), attempts])
             print("\t".join(str(x) for x in rows[-1]), flush=True)
     with open(a.out, "w") as o:
         o.write("\t".join(COLUMNS) + "\n")

@@ -6,14 +6,17 @@
 #include <string>
 
 #include "flexhex/core/error.hpp"
+#include "flexhex/core/format.hpp"
 #include "flexhex/core/progress.hpp"
 #include "flexhex/core/stopwatch.hpp"
 #include "flexhex/hex/hex_connectivity.hpp"
 
 namespace flexhex::pipeline {
 
-BlockStructuredResult makeBlockStructuredMesh(const Prepared& input,
-                                              const BlockStructuredOptions& options) {
+namespace {
+
+/// One attempt: the layout at options.layout's target, its refinement and the fine mesh.
+BlockStructuredResult attemptOnce(const Prepared& input, const BlockStructuredOptions& options) {
   BlockStructuredResult r;
   // Stages: the layout's (makeHexMesh: quantize … certify), then "refine" and the fine mesh's
   // "verify", "place", "improve", "certify", all on options.layout.progress.
@@ -62,21 +65,128 @@ BlockStructuredResult makeBlockStructuredMesh(const Prepared& input,
   r.mesh = hex::placeHexMesh(input.map, input.tm, r.refined.q, fine, &r.refined.refinement);
   r.placedQuality = hex::measureQuality(r.mesh.mesh);
   r.seconds.place = watch.seconds();
-  if (options.layout.improve) {
-    stage.emplace(progress, "improve");
-    r.improve = hex::improveHexMesh(r.mesh, input.map, input.tm, options.layout.improveOptions);
-    r.seconds.improve = r.improve.seconds;
-    r.quality = hex::measureQuality(r.mesh.mesh);
-  } else {
-    r.quality = r.placedQuality;
+  const bool required = options.layout.minQuality > 0;
+  r.certificateRequired = required;
+  const std::vector<core::Vec3d> placed = r.mesh.mesh.positions;
+  auto improveAndCertify = [&](const hex::ImproveOptions& io) {
+    if (options.layout.improve) {
+      stage.emplace(progress, "improve");
+      r.improve = hex::improveHexMesh(r.mesh, input.map, input.tm, io);
+      r.seconds.improve += r.improve.seconds;
+      r.quality = hex::measureQuality(r.mesh.mesh);
+    } else {
+      r.quality = r.placedQuality;
+    }
+    r.belowMinQuality = r.quality.below(options.layout.minQuality);
+    stage.emplace(progress, "certify");
+    r.certificate = hex::certifyMeshJacobians(r.mesh.mesh, options.layout.certificate);
+    r.seconds.certify += r.certificate.seconds;
+  };
+  improveAndCertify(options.layout.improveOptions);
+  // The certificate decides validity, and the 9 points of the scaled Jacobian miss fine hexes
+  // inverted inside (n08c, s06c, s17c, 2012_ellipsoid-c, 2017_femur-shell1 at 10⁴): then run
+  // it again from the placement with the energy at 27 points per hex (about 3× slower, so only
+  // then); the second result is kept if it is valid or has fewer refused hexes.
+  // Only where every hex passes at its 9 points (the inverted-inside case): hexes refused at
+  // their corners are left to the fallback ladder (the 27-point run can take minutes: 353 s
+  // on n08c_pentapyr on the loaded 2-core machine).
+  if (options.layout.improve && required && r.belowMinQuality == 0 &&
+      !r.certificate.allCertified() && !options.layout.improveOptions.interiorPoints) {
+    auto refused = [](const BlockStructuredResult& x) {
+      return x.belowMinQuality + (x.certificate.verdict.size() - x.certificate.certified);
+    };
+    const std::size_t before = refused(r);
+    const std::vector<core::Vec3d> first = r.mesh.mesh.positions;
+    const hex::ImproveReport firstImprove = r.improve;
+    const hex::HexQuality firstQuality = r.quality;
+    const hex::MeshJacobianCertificate firstCertificate = r.certificate;
+    const std::size_t firstBelow = r.belowMinQuality;
+    r.mesh.mesh.positions = placed;
+    hex::ImproveOptions lattice = options.layout.improveOptions;
+    lattice.interiorPoints = true;
+    improveAndCertify(lattice);
+    r.interiorPointsTried = true;
+    if (r.valid() || refused(r) < before) {
+      r.interiorPointsKept = true;
+    } else {
+      r.mesh.mesh.positions = first;
+      r.improve = firstImprove;
+      r.quality = firstQuality;
+      r.certificate = firstCertificate;
+      r.belowMinQuality = firstBelow;
+    }
   }
-  r.belowMinQuality = r.quality.below(options.layout.minQuality);
-  stage.emplace(progress, "certify");
-  r.certificate = hex::certifyMeshJacobians(r.mesh.mesh, options.layout.certificate);
-  r.seconds.certify = r.certificate.seconds;
-  r.certificateRequired = options.layout.minQuality > 0;
   stage.reset();
   return r;
+}
+
+std::string refusalOf(const BlockStructuredResult& r, double minQuality) {
+  if (r.valid() && r.layoutValid()) return "";
+  using core::formatNumber;
+  std::string s;
+  if (!r.layoutValid())
+    s = std::to_string(r.layout.belowMinQuality) + " layout hex(es) below scaled Jacobian " +
+        formatNumber(minQuality) + "; ";
+  if (!r.valid())
+    s += std::to_string(r.belowMinQuality) + " fine hex(es) below scaled Jacobian " +
+         formatNumber(minQuality) + " (min " + formatNumber(r.quality.minScaledJacobian, 3) +
+         "), " + std::to_string(r.certificate.verdict.size() - r.certificate.certified) +
+         " not certified";
+  else
+    s += "fine mesh valid";
+  return s;
+}
+
+}  // namespace
+
+BlockStructuredResult makeBlockStructuredMesh(const Prepared& input,
+                                              const BlockStructuredOptions& options) {
+  if (options.layoutRetries < 0 || !(options.layoutRetryFactor > 1))
+    throw core::Error(core::ErrorCode::kInvalidArgument,
+                      "block-structured fallback: layout retries must be ≥ 0 and the factor > 1");
+  core::Stopwatch total;
+  BlockStructuredOptions attempt = options;
+  std::vector<LayoutAttempt> attempts;
+  for (int k = 0;; ++k) {
+    const bool last = k == options.layoutRetries;
+    const quant::QuantizeOptions& qo = attempt.layout.quantize;
+    LayoutAttempt a;
+    a.layoutTarget = qo.coarsest ? 0 : qo.targetHexes;
+    if (k > 0)
+      core::reportIteration(options.layout.progress, "fallback",
+                            "attempt " + std::to_string(k) + " refused (" +
+                                attempts.back().refusal + "): layout target " +
+                                core::formatNumber(a.layoutTarget),
+                            total.seconds());
+    std::optional<BlockStructuredResult> r;
+    try {
+      r = attemptOnce(input, attempt);
+    } catch (const core::Error& e) {
+      // A layout (or its refinement) that fails verification: the next target may not.
+      if (last || e.code() != core::ErrorCode::kInvalidStructure) throw;
+      a.refusal = e.what();
+      attempts.push_back(a);
+    }
+    if (r) {
+      a.layoutBlocks = r->layoutBlocks();
+      a.layoutValid = r->layoutValid();
+      a.valid = r->valid();
+      a.refusal = refusalOf(*r, options.layout.minQuality);
+      attempts.push_back(a);
+      // The fine mesh is what the job is for; an invalid layout alone is no reason to retry
+      // when its refinement is valid, but `--layout-output` will not write it.
+      if (r->valid() || last) {
+        r->attempts = std::move(attempts);
+        r->totalSeconds = total.seconds();
+        return std::move(*r);
+      }
+    }
+    // The next, finer layout: a numeric target (coarsest mode has none to multiply).
+    const double next =
+        qo.coarsest ? options.layoutRetryFactor : qo.targetHexes * options.layoutRetryFactor;
+    attempt.layout.quantize.coarsest = false;
+    attempt.layout.quantize.targetHexes = next;
+  }
 }
 
 std::vector<io::HexCellField> fineCellData(const BlockStructuredResult& r) {

@@ -151,7 +151,23 @@ Json blockStructuredReport(const Prepared& p, const BlockStructuredOptions& opti
   j["mode"] = std::string(quant::toString(options.layout.quantize.mode));
   j["objective_kind"] = std::string(quant::toString(options.layout.quantize.objective));
   j["block_structured"] = true;
-  j["layout_target"] = context.layoutCoarsest ? Json("coarsest") : Json(layout.quantization.target);
+  // The layout used; with a fallback (docs/design.md "Block-structured meshes") not the one
+  // asked for, which is layout_target_requested, and layout_attempts says why.
+  const bool coarsestUsed = context.layoutCoarsest && !job.fellBack();
+  j["layout_target"] = coarsestUsed ? Json("coarsest") : Json(layout.quantization.target);
+  j["layout_target_requested"] =
+      context.layoutCoarsest ? Json("coarsest") : Json(options.layout.quantize.targetHexes);
+  j["layout_fallback"] = job.fellBack();
+  j["layout_retries"] = options.layoutRetries;
+  Json attempts = Json::array();
+  for (const LayoutAttempt& a : job.attempts)
+    attempts.push_back(
+        {{"layout_target", a.layoutTarget > 0 ? Json(a.layoutTarget) : Json("coarsest")},
+         {"layout_blocks", a.layoutBlocks},
+         {"layout_valid", a.layoutValid},
+         {"valid", a.valid},
+         {"refusal", a.refusal}});
+  j["layout_attempts"] = std::move(attempts);
   j["target"] = options.targetHexes;
   j["layout_solver"] = layout.quantization.solver;
   j["layout_objective"] = layout.quantization.objective;
@@ -171,17 +187,17 @@ Json blockStructuredReport(const Prepared& p, const BlockStructuredOptions& opti
   j["placed"] = qualityReport(job.placedQuality);
   j["quality"] = qualityReport(job.quality);
   j["improve_sweeps"] = job.improve.sweeps;
+  j["improve_interior_points"] = {{"tried", job.interiorPointsTried},
+                                  {"kept", job.interiorPointsKept}};
   j["min_quality"] = options.layout.minQuality;
   j["below_min_quality"] = job.belowMinQuality;
   j["jacobian_certificate"] = certificateReport(job.certificate);
   j["valid"] = job.valid();
-  j["seconds"] = {{"prepare", context.prepareSeconds},
-                  {"layout", job.seconds.layout},
-                  {"refine", job.seconds.refine + job.seconds.verify},
-                  {"place", job.seconds.place},
-                  {"improve", job.seconds.improve},
-                  {"write", context.writeSeconds},
-                  {"total", context.totalSeconds}};
+  j["seconds"] = {
+      {"prepare", context.prepareSeconds}, {"attempts", job.totalSeconds},
+      {"layout", job.seconds.layout},      {"refine", job.seconds.refine + job.seconds.verify},
+      {"place", job.seconds.place},        {"improve", job.seconds.improve},
+      {"write", context.writeSeconds},     {"total", context.totalSeconds}};
   j["peak_memory_bytes"] = core::peakMemoryBytes();
   return j;
 }

@@ -229,3 +229,59 @@ TEST(BlockStructured, ZeroCountsAreRefused) {
 }
 
 }  // namespace
+
+namespace {
+
+// The fallback ladder (BlockStructuredOptions::layoutRetries). The flexible layout of the
+// valence-3/5 pair at target 1 is one block (its fine mesh's minimum scaled Jacobian about
+// 0.64), at target 10 eight (about 0.87). With a --min-quality between the two minima the
+// first attempt is refused and the second (layout target 10) kept; the attempts say so.
+// Without retries the same job is refused.
+TEST(BlockStructured, FallbackLadderRetriesAFinerLayoutAndSaysSo) {
+  generate::ExtrusionOptions e;
+  e.withWalls = true;
+  const pipeline::Prepared p =
+      pipeline::prepare(generate::extrudeQuadLayout(generate::singularPairLayout(3, 5), e));
+  pipeline::BlockStructuredOptions o = options(quant::SingularityMode::kFlexible, 1, 800);
+  o.layoutRetries = 0;
+  const pipeline::BlockStructuredResult at1 = pipeline::makeBlockStructuredMesh(p, o);
+  ASSERT_EQ(at1.attempts.size(), 1u);
+  EXPECT_FALSE(at1.fellBack());
+  EXPECT_TRUE(at1.valid());
+  EXPECT_EQ(at1.attempts[0].refusal, "");
+  o.layout.quantize.targetHexes = 10;
+  const pipeline::BlockStructuredResult at10 = pipeline::makeBlockStructuredMesh(p, o);
+  const double q1 = at1.quality.minScaledJacobian, q10 = at10.quality.minScaledJacobian;
+  ASSERT_GT(q10, q1 + 0.02) << "layout 1: " << q1 << ", layout 10: " << q10;
+
+  o.layout.quantize.targetHexes = 1;
+  o.layout.minQuality = 0.5 * (q1 + q10);
+  const pipeline::BlockStructuredResult refused = pipeline::makeBlockStructuredMesh(p, o);
+  EXPECT_FALSE(refused.valid());
+  ASSERT_EQ(refused.attempts.size(), 1u);
+  EXPECT_NE(refused.attempts[0].refusal.find("fine hex(es) below"), std::string::npos);
+
+  o.layoutRetries = 2;
+  const pipeline::BlockStructuredResult r = pipeline::makeBlockStructuredMesh(p, o);
+  EXPECT_TRUE(r.valid());
+  EXPECT_TRUE(r.fellBack());
+  ASSERT_EQ(r.attempts.size(), 2u);  // stops at the first valid attempt
+  EXPECT_DOUBLE_EQ(r.attempts[0].layoutTarget, 1);
+  EXPECT_FALSE(r.attempts[0].valid);
+  EXPECT_DOUBLE_EQ(r.attempts[1].layoutTarget, 10);
+  EXPECT_TRUE(r.attempts[1].valid);
+  EXPECT_EQ(r.attempts[1].layoutBlocks, r.layoutBlocks());
+  EXPECT_DOUBLE_EQ(r.layout.quantization.target, 10);
+  testsupport::expectBlockStructure(r);
+
+  // Nothing reaches an impossible threshold: every rung is tried, the last result returned.
+  o.layout.minQuality = 0.999;
+  const pipeline::BlockStructuredResult none = pipeline::makeBlockStructuredMesh(p, o);
+  EXPECT_FALSE(none.valid());
+  ASSERT_EQ(none.attempts.size(), 3u);
+  EXPECT_DOUBLE_EQ(none.attempts[2].layoutTarget, 100);
+  o.layoutRetryFactor = 1;
+  EXPECT_THROW((void)pipeline::makeBlockStructuredMesh(p, o), core::Error);
+}
+
+}  // namespace

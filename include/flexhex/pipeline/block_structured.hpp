@@ -12,6 +12,7 @@
 /// resolution), for `--layout-out`.
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "flexhex/hex/grid_refinement.hpp"
@@ -27,6 +28,23 @@ struct BlockStructuredOptions {
   HexMeshOptions layout;
   /// Fine target N: the per-sheet scale is chosen so that Σ_hex n_u n_v n_w is nearest to it.
   double targetHexes = 1000;
+  /// Fallback ladder (docs/design.md "Block-structured meshes"): when the fine mesh or the
+  /// layout is refused (or the layout fails verification), the job is run again at a finer
+  /// layout target, layoutRetryFactor times the last one (in coarsest mode: starting at
+  /// layoutRetryFactor), at most layoutRetries times; the first valid attempt is kept, else
+  /// the last. Every attempt is in BlockStructuredResult::attempts. 0: no fallback.
+  int layoutRetries = 2;
+  double layoutRetryFactor = 10;
+};
+
+/// One run of the layout and fine mesh (BlockStructuredResult::attempts).
+struct LayoutAttempt {
+  double layoutTarget = 0;  ///< the layout's target hex count (0: coarsest)
+  std::size_t layoutBlocks = 0;
+  bool layoutValid = false, valid = false;
+  /// Why the attempt was refused ("" if it was valid): the verifier's problem, or how many
+  /// fine hexes are below minQuality / not certified.
+  std::string refusal;
 };
 
 struct BlockStructuredResult {
@@ -40,15 +58,23 @@ struct BlockStructuredResult {
   hex::PlacedHexMesh mesh;                       ///< the fine mesh
   core::IdVector<hex::HexId, hex::HexId> block;  ///< each fine hex's layout block (layout hex)
   hex::HexQuality placedQuality, quality;        ///< of the fine mesh
-  hex::ImproveReport improve;                    ///< of the fine mesh
-  std::size_t belowMinQuality = 0;               ///< fine hexes below minQuality
+  hex::ImproveReport improve;                    ///< of the fine mesh (of the kept run)
+  /// The first improvement left hexes uncertified, so it was run again from the placement
+  /// with ImproveOptions::interiorPoints (tried), and that result was kept (kept).
+  bool interiorPointsTried = false, interiorPointsKept = false;
+  std::size_t belowMinQuality = 0;  ///< fine hexes below minQuality
   /// det J > 0 on the whole of every fine hex (as for HexMeshResult), required when
   /// minQuality > 0.
   hex::MeshJacobianCertificate certificate;
   bool certificateRequired = true;
   struct Seconds {
     double layout = 0, refine = 0, verify = 0, place = 0, improve = 0, certify = 0;
-  } seconds;
+  } seconds;  ///< of the attempt kept
+  /// Every attempt of the fallback ladder in order, the kept one last (one entry without a
+  /// fallback); totalSeconds covers all of them.
+  std::vector<LayoutAttempt> attempts;
+  double totalSeconds = 0;
+  [[nodiscard]] bool fellBack() const { return attempts.size() > 1; }
   [[nodiscard]] bool valid() const {
     return belowMinQuality == 0 && (!certificateRequired || certificate.allCertified());
   }
@@ -59,7 +85,9 @@ struct BlockStructuredResult {
 /// Runs the layout job (makeHexMesh with options.layout; its errors, e.g. kInvalidStructure for
 /// a layout that fails verification), then the fine quantization of the layout, its
 /// independent verification (kInvalidStructure if it fails — it should not, by construction),
-/// placement and improvement. An invalid fine mesh is returned with valid() false.
+/// placement and improvement; then the fallback ladder (BlockStructuredOptions::layoutRetries)
+/// while the attempt is refused. kInvalidStructure of a last attempt propagates; an invalid
+/// fine mesh is returned with valid() false.
 BlockStructuredResult makeBlockStructuredMesh(const Prepared& input,
                                               const BlockStructuredOptions& options);
 
