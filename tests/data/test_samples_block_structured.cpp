@@ -47,6 +47,7 @@ TEST_P(BlockStructuredSample, FlexibleLayoutRefined) {
   EXPECT_NEAR(static_cast<double>(r.mesh.mesh.numHexes()), 3000, 0.2 * 3000);
   EXPECT_TRUE(r.layoutValid());
   EXPECT_TRUE(r.valid()) << "min scaled Jacobian " << r.quality.minScaledJacobian;
+  EXPECT_FALSE(r.fellBack());  // meshed at the layout asked for
 }
 
 INSTANTIATE_TEST_SUITE_P(Samples, BlockStructuredSample,
@@ -59,6 +60,25 @@ INSTANTIATE_TEST_SUITE_P(Samples, BlockStructuredSample,
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            return n;
                          });
+
+// s10c_cyl_cutsphere's flexible layout at target 1 (7 blocks) has a layout edge whose two
+// boundary faces lie on one smooth surface: its fine hexes there are flat (scaled Jacobian
+// ~1e-16), and so are those of the layout at 10 (11 blocks). The fallback ladder meshes it
+// with the layout at 100 and says so in the attempts (docs/design.md "Block-structured").
+TEST(BlockStructuredFallback, LadderMeshesAFlatLayoutEdge) {
+  if (!testdata::haveSamples()) GTEST_SKIP() << "no shared data at " << testdata::dataDir();
+  const pipeline::BlockStructuredResult r = run("hexme/s10c_cyl_cutsphere.hexex", 3000);
+  ASSERT_EQ(r.attempts.size(), 3u);
+  EXPECT_TRUE(r.fellBack());
+  EXPECT_DOUBLE_EQ(r.attempts[0].layoutTarget, 1);
+  EXPECT_FALSE(r.attempts[0].valid);
+  EXPECT_NE(r.attempts[0].refusal, "");
+  EXPECT_FALSE(r.attempts[1].valid);
+  EXPECT_DOUBLE_EQ(r.attempts[2].layoutTarget, 100);
+  EXPECT_TRUE(r.valid()) << r.quality.minScaledJacobian;
+  EXPECT_EQ(r.attempts[2].layoutBlocks, r.layoutBlocks());
+  testsupport::expectBlockStructure(r);
+}
 
 // All samples at the measured setting (--block-structured 1 --target 10000, flexible): the
 // structure on every one, and at least as many valid meshes as measured when this was written
