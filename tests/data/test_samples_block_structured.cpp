@@ -15,12 +15,14 @@ namespace {
 
 using namespace flexhex;
 
-/// Valid meshes out of 47 at --block-structured 1 --target 10000, flexible, when measured
-/// (docs/results/block-structured.md): a floor against regressions, not the goal (95%).
-// Measured on main after the global untangler and the certificate were merged (2026-12-16):
-// 35 of 47; 40 by the corner-and-centre scaled Jacobian alone — the certificate finds hexes
-// inverted inside on n08c, s06c, s17c, 2012_ellipsoid-c and 2017_femur-shell1.
-constexpr std::size_t kMeasuredValid = 35;
+/// Valid meshes out of 47 at --block-structured 1 --target 10000, flexible, with the library's
+/// fallback ladder (docs/results/block-structured.md): a floor against regressions.
+// Measured on branch bs (2026-12-22): 47 of 47, 38 at the layout asked for (3 of them after
+// the 27-point re-run of the untangler), 9 by the fallback ladder (8 at layout target 10, one
+// at 100). The floor is the acceptance line (>= 95%), not 47: the layout's auto solver has a
+// time budget, so a loaded machine can give another layout. Before (main 04e139d, no ladder,
+// 9-point energy only): 35.
+constexpr std::size_t kMeasuredValid = 45;
 
 pipeline::BlockStructuredResult run(const std::string& file, double fineTarget) {
   const pipeline::Prepared p = pipeline::prepare(testdata::dataDir() / "samples" / file);
@@ -81,21 +83,30 @@ TEST(BlockStructuredFallback, LadderMeshesAFlatLayoutEdge) {
 }
 
 // All samples at the measured setting (--block-structured 1 --target 10000, flexible): the
-// structure on every one, and at least as many valid meshes as measured when this was written
-// (docs/results/block-structured.md; the refused ones have a layout hex with a flat corner).
+// structure on every one, the ladder's attempts consistent, and at least kMeasuredValid valid
+// meshes (docs/results/block-structured.md; causes of the fallbacks there).
 // Several minutes: label slow (the name has "Fine").
 TEST(BlockStructuredFine, AllSamplesAtTenThousand) {
   if (!testdata::haveSamples()) GTEST_SKIP() << "no shared data at " << testdata::dataDir();
-  std::size_t valid = 0, total = 0;
+  std::size_t valid = 0, total = 0, fellBack = 0;
   for (const testdata::SampleEntry& e : testdata::sampleEntries()) {
     SCOPED_TRACE(e.file);
     const pipeline::BlockStructuredResult r = run(e.file, 10000);
     ++total;
     EXPECT_TRUE(r.fineVerification.ok());
     testsupport::expectBlockStructure(r);
+    // The ladder stops at the first valid attempt, and reports every refused one.
+    ASSERT_FALSE(r.attempts.empty());
+    for (std::size_t k = 0; k + 1 < r.attempts.size(); ++k) {
+      EXPECT_FALSE(r.attempts[k].valid);
+      EXPECT_NE(r.attempts[k].refusal, "");
+    }
+    EXPECT_EQ(r.attempts.back().valid, r.valid());
     if (r.valid()) ++valid;
+    if (r.fellBack()) ++fellBack;
   }
-  EXPECT_GE(valid, kMeasuredValid) << valid << " of " << total << " valid";
+  EXPECT_GE(valid, kMeasuredValid)
+      << valid << " of " << total << " valid, " << fellBack << " of them after a fallback";
 }
 
 }  // namespace
