@@ -134,6 +134,32 @@ bool better(const QuantizationResult& r, const QuantizationResult& best, bool fe
   return r.objective < best.objective - 1e-9 * std::max(1.0, std::abs(best.objective));
 }
 
+/// A further loop's result r (a cluster branch, the arc candidate): its solver and check time
+/// and iterations are added to best's, and r replaces best if it beats it and options.accept
+/// (if set: the verifier in coarsest mode) takes it — a result the verifier rejects must not
+/// displace one it might accept. The replacement keeps best's accumulated bookkeeping.
+bool adoptIfBetter(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
+                   const QuantizeOptions& options, bool fewerHexes, QuantizationResult& r,
+                   QuantizationResult& best) {
+  best.solveSeconds += r.solveSeconds;
+  best.checkSeconds += r.checkSeconds;
+  best.lazyIterations += r.lazyIterations;
+  if (!better(r, best, fewerHexes) || (options.accept && !options.accept(map, tm, r.q)))
+    return false;
+  r.solveSeconds = best.solveSeconds;
+  r.checkSeconds = best.checkSeconds;
+  r.lazyIterations = best.lazyIterations;
+  r.objectiveBeforeRelax = best.objectiveBeforeRelax;
+  r.relaxTrials = best.relaxTrials;
+  r.relaxDropped = best.relaxDropped;
+  r.clusterBranches = best.clusterBranches;
+  r.clusterBranchesKept = best.clusterBranchesKept;
+  r.arcCandidateRun = best.arcCandidateRun;
+  r.arcCandidateTaken = best.arcCandidateTaken;
+  best = std::move(r);
+  return true;
+}
+
 /// Cluster branches (QuantizeOptions::clusterBranches): the other side of the index rule's
 /// disjunction. An out-of-bounds cluster becomes valid by splitting (the rows of its group)
 /// or by merging in a further singularity (cluster_branches.hpp). A branch re-runs the loop
@@ -195,17 +221,7 @@ void branchClusters(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
                                   std::to_string(best.hexes) + ", " +
                                   core::formatNumber(best.objective) + ")",
                               total.seconds());
-        best.solveSeconds += r.solveSeconds;
-        best.checkSeconds += r.checkSeconds;
-        best.lazyIterations += r.lazyIterations;
-        // With a verifier (coarsest mode), a branch it rejects must not displace a result it
-        // might accept.
-        if (better(r, best, fewerHexes) && (!options.accept || options.accept(map, tm, r.q))) {
-          r.solveSeconds = best.solveSeconds;
-          r.checkSeconds = best.checkSeconds;
-          r.lazyIterations = best.lazyIterations;
-          r.objectiveBeforeRelax = best.objectiveBeforeRelax;
-          best = std::move(r);
+        if (adoptIfBetter(map, tm, options, fewerHexes, r, best)) {
           lazy = std::move(rows);
           ++kept;
         }
@@ -244,22 +260,11 @@ void tryArcCandidate(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
                               " (best " + std::to_string(best.hexes) + ", " +
                               core::formatNumber(best.objective) + ")",
                           total.seconds());
-    best.solveSeconds += r.solveSeconds;
-    best.checkSeconds += r.checkSeconds;
-    best.lazyIterations += r.lazyIterations;
-    if (better(r, best, fewerHexes) && (!options.accept || options.accept(map, tm, r.q))) {
-      r.solveSeconds = best.solveSeconds;
-      r.checkSeconds = best.checkSeconds;
-      r.lazyIterations = best.lazyIterations;
-      r.objectiveBeforeRelax = best.objectiveBeforeRelax;
-      r.relaxTrials = best.relaxTrials;
-      r.relaxDropped = best.relaxDropped;
-      r.clusterBranches += best.clusterBranches;
-      r.clusterBranchesKept += best.clusterBranchesKept;
-      r.arcCandidateRun = true;
-      r.arcCandidateTaken = true;
-      best = std::move(r);
-    }
+    // Branches tried in the candidate's loop count with the others, taken or not.
+    const int branches = r.clusterBranches, branchesKept = r.clusterBranchesKept;
+    if (adoptIfBetter(map, tm, options, fewerHexes, r, best)) best.arcCandidateTaken = true;
+    best.clusterBranches += branches;
+    best.clusterBranchesKept += branchesKept;
   } catch (const Error& e) {
     if (e.code() == ErrorCode::kInvalidArgument) throw;
     core::reportIteration(options.progress, "quantize",
