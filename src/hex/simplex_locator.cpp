@@ -162,6 +162,16 @@ typename SimplexLocator<D>::Hit SimplexLocator<D>::locate(const Point& p) const 
   std::size_t own = 0;
   for (int a = D - 1; a >= 0; --a)
     own = own * static_cast<std::size_t>(cells_[a]) + static_cast<std::size_t>(center[a]);
+  // The simplex s if p is less far outside it than outside the best so far (first wins ties).
+  auto consider = [&](std::size_t s) {
+    const std::array<double, D + 1> w = barycentric(s, p);
+    const double out = -*std::min_element(w.begin(), w.end());
+    if (out < best.outside) {
+      best.outside = out;
+      best.simplex = static_cast<std::int64_t>(s);
+      best.weights = w;
+    }
+  };
   // Fast path: only the own bucket's simplices whose box (widened by 1e-7 of its size) holds
   // p. A simplex whose widened box misses p has p outside by a barycentric weight of at least
   // 1e-7 / D (see `boxes_`), far from the 1e-12 below, so if one of the boxed simplices holds p
@@ -171,13 +181,7 @@ typename SimplexLocator<D>::Hit SimplexLocator<D>::locate(const Point& p) const 
     bool inBox = true;
     for (int a = 0; a < D; ++a) inBox = inBox && p[a] >= boxes_[s][0][a] && p[a] <= boxes_[s][1][a];
     if (!inBox) continue;
-    const std::array<double, D + 1> w = barycentric(s, p);
-    const double out = -*std::min_element(w.begin(), w.end());
-    if (out < best.outside) {
-      best.outside = out;
-      best.simplex = s;
-      best.weights = w;
-    }
+    consider(s);
   }
   const bool found = best.outside <= 1e-12;
   if (!found) best = Hit{-1, {}, std::numeric_limits<double>::infinity()};
@@ -194,14 +198,7 @@ typename SimplexLocator<D>::Hit SimplexLocator<D>::locate(const Point& p) const 
       for (int a = D - 1; a >= 0; --a) index = index * cells_[a] + c[a];
       for (std::uint32_t k = offsets_[static_cast<std::size_t>(index)];
            k < offsets_[static_cast<std::size_t>(index) + 1]; ++k) {
-        const std::uint32_t s = items_[k];
-        const std::array<double, D + 1> w = barycentric(s, p);
-        const double out = -*std::min_element(w.begin(), w.end());
-        if (out < best.outside) {
-          best.outside = out;
-          best.simplex = s;
-          best.weights = w;
-        }
+        consider(items_[k]);
       }
       int a = 0;
       while (a < D && ++c[a] > c1[a]) {
@@ -216,13 +213,7 @@ typename SimplexLocator<D>::Hit SimplexLocator<D>::locate(const Point& p) const 
   // point well off the domain): the nearest simplex is searched among all of them.
   if (best.outside > 1e-6) {
     for (std::size_t s = 0; s < simplices_.size(); ++s) {
-      const std::array<double, D + 1> w = barycentric(s, p);
-      const double out = -*std::min_element(w.begin(), w.end());
-      if (out < best.outside) {
-        best.outside = out;
-        best.simplex = static_cast<std::int64_t>(s);
-        best.weights = w;
-      }
+      consider(s);
     }
   }
   if (best.simplex < 0) return best;
