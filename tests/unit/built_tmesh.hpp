@@ -36,6 +36,15 @@ inline Built featureBox(int nx, int ny, int nz, std::vector<int> planesU = {}) {
   return build(generate::box(o));
 }
 
+/// The generated singular prism of the given valence, with walls and features.
+inline Built featurePrism(int valence) {
+  generate::PrismOptions o;
+  o.valence = valence;
+  o.withWalls = true;
+  o.withFeatures = true;
+  return build(generate::singularPrism(o));
+}
+
 /// The exact seamless arc lengths as a quantization (for maps whose lengths are integers).
 inline quant::Quantization seamlessLengths(const tmesh::TMesh& tm) {
   quant::Quantization q;

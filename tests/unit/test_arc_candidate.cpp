@@ -12,7 +12,6 @@
 namespace {
 
 using namespace flexhex;
-using flexhex::testing::build;
 using flexhex::testing::Built;
 
 quant::QuantizationResult run(const Built& b, quant::SingularityMode mode, double target,
@@ -30,11 +29,7 @@ double tolerance(double v) {
 }
 
 TEST(QuantArcCandidate, FeatureResultNeverLosesToTheArcLayout) {
-  generate::PrismOptions p;
-  p.valence = 5;
-  p.withWalls = true;
-  p.withFeatures = true;
-  const Built b = build(generate::singularPrism(p));
+  const Built b = flexhex::testing::featurePrism(5);
   for (quant::SingularityMode mode :
        {quant::SingularityMode::kFixed, quant::SingularityMode::kFlexible}) {
     for (double target : {0.3, 1.0, 5.0, 40.0}) {
@@ -61,11 +56,7 @@ TEST(QuantArcCandidate, FeatureResultNeverLosesToTheArcLayout) {
 }
 
 TEST(QuantArcCandidate, CoarsestPrefersFewerHexes) {
-  generate::PrismOptions p;
-  p.valence = 3;
-  p.withWalls = true;
-  p.withFeatures = true;
-  const Built b = build(generate::singularPrism(p));
+  const Built b = flexhex::testing::featurePrism(3);
   quant::QuantizeOptions o;
   o.mode = quant::SingularityMode::kFlexible;
   o.coarsest = true;

@@ -62,11 +62,7 @@ TEST(HexPlacement, IdentityBoxGivesTheIntegerGridScaled) {
 }
 
 TEST(HexPlacement, PrismFeatureNodesAreExactAndHexesPositive) {
-  generate::PrismOptions po;
-  po.valence = 5;
-  po.withWalls = true;
-  po.withFeatures = true;
-  const Built b = build(generate::singularPrism(po));
+  const Built b = flexhex::testing::featurePrism(5);
   const hex::PlacedHexMesh p = place(b, flexhex::testing::seamlessLengths(b.tm));
   const hex::HexQuality q = hex::measureQuality(p.mesh);
   EXPECT_GT(q.minScaledJacobian, 0.5);
