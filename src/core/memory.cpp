@@ -141,9 +141,12 @@ std::size_t availableMemoryBytes() {
 
 void keepFreedMemory() {
 #if defined(__GLIBC__)
-  // Large blocks from the heap rather than one mmap each (glibc falls back to mmap if the
-  // heap cannot grow), and the heap's free top kept rather than trimmed.
-  mallopt(M_MMAP_MAX, 0);
+  // Blocks up to kHeapBlockBytes from the heap rather than one mmap each, and the heap's free
+  // top kept rather than trimmed. Larger blocks stay mmapped and go back to the system when
+  // freed: at 10⁶ hexes (2012_fandisk) the same CPU time as with every block on the heap
+  // (M_MMAP_MAX = 0), at 251 instead of 264 MiB peak.
+  constexpr int kHeapBlockBytes = 64 << 20;
+  mallopt(M_MMAP_THRESHOLD, kHeapBlockBytes);
   mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
 #endif
 }

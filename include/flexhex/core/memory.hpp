@@ -19,11 +19,12 @@ std::size_t availableMemoryBytes();
 /// the library is single-threaded).
 void useThrowingGmpAllocator();
 
-/// Keeps memory that the process frees for its own reuse (glibc: no mmap per large block, no
-/// trimming) instead of handing it back to the system and faulting fresh zeroed pages in for
-/// the next large vector. The hexmesh job allocates and frees many vectors of 10⁶ entries; at
-/// 10⁶ hexes this took 0.6 s of system time of 6.5 s CPU. Peak RSS grows a little (reuse is
-/// not perfect). Process-wide; call once at startup (the CLI does); no effect without glibc.
+/// Keeps memory that the process frees for its own reuse (glibc: blocks up to 64 MiB from the
+/// heap rather than one mmap each, no trimming) instead of handing it back to the system and
+/// faulting fresh zeroed pages in for the next large vector. The hexmesh job allocates and frees
+/// many vectors of 10⁶ entries; at 10⁶ hexes this took 0.6 s of system time of 6.5 s CPU. Peak RSS
+/// grows a little (reuse is not perfect). Process-wide; call once at startup (the CLI does); no
+/// effect without glibc.
 void keepFreedMemory();
 
 /// "1.5 GiB", "340 MiB", "12 KiB", "800 B": a byte count for messages (binary units, 3 digits).
