@@ -186,9 +186,9 @@ TEST(FeatureObjectiveSample, EllipsoidThicknessSeparatesTheLayouts) {
   EXPECT_GT(fixed.featureDistortion, 5 * flexible.featureDistortion);
 }
 
-// Issue #13 item 2, the lazy rows over-cutting: on n02c_skijump (flexible, V_ℓ = 10⁴) one row
-// of the feature loop's second iteration cuts off the arc objective's layout (feature
-// objective 77.3) and the loop ends at 105.0. The arc candidate takes the arc layout back.
+// Issue #13 item 2, the lazy rows over-cutting: on n02c_skijump (flexible, V_ℓ = 10⁴) the
+// feature loop's rows cut off the arc objective's layout (valid, feature objective 77.3) and
+// the loop ends at 105.0. The arc candidate takes the arc layout back.
 TEST(FeatureObjectiveSample, ArcCandidateUndoesOverCutting) {
   if (!testdata::haveSamples()) GTEST_SKIP() << "no shared data";
   const mesh::SeamlessMap map =
