@@ -87,13 +87,7 @@ ExitCode runQuantize(const QuantizeCommandOptions& o) {
     j["thickness_paths"] = r.thicknessPaths;
     j["lower_bound"] = std::isfinite(r.lowerBound) ? Json(r.lowerBound) : Json(nullptr);
     j["lazy_iterations"] = r.lazyIterations;
-    j["relax_trials"] = r.relaxTrials;
-    j["relax_dropped"] = r.relaxDropped;
-    j["objective_before_relax"] = r.objectiveBeforeRelax;
-    j["cluster_branches"] = r.clusterBranches;
-    j["cluster_branches_kept"] = r.clusterBranchesKept;
-    j["arc_candidate"] = {{"run", r.arcCandidateRun}, {"taken", r.arcCandidateTaken}};
-    j["feature_objective"] = r.featureObjective;
+    pipeline::addSearchReport(j, r);
     j["constraints"] = r.constraints;
     j["constraints_by_kind"] = byKind;
     j["arcs"] = r.q.size();

@@ -21,6 +21,16 @@ void addPrepareReport(Json& j, const PrepareReport& report) {
   if (report.traced) j["toroidal_cuts"] = report.trace.toroidalCuts;
 }
 
+void addSearchReport(Json& j, const quant::QuantizationResult& r) {
+  j["relax_trials"] = r.relaxTrials;
+  j["relax_dropped"] = r.relaxDropped;
+  j["objective_before_relax"] = r.objectiveBeforeRelax;
+  j["cluster_branches"] = r.clusterBranches;
+  j["cluster_branches_kept"] = r.clusterBranchesKept;
+  j["arc_candidate"] = {{"run", r.arcCandidateRun}, {"taken", r.arcCandidateTaken}};
+  j["feature_objective"] = r.featureObjective;
+}
+
 Json qualityReport(const hex::HexQuality& q) {
   return {{"min_scaled_jacobian", q.minScaledJacobian},
           {"mean_scaled_jacobian", q.meanScaledJacobian},
@@ -82,12 +92,7 @@ Json hexMeshReport(const Prepared& p, const HexMeshOptions& options, const HexMe
   j["d_feature"] = r.featureDistortion;
   j["d_arc"] = r.arcDistortion;
   j["lazy_iterations"] = r.lazyIterations;
-  j["relax_trials"] = r.relaxTrials;
-  j["relax_dropped"] = r.relaxDropped;
-  j["cluster_branches"] = r.clusterBranches;
-  j["cluster_branches_kept"] = r.clusterBranchesKept;
-  j["arc_candidate"] = {{"run", r.arcCandidateRun}, {"taken", r.arcCandidateTaken}};
-  j["feature_objective"] = r.featureObjective;
+  addSearchReport(j, r);
   j["constraints"] = r.constraints;
   j["arcs"] = r.q.size();
   j["zero_arcs"] = r.zeroArcs;

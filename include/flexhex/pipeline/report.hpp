@@ -23,6 +23,11 @@ using Json = nlohmann::ordered_json;
 /// toroidal_cuts if traced).
 void addPrepareReport(Json& j, const PrepareReport& report);
 
+/// What the quantization tried beyond its lazy loop: relax_trials, relax_dropped,
+/// objective_before_relax, cluster_branches, cluster_branches_kept, arc_candidate {run, taken},
+/// feature_objective (the same keys in `quantize --json` and `hexmesh --json`).
+void addSearchReport(Json& j, const quant::QuantizationResult& r);
+
 /// min_scaled_jacobian, mean_scaled_jacobian, non_positive, below_0.3.
 [[nodiscard]] Json qualityReport(const hex::HexQuality& quality);
 
