@@ -14,6 +14,17 @@ namespace {
 /// once per simplex, and its application to a right-hand side, done per query point: the
 /// right-hand side sees exactly the operations of eliminating [M | b] in one go, so the
 /// coordinates are bit for bit those of a full solve, at a third of its cost.
+/// Slot of the upper factor's entry (c, k), k ≥ c, and of the multiplier of row r > c in
+/// column c, in `Factor`'s packed triangles.
+template <int D>
+constexpr int upperSlot(int c, int k) {
+  return c * D - c * (c - 1) / 2 + (k - c);
+}
+template <int D>
+constexpr int multiplierSlot(int c, int r) {
+  return c * (D - 1) - c * (c - 1) / 2 + (r - c - 1);
+}
+
 template <int D>
 typename SimplexLocator<D>::Factor factor(std::array<std::array<double, D>, D> m) {
   typename SimplexLocator<D>::Factor out{};
@@ -26,14 +37,15 @@ typename SimplexLocator<D>::Factor factor(std::array<std::array<double, D>, D> m
       return out;
     }
     std::swap(m[c], m[pivot]);
-    out.pivot[c] = pivot;
+    out.pivot[c] = static_cast<std::int8_t>(pivot);
     for (int r = c + 1; r < D; ++r) {
       const double f = m[r][c] / m[c][c];
       for (int k = c; k < D; ++k) m[r][k] -= f * m[c][k];
-      out.multiplier[c][r] = f;
+      out.multiplier[multiplierSlot<D>(c, r)] = f;
     }
   }
-  out.upper = m;
+  for (int c = 0; c < D; ++c)
+    for (int k = c; k < D; ++k) out.upper[upperSlot<D>(c, k)] = m[c][k];
   return out;
 }
 
@@ -41,26 +53,34 @@ template <int D>
 void applyFactor(const typename SimplexLocator<D>::Factor& fa, std::array<double, D>& b) {
   for (int c = 0; c < D; ++c) {
     std::swap(b[c], b[fa.pivot[c]]);
-    for (int r = c + 1; r < D; ++r) b[r] -= fa.multiplier[c][r] * b[c];
+    for (int r = c + 1; r < D; ++r) b[r] -= fa.multiplier[multiplierSlot<D>(c, r)] * b[c];
   }
   for (int c = D - 1; c >= 0; --c) {
-    for (int k = c + 1; k < D; ++k) b[c] -= fa.upper[c][k] * b[k];
-    b[c] /= fa.upper[c][c];
+    for (int k = c + 1; k < D; ++k) b[c] -= fa.upper[upperSlot<D>(c, k)] * b[k];
+    b[c] /= fa.upper[upperSlot<D>(c, c)];
   }
+}
+
+/// The float nearest to x on the side of `direction` (x itself if exactly representable).
+float roundedTowards(double x, float direction) {
+  const auto f = static_cast<float>(x);
+  if (direction < 0 ? static_cast<double>(f) <= x : static_cast<double>(f) >= x) return f;
+  return std::nextafter(f, direction);
 }
 
 }  // namespace
 
 template <int D>
-SimplexLocator<D>::SimplexLocator(std::vector<Simplex> simplices)
-    : simplices_(std::move(simplices)) {
-  if (simplices_.empty()) return;
-  factors_.reserve(simplices_.size());
-  boxes_.reserve(simplices_.size());
-  for (const Simplex& x : simplices_) {
+SimplexLocator<D>::SimplexLocator(std::vector<Simplex> simplices) {
+  if (simplices.empty()) return;
+  origins_.reserve(simplices.size());
+  factors_.reserve(simplices.size());
+  boxes_.reserve(simplices.size());
+  for (const Simplex& x : simplices) {
     std::array<std::array<double, D>, D> m{};
     for (int r = 0; r < D; ++r)
       for (int c = 0; c < D; ++c) m[r][c] = x[c + 1][r] - x[0][r];
+    origins_.push_back(x[0]);
     factors_.push_back(factor<D>(m));
     std::array<Point, 2> box{x[0], x[0]};
     for (const Point& p : x)
@@ -70,15 +90,17 @@ SimplexLocator<D>::SimplexLocator(std::vector<Simplex> simplices)
       }
     double size = 0;
     for (int a = 0; a < D; ++a) size = std::max(size, box[1][a] - box[0][a]);
+    std::array<std::array<float, D>, 2> widened{};
+    constexpr float kInf = std::numeric_limits<float>::infinity();
     for (int a = 0; a < D; ++a) {
-      box[0][a] -= 1e-7 * size;
-      box[1][a] += 1e-7 * size;
+      widened[0][a] = roundedTowards(box[0][a] - 1e-7 * size, -kInf);
+      widened[1][a] = roundedTowards(box[1][a] + 1e-7 * size, kInf);
     }
-    boxes_.push_back(box);
+    boxes_.push_back(widened);
   }
   lo_.fill(std::numeric_limits<double>::infinity());
   hi_.fill(-std::numeric_limits<double>::infinity());
-  for (const Simplex& s : simplices_)
+  for (const Simplex& s : simplices)
     for (const Point& p : s)
       for (int a = 0; a < D; ++a) {
         lo_[a] = std::min(lo_[a], p[a]);
@@ -86,7 +108,7 @@ SimplexLocator<D>::SimplexLocator(std::vector<Simplex> simplices)
       }
   // About two simplices per bucket.
   const double perAxis =
-      std::max(1.0, std::pow(static_cast<double>(simplices_.size()) / 2.0, 1.0 / D));
+      std::max(1.0, std::pow(static_cast<double>(simplices.size()) / 2.0, 1.0 / D));
   for (int a = 0; a < D; ++a) cells_[a] = static_cast<long>(std::ceil(perAxis));
   long total = 1;
   for (int a = 0; a < D; ++a) total *= cells_[a];
@@ -112,13 +134,13 @@ SimplexLocator<D>::SimplexLocator(std::vector<Simplex> simplices)
       if (a == D) break;
     }
   };
-  for (const Simplex& s : simplices_) forCells(s, [&](std::size_t i) { ++counts[i + 1]; });
+  for (const Simplex& s : simplices) forCells(s, [&](std::size_t i) { ++counts[i + 1]; });
   for (std::size_t i = 1; i < counts.size(); ++i) counts[i] += counts[i - 1];
   offsets_ = counts;
   items_.resize(offsets_.back());
   std::vector<std::uint32_t> fill(offsets_.begin(), offsets_.end() - 1);
-  for (std::size_t k = 0; k < simplices_.size(); ++k)
-    forCells(simplices_[k],
+  for (std::size_t k = 0; k < simplices.size(); ++k)
+    forCells(simplices[k],
              [&](std::size_t i) { items_[fill[i]++] = static_cast<std::uint32_t>(k); });
 }
 
@@ -136,9 +158,9 @@ std::array<long, D> SimplexLocator<D>::cellOf(const Point& p) const {
 
 template <int D>
 std::array<double, D + 1> SimplexLocator<D>::barycentric(std::size_t s, const Point& p) const {
-  const Simplex& x = simplices_[s];
+  const Point& origin = origins_[s];
   std::array<double, D> b{};
-  for (int r = 0; r < D; ++r) b[r] = p[r] - x[0][r];
+  for (int r = 0; r < D; ++r) b[r] = p[r] - origin[r];
   std::array<double, D + 1> w{};
   if (factors_[s].singular) {
     w.fill(-std::numeric_limits<double>::infinity());
@@ -156,7 +178,7 @@ std::array<double, D + 1> SimplexLocator<D>::barycentric(std::size_t s, const Po
 template <int D>
 typename SimplexLocator<D>::Hit SimplexLocator<D>::locate(const Point& p) const {
   Hit best;
-  if (simplices_.empty()) return best;
+  if (origins_.empty()) return best;
   best.outside = std::numeric_limits<double>::infinity();
   const std::array<long, D> center = cellOf(p);
   std::size_t own = 0;
@@ -179,7 +201,9 @@ typename SimplexLocator<D>::Hit SimplexLocator<D>::locate(const Point& p) const 
   for (std::uint32_t k = offsets_[own]; k < offsets_[own + 1]; ++k) {
     const std::uint32_t s = items_[k];
     bool inBox = true;
-    for (int a = 0; a < D; ++a) inBox = inBox && p[a] >= boxes_[s][0][a] && p[a] <= boxes_[s][1][a];
+    for (int a = 0; a < D; ++a)
+      inBox = inBox && p[a] >= static_cast<double>(boxes_[s][0][a]) &&
+              p[a] <= static_cast<double>(boxes_[s][1][a]);
     if (!inBox) continue;
     consider(s);
   }
@@ -212,7 +236,7 @@ typename SimplexLocator<D>::Hit SimplexLocator<D>::locate(const Point& p) const 
   // Far from every simplex of the neighbourhood (a hole in the domain's bounding box, or a
   // point well off the domain): the nearest simplex is searched among all of them.
   if (best.outside > 1e-6) {
-    for (std::size_t s = 0; s < simplices_.size(); ++s) {
+    for (std::size_t s = 0; s < origins_.size(); ++s) {
       consider(s);
     }
   }

@@ -31,13 +31,15 @@ class SimplexLocator {
   /// simplices of p's bucket and its neighbours (p off the domain by rounding).
   [[nodiscard]] Hit locate(const Point& p) const;
 
-  [[nodiscard]] std::size_t size() const { return simplices_.size(); }
+  [[nodiscard]] std::size_t size() const { return origins_.size(); }
 
-  /// A simplex's edge matrix after elimination with partial pivoting (simplex_locator.cpp).
+  /// A simplex's edge matrix after elimination with partial pivoting (simplex_locator.cpp),
+  /// packed: only the triangle of each factor that elimination fills (a 10⁷-tet map keeps one
+  /// per tet, so 80 instead of 160 bytes is ~0.8 GB).
   struct Factor {
-    std::array<std::array<double, D>, D> upper{};       ///< the triangular factor
-    std::array<std::array<double, D>, D> multiplier{};  ///< [column][row] elimination factors
-    std::array<int, D> pivot{};                         ///< row swapped into place per column
+    std::array<double, D*(D + 1) / 2> upper{};       ///< row-major upper triangle, diagonal incl.
+    std::array<double, D*(D - 1) / 2> multiplier{};  ///< per column c the factors of rows > c
+    std::array<std::int8_t, D> pivot{};              ///< row swapped into place per column
     bool singular = false;
   };
 
@@ -45,12 +47,14 @@ class SimplexLocator {
   [[nodiscard]] std::array<double, D + 1> barycentric(std::size_t s, const Point& p) const;
   [[nodiscard]] std::array<long, D> cellOf(const Point& p) const;
 
-  std::vector<Simplex> simplices_;
+  /// Per simplex its first corner (the factor holds the edges to the others).
+  std::vector<Point> origins_;
   std::vector<Factor> factors_;
-  /// Per simplex its bounding box widened by 1e-7 of its largest extent E. A point beyond the
-  /// box by δ along an axis where the corners span e ≤ E has its negative weights sum to at
-  /// least δ / e, so one of them is ≤ −δ / (D e) ≤ −1e-7 / D.
-  std::vector<std::array<Point, 2>> boxes_;
+  /// Per simplex its bounding box widened by 1e-7 of its largest extent E, stored in floats
+  /// rounded outwards (so still a superset). A point beyond the widened box by δ along an axis
+  /// where the corners span e ≤ E has its negative weights sum to at least δ / e, so one of
+  /// them is ≤ −δ / (D e) ≤ −1e-7 / D.
+  std::vector<std::array<std::array<float, D>, 2>> boxes_;
   Point lo_{}, hi_{};
   std::array<long, D> cells_{};
   std::vector<std::uint32_t> offsets_, items_;
