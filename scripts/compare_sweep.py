@@ -17,7 +17,9 @@ below the lowest achieved quantized volume of the method" so that a fixed-singul
 not punished for being unable to reach the coarse targets. Our reading of the formula with two
 different references: each variant's relative error |V - r| / r is taken against its own r, and
 the gain is the difference of the two relative errors (with r = V_l for both it is exactly the
-paper's formula). A distortion ratio is only formed when both d_feature are positive; pairs
+paper's formula). Below the table, the *ceiling* of each comparison is the baseline's own mean
+relative error: the gain if ours hit its reference exactly on every pair, i.e. the most any
+objective could show against that baseline. A distortion ratio is only formed when both d_feature are positive; pairs
 where either run failed or is unverified are skipped and counted.
 
 Coarse targets are 1, 10, 100 and fine 1000 ... 1e6, as in the paper.
@@ -91,8 +93,10 @@ def main():
               "| wins / ties / losses | paper: distortion | ours: all | coarse | fine | pairs (skipped) |")
     lines.append(header)
     lines.append("|---" * (header.count("|") - 1) + "|")
+    ceilings = []
     for ours, base, paper_acc, paper_dist in COMPARISONS:
         acc = defaultdict(list)
+        ceiling = defaultdict(list)
         dist = defaultdict(list)
         wins = ties = losses = skipped = 0
         for model in models:
@@ -112,6 +116,7 @@ def main():
                 group = "coarse" if vl <= 100 else "fine"
                 for g in ("all", group):
                     acc[g].append(gain)
+                    ceiling[g].append(err_b)
                 da, db = float(a["d_feature"] or "nan"), float(b["d_feature"] or "nan")
                 if da > 0 and db > 0 and math.isfinite(da) and math.isfinite(db):
                     for g in ("all", group):
@@ -127,6 +132,12 @@ def main():
             f"{summarize(acc['coarse'])} | {summarize(acc['fine'])} | {wins} / {ties} / {losses} | "
             f"{paper_dist} | {ratio_summary(dist['all'])} | {ratio_summary(dist['coarse'])} | "
             f"{ratio_summary(dist['fine'])} | {len(acc['all'])} ({skipped}) |")
+        if acc["all"]:
+            ceilings.append(f"| {name(ours)} vs {name(base)} | " + " | ".join(
+                f"{100 * statistics.mean(ceiling[g]):+.1f}%" if ceiling[g] else "–"
+                for g in ("all", "coarse", "fine")) + " |")
+    lines += ["", "| ceiling of the accuracy gain (baseline's mean error) | all | coarse | fine |",
+              "|---|---|---|---|"] + ceilings
     out = "\n".join(lines) + "\n"
     if not args.markdown:
         out = out.replace("| ", "  ").replace(" |", "")
