@@ -152,7 +152,8 @@ struct GridRow {
 
 /// The CSV columns: name and value from a run's JSON (`field`: a top-level key; `nested`: a key
 /// of an object; `stage`: a stage's seconds, from `seconds` (hexmesh) or `seconds_detail`
-/// (quantize)). The timing columns are seconds, peak_memory_mb and *_seconds.
+/// (quantize)). The timing columns are seconds, peak_memory_mb and *_seconds; surface_hausdorff
+/// and surface_mean (hexmesh) are fractions of the input's bounding-box diagonal.
 struct RunJson {
   const Json& j;
   [[nodiscard]] std::string field(const char* key) const {
@@ -179,7 +180,9 @@ constexpr const char* kCsvHeader =
     "d_arc,placed_min_sj,placed_non_positive,min_sj,mean_sj,below_min_quality,valid_mesh,"
     "improve_seconds,certified_hexes,uncertified_hexes,negative_hexes,prepare_seconds,"
     "quantize_seconds,verify_seconds,place_seconds,certify_seconds,write_seconds,cpu_seconds,"
-    "singular_curves,interior_singular_curves,input_singular_curves,arc_candidate_taken,message\n";
+    "singular_curves,interior_singular_curves,input_singular_curves,arc_candidate_taken,surface_"
+    "hausdorff,"
+    "surface_mean,message\n";
 
 ExitCode runBench(const BenchOptions& o, const std::string& self) {
   std::vector<fs::path> inputs;
@@ -284,7 +287,8 @@ ExitCode runBench(const BenchOptions& o, const std::string& self) {
         << v.stage("certify") << ',' << v.stage("write") << ','
         << fmt::format("{:.3f}", r.cpuSeconds) << ',' << v.nested("singular_curves", "all") << ','
         << v.nested("singular_curves", "interior") << ',' << v.field("input_singular_curves") << ','
-        << v.nested("arc_candidate", "taken") << ',' << csvField(message) << '\n';
+        << v.nested("arc_candidate", "taken") << ',' << v.nested("surface_distance", "hausdorff")
+        << ',' << v.nested("surface_distance", "mean") << ',' << csvField(message) << '\n';
     csv.flush();
     if (!o.quiet)
       std::cerr << fmt::format("[row {}/{}] {} {} {} target {}: {} {} ({:.2f} s)\n", row + 1,

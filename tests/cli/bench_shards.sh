@@ -65,6 +65,19 @@ check() {
 check quantize --modes fixed flexible --targets 1 100
 check hexmesh --hexmesh --modes flexible --targets 50
 
+# hexmesh rows carry the two-sided surface distance (fraction of the bbox diagonal, from the
+# run's JSON); quantize rows leave it empty. The generated shapes are flat-faced, so every
+# boundary vertex on the input surface keeps the distance tiny, but it must be a number.
+surface_column() {
+  awk -F, -v want="$2" 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "surface_hausdorff") c = i; next }
+       { v = $c; if (want == "number" ? (v == "" || v + 0 != v || v < 0 || v > 0.05) : v != "") bad = 1; ++n }
+       END { exit (c == 0 || n == 0 || bad) }' "$1"
+}
+surface_column hexmesh-whole.csv number && ok "hexmesh rows: surface_hausdorff is a distance" ||
+  fail "hexmesh rows: surface_hausdorff missing or out of range"
+surface_column quantize-whole.csv empty && ok "quantize rows: surface_hausdorff empty" ||
+  fail "quantize rows: surface_hausdorff not empty"
+
 # expect CODE FRAGMENT ARGS...: flexhex ARGS exits CODE with FRAGMENT on stderr.
 expect() {
   local code=$1 fragment=$2
