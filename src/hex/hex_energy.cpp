@@ -2,7 +2,9 @@
 #include "flexhex/hex/detail/hex_energy.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "flexhex/hex/quality.hpp"
@@ -20,30 +22,79 @@ double axisSign(std::size_t k, std::size_t a) {
   return mesh::kHexCornerOffsets[k][a] ? 1.0 : -1.0;
 }
 
-/// f(J) and, if wanted, ∂f/∂(columns of J).
-double pointEnergy(const Columns& j, double eps, Columns* g, double& det) {
-  const Vec3d& a = j[0];
-  const Vec3d& b = j[1];
-  const Vec3d& d = j[2];
-  det = core::tripleProduct(a, b, d);
-  const double frob = core::dot(a, a) + core::dot(b, b) + core::dot(d, d);
-  const double r = std::sqrt(det * det + 4 * eps * eps);
-  const double chi = 0.5 * (det + r);
-  const double chi23 = std::cbrt(chi * chi);
-  const double f = frob / (6 * chi23) + (det * det + 1) / (4 * chi);
-  if (g) {
-    // dχ/dD = χ / r; ∂f/∂F = 1/(6χ^{2/3});
-    // ∂f/∂D = −F/9 · χ^{−5/3} · χ' + D/(2χ) − (D²+1) χ'/(4χ²).
-    const double dchi = chi / r;
-    const double dfdF = 1 / (6 * chi23);
-    const double dfdD = -frob / 9 / (chi23 * chi) * dchi + det / (2 * chi) -
-                        (det * det + 1) * dchi / (4 * chi * chi);
-    // ∂F/∂a = 2a; ∂D/∂a = b × d, ∂D/∂b = d × a, ∂D/∂d = a × b.
-    (*g)[0] = a * (2 * dfdF) + core::cross(b, d) * dfdD;
-    (*g)[1] = b * (2 * dfdF) + core::cross(d, a) * dfdD;
-    (*g)[2] = d * (2 * dfdF) + core::cross(a, b) * dfdD;
+/// y[i] = x[i]^(−1/3) for i < n (see inverseCbrt).
+void inverseCbrts(const double* x, double* y, std::size_t n) {
+  constexpr std::uint64_t kSeed = 0x553ef00000000000;  // ≈ (4/3 · 1023 − 0.0037) · 2^52
+  for (std::size_t i = 0; i < n; ++i)
+    y[i] = std::bit_cast<double>(kSeed - std::bit_cast<std::uint64_t>(x[i]) / 3);
+  for (int step = 0; step < 2; ++step)
+    for (std::size_t i = 0; i < n; ++i) {
+      const double r = 1 - x[i] * (y[i] * y[i] * y[i]);
+      y[i] += y[i] * (r * (1.0 / 3 + r * (2.0 / 9 + r * (14.0 / 81 + r * (35.0 / 243)))));
+    }
+  for (std::size_t i = 0; i < n; ++i)
+    if (!(x[i] >= std::numeric_limits<double>::min() && x[i] <= std::numeric_limits<double>::max()))
+      y[i] = 1 / std::cbrt(x[i]);
+}
+
+/// Up to 27 points' Jacobians (9 without the lattice's interior points) and, per point, the
+/// energy f and its derivatives in F = |J|²_F and D = det J.
+constexpr std::size_t kMaxPoints = 27;
+
+struct Points {
+  // j is left uninitialised: the points below n are written before they are read, and zeroing
+  // all 27 points' columns (Vec3d zero-initialises) was 7% of the untangler's time.
+  Points() {}  // NOLINT(modernize-use-equals-default): = default would zero j
+  std::size_t n = 0;
+  union {
+    std::array<Columns, kMaxPoints> j;
+  };
+  std::array<double, kMaxPoints> det, frob, chi, r, f, dfdF, dfdD;
+};
+
+/// f, ∂f/∂F and ∂f/∂D at every point, one loop per step: the points are independent, so the
+/// steps of different points overlap (the cube root's iterations made one point at a time
+/// latency bound).
+void pointTerms(Points& p, double eps, bool wantGradient) {
+  const std::size_t n = p.n;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3d& a = p.j[i][0];
+    const Vec3d& b = p.j[i][1];
+    const Vec3d& d = p.j[i][2];
+    p.det[i] = core::tripleProduct(a, b, d);
+    p.frob[i] = core::dot(a, a) + core::dot(b, b) + core::dot(d, d);
   }
-  return f;
+  for (std::size_t i = 0; i < n; ++i) {
+    p.r[i] = std::sqrt(p.det[i] * p.det[i] + 4 * eps * eps);
+    p.chi[i] = 0.5 * (p.det[i] + p.r[i]);
+  }
+  std::array<double, kMaxPoints> y;
+  inverseCbrts(p.chi.data(), y.data(), n);  // χ^{−1/3}
+  for (std::size_t i = 0; i < n; ++i) {
+    const double det = p.det[i];
+    const double chi23inv = y[i] * y[i];  // χ^{−2/3}
+    const double chiInv = chi23inv * y[i];
+    p.f[i] = p.frob[i] * chi23inv / 6 + (det * det + 1) * chiInv / 4;
+    if (!wantGradient) continue;
+    // dχ/dD = χ / r; ∂f/∂F = 1/(6χ^{2/3});
+    // ∂f/∂D = −F/9 · χ^{−5/3} · χ' + D/(2χ) − (D²+1) χ'/(4χ²)
+    //       = −F/9 · χ^{−2/3}/r + D/(2χ) − (D²+1)/(4χr).
+    const double rInv = 1 / p.r[i];
+    p.dfdF[i] = chi23inv / 6;
+    p.dfdD[i] =
+        -p.frob[i] / 9 * chi23inv * rInv + det * chiInv / 2 - (det * det + 1) * chiInv * rInv / 4;
+  }
+}
+
+/// ∂f/∂(columns of J) at point i: ∂F/∂a = 2a; ∂D/∂a = b × d, ∂D/∂b = d × a, ∂D/∂d = a × b.
+Columns columnGradient(const Points& p, std::size_t i) {
+  const Vec3d& a = p.j[i][0];
+  const Vec3d& b = p.j[i][1];
+  const Vec3d& d = p.j[i][2];
+  const double twoF = 2 * p.dfdF[i];
+  const double dD = p.dfdD[i];
+  return {a * twoF + core::cross(b, d) * dD, b * twoF + core::cross(d, a) * dD,
+          d * twoF + core::cross(a, b) * dD};
 }
 
 /// The trilinear map's partial derivatives at a point t of the unit cube as weights of the
@@ -93,46 +144,64 @@ Columns columnsAt(const PointWeights& w, const std::array<Vec3d, 8>& corners, do
 
 }  // namespace
 
+double inverseCbrt(double x) {
+  double y = 0;
+  inverseCbrts(&x, &y, 1);
+  return y;
+}
+
 double hexEnergy(const std::array<Vec3d, 8>& corners, double size, double eps,
                  std::array<Vec3d, 8>* gradient, double* minDet, EnergyPoints points) {
   const double inv = 1.0 / size;
-  HexJacobians j = hexJacobians(corners);
-  for (std::size_t i = 0; i < 3; ++i) j[8][i] *= 0.25;  // principal axes → derivatives
-  if (gradient) gradient->fill(Vec3d(0, 0, 0));
+  Points p;
+  // The normalised Jacobians of quality.cpp's hexJacobians, computed here so that the loops
+  // unroll over the constant corner tables (the call and copy were a third of this function).
+  p.j[8].fill(Vec3d(0, 0, 0));
+  for (std::size_t i = 0; i < 8; ++i)
+    for (std::size_t a = 0; a < 3; ++a) {
+      // Corner i's edge along a, signed to point along local +a.
+      const Vec3d e =
+          corners[static_cast<std::size_t>(mesh::kHexCornerNeighbour[i][a])] - corners[i];
+      p.j[i][a] = e * (mesh::kHexCornerOffsets[i][a] ? -inv : inv);
+      // The centre's derivative along a: the mean of the 4 edges along a.
+      if (mesh::kHexCornerOffsets[i][a] == 0) p.j[8][a] += e;
+    }
+  for (Vec3d& col : p.j[8]) col *= 0.25 * inv;
+  p.n = 9;
+  if (points == EnergyPoints::kLattice)
+    for (const PointWeights& w : interiorPointWeights()) p.j[p.n++] = columnsAt(w, corners, inv);
+  pointTerms(p, eps, gradient != nullptr);
   double e = 0;
   double smallest = std::numeric_limits<double>::infinity();
-  Columns g;
-  for (std::size_t p = 0; p < 9; ++p) {
-    for (Vec3d& col : j[p]) col *= inv;
-    double det = 0;
-    e += pointEnergy(j[p], eps, gradient ? &g : nullptr, det);
-    smallest = std::min(smallest, det);
-    if (!gradient) continue;
-    if (p < 8) {
-      // Column a = −sign(p, a) · (x_{n_a} − x_p) / size, pointing along local +a.
-      for (std::size_t a = 0; a < 3; ++a) {
-        const Vec3d d = g[a] * (-axisSign(p, a) * inv);
-        (*gradient)[static_cast<std::size_t>(mesh::kHexCornerNeighbour[p][a])] += d;
-        (*gradient)[p] -= d;
-      }
-    } else {
-      // Column a = Σ_k sign(k, a) · x_k / (4 size).
-      for (std::size_t a = 0; a < 3; ++a)
-        for (std::size_t k = 0; k < 8; ++k) (*gradient)[k] += g[a] * (axisSign(k, a) * 0.25 * inv);
-    }
-  }
-  if (points == EnergyPoints::kLattice) {
-    for (const PointWeights& w : interiorPointWeights()) {
-      double det = 0;
-      e += pointEnergy(columnsAt(w, corners, inv), eps, gradient ? &g : nullptr, det);
-      smallest = std::min(smallest, det);
-      if (!gradient) continue;
-      for (std::size_t a = 0; a < 3; ++a)
-        for (std::size_t k = 0; k < 8; ++k)
-          if (w[a][k] != 0) (*gradient)[k] += g[a] * (w[a][k] * inv);
-    }
+  for (std::size_t i = 0; i < p.n; ++i) {
+    e += p.f[i];
+    smallest = std::min(smallest, p.det[i]);
   }
   if (minDet) *minDet = smallest;
+  if (!gradient) return e;
+  gradient->fill(Vec3d(0, 0, 0));
+  for (std::size_t i = 0; i < 8; ++i) {
+    // Column a = −sign(i, a) · (x_{n_a} − x_i) / size, pointing along local +a.
+    const Columns g = columnGradient(p, i);
+    for (std::size_t a = 0; a < 3; ++a) {
+      const Vec3d d = g[a] * (-axisSign(i, a) * inv);
+      (*gradient)[static_cast<std::size_t>(mesh::kHexCornerNeighbour[i][a])] += d;
+      (*gradient)[i] -= d;
+    }
+  }
+  {
+    // Column a = Σ_k sign(k, a) · x_k / (4 size).
+    const Columns g = columnGradient(p, 8);
+    for (std::size_t a = 0; a < 3; ++a)
+      for (std::size_t k = 0; k < 8; ++k) (*gradient)[k] += g[a] * (axisSign(k, a) * 0.25 * inv);
+  }
+  for (std::size_t i = 9; i < p.n; ++i) {
+    const PointWeights& w = interiorPointWeights()[i - 9];
+    const Columns g = columnGradient(p, i);
+    for (std::size_t a = 0; a < 3; ++a)
+      for (std::size_t k = 0; k < 8; ++k)
+        if (w[a][k] != 0) (*gradient)[k] += g[a] * (w[a][k] * inv);
+  }
   return e;
 }
 

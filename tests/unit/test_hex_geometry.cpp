@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "built_tmesh.hpp"
@@ -115,6 +116,27 @@ TEST(HexProjection, ClosestPointsAgreeWithBruteForce) {
       {{Vec3d(0, 0, 0), Vec3d(1, 0, 0)}, {Vec3d(1, 0, 0), Vec3d(1, 1, 0)}});
   EXPECT_EQ(line.project(Vec3d(2, 0.5, 0)), Vec3d(1, 0.5, 0));
   EXPECT_EQ(line.project(Vec3d(0.3, -4, 0)), Vec3d(0.3, 0, 0));
+}
+
+// The energy's cube root without libm: within a few ulps of 1/std::cbrt over the whole normal
+// range (the seed is 3.5% off, so a missing or wrong refinement step shows), and the limits.
+TEST(HexEnergy, InverseCubeRootMatchesLibm) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> exponent(-1020, 1020);
+  std::uniform_real_distribution<double> unit(1, 8);
+  double worst = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const double x = i % 2 ? std::exp2(exponent(rng)) : unit(rng);
+    const double want = 1 / std::cbrt(x);
+    worst = std::max(worst, std::abs(hex::inverseCbrt(x) - want) / want);
+  }
+  EXPECT_LT(worst, 1e-15);
+  EXPECT_EQ(hex::inverseCbrt(8.0), 0.5);
+  EXPECT_EQ(hex::inverseCbrt(0.0), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(hex::inverseCbrt(std::numeric_limits<double>::infinity()), 0.0);
+  EXPECT_TRUE(std::isnan(hex::inverseCbrt(std::nan(""))));
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  EXPECT_NEAR(hex::inverseCbrt(tiny) * std::cbrt(tiny), 1.0, 1e-15);
 }
 
 TEST(HexEnergy, GradientMatchesFiniteDifferences) {

@@ -29,6 +29,13 @@ double hexEnergy(const std::array<core::Vec3d, 8>& corners, double size, double 
                  std::array<core::Vec3d, 8>* gradient = nullptr, double* minDet = nullptr,
                  EnergyPoints points = EnergyPoints::kCornersAndCentre);
 
+/// x^(−1/3), within 2 ulps of 1 / std::cbrt(x) for normal x: a seed from the bits (the biased
+/// exponent times −1/3, 3.5% off at worst), then twice y ← y (1 − r)^(−1/3) with r = 1 − x y³
+/// and the binomial series cut after r⁴ (error ≈ 0.12 r⁵: 1.6e-6 after the first step, rounding
+/// after the second). No libm call: glibc's cbrt with its frexp/ldexp was a quarter of the
+/// untangler's time. Zero, subnormals, ∞ and NaN go to std::cbrt.
+[[nodiscard]] double inverseCbrt(double x);
+
 /// Reference size of every hex: s_h = ∛(object volume of the hex's block / hexes of the block),
 /// so that the volume term asks each block's hexes to share its volume equally.
 [[nodiscard]] std::vector<double> hexReferenceSizes(const PlacedHexMesh& placed,
