@@ -67,16 +67,40 @@ HexJacobians hexJacobians(const Corners& corners) {
 }
 
 double scaledJacobian(const Corners& corners) {
+  // Each of the 12 edges once: the edge from corner c along a (c at offset 0 along a) is also
+  // the column a of the corner n at its other end, since −(p_c − p_n) = p_n − p_c exactly.
+  // Same values as normalising each corner's columns separately, at 12 square roots instead
+  // of 51.
+  std::array<std::array<Vec3d, 3>, 8> unit;
+  std::array<std::array<double, 3>, 8> len{};
   double longestEdge = 0;
   for (int c = 0; c < 8; ++c)
-    for (int a = 0; a < 3; ++a)
-      longestEdge = std::max(longestEdge, length(corners[kNeighbour[c][a]] - corners[c]));
+    for (int a = 0; a < 3; ++a) {
+      if (mesh::kHexCornerOffsets[c][a] != 0) continue;
+      const int n = kNeighbour[c][a];
+      unit[c][a] = unit[n][a] = corners[n] - corners[c];
+      len[c][a] = len[n][a] = length(unit[c][a]);
+      longestEdge = std::max(longestEdge, len[c][a]);
+    }
   const double zero = kZeroRelative * longestEdge;
+  std::array<bool, 8> degenerate{};
+  for (int c = 0; c < 8; ++c)
+    for (int a = 0; a < 3; ++a) {
+      if (mesh::kHexCornerOffsets[c][a] != 0) continue;
+      const int n = kNeighbour[c][a];
+      if (!(len[c][a] > zero)) {
+        degenerate[c] = degenerate[n] = true;
+        continue;
+      }
+      unit[c][a] = unit[n][a] = unit[c][a] * (1 / len[c][a]);
+    }
 
   // The centre axes are sums of 4 edges, so their rounding noise is up to 4 times larger.
   double q = normalisedDeterminant(centreColumns(corners), 4 * zero);
   for (int c = 0; c < 8; ++c)
-    q = std::min(q, normalisedDeterminant(cornerColumns(corners, c), zero));
+    q = std::min(q, degenerate[c]
+                        ? 0.0
+                        : std::clamp(tripleProduct(unit[c][0], unit[c][1], unit[c][2]), -1.0, 1.0));
   return q;
 }
 

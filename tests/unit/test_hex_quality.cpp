@@ -1,9 +1,11 @@
 // Hex element quality: the scaled Jacobian (Verdict's definition: 8 corners and the centre).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <random>
 
 #include "flexhex/core/error.hpp"
 #include "flexhex/hex/quality.hpp"
@@ -183,6 +185,52 @@ TEST(HexQuality, DegenerateHexIsZeroNotNaN) {
   const Corners flat = map(box(), [](const Vec3d& v) { return Vec3d(v[0], v[1], 0); });
   EXPECT_FALSE(std::isnan(hex::scaledJacobian(flat)));
   EXPECT_EQ(hex::scaledJacobian(flat), 0.0);
+}
+
+// scaledJacobian normalises each of the 12 edges once for the two corners it serves; the
+// value must be the same double as normalising every corner's three columns on its own (the
+// definition), on random hexes, inverted ones, and ones with a vanishing edge.
+TEST(HexQuality, SharedEdgesGiveTheSameBitsAsPerCornerColumns) {
+  auto reference = [](const Corners& p) {
+    double longest = 0;
+    for (int c = 0; c < 8; ++c)
+      for (int a = 0; a < 3; ++a) {
+        const Vec3d e = p[mesh::kHexCornerNeighbour[c][a]] - p[c];
+        longest = std::max(longest, std::sqrt(dot(e, e)));
+      }
+    auto normalised = [](std::array<Vec3d, 3> cols, double zero) {
+      for (Vec3d& col : cols) {
+        const double len = std::sqrt(dot(col, col));
+        if (!(len > zero)) return 0.0;
+        col = col * (1 / len);
+      }
+      return std::clamp(tripleProduct(cols[0], cols[1], cols[2]), -1.0, 1.0);
+    };
+    std::array<Vec3d, 3> centre;
+    for (int c = 0; c < 8; ++c)
+      for (int a = 0; a < 3; ++a)
+        if (mesh::kHexCornerOffsets[c][a] == 0)
+          centre[a] += p[mesh::kHexCornerNeighbour[c][a]] - p[c];
+    double q = normalised(centre, 4e-12 * longest);
+    for (int c = 0; c < 8; ++c) {
+      std::array<Vec3d, 3> cols;
+      for (int a = 0; a < 3; ++a) {
+        const Vec3d e = p[mesh::kHexCornerNeighbour[c][a]] - p[c];
+        cols[a] = mesh::kHexCornerOffsets[c][a] == 0 ? e : -e;
+      }
+      q = std::min(q, normalised(cols, 1e-12 * longest));
+    }
+    return q;
+  };
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(-0.7, 0.7);
+  for (int trial = 0; trial < 20000; ++trial) {
+    Corners p = box(1, 2, 0.5);
+    for (Vec3d& v : p) v += Vec3d(jitter(rng), jitter(rng), jitter(rng));
+    if (trial % 5 == 0) p[6] = p[5] + Vec3d(1e-15, 0, 0);
+    const double want = reference(p);
+    ASSERT_EQ(hex::scaledJacobian(p), want) << trial;
+  }
 }
 
 /// Two unit cubes side by side along x (shared face at x = 1), the top edge at x = 2 moved out to
