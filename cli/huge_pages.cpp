@@ -15,6 +15,20 @@
 #include <sys/mman.h>
 #endif
 
+// Under AddressSanitizer its own operator new stays (it checks new/delete pairing).
+#if defined(__SANITIZE_ADDRESS__)
+#define FLEXHEX_OWN_OPERATOR_NEW 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define FLEXHEX_OWN_OPERATOR_NEW 0
+#endif
+#endif
+#ifndef FLEXHEX_OWN_OPERATOR_NEW
+#define FLEXHEX_OWN_OPERATOR_NEW 1
+#endif
+
+#if FLEXHEX_OWN_OPERATOR_NEW
+
 namespace {
 
 /// Asks for huge pages on the 2 MiB-aligned interior of [p, p + n) if n is at least 4 MiB; a
@@ -64,3 +78,5 @@ void operator delete(void* p, std::size_t /*n*/) noexcept {
 void operator delete[](void* p, std::size_t /*n*/) noexcept {
   std::free(p);
 }
+
+#endif  // FLEXHEX_OWN_OPERATOR_NEW
