@@ -34,6 +34,8 @@ struct HexMeshCliOptions : QuantizeCliOptions {
   std::string blockStructured, layoutOut;
   /// --layout-retries: the block-structured fallback ladder (default the library's).
   int layoutRetries = pipeline::BlockStructuredOptions{}.layoutRetries;
+  /// --layout-rules: refinable (BlockStructuredOptions::refinableLayout) or chord.
+  std::string layoutRules = "refinable";
 };
 
 constexpr std::array<hex::UntangleMethod, 2> kUntanglers{hex::UntangleMethod::kGlobal,
@@ -46,7 +48,8 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
     if (o.untangler == hex::untangleMethodName(m)) options.improveOptions.method = m;
   if (!o.blockStructured.empty()) {
     return runBlockStructured({&o, o.blockStructured, o.output, o.layoutOut, &options,
-                               o.allowInvalid, o.json, o.ascii, o.layoutRetries});
+                               o.allowInvalid, o.json, o.ascii, o.layoutRetries,
+                               o.layoutRules == "refinable"});
   }
   core::Stopwatch total, watch;
   std::optional<io::HexMeshFormat> format = io::hexMeshFormatFromPath(o.output);
@@ -219,6 +222,12 @@ void addHexMeshCommand(CLI::App& app, CommandBody& selected) {
                   "with --block-structured: if the mesh is refused, retry at most this many "
                   "times with a layout target 10 times the last (reported; 0: never)")
       ->check(nonNegativeNumber())
+      ->needs(blocks);
+  cmd->add_option("--layout-rules", o->layoutRules,
+                  "with --block-structured: 'refinable' (default) quantizes the layout so that "
+                  "its refinement can be meshed (two hexes around an edge and two corners at a "
+                  "vertex on curved boundary too); 'chord' uses the plain rules")
+      ->check(CLI::IsMember({"refinable", "chord"}))
       ->needs(blocks);
   // Deprecated spelling, hidden from --help.
   cmd->add_option("--layout-out", o->layoutOut)->group("")->needs(blocks);

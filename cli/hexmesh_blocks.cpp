@@ -57,6 +57,7 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
   options.layout = *o.job;
   options.layout.quantize = toQuantizeOptions(layoutCli, quant::kHexMeshBytesPerHex, "hex meshing");
   options.layoutRetries = o.layoutRetries;
+  options.refinableLayout = o.refinableLayout;
 
   pipeline::PrepareOptions po = toPrepareOptions(qc);
   po.progress = o.job->progress;

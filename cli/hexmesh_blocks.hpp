@@ -18,8 +18,9 @@ struct BlockStructuredCliOptions {
   const pipeline::HexMeshOptions* job = nullptr;
   bool allowInvalid = false;
   bool json = false;
-  bool ascii = false;     ///< .vtk as ASCII text (hexmesh --ascii)
-  int layoutRetries = 0;  ///< --layout-retries (BlockStructuredOptions::layoutRetries)
+  bool ascii = false;           ///< .vtk as ASCII text (hexmesh --ascii)
+  int layoutRetries = 0;        ///< --layout-retries (BlockStructuredOptions::layoutRetries)
+  bool refinableLayout = true;  ///< --layout-rules refinable|chord
 };
 
 ExitCode runBlockStructured(const BlockStructuredCliOptions& o);

@@ -46,6 +46,9 @@ void addQuantizeOptions(CLI::App* cmd, QuantizeCliOptions& o) {
   cmd->add_flag("!--no-geometry-rules", o.quantize.geometryRules,
                 "do not enforce the geometry rules (hexes around an edge vs its dihedral angle, "
                 "no 180° corner on a straight feature, enough hex edges along curved curves)");
+  cmd->add_flag("--refinable-rules", o.quantize.refinableLayout,
+                "vertex and geometry rules as for a layout that is refined: curved boundary "
+                "needs two hexes around an edge and two corners at a vertex, like a flat face");
   cmd->add_option("--relax", o.quantize.relaxTrials,
                   "after the lazy loop: try dropping up to N of its rows (newest first) and keep "
                   "a drop whose re-run converges to a lower objective (0: off)")

@@ -2,7 +2,7 @@
 """The block-structured sweep of docs/results/block-structured.md.
 
 Usage: block_structured_sweep.py FLEXHEX SAMPLES_DIR OUT.tsv [--layout-target 1]
-       [--target 10000] [--mode flexible]
+       [--target 10000] [--mode flexible] [--layout-retries K] [--layout-rules refinable|chord]
 
 Runs `flexhex hexmesh SAMPLE --block-structured L --target N --mode M --json` on every sample
 of SAMPLES_DIR/index.tsv (one at a time, 600 s each) and writes one TSV row per sample, then
@@ -11,13 +11,14 @@ prints the summary (valid count, min/mean scaled Jacobian over the valid ones).
 import argparse
 import json
 import os
+import resource
 import subprocess
 import tempfile
 import time
 
 COLUMNS = ["file", "exit", "layout_blocks", "layout_valid", "layout_min_sj", "sheets",
            "max_sheet_count", "hexes", "verified", "valid", "below_min_quality", "placed_min_sj",
-           "min_sj", "mean_sj", "seconds", "message", "layout_target", "fallback", "attempts"]
+           "min_sj", "mean_sj", "seconds", "message", "layout_target", "fallback", "attempts", "cpu_seconds"]
 
 
 def main():
@@ -28,17 +29,26 @@ def main():
     ap.add_argument("--layout-target", default="1")
     ap.add_argument("--target", default="10000")
     ap.add_argument("--mode", default="flexible")
+    ap.add_argument("--layout-retries", default=None, help="default: the CLI's")
+    ap.add_argument("--layout-rules", default=None, help="default: the CLI's")
     a = ap.parse_args()
     files = [l.split("\t")[0] for l in open(os.path.join(a.samples, "index.tsv")).read().splitlines()[1:] if l]
+    extra = []
+    if a.layout_retries is not None:
+        extra += ["--layout-retries", a.layout_retries]
+    if a.layout_rules is not None:
+        extra += ["--layout-rules", a.layout_rules]
     rows = []
     with tempfile.TemporaryDirectory() as work:
         for f in files:
             start = time.time()
+            used = resource.getrusage(resource.RUSAGE_CHILDREN)
+            cpu0 = used.ru_utime + used.ru_stime
             try:
                 r = subprocess.run([a.flexhex, "hexmesh", os.path.join(a.samples, f),
                                     "--block-structured", a.layout_target, "--target", a.target,
                                     "--mode", a.mode, "-o", os.path.join(work, "m.vtk"),
-                                    "--layout-output", os.path.join(work, "l.vtk"), "--json", "--quiet"],
+                                    "--layout-output", os.path.join(work, "l.vtk"), "--json", "--quiet"] + extra,
                                    capture_output=True, text=True, timeout=600)
                 code, out, err = r.returncode, r.stdout, r.stderr
             except subprocess.TimeoutExpired:
@@ -59,6 +69,8 @@ def main():
                          q.get("min_scaled_jacobian"), q.get("mean_scaled_jacobian"),
                          round(time.time() - start, 2), lines[-1] if lines else "",
                          j.get("layout_target"), j.get("layout_fallback"), attempts])
+            used = resource.getrusage(resource.RUSAGE_CHILDREN)
+            rows[-1].append(round(used.ru_utime + used.ru_stime - cpu0, 2))
             print("\t".join(str(x) for x in rows[-1]), flush=True)
     with open(a.out, "w") as o:
         o.write("\t".join(COLUMNS) + "\n")

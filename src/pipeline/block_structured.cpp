@@ -146,6 +146,7 @@ BlockStructuredResult makeBlockStructuredMesh(const Prepared& input,
                       "block-structured fallback: layout retries must be ≥ 0 and the factor > 1");
   core::Stopwatch total;
   BlockStructuredOptions attempt = options;
+  attempt.layout.quantize.refinableLayout = options.refinableLayout;
   std::vector<LayoutAttempt> attempts;
   for (int k = 0;; ++k) {
     const bool last = k == options.layoutRetries;

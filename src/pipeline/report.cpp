@@ -166,6 +166,7 @@ Json blockStructuredReport(const Prepared& p, const BlockStructuredOptions& opti
       context.layoutCoarsest ? Json("coarsest") : Json(options.layout.quantize.targetHexes);
   j["layout_fallback"] = job.fellBack();
   j["layout_retries"] = options.layoutRetries;
+  j["layout_rules"] = options.refinableLayout ? "refinable" : "chord";
   Json attempts = Json::array();
   for (const LayoutAttempt& a : job.attempts)
     attempts.push_back(

@@ -71,32 +71,40 @@ bool isFlat(const mesh::TetMesh& mesh, const tmesh::Patch& p) {
 
 }  // namespace
 
-ObjectAngles computeObjectAngles(const mesh::SeamlessMap& map, const tmesh::TMesh& tm) {
+ObjectAngles computeObjectAngles(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
+                                 bool refinable) {
   const mesh::TetMesh& mesh = map.mesh;
   ObjectAngles out;
+  // A smooth boundary point, as the fine hexes of a refined layout see it: the tangent plane.
+  // The tessellation's own solid angle there is slightly below 2π on convex surface, which
+  // would let a single hex corner sit on the sphere (s17u's one-hex layout: flat fine hexes).
+  auto smoothed = [&](double omega) {
+    constexpr double kTwoPi = 2 * std::numbers::pi;
+    return refinable && std::abs(omega - kTwoPi) < 2 * kCreaseAngle ? kTwoPi : omega;
+  };
   for (const tmesh::Node& n : tm.nodes) {
     double omega = 0;
     for (core::TetId t : mesh.vertexTets(n.vertex)) omega += cornerSolidAngle(mesh, t, n.vertex);
-    out.node.push_back(omega);
+    out.node.push_back((n.flags & tmesh::kNodeBoundary) ? smoothed(omega) : omega);
   }
   for (const tmesh::Arc& a : tm.arcs) {
     const core::EdgeId e = a.edges.front();
     const auto& ev = mesh.edgeVertices(e);
     double angle = 0;
     for (core::TetId t : mesh.edgeFan(e)) angle += objectDihedral(mesh, t, ev[0], ev[1]);
-    out.arc.push_back(2 * angle);
+    out.arc.push_back(a.onBoundary ? smoothed(2 * angle) : 2 * angle);
   }
   for (const tmesh::Patch& p : tm.patches) {
     out.patch.push_back(p.isBoundary() ? 2 * std::numbers::pi : 4 * std::numbers::pi);
-    out.patchEdge.push_back(!p.isBoundary()   ? 2 * std::numbers::pi
-                            : isFlat(mesh, p) ? std::numbers::pi
-                                              : 0.0);
+    out.patchEdge.push_back(!p.isBoundary()                ? 2 * std::numbers::pi
+                            : refinable || isFlat(mesh, p) ? std::numbers::pi
+                                                           : 0.0);
   }
   for (core::ArcId id : tm.arcs.ids()) {
     const tmesh::Arc& a = tm.arcs[id];
     double demand = 2 * std::numbers::pi;
     if (a.onBoundary) {
-      const double dihedral = out.arc[id] / 2;
+      const double dihedral = out.arc[id] / 2;  // (smoothed to π if refinable and not a crease)
       if (std::abs(dihedral - std::numbers::pi) >= kCreaseAngle) {
         demand = dihedral;
       } else {

@@ -403,7 +403,7 @@ QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh
   r.solver = std::string(toString(options.solver));
   const ArcLengths ell = targetLengths(tm, options.targetHexes, &r.scale);
   const CriticalEntities entities = findCriticalEntities(tm, options.mode);
-  const ObjectAngles angles = computeObjectAngles(map, tm);
+  const ObjectAngles angles = computeObjectAngles(map, tm, options.refinableLayout);
 
   solve::IntegerProgram program;
   program.numVars = tm.arcs.size();

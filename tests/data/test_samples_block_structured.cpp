@@ -24,12 +24,15 @@ using namespace flexhex;
 // 9-point energy only): 35.
 constexpr std::size_t kMeasuredValid = 45;
 
-pipeline::BlockStructuredResult run(const std::string& file, double fineTarget) {
+pipeline::BlockStructuredResult run(const std::string& file, double fineTarget,
+                                    bool refinableLayout = true, int layoutRetries = 2) {
   const pipeline::Prepared p = pipeline::prepare(testdata::dataDir() / "samples" / file);
   pipeline::BlockStructuredOptions o;
   o.layout.quantize.mode = quant::SingularityMode::kFlexible;
   o.layout.quantize.targetHexes = 1;
   o.targetHexes = fineTarget;
+  o.refinableLayout = refinableLayout;
+  o.layoutRetries = layoutRetries;
   return pipeline::makeBlockStructuredMesh(p, o);
 }
 
@@ -63,13 +66,14 @@ INSTANTIATE_TEST_SUITE_P(Samples, BlockStructuredSample,
                            return n;
                          });
 
-// s10c_cyl_cutsphere's flexible layout at target 1 (7 blocks) has a layout edge whose two
-// boundary faces lie on one smooth surface: its fine hexes there are flat (scaled Jacobian
-// ~1e-16), and so are those of the layout at 10 (11 blocks). The fallback ladder meshes it
-// with the layout at 100 and says so in the attempts (docs/design.md "Block-structured").
+// s10c_cyl_cutsphere's flexible layout at target 1 under the plain (chord) rules (7 blocks)
+// has layout edges with one hex around them on the smooth spherical cap: its fine hexes there
+// are flat (scaled Jacobian ~1e-16), and so are those of the layout at 10 (11 blocks). The
+// fallback ladder meshes it with the layout at 100 and says so in the attempts
+// (docs/design.md "Block-structured").
 TEST(BlockStructuredFallback, LadderMeshesAFlatLayoutEdge) {
   if (!testdata::haveSamples()) GTEST_SKIP() << "no shared data at " << testdata::dataDir();
-  const pipeline::BlockStructuredResult r = run("hexme/s10c_cyl_cutsphere.hexex", 3000);
+  const pipeline::BlockStructuredResult r = run("hexme/s10c_cyl_cutsphere.hexex", 3000, false);
   ASSERT_EQ(r.attempts.size(), 3u);
   EXPECT_TRUE(r.fellBack());
   EXPECT_DOUBLE_EQ(r.attempts[0].layoutTarget, 1);
@@ -79,6 +83,20 @@ TEST(BlockStructuredFallback, LadderMeshesAFlatLayoutEdge) {
   EXPECT_DOUBLE_EQ(r.attempts[2].layoutTarget, 100);
   EXPECT_TRUE(r.valid()) << r.quality.minScaledJacobian;
   EXPECT_EQ(r.attempts[2].layoutBlocks, r.layoutBlocks());
+  testsupport::expectBlockStructure(r);
+}
+
+// The same sample with the refinable-layout rules (the default, QuantizeOptions::
+// refinableLayout): the layout at target 1 keeps two hexes around every layout edge on the cap
+// (24 blocks, measured) and its refinement is valid without any fallback.
+TEST(BlockStructuredRefinable, LayoutEdgesOnTheSmoothCapMeshAtTargetOne) {
+  if (!testdata::haveSamples()) GTEST_SKIP() << "no shared data at " << testdata::dataDir();
+  const pipeline::BlockStructuredResult r = run("hexme/s10c_cyl_cutsphere.hexex", 3000, true, 0);
+  ASSERT_EQ(r.attempts.size(), 1u);
+  EXPECT_TRUE(r.layoutValid());
+  EXPECT_TRUE(r.valid()) << r.quality.minScaledJacobian;
+  EXPECT_GT(r.quality.minScaledJacobian, 0.3);
+  EXPECT_GT(r.layoutBlocks(), 7u);  // more than the chord rules' layout
   testsupport::expectBlockStructure(r);
 }
 

@@ -35,6 +35,11 @@ struct BlockStructuredOptions {
   /// the last. Every attempt is in BlockStructuredResult::attempts. 0: no fallback.
   int layoutRetries = 2;
   double layoutRetryFactor = 10;
+  /// Quantize the layout with the refinable-layout rules (QuantizeOptions::refinableLayout,
+  /// overriding layout.quantize's): the layout is refined, so hex edges and corners on curved
+  /// boundary must be meshable at the fine resolution, not only as chords. false: the plain
+  /// rules (`--layout-rules chord`).
+  bool refinableLayout = true;
 };
 
 /// One run of the layout and fine mesh (BlockStructuredResult::attempts).

@@ -29,7 +29,14 @@ inline constexpr double kCreaseAngle = 0.1745329251994330;  // 10°
 /// Face normals within this angle of each other make a patch flat (radians).
 inline constexpr double kFlatPatchAngle = 0.0087266462599716;  // 0.5°
 
-ObjectAngles computeObjectAngles(const mesh::SeamlessMap& map, const tmesh::TMesh& tm);
+/// refinable (QuantizeOptions::refinableLayout): judge smooth boundary as a *refined* mesh of
+/// the layout sees it, not as the layout's own hexes do. A layout hex edge or corner on a
+/// smooth surface is subdivided, and the fine hexes there meet the surface at its tangent
+/// plane, not at the layout's chord: so a curved patch and a non-crease arc demand π like flat
+/// ones (no chord exemption), and a boundary node or non-crease arc whose solid angle is within
+/// 2·kCreaseAngle of 2π counts as exactly 2π (two hex corners at least, like a flat face).
+ObjectAngles computeObjectAngles(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
+                                 bool refinable = false);
 
 /// The fewest hex corners a vertex of solid angle Ω can have without a degenerate corner.
 int minimumHexCorners(double solidAngle);

@@ -79,6 +79,13 @@ struct QuantizeOptions {
   /// admits layouts whose hexes must be flat, e.g. a singularity merged into a flat face or a
   /// straight feature edge, or one hex edge across a bar bent into a C.
   bool geometryRules = true;
+  /// Refinable-layout variant of the vertex and geometry rules (object_angles.hpp
+  /// computeObjectAngles, docs/design.md "Structure checks" item 8): judge curved boundary as
+  /// a refinement of the layout sees it — a curved patch demands two hexes around a hex edge
+  /// like a flat one, and a smooth boundary point two hex corners. For layouts that are then
+  /// subdivided (the block-structured job); off for plain meshes, whose hex edges on curved
+  /// boundary are chords (the one-hex sphere is a valid mesh at its own resolution).
+  bool refinableLayout = false;
   /// Relaxation (issue #13, "lazy constraints that do not over-cut"): after the loop
   /// converges, drop its lazy rows one at a time (newest first, at most this many trials) and
   /// re-run the loop from the rest; a drop is kept if that run converges to a lower
