@@ -35,10 +35,112 @@ struct Merged {
   }
 };
 
+/// A feature curve's polyline in chain order (arcs joined end to end), for tangents.
+class CurvePolyline {
+ public:
+  CurvePolyline(const mesh::SeamlessMap& map, const tmesh::TMesh& tm, FeatureCurveId c) {
+    std::vector<ArcId> arcs;
+    for (ArcId a : tm.arcs.ids())
+      if (tm.arcs[a].featureCurve == c) arcs.push_back(a);
+    std::map<std::uint32_t, std::vector<std::size_t>> atNode;
+    for (std::size_t i = 0; i < arcs.size(); ++i) {
+      atNode[tm.arcs[arcs[i]].from.index()].push_back(i);
+      atNode[tm.arcs[arcs[i]].to.index()].push_back(i);
+    }
+    if (arcs.empty()) return;
+    NodeId at = tm.arcs[arcs.front()].from;
+    closed_ = true;
+    for (const auto& [n, list] : atNode) {
+      if (list.size() > 2) return;  // a branching curve: no chain, no tangents
+      if (list.size() == 1) {
+        at = NodeId(n);
+        closed_ = false;
+      }
+    }
+    std::vector<std::uint8_t> used(arcs.size(), 0);
+    std::vector<Vec3d> points{map.mesh.position(tm.nodes[at].vertex)};
+    for (std::size_t step = 0; step < arcs.size(); ++step) {
+      std::optional<std::size_t> next;
+      for (std::size_t i : atNode[at.index()])
+        if (!used[i]) next = i;
+      if (!next) return;
+      used[*next] = 1;
+      const tmesh::Arc& a = tm.arcs[arcs[*next]];
+      const bool forward = a.from == at;
+      for (std::size_t k = 1; k < a.vertices.size(); ++k)
+        points.push_back(map.mesh.position(a.vertices[forward ? k : a.vertices.size() - 1 - k]));
+      at = forward ? a.to : a.from;
+    }
+    points_ = std::move(points);
+    cumulative_.push_back(0);
+    for (std::size_t i = 1; i < points_.size(); ++i) {
+      const Vec3d d = points_[i] - points_[i - 1];
+      cumulative_.push_back(cumulative_.back() + std::sqrt(core::dot(d, d)));
+    }
+  }
+
+  [[nodiscard]] bool valid() const { return points_.size() >= 2 && cumulative_.back() > 0; }
+
+  /// The angle at x between the curve's tangent rays towards y₁ and y₂ (all on the curve),
+  /// each measured over kTangentFraction of the way along the curve.
+  [[nodiscard]] double tangentAngle(const Vec3d& x, const Vec3d& y1, const Vec3d& y2) const {
+    const double s = project(x);
+    const Vec3d t1 = at(s + kTangentFraction * towards(s, project(y1))) - at(s);
+    const Vec3d t2 = at(s + kTangentFraction * towards(s, project(y2))) - at(s);
+    const double l = std::sqrt(core::dot(t1, t1) * core::dot(t2, t2));
+    if (l <= 0) return 0;
+    return std::acos(std::clamp(core::dot(t1, t2) / l, -1.0, 1.0));
+  }
+
+ private:
+  [[nodiscard]] double total() const { return cumulative_.back(); }
+  /// Arc length from s to s2 along the curve (the shorter way round on a closed curve).
+  [[nodiscard]] double towards(double s, double s2) const {
+    double d = s2 - s;
+    if (closed_) {
+      if (d > total() / 2) d -= total();
+      if (d < -total() / 2) d += total();
+    }
+    return d;
+  }
+  [[nodiscard]] Vec3d at(double s) const {
+    if (closed_) {
+      s = std::fmod(s, total());
+      if (s < 0) s += total();
+    }
+    s = std::clamp(s, 0.0, total());
+    std::size_t i = 0;
+    while (i + 2 < cumulative_.size() && cumulative_[i + 1] < s) ++i;
+    const double span = cumulative_[i + 1] - cumulative_[i];
+    const double u = span > 0 ? (s - cumulative_[i]) / span : 0;
+    return points_[i] + (points_[i + 1] - points_[i]) * u;
+  }
+  /// Arc length of the polyline point nearest to x.
+  [[nodiscard]] double project(const Vec3d& x) const {
+    double best = 1e300, bestS = 0;
+    for (std::size_t i = 0; i + 1 < points_.size(); ++i) {
+      const Vec3d d = points_[i + 1] - points_[i];
+      const double dd = core::dot(d, d);
+      const double u = dd > 0 ? std::clamp(core::dot(x - points_[i], d) / dd, 0.0, 1.0) : 0;
+      const Vec3d r = points_[i] + d * u - x;
+      if (core::dot(r, r) < best) {
+        best = core::dot(r, r);
+        bestS = cumulative_[i] + u * (cumulative_[i + 1] - cumulative_[i]);
+      }
+    }
+    return bestS;
+  }
+
+  std::vector<Vec3d> points_;
+  std::vector<double> cumulative_;
+  bool closed_ = false;
+};
+
 class Rule {
  public:
-  Rule(const mesh::SeamlessMap& map, const tmesh::TMesh& tm, const IntegerGridGraph& g)
-      : map_(map), tm_(tm), g_(g) {}
+  Rule(const mesh::SeamlessMap& map, const tmesh::TMesh& tm, const IntegerGridGraph& g,
+       bool refinable)
+      : map_(map), tm_(tm), g_(g), refinable_(refinable) {}
 
   std::vector<StructureViolation> run() {
     for (std::uint32_t i = 0; i < g_.numIncidences(); ++i) {
@@ -194,29 +296,47 @@ class Rule {
     const Merged &e1 = merged(*pm1), &e2 = merged(*pm2);
     for (const auto& [ci, unused] : mv.onCurve) {
       const FeatureCurveId c(ci);
-      if (!e1.position(c) || !e2.position(c)) continue;
+      // Both edges along the curve; or, for a refinable layout, also edges across a face
+      // whose far ends lie on the curve: placed on it, they are chords of the curve as well.
+      const bool along = e1.position(c) && e2.position(c);
+      if (!along && !refinable_) continue;
       const auto x1 = merged(*pw1).position(c), x2 = merged(*pw2).position(c);
       const auto xv = mv.position(c);
       if (!x1 || !x2 || !xv) continue;
       const Vec3d d1 = *x1 - *xv, d2 = *x2 - *xv;
       const double l = std::sqrt(core::dot(d1, d1) * core::dot(d2, d2));
       if (l <= 0) continue;
-      const double angle = std::acos(std::clamp(core::dot(d1, d2) / l, -1.0, 1.0));
+      double angle = std::acos(std::clamp(core::dot(d1, d2) / l, -1.0, 1.0));
+      if (refinable_ && along) {
+        const CurvePolyline& curve = polyline(c);
+        if (curve.valid()) angle = curve.tangentAngle(*xv, *x1, *x2);
+      }
       if (angle <= kMaxFeatureCornerAngle) continue;
       const std::string what = "a quad corner spans " +
                                std::to_string(angle * 180 / 3.14159265358979323846) +
                                "° along feature curve " + std::to_string(ci);
-      // Separate whichever edge was merged onto the curve; else the vertex.
-      const bool any = separate(*pm1, c, what) | separate(*pm2, c, what);
+      // Separate whichever edge was merged onto the curve; else a far end that was; else the
+      // vertex.
+      bool any = separate(*pm1, c, what) | separate(*pm2, c, what);
+      if (!any && !along) any = separate(*pw1, c, what) | separate(*pw2, c, what);
       if (!any) {
         if (const auto pv = pointAt(b, p)) separate(*pv, c, what);
       }
     }
   }
 
+  const CurvePolyline& polyline(FeatureCurveId c) {
+    auto it = polylines_.find(c.index());
+    if (it == polylines_.end())
+      it = polylines_.emplace(c.index(), CurvePolyline(map_, tm_, c)).first;
+    return it->second;
+  }
+
   const mesh::SeamlessMap& map_;
   const tmesh::TMesh& tm_;
   const IntegerGridGraph& g_;
+  bool refinable_ = false;
+  std::map<std::uint32_t, CurvePolyline> polylines_;
   std::map<Key, Merged> cache_;
   std::set<Key> analysed_;
   std::vector<StructureViolation> out_;
@@ -226,9 +346,10 @@ class Rule {
 
 std::vector<StructureViolation> findStraightFeatureCorners(const mesh::SeamlessMap& map,
                                                            const tmesh::TMesh& tm,
-                                                           const IntegerGridGraph& graph) {
+                                                           const IntegerGridGraph& graph,
+                                                           bool refinable) {
   if (graph.resolution() != 2) return {};
-  return Rule(map, tm, graph).run();
+  return Rule(map, tm, graph, refinable).run();
 }
 
 }  // namespace flexhex::quant

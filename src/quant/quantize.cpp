@@ -104,7 +104,8 @@ std::vector<StructureViolation> findViolations(const mesh::SeamlessMap& map, con
   if (options.geometryRules && found.empty()) {
     for (StructureViolation& v : findDihedralViolations(tm, graph, angles))
       found.push_back(std::move(v));
-    for (StructureViolation& v : findStraightFeatureCorners(map, tm, graph))
+    for (StructureViolation& v :
+         findStraightFeatureCorners(map, tm, graph, options.refinableLayout))
       found.push_back(std::move(v));
   }
   if (options.mode == SingularityMode::kPadded) {

@@ -23,8 +23,20 @@ inline constexpr double kMaxFeatureCornerAngle = 2.9670597283903604;  // 170°
 /// that was merged onto the curve from it (the link path from the grid point the quad's block
 /// has there to the nearest point of the curve), or, if both edges are the block's own curve
 /// arcs, the vertex from the curve.
+///
+/// refinable (QuantizeOptions::refinableLayout): the angle is taken between the curve's
+/// tangents at v instead of the chords — the two directions from v to the points a tenth of
+/// the way along the curve towards w₁ and w₂ (kTangentFraction) — as a refinement of the
+/// layout sees it: its quad at v has short edges along the curve, so a corner on a smooth
+/// stretch of a curved curve (a 90° chord angle on a circle) becomes ~180° there.
 std::vector<StructureViolation> findStraightFeatureCorners(const mesh::SeamlessMap& map,
                                                            const tmesh::TMesh& tm,
-                                                           const IntegerGridGraph& graph);
+                                                           const IntegerGridGraph& graph,
+                                                           bool refinable = false);
+
+/// The share of the stretch v → wᵢ along the curve over which the refinable variant measures
+/// the tangent (a refinement into about 10 fine edges per layout edge, and long enough to
+/// average the tessellation's own small kinks).
+inline constexpr double kTangentFraction = 0.1;
 
 }  // namespace flexhex::quant
