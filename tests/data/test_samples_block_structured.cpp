@@ -23,6 +23,10 @@ using namespace flexhex;
 // time budget, so a loaded machine can give another layout. Before (main 04e139d, no ladder,
 // 9-point energy only): 35.
 constexpr std::size_t kMeasuredValid = 45;
+/// Of them at the layout asked for (no fallback), with the refinable-layout rules (branch
+/// layout, 2026-12-22, `--layout-retries 0` sweep: 42; chord rules: 38). The floor leaves 2
+/// for the auto solver's time budget on a loaded machine.
+constexpr std::size_t kMeasuredValidAtLayout = 40;
 
 pipeline::BlockStructuredResult run(const std::string& file, double fineTarget,
                                     bool refinableLayout = true, int layoutRetries = 2) {
@@ -106,7 +110,7 @@ TEST(BlockStructuredRefinable, LayoutEdgesOnTheSmoothCapMeshAtTargetOne) {
 // Several minutes: label slow (the name has "Fine").
 TEST(BlockStructuredFine, AllSamplesAtTenThousand) {
   if (!testdata::haveSamples()) GTEST_SKIP() << "no shared data at " << testdata::dataDir();
-  std::size_t valid = 0, total = 0, fellBack = 0;
+  std::size_t valid = 0, total = 0, fellBack = 0, validAtLayout = 0;
   for (const testdata::SampleEntry& e : testdata::sampleEntries()) {
     SCOPED_TRACE(e.file);
     const pipeline::BlockStructuredResult r = run(e.file, 10000);
@@ -122,9 +126,12 @@ TEST(BlockStructuredFine, AllSamplesAtTenThousand) {
     EXPECT_EQ(r.attempts.back().valid, r.valid());
     if (r.valid()) ++valid;
     if (r.fellBack()) ++fellBack;
+    if (r.valid() && !r.fellBack()) ++validAtLayout;
   }
   EXPECT_GE(valid, kMeasuredValid)
       << valid << " of " << total << " valid, " << fellBack << " of them after a fallback";
+  EXPECT_GE(validAtLayout, kMeasuredValidAtLayout)
+      << validAtLayout << " of " << total << " valid at the layout asked for";
 }
 
 }  // namespace
