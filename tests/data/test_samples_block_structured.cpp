@@ -71,8 +71,8 @@ INSTANTIATE_TEST_SUITE_P(Samples, BlockStructuredSample,
                          });
 
 // s10c_cyl_cutsphere's flexible layout at target 1 under the plain (chord) rules (7 blocks)
-// has layout edges with one hex around them on the smooth spherical cap: its fine hexes there
-// are flat (scaled Jacobian ~1e-16), and so are those of the layout at 10 (11 blocks). The
+// has layout edges with one hex around them on its smooth side-and-cap surface: its fine hexes
+// there are flat (scaled Jacobian ~1e-16), and so are those of the layout at 10 (11 blocks). The
 // fallback ladder meshes it with the layout at 100 and says so in the attempts
 // (docs/design.md "Block-structured").
 TEST(BlockStructuredFallback, LadderMeshesAFlatLayoutEdge) {
@@ -91,7 +91,7 @@ TEST(BlockStructuredFallback, LadderMeshesAFlatLayoutEdge) {
 }
 
 // The same sample with the refinable-layout rules (the default, QuantizeOptions::
-// refinableLayout): the layout at target 1 keeps two hexes around every layout edge on the cap
+// refinableLayout): the layout at target 1 keeps two hexes around every layout edge on that surface
 // (24 blocks, measured) and its refinement is valid without any fallback.
 TEST(BlockStructuredRefinable, LayoutEdgesOnTheSmoothCapMeshAtTargetOne) {
   if (!testdata::haveSamples()) GTEST_SKIP() << "no shared data at " << testdata::dataDir();
