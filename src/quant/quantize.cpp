@@ -104,7 +104,8 @@ std::vector<StructureViolation> findViolations(const mesh::SeamlessMap& map, con
   if (options.geometryRules && found.empty()) {
     for (StructureViolation& v : findDihedralViolations(tm, graph, angles))
       found.push_back(std::move(v));
-    for (StructureViolation& v : findStraightFeatureCorners(map, tm, graph))
+    for (StructureViolation& v :
+         findStraightFeatureCorners(map, tm, graph, options.refinableLayout))
       found.push_back(std::move(v));
   }
   if (options.mode == SingularityMode::kPadded) {
@@ -403,7 +404,7 @@ QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh
   r.solver = std::string(toString(options.solver));
   const ArcLengths ell = targetLengths(tm, options.targetHexes, &r.scale);
   const CriticalEntities entities = findCriticalEntities(tm, options.mode);
-  const ObjectAngles angles = computeObjectAngles(map, tm);
+  const ObjectAngles angles = computeObjectAngles(map, tm, options.refinableLayout);
 
   solve::IntegerProgram program;
   program.numVars = tm.arcs.size();

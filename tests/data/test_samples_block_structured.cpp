@@ -23,13 +23,20 @@ using namespace flexhex;
 // time budget, so a loaded machine can give another layout. Before (main 04e139d, no ladder,
 // 9-point energy only): 35.
 constexpr std::size_t kMeasuredValid = 45;
+/// Of them at the layout asked for (no fallback), with the refinable-layout rules (branch
+/// layout, 2026-12-22, `--layout-retries 0` sweep: 42; chord rules: 38). The floor leaves 2
+/// for the auto solver's time budget on a loaded machine.
+constexpr std::size_t kMeasuredValidAtLayout = 40;
 
-pipeline::BlockStructuredResult run(const std::string& file, double fineTarget) {
+pipeline::BlockStructuredResult run(const std::string& file, double fineTarget,
+                                    bool refinableLayout = true, int layoutRetries = 2) {
   const pipeline::Prepared p = pipeline::prepare(testdata::dataDir() / "samples" / file);
   pipeline::BlockStructuredOptions o;
   o.layout.quantize.mode = quant::SingularityMode::kFlexible;
   o.layout.quantize.targetHexes = 1;
   o.targetHexes = fineTarget;
+  o.refinableLayout = refinableLayout;
+  o.layoutRetries = layoutRetries;
   return pipeline::makeBlockStructuredMesh(p, o);
 }
 
@@ -63,13 +70,14 @@ INSTANTIATE_TEST_SUITE_P(Samples, BlockStructuredSample,
                            return n;
                          });
 
-// s10c_cyl_cutsphere's flexible layout at target 1 (7 blocks) has a layout edge whose two
-// boundary faces lie on one smooth surface: its fine hexes there are flat (scaled Jacobian
-// ~1e-16), and so are those of the layout at 10 (11 blocks). The fallback ladder meshes it
-// with the layout at 100 and says so in the attempts (docs/design.md "Block-structured").
+// s10c_cyl_cutsphere's flexible layout at target 1 under the plain (chord) rules (7 blocks)
+// has layout edges with one hex around them on its smooth side-and-cap surface: its fine hexes
+// there are flat (scaled Jacobian ~1e-16), and so are those of the layout at 10 (11 blocks). The
+// fallback ladder meshes it with the layout at 100 and says so in the attempts
+// (docs/design.md "Block-structured").
 TEST(BlockStructuredFallback, LadderMeshesAFlatLayoutEdge) {
   if (!testdata::haveSamples()) GTEST_SKIP() << "no shared data at " << testdata::dataDir();
-  const pipeline::BlockStructuredResult r = run("hexme/s10c_cyl_cutsphere.hexex", 3000);
+  const pipeline::BlockStructuredResult r = run("hexme/s10c_cyl_cutsphere.hexex", 3000, false);
   ASSERT_EQ(r.attempts.size(), 3u);
   EXPECT_TRUE(r.fellBack());
   EXPECT_DOUBLE_EQ(r.attempts[0].layoutTarget, 1);
@@ -82,13 +90,27 @@ TEST(BlockStructuredFallback, LadderMeshesAFlatLayoutEdge) {
   testsupport::expectBlockStructure(r);
 }
 
+// The same sample with the refinable-layout rules (the default, QuantizeOptions::
+// refinableLayout): the layout at target 1 keeps two hexes around every layout edge on that surface
+// (24 blocks, measured) and its refinement is valid without any fallback.
+TEST(BlockStructuredRefinable, LayoutEdgesOnTheSmoothCapMeshAtTargetOne) {
+  if (!testdata::haveSamples()) GTEST_SKIP() << "no shared data at " << testdata::dataDir();
+  const pipeline::BlockStructuredResult r = run("hexme/s10c_cyl_cutsphere.hexex", 3000, true, 0);
+  ASSERT_EQ(r.attempts.size(), 1u);
+  EXPECT_TRUE(r.layoutValid());
+  EXPECT_TRUE(r.valid()) << r.quality.minScaledJacobian;
+  EXPECT_GT(r.quality.minScaledJacobian, 0.3);
+  EXPECT_GT(r.layoutBlocks(), 7u);  // more than the chord rules' layout
+  testsupport::expectBlockStructure(r);
+}
+
 // All samples at the measured setting (--block-structured 1 --target 10000, flexible): the
 // structure on every one, the ladder's attempts consistent, and at least kMeasuredValid valid
 // meshes (docs/results/block-structured.md; causes of the fallbacks there).
 // Several minutes: label slow (the name has "Fine").
 TEST(BlockStructuredFine, AllSamplesAtTenThousand) {
   if (!testdata::haveSamples()) GTEST_SKIP() << "no shared data at " << testdata::dataDir();
-  std::size_t valid = 0, total = 0, fellBack = 0;
+  std::size_t valid = 0, total = 0, fellBack = 0, validAtLayout = 0;
   for (const testdata::SampleEntry& e : testdata::sampleEntries()) {
     SCOPED_TRACE(e.file);
     const pipeline::BlockStructuredResult r = run(e.file, 10000);
@@ -104,9 +126,12 @@ TEST(BlockStructuredFine, AllSamplesAtTenThousand) {
     EXPECT_EQ(r.attempts.back().valid, r.valid());
     if (r.valid()) ++valid;
     if (r.fellBack()) ++fellBack;
+    if (r.valid() && !r.fellBack()) ++validAtLayout;
   }
   EXPECT_GE(valid, kMeasuredValid)
       << valid << " of " << total << " valid, " << fellBack << " of them after a fallback";
+  EXPECT_GE(validAtLayout, kMeasuredValidAtLayout)
+      << validAtLayout << " of " << total << " valid at the layout asked for";
 }
 
 }  // namespace
