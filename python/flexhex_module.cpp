@@ -110,7 +110,8 @@ struct HexMeshArgs {
   std::optional<std::string> blockStructured;
   std::optional<std::string> layoutOutput;
   double tolerance = -1;
-  int layoutRetries = 0;  ///< block_structured's fallback ladder (layout_retries)
+  int layoutRetries = 0;                  ///< block_structured's fallback ladder (layout_retries)
+  std::string layoutRules = "refinable";  ///< block_structured's layout rules (layout_rules)
 };
 
 pipeline::HexMeshOptions toOptions(const HexMeshArgs& a) {
@@ -237,6 +238,9 @@ PyHexMesh blockStructured(const HexMeshArgs& a) {
   options.layout = toOptions(layout);
   if (a.layoutRetries < 0) invalidArgument("layout_retries must be >= 0");
   options.layoutRetries = a.layoutRetries;
+  if (a.layoutRules != "refinable" && a.layoutRules != "chord")
+    invalidArgument("layout_rules '" + a.layoutRules + "': give \"refinable\" or \"chord\"");
+  options.refinableLayout = a.layoutRules == "refinable";
   const std::optional<io::HexMeshFormat> format = outputFormat(a.output);
   const std::optional<io::HexMeshFormat> layoutFormat = outputFormat(a.layoutOutput);
   const pipeline::PrepareOptions po = prepareOptions(a);
@@ -409,7 +413,7 @@ PYBIND11_MODULE(flexhex, m) {
          const std::string& untangler, int maxSweeps, int maxIterations, double minQuality,
          std::optional<std::string> output, bool allowInvalid, bool retrace, bool sanitize,
          const py::object& blockStructuredLayout, std::optional<std::string> layoutOutput,
-         double tolerance, int layoutRetries) {
+         double tolerance, int layoutRetries, const std::string& layoutRules) {
         HexMeshArgs a{.input = path,
                       .target = target,
                       .mode = mode,
@@ -436,7 +440,8 @@ PYBIND11_MODULE(flexhex, m) {
                       .blockStructured = std::nullopt,
                       .layoutOutput = std::move(layoutOutput),
                       .tolerance = tolerance,
-                      .layoutRetries = layoutRetries};
+                      .layoutRetries = layoutRetries,
+                      .layoutRules = layoutRules};
         if (blockStructuredLayout.is_none()) {
           if (a.layoutOutput) invalidArgument("layout_output needs block_structured");
           return hexmesh(a);
@@ -460,6 +465,9 @@ PYBIND11_MODULE(flexhex, m) {
       py::arg("block_structured") = py::none(), py::arg("layout_output") = py::none(),
       py::arg("tolerance") = -1.0,
       py::arg("layout_retries") = pipeline::BlockStructuredOptions{}.layoutRetries,
+      py::arg("layout_rules") = pipeline::BlockStructuredOptions{}.refinableLayout
+                                    ? std::string("refinable")
+                                    : std::string("chord"),
       R"doc(The whole job on a .hexex map: prepare (read, sanitize, trace walls if it has none,
 T-mesh), quantize for `target` hexes (or coarsest=True) in `mode` ("fixed", "flexible",
 "padded"), verify, place, untangle, measure and certify. Returns a HexMesh (vertices, hexes,
@@ -469,7 +477,8 @@ is valid or allow_invalid. block_structured=LAYOUT (a hex count or "coarsest"): 
 block-structured mesh of `flexhex hexmesh --block-structured LAYOUT --target N` — `block` is
 then the layout hex of every hex, the report has layout_blocks, and layout_output writes the
 layout; a refused mesh is retried with the layout target x10 at most layout_retries times
-(report["layout_attempts"], as --layout-retries). tolerance >= 0: seam residuals up to it are rounding (as --tolerance). Raises
+(report["layout_attempts"], as --layout-retries); layout_rules "refinable" (default) or
+"chord" as --layout-rules. tolerance >= 0: seam residuals up to it are rounding (as --tolerance). Raises
 flexhex.Error for bad input or options.)doc");
 
   m.def("info", &info, py::arg("path"), py::arg("tolerance") = -1.0,

@@ -124,6 +124,19 @@ def test_block_structured_report_matches_cli(prism, tmp_path):
         assert from_cli[key] == from_python[key]
 
 
+def test_block_structured_layout_rules(prism):
+    # Both rule sets are honoured and reported; the default is the CLI's (refinable).
+    for rules in ("refinable", "chord"):
+        r = flexhex.hexmesh(str(prism), target=2000, mode="flexible", block_structured=1,
+                            layout_rules=rules).report
+        assert r["layout_rules"] == rules and r["valid"] is True
+    assert flexhex.hexmesh(str(prism), target=2000, mode="flexible",
+                           block_structured=1).report["layout_rules"] == "refinable"
+    with pytest.raises(flexhex.Error) as e:
+        flexhex.hexmesh(str(prism), target=2000, block_structured=1, layout_rules="tangent")
+    assert e.value.code == flexhex.ErrorCode.INVALID_ARGUMENT
+
+
 def test_block_structured_bad_arguments(prism, tmp_path):
     for bad in ("abc", "1x", ""):
         with pytest.raises(flexhex.Error) as e:
