@@ -27,13 +27,15 @@ mesh::SeamlessMap perturbed(mesh::SeamlessMap m) {
   std::uniform_real_distribution<double> unit(-1e-9, 1e-9);
   char buf[64];
   for (core::TetId t : m.mesh.tets()) {
-    for (auto& p : m.params[t]) {
+    mesh::TetParams q = m.params[t];
+    for (auto& p : q) {
       for (int i = 0; i < 3; ++i) {
         const double d = p[i].get_d() * (1.0 + unit(rng));
         std::snprintf(buf, sizeof buf, "%.17g", d);
         p[i] = core::parseRational(buf).value();
       }
     }
+    m.params.set(t, q);
   }
   mesh::refreshDoubleParams(m);
   m.walls.clear();

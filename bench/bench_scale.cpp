@@ -103,12 +103,14 @@ mesh::SeamlessMap perturbed(mesh::SeamlessMap m) {
   std::uniform_real_distribution<double> unit(-1e-9, 1e-9);
   char buf[64];
   for (core::TetId t : m.mesh.tets()) {
-    for (auto& p : m.params[t]) {
+    mesh::TetParams q = m.params[t];
+    for (auto& p : q) {
       for (int i = 0; i < 3; ++i) {
         std::snprintf(buf, sizeof buf, "%.17g", p[i].get_d() * (1.0 + unit(rng)));
         p[i] = core::parseRational(buf).value();
       }
     }
+    m.params.set(t, q);
   }
   mesh::refreshDoubleParams(m);
   m.walls.clear();

@@ -111,6 +111,7 @@ FaceTransitions computeTransitions(const mesh::SeamlessMap& map, const Transitio
   out.perHalfFace_.assignIdentity(4 * mesh.numTets());
   std::vector<SeamProblem> failures;
   FaceCornersMpz general;  // reused: its integers stop allocating once grown
+  mesh::TetParams pa, pb;  // likewise
 
   for (FaceId f : mesh.faces()) {
     if (mesh.isBoundary(f)) continue;
@@ -122,8 +123,8 @@ FaceTransitions computeTransitions(const mesh::SeamlessMap& map, const Transitio
               a2 = mesh.localCorner(ta, v[2]);
     const int b0 = mesh.localCorner(tb, v[0]), b1 = mesh.localCorner(tb, v[1]),
               b2 = mesh.localCorner(tb, v[2]);
-    const auto& pa = map.params[ta];
-    const auto& pb = map.params[tb];
+    map.params.load(ta, pa);
+    map.params.load(tb, pb);
     const auto& da = map.paramsD[ta];
     const auto& db = map.paramsD[tb];
 

@@ -373,9 +373,8 @@ class Parser {
     RawTet t{};
     t.line = in_.line();
     for (int k = 0; k < 4; ++k) t.vertices[k] = parseIndex(tokens_[k], "tet vertex index");
-    // Filled in place: moving a gmpxx rational re-initialises (allocates) the source.
-    raw_.params.emplace_back();
-    RawTetParams& params = raw_.params.back();
+    // Parsed into reused rationals, then packed (mesh::ParamStore).
+    mesh::TetParams& params = tetParams_;
     for (int c = 0; c < 4; ++c) {
       for (int k = 0; k < 3; ++k) {
         const std::string_view token = tokens_[4 + 3 * c + k];
@@ -391,9 +390,10 @@ class Parser {
                    " parameter is out of the double range: " + quoted(token));
         }
         if (!core::isIntegerOrFractionSyntax(token)) raw_.exactSyntax = false;
-        params[c][k] = std::move(*q);
+        params[c][k].swap(*q);
       }
     }
+    raw_.params.push_back(params);
     raw_.tets.push_back(t);
   }
 
@@ -427,6 +427,7 @@ class Parser {
   LineReader in_;
   RawHexex raw_;
   std::vector<std::string_view> tokens_;
+  mesh::TetParams tetParams_;  ///< the tet being read
 };
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "flexhex/core/error.hpp"
 #include "flexhex/core/id_vector.hpp"
 #include "flexhex/core/rational.hpp"
+#include "flexhex/mesh/param_store.hpp"
 
 namespace flexhex::io::detail {
 
@@ -24,9 +25,6 @@ struct RawTet {
   std::array<std::uint64_t, 4> vertices;
   std::size_t line;
 };
-
-/// Exact corner parameters of one tet (the same type as mesh::TetParams).
-using RawTetParams = std::array<core::Vec3Q, 4>;
 
 struct RawWall {
   std::array<std::uint64_t, 3> vertices;
@@ -46,9 +44,8 @@ struct RawHexex {
   std::vector<RawVertex> vertices;
   std::vector<RawTet> tets;
   /// Parameters of tets[i] at index i, kept apart from the records and in the map's own
-  /// container, so the map takes them over without a copy (a rational costs ~64 bytes; two
-  /// copies would double the reader's peak memory).
-  core::IdVector<core::TetId, RawTetParams> params;
+  /// packed container, so the map takes them over without a copy.
+  mesh::ParamStore params;
   bool hasWallSection = false;
   bool hasFeatureSection = false;
   bool exactSyntax = true;

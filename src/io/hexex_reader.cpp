@@ -171,7 +171,7 @@ void validateIndices(const RawHexex& raw, const HexexReadOptions& options) {
   for (std::size_t i = 0; i < raw.tets.size(); ++i) {
     // On machine integers where the parameters allow (mesh/seamless_map.hpp), not with a
     // rational operation and gcd per product.
-    const core::Rational det = mesh::parametricVolume6(raw.params[core::TetId::fromIndex(i)]);
+    const core::Rational det = mesh::parametricVolume6(raw.params, core::TetId::fromIndex(i));
     if (sgn(det) <= 0) {
       problems.add(raw.tets[i].line, "tet " + std::to_string(i) + " has " +
                                          (sgn(det) == 0 ? "zero" : "negative") +

@@ -101,9 +101,11 @@ void format(const mesh::SeamlessMap& map, Sink& sink) {
 
   out += std::to_string(m.numTets());
   out += '\n';
+  mesh::TetParams p;  // reused across tets
   for (core::TetId t : m.tets()) {
     appendIds(out, m.tetVertices(t));
-    for (const core::Vec3Q& q : map.params[t]) {
+    map.params.load(t, p);
+    for (const core::Vec3Q& q : p) {
       for (std::size_t k = 0; k < 3; ++k) {
         out += ' ';
         appendRational(out, q[k]);

@@ -7,9 +7,30 @@
 #include "flexhex/core/dyadic.hpp"
 
 namespace flexhex::mesh {
+namespace {
+
+/// The volume ×6 of corners n[3c + k] / 2^shift (|n| < 2^62).
+Rational dyadicVolume6(const std::array<std::int64_t, 12>& n, int shift) {
+  std::array<std::array<std::int64_t, 3>, 3> e{};
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t k = 0; k < 3; ++k) e[i][k] = n[3 * (i + 1) + k] - n[k];
+  return core::tripleProductOverPow2(e[0].data(), e[1].data(), e[2].data(), 3 * shift);
+}
+
+}  // namespace
 
 Rational parametricVolume6(const SeamlessMap& map, TetId t) {
-  return parametricVolume6(map.params[t]);
+  return parametricVolume6(map.params, t);
+}
+
+Rational parametricVolume6(const ParamStore& params, TetId t) {
+  std::array<std::int64_t, 12> n{};
+  int shift = 0;
+  if (params.smallDyadics(t, n, shift)) return dyadicVolume6(n, shift);
+  // The library is single-threaded: the scratch rationals keep their limbs across calls.
+  static thread_local TetParams scratch;
+  params.load(t, scratch);
+  return parametricVolume6(scratch);
 }
 
 Rational parametricVolume6(const TetParams& p) {
@@ -21,12 +42,7 @@ Rational parametricVolume6(const TetParams& p) {
     for (int k = 0; k < 3; ++k) values[static_cast<std::size_t>(3 * c + k)] = &p[c][k];
   std::array<std::int64_t, 12> n{};
   int shift = 0;
-  if (core::toCommonShift(values, n, shift)) {
-    std::array<std::array<std::int64_t, 3>, 3> e{};
-    for (std::size_t i = 0; i < 3; ++i)
-      for (std::size_t k = 0; k < 3; ++k) e[i][k] = n[3 * (i + 1) + k] - n[k];
-    return core::tripleProductOverPow2(e[0].data(), e[1].data(), e[2].data(), 3 * shift);
-  }
+  if (core::toCommonShift(values, n, shift)) return dyadicVolume6(n, shift);
   // The library is single-threaded: the scratch integers are reused across calls.
   static thread_local core::CommonDenominator common;
   static thread_local std::array<mpz_class, 9> e;
@@ -50,8 +66,11 @@ Rational parametricVolume6(const TetParams& p) {
 
 void refreshDoubleParams(SeamlessMap& map) {
   map.paramsD.resize(map.params.size());
-  for (TetId t : map.params.ids())
-    for (int c = 0; c < 4; ++c) map.paramsD[t][c] = core::toDouble(map.params[t][c]);
+  TetParams p;
+  for (TetId t : map.params.ids()) {
+    map.params.load(t, p);
+    for (int c = 0; c < 4; ++c) map.paramsD[t][c] = core::toDouble(p[c]);
+  }
 }
 
 }  // namespace flexhex::mesh

@@ -125,7 +125,8 @@ SeamlessMap subdivideOnce(const SeamlessMap& in) {
   }
 
   IdVector<TetId, TetVertices> tets;
-  IdVector<TetId, TetParams> params;
+  ParamStore params;
+  TetParams corners;
   tets.reserve(8 * nT);
   params.reserve(8 * nT);
   std::array<VertexId, kNumSlots> ids;
@@ -133,13 +134,15 @@ SeamlessMap subdivideOnce(const SeamlessMap& in) {
   std::array<Vec3d, kNumSlots> x;
   auto emit = [&](const Slots& s) {
     tets.push_back({ids[s[0]], ids[s[1]], ids[s[2]], ids[s[3]]});
-    params.push_back({q[s[0]], q[s[1]], q[s[2]], q[s[3]]});
+    for (std::size_t c = 0; c < 4; ++c) corners[c] = q[s[c]];
+    params.push_back(corners);
   };
   for (TetId t : m.tets()) {
     const TetVertices& tv = m.tetVertices(t);
+    in.params.load(t, corners);
     for (std::size_t c = 0; c < 4; ++c) {
       ids[c] = tv[c];
-      q[c] = in.params[t][c];
+      q[c] = corners[c];
       x[c] = m.position(tv[c]);
     }
     for (std::size_t e = 0; e < 6; ++e) {

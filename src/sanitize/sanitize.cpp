@@ -441,11 +441,11 @@ class Sanitizer {
     out.hasWallSection = in_.hasWallSection;
     out.source = in_.source;
     report_.wallsDropped = in_.walls.size();
+    Rational x;  // reused: no allocation per value
     for (TetId tet : mesh_.tets()) {
       for (int c = 0; c < 4; ++c) {
         for (int i = 0; i < 3; ++i) {
           const auto found = uf_.find(slot(tet, c, i));
-          Rational& x = out.params[tet][c][i];  // assigned in place: no allocation
           const Rational& root = rootValue[found.root];
           if (found.offset->isZero()) {
             x = root;
@@ -453,6 +453,7 @@ class Sanitizer {
           } else {
             x = root * found.sign + found.offset->evaluate(t);
           }
+          out.params.set(tet, c, i, x);
         }
       }
     }

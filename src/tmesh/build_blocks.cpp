@@ -99,14 +99,16 @@ void buildBlocks(BuildContext& ctx) {
   }
 
   // Boxes: bounding box of the block in its chart, which must be filled exactly.
+  mesh::TetParams corners;  // reused across tets
   for (BlockId b : tm.blocks.ids()) {
     Block& block = tm.blocks[b];
     bool first = true;
     Rational volume6 = 0;
     for (TetId t : block.tets) {
       volume6 += mesh::parametricVolume6(ctx.map, t);
+      ctx.map.params.load(t, corners);
       for (int c = 0; c < 4; ++c) {
-        const Vec3Q p = tm.tetToBlock.apply(t, ctx.map.params[t][c]);
+        const Vec3Q p = tm.tetToBlock.apply(t, corners[c]);
         if (first) {
           block.boxMin = p;
           block.boxMax = p;

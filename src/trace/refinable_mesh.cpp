@@ -36,9 +36,12 @@ RefinableMesh::RefinableMesh(const mesh::SeamlessMap& map, const analysis::MapAn
   liveTets_ = verts_.size();
 }
 
-const Vec3Q& RefinableMesh::param(Index t, Index v) const {
-  for (int c = 0; c < 4; ++c)
-    if (verts_[t][c] == v) return params(t)[c];
+const Vec3Q RefinableMesh::param(Index t, Index v) const {
+  for (int c = 0; c < 4; ++c) {
+    if (verts_[t][c] != v) continue;
+    return t < numInputTets_ ? input_.params.corner(core::TetId(t), c)
+                             : params_[t - numInputTets_][c];
+  }
   throw core::Error(core::ErrorCode::kInternal, "trace: vertex is not a corner of the tet");
 }
 

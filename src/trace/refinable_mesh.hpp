@@ -70,11 +70,12 @@ class RefinableMesh {
   [[nodiscard]] Index chart(Index t) const { return chart_[t]; }
   /// Input tets read the input's parameters (they are never changed, only replaced by
   /// children), so tracing does not copy the map's exact parameters.
-  [[nodiscard]] const mesh::TetParams& params(Index t) const {
+  /// (A copy: the input's parameters are packed, mesh::ParamStore.)
+  [[nodiscard]] const mesh::TetParams params(Index t) const {
     return t < numInputTets_ ? input_.params[core::TetId(t)] : params_[t - numInputTets_];
   }
   /// Parameter of vertex v (a corner of t) in t's chart.
-  [[nodiscard]] const Vec3Q& param(Index t, Index v) const;
+  [[nodiscard]] const Vec3Q param(Index t, Index v) const;
   [[nodiscard]] const Vec3d& position(Index v) const { return positions_[v]; }
 
   /// Live tets with corner v.

@@ -135,7 +135,7 @@ mesh::SeamlessMap buildRefinedMap(const mesh::SeamlessMap& input, const Refinabl
   core::IdVector<core::VertexId, core::Vec3d> positions;
   for (Index v = 0; v < rm.numVertices(); ++v) positions.push_back(rm.position(v));
   core::IdVector<core::TetId, mesh::TetVertices> tets;
-  core::IdVector<core::TetId, mesh::TetParams> params;
+  mesh::ParamStore params;
   for (Index t = 0; t < rm.numTets(); ++t) {
     if (!rm.alive(t)) continue;
     mesh::TetVertices tv;
@@ -228,7 +228,8 @@ TraceResult traceMotorcycleComplex(const mesh::SeamlessMap& map,
     }
     const ToroidalWitness w = witnesses.front();
     Rational centre = 0;
-    for (int c = 0; c < 4; ++c) centre += rm.params(w.tet)[c][w.axis];
+    const mesh::TetParams wp = rm.params(w.tet);
+    for (int c = 0; c < 4; ++c) centre += wp[c][w.axis];
     centre /= 4;
     tracer.setCrossWalls(true);
     tracer.seedCut(w.tet, w.axis, centre);

@@ -194,8 +194,8 @@ void WallTracer::seedEdge(Index a0, Index b0) {
         for (int k = 0; k < 3 && !changed; ++k) {
           if (k == d) continue;
           const Rational& c = pp[k];
-          const Rational& px = mesh_.param(t, x)[k];
-          const Rational& py = mesh_.param(t, y)[k];
+          const Rational px = mesh_.param(t, x)[k];
+          const Rational py = mesh_.param(t, y)[k];
           const int sx = sgn(px - c), sy = sgn(py - c);
           if (sx == 0 && placeWall(p, q, x, mesh_.chart(t), k, 0, true)) ++counts_.seedFaces;
           if (sy == 0 && placeWall(p, q, y, mesh_.chart(t), k, 0, true)) ++counts_.seedFaces;
@@ -220,12 +220,12 @@ void WallTracer::seedVertex(Index v) {
     for (Index t : tets) {
       const auto& tv = mesh_.tetVertices(t);
       for (int k = 0; k < 3 && !changed; ++k) {
-        const Rational& c = mesh_.param(t, v)[k];
+        const Rational c = mesh_.param(t, v)[k];
         for (int i = 0; i < 4 && !changed; ++i) {
           for (int i2 = i + 1; i2 < 4 && !changed; ++i2) {
             if (tv[i] == v || tv[i2] == v) continue;
-            const Rational& px = mesh_.params(t)[i][k];
-            const Rational& py = mesh_.params(t)[i2][k];
+            const Rational px = mesh_.params(t)[i][k];
+            const Rational py = mesh_.params(t)[i2][k];
             if (sgn(px - c) * sgn(py - c) < 0) {
               mesh_.splitEdge(tv[i], tv[i2], Rational((c - px) / (py - px)));
               changed = true;
@@ -242,7 +242,7 @@ void WallTracer::seedVertex(Index v) {
       for (int i2 = i + 1; i2 < 4; ++i2) {
         if (tv[i] == v || tv[i2] == v) continue;
         for (int k = 0; k < 3; ++k) {
-          const Rational& c = mesh_.param(t, v)[k];
+          const Rational c = mesh_.param(t, v)[k];
           if (mesh_.params(t)[i][k] == c && mesh_.params(t)[i2][k] == c &&
               placeWall(v, tv[i], tv[i2], mesh_.chart(t), k, 0, true)) {
             ++counts_.seedFaces;

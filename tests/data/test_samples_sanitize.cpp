@@ -36,10 +36,10 @@ mesh::SeamlessMap perturbed(const mesh::SeamlessMap& exact, double noise, unsign
   for (core::TetId t : m.mesh.tets()) {
     for (int c = 0; c < 4; ++c) {
       for (int i = 0; i < 3; ++i) {
-        double p = m.params[t][c][i].get_d();
+        double p = m.params.value(t, c, i).get_d();
         if (p != 0) p *= 1.0 + unit(rng);
         std::snprintf(buf, sizeof buf, "%.17g", p);
-        m.params[t][c][i] = core::parseRational(buf).value();
+        m.params.set(t, c, i, core::parseRational(buf).value());
       }
     }
   }

@@ -19,6 +19,7 @@ add_library(flexhex_fuzz_reader STATIC
   ${PROJECT_SOURCE_DIR}/src/io/hexex_parse.cpp
   ${PROJECT_SOURCE_DIR}/src/io/hexex_reader.cpp
   ${PROJECT_SOURCE_DIR}/src/mesh/coordinate_scale.cpp
+  ${PROJECT_SOURCE_DIR}/src/mesh/param_store.cpp
   ${PROJECT_SOURCE_DIR}/src/mesh/seamless_map.cpp
   ${PROJECT_SOURCE_DIR}/src/mesh/tet_mesh.cpp)
 target_include_directories(flexhex_fuzz_reader PUBLIC ${PROJECT_SOURCE_DIR}/include)

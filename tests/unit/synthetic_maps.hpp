@@ -175,7 +175,9 @@ inline void setWalls(SeamlessMap& map, std::vector<FaceId> extra) {
 
 /// Re-expresses tet t in another chart: every corner parameter u becomes T(u).
 inline void transformTet(SeamlessMap& map, TetId t, const Transition& T) {
-  for (Vec3Q& p : map.params[t]) p = T.apply(p);
+  map.params.update(t, [&](mesh::TetParams& q) {
+    for (Vec3Q& p : q) p = T.apply(p);
+  });
   mesh::refreshDoubleParams(map);
 }
 

@@ -77,7 +77,7 @@ TEST(AnalysisTransitions, NonSeamlessFaceIsReportedByName) {
   const int corner = box.mesh.localCorner(t, centre);
   const Rational delta(1, 64);  // exact in double, so the double residual is exactly delta
   SeamlessMap map = box;
-  map.params[t][static_cast<std::size_t>(corner)][0] += delta;
+  map.params.set(t, corner, 0, map.params.value(t, corner, 0) + delta);
   flexhex::mesh::refreshDoubleParams(map);
   ASSERT_GT(flexhex::mesh::parametricVolume6(map, t), 0);
 

@@ -419,7 +419,7 @@ TEST(GenerateChecks, SeamlessCheckDetectsBrokenAndShiftedCharts) {
   const SeamlessMap box = flexhex::generate::box(o);
   const TetId t(5);
   SeamlessMap nudged = box;
-  nudged.params[t][0][0] += Rational(1, 7);
+  nudged.params.set(t, 0, 0, nudged.params.value(t, 0, 0) + Rational(1, 7));
   ASSERT_GT(flexhex::mesh::parametricVolume6(nudged, t), 0);
   std::size_t interiorFacesAtCorner = 0;
   for (int f = 0; f < 4; ++f) {
@@ -429,7 +429,9 @@ TEST(GenerateChecks, SeamlessCheckDetectsBrokenAndShiftedCharts) {
   EXPECT_EQ(countTransitions(nudged).broken, interiorFacesAtCorner);
 
   SeamlessMap shifted = box;
-  for (Vec3Q& p : shifted.params[t]) p += Vec3Q(Rational(3), Rational(-1, 2), Rational(0));
+  shifted.params.update(t, [](flexhex::mesh::TetParams& q) {
+    for (Vec3Q& p : q) p += Vec3Q(Rational(3), Rational(-1, 2), Rational(0));
+  });
   std::size_t interiorFaces = 0;
   for (int f = 0; f < 4; ++f) interiorFaces += !box.mesh.isBoundary(box.mesh.tetFace(t, f));
   const SeamlessCount n = countTransitions(shifted);

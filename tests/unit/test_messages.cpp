@@ -137,7 +137,7 @@ TEST(Messages, TinyResidualsPrintInExponentNotation) {
   const int corner = map.mesh.localCorner(t, v);
   Rational delta(1);
   delta /= Rational(mpz_class(1) << 100);
-  map.params[t][static_cast<std::size_t>(corner)][0] += delta;
+  map.params.set(t, corner, 0, map.params.value(t, corner, 0) + delta);
   flexhex::mesh::refreshDoubleParams(map);
   const Error e = errorOf([&] { (void)flexhex::analysis::computeTransitions(map); });
   EXPECT_EQ(e.code(), ErrorCode::kNotSeamless);

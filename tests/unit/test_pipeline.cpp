@@ -90,10 +90,14 @@ TEST(Pipeline, PerturbedMapIsSanitizedTracedAndMeshed) {
   mesh::SeamlessMap m = prism(3);
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  for (core::TetId t : m.mesh.tets())
-    for (auto& corner : m.params[t])
-      for (int i = 0; i < 3; ++i)
-        corner[i] = core::fromDouble(corner[i].get_d() * (1 + 1e-9 * unit(rng)) + 1e-9 * unit(rng));
+  for (core::TetId t : m.mesh.tets()) {
+    m.params.update(t, [&](mesh::TetParams& p) {
+      for (auto& corner : p)
+        for (int i = 0; i < 3; ++i)
+          corner[i] =
+              core::fromDouble(corner[i].get_d() * (1 + 1e-9 * unit(rng)) + 1e-9 * unit(rng));
+    });
+  }
   mesh::refreshDoubleParams(m);
   m.walls.clear();
   pipeline::PrepareOptions refuse;

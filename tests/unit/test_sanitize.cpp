@@ -30,9 +30,9 @@ SeamlessMap perturbed(const SeamlessMap& exact, double noise, unsigned seed) {
   for (TetId t : m.mesh.tets()) {
     for (int c = 0; c < 4; ++c) {
       for (int i = 0; i < 3; ++i) {
-        const double p = m.params[t][c][i].get_d();
+        const double p = m.params.value(t, c, i).get_d();
         const double d = p * (1.0 + noise * unit(rng)) + noise * unit(rng);
-        m.params[t][c][i] = core::fromDouble(d);
+        m.params.set(t, c, i, core::fromDouble(d));
       }
     }
   }
@@ -170,14 +170,15 @@ TEST(Sanitize, ACoordinateApartByMoreThanTheToleranceIsNotSnapped) {
   const core::Rational shift(1, 1 << 20);
   for (TetId t : exact.mesh.tets())
     for (int c = 0; c < 4; ++c)
-      if (exact.mesh.tetVertices(t)[c] == moved) exact.params[t][c][0] += shift;
+      if (exact.mesh.tetVertices(t)[c] == moved)
+        exact.params.set(t, c, 0, exact.params.value(t, c, 0) + shift);
   mesh::refreshDoubleParams(exact);
   ASSERT_NO_THROW((void)analysis::analyzeMap(exact));
   const sanitize::SanitizeResult r = sanitize::sanitizeMap(perturbed(exact, 1e-9, 8));
   std::size_t corners = 0;
   for (TetId t : r.map.mesh.tets()) {
     for (int c = 0; c < 4; ++c) {
-      const core::Rational& u = r.map.params[t][c][0];
+      const core::Rational u = r.map.params.value(t, c, 0);
       if (r.map.mesh.tetVertices(t)[c] != moved) {
         EXPECT_EQ(u, exact.params[t][c][0]);  // the rest snaps back exactly
         continue;
@@ -200,7 +201,7 @@ TEST(Sanitize, SnappingThatWouldFlattenTetsFallsBackAroundThem) {
   for (TetId t : exact.mesh.tets())
     for (int c = 0; c < 4; ++c)
       if (exact.mesh.tetVertices(t)[c] == moved)
-        exact.params[t][c][0] = core::Rational(3) - core::Rational(1, 1 << 26);
+        exact.params.set(t, c, 0, core::Rational(3) - core::Rational(1, 1 << 26));
   mesh::refreshDoubleParams(exact);
   ASSERT_NO_THROW((void)analysis::analyzeMap(exact));
   const sanitize::SanitizeResult r = sanitize::sanitizeMap(perturbed(exact, 1e-9, 9));
@@ -250,9 +251,10 @@ void rotateTet(SeamlessMap& m, TetId t, double degrees) {
   const double a = degrees * std::numbers::pi / 180;
   for (int c = 0; c < 4; ++c) {
     const core::Vec3d p = m.paramsD[t][c];
-    m.params[t][c] = core::Vec3Q(core::fromDouble(p[0] * std::cos(a) - p[1] * std::sin(a)),
-                                 core::fromDouble(p[0] * std::sin(a) + p[1] * std::cos(a)),
-                                 core::fromDouble(p[2]));
+    m.params.set(t, c,
+                 core::Vec3Q(core::fromDouble(p[0] * std::cos(a) - p[1] * std::sin(a)),
+                             core::fromDouble(p[0] * std::sin(a) + p[1] * std::cos(a)),
+                             core::fromDouble(p[2])));
   }
 }
 
@@ -318,7 +320,7 @@ TEST(Sanitize, SingularEdgeFarFromItsAxisIsNotAligned) {
   ASSERT_TRUE(mid.isValid());
   for (TetId t : in.mesh.vertexTets(mid)) {
     const int c = in.mesh.localCorner(t, mid);
-    in.params[t][c][0] += core::Rational(1, 5);
+    in.params.set(t, c, 0, in.params.value(t, c, 0) + core::Rational(1, 5));
   }
   mesh::refreshDoubleParams(in);
   sanitize::SanitizeOptions loose;

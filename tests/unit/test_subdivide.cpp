@@ -161,7 +161,9 @@ TEST(Subdivide, NonSeamlessInputStaysNonSeamless) {
   // A broken seam is not repaired by subdivision: analysis must still refuse the result.
   SeamlessMap broken = walledPrism(3);
   const core::TetId t = core::TetId::fromIndex(0);
-  broken.params[t][0][2] += core::Rational(1, 100);  // moves one corner in one chart only
+  broken.params.set(
+      t, 0, 2,
+      broken.params.value(t, 0, 2) + core::Rational(1, 100));  // moves one corner in one chart only
   mesh::refreshDoubleParams(broken);
   ASSERT_THROW(analysis::analyzeMap(broken), core::Error);
   const SeamlessMap fine = mesh::subdivide(broken);

@@ -170,7 +170,8 @@ TEST(Trace, ToroidalBlockIsSplitByAnExtraWall) {
 
 TEST(Trace, RefusesAnInexactMap) {
   mesh::SeamlessMap m = prism(3, false);
-  m.params[core::TetId(0)][0][0] += core::Rational(1, 1000);
+  m.params.set(core::TetId(0), 0, 0,
+               m.params.value(core::TetId(0), 0, 0) + core::Rational(1, 1000));
   analysis::AnalysisOptions o;
   o.transitions.tolerance = 1.0;
   o.requireAligned = false;

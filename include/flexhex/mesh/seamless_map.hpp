@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "flexhex/core/rational.hpp"
+#include "flexhex/mesh/param_store.hpp"
 #include "flexhex/mesh/tet_mesh.hpp"
 
 namespace flexhex::mesh {
@@ -14,8 +15,6 @@ namespace flexhex::mesh {
 using core::Rational;
 using core::Vec3Q;
 
-/// Corner parameters of one tet, in that tet's chart, in the tet's corner order.
-using TetParams = std::array<Vec3Q, 4>;
 using TetParamsD = std::array<Vec3d, 4>;
 
 /// Features marked explicitly in the input (the boundary and sharp singular edges are added
@@ -28,8 +27,9 @@ struct ExplicitFeatures {
 
 struct SeamlessMap {
   TetMesh mesh;
-  /// Exact corner parameters, 4 per tet.
-  IdVector<TetId, TetParams> params;
+  /// Exact corner parameters, 4 per tet (packed: read them with `params[t]`, `param`, or
+  /// `params.load` in loops; write with `params.set`).
+  ParamStore params;
   /// The same parameters rounded to double.
   IdVector<TetId, TetParamsD> paramsD;
   /// Motorcycle-complex wall facets (sorted, unique). Empty for plain files.
@@ -47,15 +47,17 @@ struct SeamlessMap {
   std::string source;
 
   /// Parameter of tet t's local corner c.
-  [[nodiscard]] const Vec3Q& param(TetId t, int corner) const { return params[t][corner]; }
+  [[nodiscard]] const Vec3Q param(TetId t, int corner) const { return params.corner(t, corner); }
   /// Parameter of vertex v in tet t's chart (v must be a corner of t).
-  [[nodiscard]] const Vec3Q& param(TetId t, VertexId v) const {
-    return params[t][mesh.localCorner(t, v)];
+  [[nodiscard]] const Vec3Q param(TetId t, VertexId v) const {
+    return params.corner(t, mesh.localCorner(t, v));
   }
 };
 
 /// Exact parametric volume ×6 of t in its own chart.
 Rational parametricVolume6(const SeamlessMap& map, TetId t);
+/// The same for the parameters of tet t in a store (int64 fast path read from the slots).
+Rational parametricVolume6(const ParamStore& params, TetId t);
 /// The same for corner parameters p: (p1 − p0) × (p2 − p0) · (p3 − p0).
 Rational parametricVolume6(const TetParams& p);
 
