@@ -5,7 +5,7 @@
 namespace flexhex::mesh {
 namespace {
 
-static_assert(GMP_NUMB_BITS == 64, "slots hold two 64-bit limbs");
+static_assert(GMP_NUMB_BITS == 64, "numerators are packed as two 64-bit limbs");
 
 __extension__ using UInt128 = unsigned __int128;
 
@@ -31,122 +31,172 @@ void setMagnitude(mpz_ptr z, UInt128 mag, bool negative) {
   mpz_limbs_finish(z, negative ? -n : n);
 }
 
+int bitLength(std::uint64_t x) {
+  return x == 0 ? 0 : 64 - __builtin_clzll(x);
+}
+
 }  // namespace
 
 void ParamStore::resize(std::size_t tets) {
-  slots_.resize(tets * kValuesPerTet);
+  tets_.resize(tets);
 }
 
 void ParamStore::clear() {
-  slots_.clear();
+  tets_.clear();
   fallback_.clear();
+  odds_.assign(1, 1);
+  oddIndex_.clear();
 }
 
 core::TetId ParamStore::push_back(const TetParams& p) {
   const core::TetId t = core::TetId::fromIndex(size());
-  slots_.resize(slots_.size() + kValuesPerTet);
+  tets_.emplace_back();
   set(t, p);
   return t;
 }
 
-void ParamStore::store(Slot& s, const core::Rational& q) {
-  UInt128 num = 0, den = 0;
-  if (magnitude128(q.get_num_mpz_t(), num) && (num >> 127) == 0 &&
-      magnitude128(q.get_den_mpz_t(), den)) {
-    s.num = sgn(q) < 0 ? -static_cast<Int128>(num) : static_cast<Int128>(num);
-    s.den = den;
-    return;
+void ParamStore::store(PackedTet& tet, std::size_t i, const core::Rational& q) {
+  const auto fallback = [&] {
+    if (tet.den[i] == kFallback) {  // reuse its entry
+      fallback_[tet.num[2 * i]] = q;
+      return;
+    }
+    tet.den[i] = kFallback;
+    tet.num[2 * i] = fallback_.size();
+    tet.num[2 * i + 1] = 0;
+    fallback_.push_back(q);
+  };
+  UInt128 num = 0;
+  if (!magnitude128(q.get_num_mpz_t(), num) || (num >> 127) != 0) return fallback();
+  // den = 2^s · o with o odd and below 2^64.
+  const mpz_srcptr d = q.get_den_mpz_t();
+  const mp_bitcnt_t s = mpz_scan1(d, 0);
+  const std::size_t bits = mpz_sizeinbase(d, 2);
+  if (s > 127 || bits - s > 64) return fallback();
+  std::uint32_t index = 0;
+  if (bits > s + 1) {  // an odd part > 1
+    // The odd part from the limbs at bit s (the denominator itself may be wider than 128 bits).
+    const std::size_t w = s / 64;
+    const unsigned r = s % 64;
+    std::uint64_t o = mpz_getlimbn(d, static_cast<mp_size_t>(w)) >> r;
+    if (r != 0) o |= mpz_getlimbn(d, static_cast<mp_size_t>(w + 1)) << (64 - r);
+    const auto found = oddIndex_.find(o);
+    if (found != oddIndex_.end()) {
+      index = found->second;
+    } else {
+      if (odds_.size() >= kMaxOdds) return fallback();  // index kMaxOdds could read as kFallback
+      index = static_cast<std::uint32_t>(odds_.size());
+      odds_.push_back(o);
+      oddIndex_.emplace(o, index);
+    }
   }
-  if (s.den == 0) {  // already a fallback: reuse its entry
-    fallback_[static_cast<std::size_t>(s.num)] = q;
-    return;
-  }
-  s.num = static_cast<Int128>(fallback_.size());
-  s.den = 0;
-  fallback_.push_back(q);
+  if (tet.den[i] == kFallback) fallback_[tet.num[2 * i]] = 0;  // that entry stays unused
+  const UInt128 value = sgn(q) < 0 ? UInt128(0) - num : num;
+  tet.num[2 * i] = static_cast<std::uint64_t>(value);
+  tet.num[2 * i + 1] = static_cast<std::uint64_t>(value >> 64);
+  tet.den[i] = static_cast<std::uint32_t>(s) | index << 7;
 }
 
-void ParamStore::read(const Slot& s, core::Rational& q) const {
-  if (s.den == 0) {
-    q = fallback_[static_cast<std::size_t>(s.num)];
+void ParamStore::read(const PackedTet& tet, std::size_t i, core::Rational& q) const {
+  const std::uint32_t code = tet.den[i];
+  if (code == kFallback) {
+    q = fallback_[tet.num[2 * i]];
     return;
   }
-  const bool negative = s.num < 0;
-  setMagnitude(q.get_num_mpz_t(),
-               negative ? UInt128(0) - static_cast<UInt128>(s.num) : static_cast<UInt128>(s.num),
-               negative);
-  setMagnitude(q.get_den_mpz_t(), s.den, false);
+  const UInt128 value = static_cast<UInt128>(tet.num[2 * i + 1]) << 64 | tet.num[2 * i];
+  const bool negative = (tet.num[2 * i + 1] >> 63) != 0;
+  setMagnitude(q.get_num_mpz_t(), negative ? UInt128(0) - value : value, negative);
+  const int s = static_cast<int>(code & 0x7f);
+  const std::uint64_t o = oddOf(code);
+  mpz_ptr d = q.get_den_mpz_t();
+  if (s + bitLength(o) <= 128) {
+    setMagnitude(d, static_cast<UInt128>(o) << s, false);
+  } else {
+    mpz_set_ui(d, o);
+    mpz_mul_2exp(d, d, static_cast<mp_bitcnt_t>(s));
+  }
 }
 
 void ParamStore::load(core::TetId t, TetParams& out) const {
-  for (int c = 0; c < 4; ++c)
-    for (int k = 0; k < 3; ++k) read(slots_[at(t, c, k)], out[c][k]);
+  const PackedTet& tet = tets_[t.index()];
+  for (std::size_t i = 0; i < kValuesPerTet; ++i) read(tet, i, out[i / 3][i % 3]);
 }
 
 const core::Vec3Q ParamStore::corner(core::TetId t, int c) const {
   core::Vec3Q q;
-  for (int k = 0; k < 3; ++k) read(slots_[at(t, c, k)], q[k]);
+  for (int k = 0; k < 3; ++k) read(tets_[t.index()], static_cast<std::size_t>(3 * c + k), q[k]);
   return q;
 }
 
 const core::Rational ParamStore::value(core::TetId t, int c, int axis) const {
   core::Rational q;
-  read(slots_[at(t, c, axis)], q);
+  read(tets_[t.index()], static_cast<std::size_t>(3 * c + axis), q);
   return q;
 }
 
 void ParamStore::set(core::TetId t, const TetParams& p) {
-  for (int c = 0; c < 4; ++c) set(t, c, p[c]);
+  for (std::size_t i = 0; i < kValuesPerTet; ++i) store(tets_[t.index()], i, p[i / 3][i % 3]);
 }
 
 void ParamStore::set(core::TetId t, int c, const core::Vec3Q& q) {
-  for (int k = 0; k < 3; ++k) set(t, c, k, q[k]);
+  for (int k = 0; k < 3; ++k) store(tets_[t.index()], static_cast<std::size_t>(3 * c + k), q[k]);
 }
 
 void ParamStore::set(core::TetId t, int c, int axis, const core::Rational& q) {
-  store(slots_[at(t, c, axis)], q);
+  store(tets_[t.index()], static_cast<std::size_t>(3 * c + axis), q);
 }
 
 bool ParamStore::smallDyadics(core::TetId t, std::span<std::int64_t, kValuesPerTet> out,
                               int& shift) const {
-  constexpr UInt128 kLimit = UInt128(1) << 62;
-  const Slot* s = &slots_[at(t, 0, 0)];
-  std::array<int, kValuesPerTet> shifts{};
+  const PackedTet& tet = tets_[t.index()];
+  std::array<std::uint64_t, kValuesPerTet> mags{};
   int common = 0;
   for (std::size_t i = 0; i < kValuesPerTet; ++i) {
-    const UInt128 den = s[i].den;
-    if (den == 0 || (den & (den - 1)) != 0 || den > kLimit) return false;
-    const UInt128 mag =
-        s[i].num < 0 ? UInt128(0) - static_cast<UInt128>(s[i].num) : static_cast<UInt128>(s[i].num);
-    if (mag >= kLimit) return false;
-    shifts[i] = __builtin_ctzll(static_cast<std::uint64_t>(den));
-    common = std::max(common, shifts[i]);
+    const std::uint32_t code = tet.den[i];
+    if (code > 62) return false;  // an odd factor, 2^63 or more, or a fallback
+    const auto lo = tet.num[2 * i];
+    const auto hi = tet.num[2 * i + 1];
+    // |n| < 2^62: the high word is the sign extension and the low word in range.
+    if (hi == 0 && lo < (std::uint64_t{1} << 62)) {
+      mags[i] = lo;
+    } else if (hi == ~std::uint64_t{0} && lo != 0 && 0 - lo < (std::uint64_t{1} << 62)) {
+      mags[i] = 0 - lo;
+    } else {
+      return false;
+    }
+    common = std::max(common, static_cast<int>(code));
   }
   for (std::size_t i = 0; i < kValuesPerTet; ++i) {
-    const std::int64_t n = static_cast<std::int64_t>(s[i].num);
-    const int up = common - shifts[i];
-    const std::uint64_t mag =
-        n < 0 ? 0 - static_cast<std::uint64_t>(n) : static_cast<std::uint64_t>(n);
+    const int up = common - static_cast<int>(tet.den[i]);
+    const std::uint64_t mag = mags[i];
     if (up > 0 && (mag >> (62 - up)) != 0) return false;  // mag · 2^up would reach 2^62
-    out[i] = n < 0 ? -static_cast<std::int64_t>(mag << up) : static_cast<std::int64_t>(mag << up);
+    const auto n = static_cast<std::int64_t>(mag << up);
+    out[i] = tet.num[2 * i + 1] != 0 ? -n : n;
   }
   shift = common;
   return true;
 }
 
 bool operator==(const ParamStore& a, const ParamStore& b) {
-  if (a.slots_.size() != b.slots_.size()) return false;
+  if (a.size() != b.size()) return false;
   core::Rational qa, qb;
-  for (std::size_t i = 0; i < a.slots_.size(); ++i) {
-    const ParamStore::Slot& sa = a.slots_[i];
-    const ParamStore::Slot& sb = b.slots_[i];
-    if (sa.den != 0 && sb.den != 0) {
-      if (sa.num != sb.num || sa.den != sb.den) return false;
-      continue;
+  for (std::size_t t = 0; t < a.tets_.size(); ++t) {
+    const ParamStore::PackedTet& ta = a.tets_[t];
+    const ParamStore::PackedTet& tb = b.tets_[t];
+    for (std::size_t i = 0; i < ParamStore::kValuesPerTet; ++i) {
+      const std::uint32_t ca = ta.den[i], cb = tb.den[i];
+      if (ca != ParamStore::kFallback && cb != ParamStore::kFallback) {
+        // Packed values are in lowest terms: equal iff numerator, power of two and odd
+        // factor are (the odd tables of two stores differ in order).
+        if (ta.num[2 * i] != tb.num[2 * i] || ta.num[2 * i + 1] != tb.num[2 * i + 1] ||
+            (ca & 0x7f) != (cb & 0x7f) || a.oddOf(ca) != b.oddOf(cb))
+          return false;
+        continue;
+      }
+      a.read(ta, i, qa);
+      b.read(tb, i, qb);
+      if (qa != qb) return false;
     }
-    a.read(sa, qa);
-    b.read(sb, qb);
-    if (qa != qb) return false;
   }
   return true;
 }

@@ -435,27 +435,28 @@ class Sanitizer {
     SanitizeResult result;
     mesh::SeamlessMap& out = result.map;
     out.mesh = in_.mesh;
-    out.params = in_.params;
+    out.params.resize(in_.params.size());  // every tet is set below
     out.features = in_.features;
     out.exactSyntax = true;
     out.hasWallSection = in_.hasWallSection;
     out.source = in_.source;
     report_.wallsDropped = in_.walls.size();
-    Rational x;  // reused: no allocation per value
+    mesh::TetParams values;  // reused: no allocation per value
     for (TetId tet : mesh_.tets()) {
       for (int c = 0; c < 4; ++c) {
         for (int i = 0; i < 3; ++i) {
           const auto found = uf_.find(slot(tet, c, i));
           const Rational& root = rootValue[found.root];
+          Rational& x = values[c][i];
           if (found.offset->isZero()) {
             x = root;
             if (found.sign < 0) mpq_neg(x.get_mpq_t(), x.get_mpq_t());
           } else {
             x = root * found.sign + found.offset->evaluate(t);
           }
-          out.params.set(tet, c, i, x);
         }
       }
+      out.params.set(tet, values);
     }
     // The scalar system is done: release it before the verification allocates its own.
     uf_ = AffineUnionFind(0);

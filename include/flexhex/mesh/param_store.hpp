@@ -1,15 +1,18 @@
 #pragma once
-/// Packed exact corner parameters (issue #12): 12 rationals per tet in fixed 32-byte slots —
-/// numerator and denominator as 128-bit integers when they fit (every parameter of the samples
-/// and their subdivisions), otherwise an index into a side table of GMP rationals. A GMP
-/// rational costs 32 bytes of struct plus its limbs (48–64 bytes per value); a slot 32.
-/// Values are kept in lowest terms, so equal values have equal slots and reading one back is
-/// a copy, no gcd.
+/// Packed exact corner parameters (issue #12 items 1-2). A seamless map's values are
+/// n / (2^s · q): dyadic, or over one of few odd factors q (femur-shell0: ~90-bit numerators
+/// over 2^43 · one of ~200 odd 44-bit factors, one per chart, several per tet). So a value is
+/// a 128-bit numerator and a 32-bit code (the power of two and the index of q in a table of
+/// the store's distinct odd factors below 2^64): 20 bytes, where a GMP rational takes 32 bytes
+/// of struct and 16–32 of limbs. Values that do not fit (a numerator of 127 bits or more, an
+/// odd factor of 64 bits or more, ...) stay GMP rationals in a side table. Values are in
+/// lowest terms, so reading one back is a copy (no gcd).
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <unordered_map>
 #include <vector>
 
 #include "flexhex/core/id.hpp"
@@ -24,12 +27,12 @@ class ParamStore {
  public:
   static constexpr std::size_t kValuesPerTet = 12;
 
-  [[nodiscard]] std::size_t size() const { return slots_.size() / kValuesPerTet; }
-  [[nodiscard]] bool empty() const { return slots_.empty(); }
+  [[nodiscard]] std::size_t size() const { return tets_.size(); }
+  [[nodiscard]] bool empty() const { return tets_.empty(); }
   [[nodiscard]] core::IdRange<core::TetId> ids() const {
     return core::IdRange<core::TetId>(size());
   }
-  void reserve(std::size_t tets) { slots_.reserve(tets * kValuesPerTet); }
+  void reserve(std::size_t tets) { tets_.reserve(tets); }
   /// Shrinks, or grows with zero parameters.
   void resize(std::size_t tets);
   void clear();
@@ -67,28 +70,29 @@ class ParamStore {
   /// paths of core/dyadic.hpp without reading GMP values.
   bool smallDyadics(core::TetId t, std::span<std::int64_t, kValuesPerTet> out, int& shift) const;
 
-  /// Values that do not fit a slot (kept as GMP rationals).
+  /// Values kept as GMP rationals (those that do not fit the packed form).
   [[nodiscard]] std::size_t fallbackCount() const { return fallback_.size(); }
 
   friend bool operator==(const ParamStore& a, const ParamStore& b);
 
  private:
-  __extension__ using Int128 = __int128;
-  __extension__ using UInt128 = unsigned __int128;
-  /// den > 0: the value num / den in lowest terms. den == 0: num is an index into fallback_.
-  struct Slot {
-    Int128 num = 0;
-    UInt128 den = 1;
+  /// den[i]: bits 0–6 the power of two, bits 7–31 the index into odds_ (0: no odd factor);
+  /// kFallback: the value is fallback_[num[2i]].
+  static constexpr std::uint32_t kFallback = 0xffffffff;
+  static constexpr std::uint32_t kMaxOdds = (std::uint32_t{1} << 25) - 1;
+  struct PackedTet {
+    std::array<std::uint64_t, 2 * kValuesPerTet> num{};  ///< (low, high) words, two's complement
+    std::array<std::uint32_t, kValuesPerTet> den{};
   };
 
-  [[nodiscard]] static std::size_t at(core::TetId t, int c, int axis) {
-    return t.index() * kValuesPerTet + static_cast<std::size_t>(3 * c + axis);
-  }
-  void store(Slot& s, const core::Rational& q);
-  void read(const Slot& s, core::Rational& q) const;
+  void store(PackedTet& tet, std::size_t i, const core::Rational& q);
+  void read(const PackedTet& tet, std::size_t i, core::Rational& q) const;
+  [[nodiscard]] std::uint64_t oddOf(std::uint32_t code) const { return odds_[code >> 7]; }
 
-  std::vector<Slot> slots_;
+  std::vector<PackedTet> tets_;
   std::vector<core::Rational> fallback_;
+  std::vector<std::uint64_t> odds_{1};  ///< distinct odd factors; odds_[0] = 1
+  std::unordered_map<std::uint64_t, std::uint32_t> oddIndex_;  ///< odds_ → index
 };
 
 }  // namespace flexhex::mesh
