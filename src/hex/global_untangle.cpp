@@ -99,6 +99,13 @@ class MeshProblem final : public LbfgsProblem {
       positive_[h] = hexMinNormalizedDet(corners(h), size_[h], points_) > 0;
   }
   std::vector<double>& weights() { return weight_; }
+  /// From now on the energy has a spring weight · |x − x_now|² / s² per variable (s: the
+  /// smallest reference size of its hexes).
+  void anchor(double weight) {
+    anchorWeight_ = weight;
+    anchor_.resize(vars_.size());
+    for (std::size_t i = 0; i < vars_.size(); ++i) anchor_[i] = p_.mesh.positions[vars_[i]];
+  }
 
   /// D⁻ at the last accepted point: the smallest normalised determinant over the hexes with a
   /// movable corner (+∞ if there are none).
@@ -143,6 +150,13 @@ class MeshProblem final : public LbfgsProblem {
     }
     if (!std::isfinite(e)) return std::numeric_limits<double>::infinity();
     trialMinDet_ = dmin;
+    if (anchorWeight_ > 0)
+      for (std::size_t i = 0; i < vars_.size(); ++i) {
+        const Vec3d d = p_.mesh.positions[vars_[i]] - anchor_[i];
+        const double k = anchorWeight_ / (vertexSize_[i] * vertexSize_[i]);
+        e += k * core::dot(d, d);
+        gradient_[i] += d * (2 * k);
+      }
     for (std::size_t i = 0; i < vars_.size(); ++i)
       setBlock(g, i, tangential(vars_[i], gradient_[i], trialFrame_[i]));
     return e;
@@ -226,6 +240,8 @@ class MeshProblem final : public LbfgsProblem {
   std::vector<double> vertexSize_, weight_;
   std::vector<std::uint8_t> positive_;
   std::vector<Vec3d> frame_, trialFrame_, gradient_;
+  std::vector<Vec3d> anchor_;  ///< per variable: where its spring holds it (anchor())
+  double anchorWeight_ = 0;
   std::vector<std::size_t> hint_;  ///< per variable: its last nearest feature element
   double eps_ = kTinyEpsilon;
   bool guard_ = false;
@@ -347,10 +363,10 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
     return whole ? std::vector<std::uint8_t>(placed.mesh.positions.size(), 1)
                  : regionAround(placed, now, o.qualityThreshold, o.regionRings);
   };
-  std::unique_ptr<MeshProblem> problem = std::make_unique<MeshProblem>(
-      placed, features, referenceSizes,
-      start.inverted > 0 ? regionAround(placed, q0, 1e-12, o.regionRings) : qualityRegion(q0),
-      points);
+  std::vector<std::uint8_t> region =
+      start.inverted > 0 ? regionAround(placed, q0, 1e-12, o.regionRings) : qualityRegion(q0);
+  std::unique_ptr<MeshProblem> problem =
+      std::make_unique<MeshProblem>(placed, features, referenceSizes, region, points);
   if (problem->numVars() == 0) return;
   VectorXd x = problem->current();
   int budget = o.maxIterations;
@@ -425,8 +441,8 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
 
   // Phase 2: barrier minimisation over the quality region, no hex may invert.
   if (start.inverted > 0) {
-    problem =
-        std::make_unique<MeshProblem>(placed, features, referenceSizes, qualityRegion(q), points);
+    region = qualityRegion(q);
+    problem = std::make_unique<MeshProblem>(placed, features, referenceSizes, region, points);
     x = problem->current();
   }
   problem->setEpsilon(kTinyEpsilon);
@@ -435,15 +451,44 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
   std::vector<Vec3d> best = placed.mesh.positions;
   std::vector<double> bestQ = q;
   Score bestScore = Score::of(q);
-  {
-    const LbfgsResult r = run(o.qualityIterations, 1e-6);
+  // One quality or max-min run from the best state on `region` (the problem set up for it).
+  // On a region (larger meshes) a run that ends no better than the best state is run again
+  // from that state with every variable on a spring (regionAnchor): without it the region's
+  // vertices drift towards the energy's optimum, which the pinned vertices outside cannot
+  // follow, and a hex on the region's edge ends worse than the worst hex before (2012_fandisk
+  // @ 10⁶: the worst hex 0.399 → 0.843, but one on the edge 0.659 → 0.363, so the run was lost).
+  auto qualityRun = [&](const std::string& name, const std::string& capName,
+                        const std::vector<double>* weights) {
+    LbfgsResult r = run(o.qualityIterations, 1e-6);
     problem->store(x);
     problem->updateQualities(q);
-    const Score s = Score::of(q);
-    report.phases.push_back("quality: " + std::to_string(r.iterations) + " it, " +
+    Score s = Score::of(q);
+    report.phases.push_back(name + ": " + std::to_string(r.iterations) + " it, " +
                             stopName(r.stop) + ", SJ min " + shortNumber(s.min) + " mean " +
                             shortNumber(s.mean));
-    if (r.stop == LbfgsStop::kIterationCap) capNote("quality phase", o.qualityIterations);
+    if (r.stop == LbfgsStop::kIterationCap) capNote(capName, o.qualityIterations);
+    if (whole || !(o.regionAnchor > 0) || s.betterThan(bestScore) || budget <= 0) return s;
+    placed.mesh.positions = best;
+    q = bestQ;
+    problem = std::make_unique<MeshProblem>(placed, features, referenceSizes, region, points);
+    if (weights) problem->weights() = *weights;
+    problem->anchor(o.regionAnchor);
+    problem->setEpsilon(kTinyEpsilon);
+    problem->setGuard(true);
+    x = problem->current();
+    r = run(o.qualityIterations, 1e-6);
+    problem->store(x);
+    problem->updateQualities(q);
+    s = Score::of(q);
+    ++report.anchoredRuns;
+    report.phases.push_back(name + ", anchored: " + std::to_string(r.iterations) + " it, " +
+                            stopName(r.stop) + ", SJ min " + shortNumber(s.min) + " mean " +
+                            shortNumber(s.mean));
+    if (r.stop == LbfgsStop::kIterationCap) capNote(capName + " (anchored)", o.qualityIterations);
+    return s;
+  };
+  {
+    const Score s = qualityRun("quality", "quality phase", nullptr);
     if (s.betterThan(bestScore)) {
       bestScore = s;
       best = placed.mesh.positions;
@@ -463,22 +508,15 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
         const double r = (tau - q[h]) / tau;
         weight[h] *= 1 + 9 * r;
       }
-    problem = std::make_unique<MeshProblem>(placed, features, referenceSizes,
-                                            regionAround(placed, q, tau, 2), points);
+    region = regionAround(placed, q, tau, 2);
+    problem = std::make_unique<MeshProblem>(placed, features, referenceSizes, region, points);
     if (problem->numVars() == 0) break;
     problem->weights() = weight;
     problem->setEpsilon(kTinyEpsilon);
     problem->setGuard(true);
     x = problem->current();
-    const LbfgsResult r = run(o.qualityIterations, 1e-6);
-    problem->store(x);
-    problem->updateQualities(q);
-    const Score s = Score::of(q);
-    report.phases.push_back("max-min " + std::to_string(round + 1) + ": " +
-                            std::to_string(r.iterations) + " it, " + stopName(r.stop) +
-                            ", SJ min " + shortNumber(s.min) + " mean " + shortNumber(s.mean));
-    if (r.stop == LbfgsStop::kIterationCap)
-      capNote("max-min round " + std::to_string(round + 1), o.qualityIterations);
+    const Score s = qualityRun("max-min " + std::to_string(round + 1),
+                               "max-min round " + std::to_string(round + 1), &weight);
     if (!s.betterThan(bestScore)) break;
     bestScore = s;
     best = placed.mesh.positions;

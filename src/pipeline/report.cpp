@@ -117,6 +117,7 @@ Json hexMeshReport(const Prepared& p, const HexMeshOptions& options, const HexMe
                   {"sweeps", improve.sweeps},
                   {"iterations", improve.iterations},
                   {"epsilon_updates", improve.epsilonUpdates},
+                  {"anchored_runs", improve.anchoredRuns},
                   {"hit_cap", improve.hitCap},
                   {"unrepairable", improve.unrepairable},
                   {"notes", improve.notes},

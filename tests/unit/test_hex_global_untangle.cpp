@@ -192,6 +192,72 @@ TEST(HexGlobalUntangle, ReportsItsIterationCap) {
   EXPECT_NE(r.notes.front().find("cap"), std::string::npos) << r.notes.front();
 }
 
+/// The box's grid of cubes of side 1/2 with the free vertex nearest `kick` pushed by `by` (its
+/// hexes poor), then graded along each axis onto the same box (x ↦ 4 (x/4)^(1 + grading)): hexes
+/// of unequal volume, whose energy optimum is elsewhere, as on a placed mesh.
+hex::PlacedHexMesh driftingGrid(const Built& b, double grading, const Vec3d& kick,
+                                const Vec3d& by) {
+  hex::PlacedHexMesh p = place(b, 2);
+  std::size_t nearest = 0;
+  double d2 = 1e300;
+  for (std::size_t v = 0; v < p.mesh.positions.size(); ++v) {
+    if (p.constraint[v] != hex::VertexConstraint::kFree) continue;
+    const Vec3d e = p.mesh.positions[v] - kick;
+    if (core::dot(e, e) < d2) {
+      d2 = core::dot(e, e);
+      nearest = v;
+    }
+  }
+  p.mesh.positions[nearest] += by;
+  for (Vec3d& x : p.mesh.positions)
+    for (std::size_t a = 0; a < 3; ++a) x[a] = 4 * std::pow(x[a] / 4, 1 + grading);
+  return p;
+}
+
+// Region mode (forced on this 512-hex grid): the first max-min run lets the region drift
+// towards equal volumes while its pinned surroundings cannot follow, so its edge hexes end
+// below the best minimum (0.47 against 0.82); the run with the spring keeps the gain.
+TEST(HexGlobalUntangle, ARegionRunThatLosesItsEdgeIsRepeatedAnchored) {
+  const Built b = featureBox(4, 4, 4);
+  const hex::PlacedHexMesh start = driftingGrid(b, 0.6, Vec3d(2, 2, 2), Vec3d(0.16, 0.128, 0.112));
+  const hex::HexQuality q0 = hex::measureQuality(start.mesh);
+  ASSERT_EQ(q0.nonPositive, 0u);
+  ASSERT_LT(q0.minScaledJacobian, 0.5);
+  hex::ImproveOptions o;
+  o.wholeMeshHexes = 0;
+  o.regionRings = 1;
+  o.polishLocally = false;
+  double minWithout = 0;
+  for (double anchor : {0.0, 3.0}) {
+    hex::PlacedHexMesh p = start;
+    o.regionAnchor = anchor;
+    const hex::ImproveReport r = hex::improveHexMesh(p, b.map, b.tm, o);
+    const hex::HexQuality q = hex::measureQuality(p.mesh);
+    EXPECT_EQ(q.nonPositive, 0u);
+    EXPECT_GT(q.minScaledJacobian, q0.minScaledJacobian);
+    if (anchor == 0) {
+      EXPECT_EQ(r.anchoredRuns, 0);
+      minWithout = q.minScaledJacobian;
+      continue;
+    }
+    EXPECT_GT(r.anchoredRuns, 0);
+    bool listed = false;
+    for (const auto& phase : r.phases) listed = listed || phase.find("anchored") != phase.npos;
+    EXPECT_TRUE(listed);
+    EXPECT_GT(q.minScaledJacobian, minWithout + 0.03);
+  }
+
+  // The whole mesh (at most wholeMeshHexes hexes) has no pinned edge: no second run, the same
+  // positions with and without the spring.
+  hex::PlacedHexMesh with = start, without = start;
+  o.wholeMeshHexes = hex::ImproveOptions{}.wholeMeshHexes;
+  o.regionAnchor = 3;
+  EXPECT_EQ(hex::improveHexMesh(with, b.map, b.tm, o).anchoredRuns, 0);
+  o.regionAnchor = 0;
+  (void)hex::improveHexMesh(without, b.map, b.tm, o);
+  EXPECT_EQ(with.mesh.positions, without.mesh.positions);
+}
+
 TEST(HexLocalUntangle, StillAvailableAndRepairs) {
   const Built b = featureBox(2, 2, 2);
   hex::PlacedHexMesh p = place(b, 2);

@@ -49,6 +49,11 @@ struct ImproveOptions {
   int regionRings = 3;
   /// kGlobal: meshes of at most this many hexes are optimised whole in the quality phase.
   std::size_t wholeMeshHexes = 20000;
+  /// kGlobal, larger meshes: a quality or max-min run on a region that ends no better than
+  /// the best state is run again from that state with a spring regionAnchor · |x − x₀|² / s²
+  /// on every movable vertex (x₀ its start, s its smallest hex's reference size), so that the
+  /// region cannot drift away from its pinned surroundings. 0: no second run.
+  double regionAnchor = 3;
   /// kGlobal: L-BFGS iterations at most over all phases (untangling, quality, max-min).
   int maxIterations = 5000;
   /// kGlobal: ε updates at most in the untangling phase, L-BFGS iterations per update.
@@ -84,6 +89,7 @@ struct ImproveReport {
   int sweeps = 0;          ///< kLocal: Gauss–Seidel sweeps
   int iterations = 0;      ///< kGlobal: L-BFGS iterations, all phases
   int epsilonUpdates = 0;  ///< kGlobal: ε continuation steps
+  int anchoredRuns = 0;    ///< kGlobal: runs repeated with the spring (regionAnchor)
   /// A sweep or iteration cap stopped a phase before it converged; `notes` says which.
   bool hitCap = false;
   std::vector<std::string> notes;
