@@ -451,14 +451,15 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
   std::vector<Vec3d> best = placed.mesh.positions;
   std::vector<double> bestQ = q;
   Score bestScore = Score::of(q);
-  // One quality or max-min run from the best state on `region` (the problem set up for it).
-  // On a region (larger meshes) a run that ends no better than the best state is run again
-  // from that state with every variable on a spring (regionAnchor): without it the region's
-  // vertices drift towards the energy's optimum, which the pinned vertices outside cannot
-  // follow, and a hex on the region's edge ends worse than the worst hex before (2012_fandisk
-  // @ 10⁶: the worst hex 0.399 → 0.843, but one on the edge 0.659 → 0.363, so the run was lost).
-  auto qualityRun = [&](const std::string& name, const std::string& capName,
-                        const std::vector<double>* weights) {
+  // One run from the best state on `region` (the problem set up for it). On a region (larger
+  // meshes) a quality run that ends no better than the best state is run again from that
+  // state with every variable on a spring (regionAnchor): without it the region's vertices
+  // drift towards the energy's optimum, which the pinned vertices outside cannot follow, and a
+  // hex on the region's edge ends worse than the worst hex before (2012_fandisk @ 10⁶: the
+  // worst hex 0.399 → 0.843, one on the edge 0.659 → 0.363, so the run was lost). The max-min
+  // runs on a region are anchored from the start (no retry): unanchored they were lost
+  // the same way, and their regions grow with the minimum (at 10⁶ 1.5 s for nothing).
+  auto qualityRun = [&](const std::string& name, const std::string& capName, bool retry) {
     LbfgsResult r = run(o.qualityIterations, 1e-6);
     problem->store(x);
     problem->updateQualities(q);
@@ -467,11 +468,11 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
                             stopName(r.stop) + ", SJ min " + shortNumber(s.min) + " mean " +
                             shortNumber(s.mean));
     if (r.stop == LbfgsStop::kIterationCap) capNote(capName, o.qualityIterations);
-    if (whole || !(o.regionAnchor > 0) || s.betterThan(bestScore) || budget <= 0) return s;
+    if (whole || !retry || !(o.regionAnchor > 0) || s.betterThan(bestScore) || budget <= 0)
+      return s;
     placed.mesh.positions = best;
     q = bestQ;
     problem = std::make_unique<MeshProblem>(placed, features, referenceSizes, region, points);
-    if (weights) problem->weights() = *weights;
     problem->anchor(o.regionAnchor);
     problem->setEpsilon(kTinyEpsilon);
     problem->setGuard(true);
@@ -488,7 +489,7 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
     return s;
   };
   {
-    const Score s = qualityRun("quality", "quality phase", nullptr);
+    const Score s = qualityRun("quality", "quality phase", true);
     if (s.betterThan(bestScore)) {
       bestScore = s;
       best = placed.mesh.positions;
@@ -512,11 +513,17 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
     problem = std::make_unique<MeshProblem>(placed, features, referenceSizes, region, points);
     if (problem->numVars() == 0) break;
     problem->weights() = weight;
+    const bool anchored = !whole && o.regionAnchor > 0;
+    if (anchored) {
+      problem->anchor(o.regionAnchor);
+      ++report.anchoredRuns;
+    }
     problem->setEpsilon(kTinyEpsilon);
     problem->setGuard(true);
     x = problem->current();
-    const Score s = qualityRun("max-min " + std::to_string(round + 1),
-                               "max-min round " + std::to_string(round + 1), &weight);
+    const Score s =
+        qualityRun("max-min " + std::to_string(round + 1) + (anchored ? ", anchored" : ""),
+                   "max-min round " + std::to_string(round + 1), false);
     if (!s.betterThan(bestScore)) break;
     bestScore = s;
     best = placed.mesh.positions;

@@ -214,9 +214,10 @@ hex::PlacedHexMesh driftingGrid(const Built& b, double grading, const Vec3d& kic
   return p;
 }
 
-// Region mode (forced on this 512-hex grid): the first max-min run lets the region drift
-// towards equal volumes while its pinned surroundings cannot follow, so its edge hexes end
-// below the best minimum (0.47 against 0.82); the run with the spring keeps the gain.
+// Region mode (forced on this 512-hex grid): without the spring the first max-min run lets
+// the region drift towards equal volumes while its pinned surroundings cannot follow, so its
+// edge hexes end below the best minimum (0.47 against 0.82) and the phase stops; anchored,
+// the max-min runs raise the minimum.
 TEST(HexGlobalUntangle, ARegionRunThatLosesItsEdgeIsRepeatedAnchored) {
   const Built b = featureBox(4, 4, 4);
   const hex::PlacedHexMesh start = driftingGrid(b, 0.6, Vec3d(2, 2, 2), Vec3d(0.16, 0.128, 0.112));

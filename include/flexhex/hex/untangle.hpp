@@ -49,10 +49,10 @@ struct ImproveOptions {
   int regionRings = 3;
   /// kGlobal: meshes of at most this many hexes are optimised whole in the quality phase.
   std::size_t wholeMeshHexes = 20000;
-  /// kGlobal, larger meshes: a quality or max-min run on a region that ends no better than
-  /// the best state is run again from that state with a spring regionAnchor · |x − x₀|² / s²
-  /// on every movable vertex (x₀ its start, s its smallest hex's reference size), so that the
-  /// region cannot drift away from its pinned surroundings. 0: no second run.
+  /// kGlobal, larger meshes: a spring regionAnchor · |x − x₀|² / s² on every movable vertex
+  /// (x₀ its start, s its smallest hex's reference size), so that a region cannot drift away
+  /// from its pinned surroundings: in every max-min run, and in a second quality run (from the
+  /// same start) when the first one ends no better than it started. 0: no spring.
   double regionAnchor = 3;
   /// kGlobal: L-BFGS iterations at most over all phases (untangling, quality, max-min).
   int maxIterations = 5000;
@@ -89,7 +89,7 @@ struct ImproveReport {
   int sweeps = 0;          ///< kLocal: Gauss–Seidel sweeps
   int iterations = 0;      ///< kGlobal: L-BFGS iterations, all phases
   int epsilonUpdates = 0;  ///< kGlobal: ε continuation steps
-  int anchoredRuns = 0;    ///< kGlobal: runs repeated with the spring (regionAnchor)
+  int anchoredRuns = 0;    ///< kGlobal: runs with the spring (regionAnchor)
   /// A sweep or iteration cap stopped a phase before it converged; `notes` says which.
   bool hitCap = false;
   std::vector<std::string> notes;
