@@ -114,21 +114,7 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
         "placed         scaled Jacobian min {:.3f}, mean {:.3f}, {} hex(es) ≤ 0\n",
         placedQuality.minScaledJacobian, placedQuality.meanScaledJacobian,
         placedQuality.nonPositive);
-    if (o.job.improve) {
-      const std::string work = improve.method == hex::UntangleMethod::kGlobal
-                                   ? fmt::format("{} L-BFGS iteration(s), {} ε update(s)",
-                                                 improve.iterations, improve.epsilonUpdates)
-                                   : fmt::format("{} Gauss–Seidel sweep(s)", improve.sweeps);
-      std::cout << fmt::format(
-          "improved       scaled Jacobian min {:.3f}, mean {:.3f}, {} hex(es) ≤ 0 after {}\n",
-          quality.minScaledJacobian, quality.meanScaledJacobian, quality.nonPositive, work);
-      if (improve.unrepairable > 0)
-        std::cout << fmt::format(
-            "unrepairable   {} inverted hex(es) with only fixed corners (feature nodes)\n",
-            improve.unrepairable);
-      for (const std::string& note : improve.notes)
-        std::cout << fmt::format("improve note   {}\n", note);
-    }
+    if (o.job.improve) printImprovement(improve, quality);
     const hex::MeshJacobianCertificate& cert = job.certificate;
     std::cout << fmt::format(
         "certificate    det J > 0 on the whole hex: {} certified, {} uncertified, {} negative "

@@ -118,12 +118,7 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
         "placed         scaled Jacobian min {:.3f}, mean {:.3f}, {} hex(es) ≤ 0\n",
         job.placedQuality.minScaledJacobian, job.placedQuality.meanScaledJacobian,
         job.placedQuality.nonPositive);
-    if (o.job->improve)
-      std::cout << fmt::format(
-          "improved       scaled Jacobian min {:.3f}, mean {:.3f}, {} hex(es) ≤ 0 after {} "
-          "sweep(s)\n",
-          job.quality.minScaledJacobian, job.quality.meanScaledJacobian, job.quality.nonPositive,
-          job.improve.sweeps);
+    if (o.job->improve) printImprovement(job.improve, job.quality);
     std::cout << fmt::format(
         "time           prepare {:.3f} s, layout {:.3f} s, refine {:.3f} s, place {:.3f} s, "
         "improve {:.3f} s, write {:.3f} s\n",
@@ -165,6 +160,22 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
               << std::endl;
   }
   return valid && (!layoutFormat || layoutValid) ? ExitCode::kOk : ExitCode::kValidation;
+}
+
+void printImprovement(const hex::ImproveReport& improve, const hex::HexQuality& quality) {
+  const std::string work = improve.method == hex::UntangleMethod::kGlobal
+                               ? fmt::format("{} L-BFGS iteration(s), {} ε update(s)",
+                                             improve.iterations, improve.epsilonUpdates)
+                               : fmt::format("{} Gauss–Seidel sweep(s)", improve.sweeps);
+  std::cout << fmt::format(
+      "improved       scaled Jacobian min {:.3f}, mean {:.3f}, {} hex(es) ≤ 0 after {}\n",
+      quality.minScaledJacobian, quality.meanScaledJacobian, quality.nonPositive, work);
+  if (improve.unrepairable > 0)
+    std::cout << fmt::format(
+        "unrepairable   {} inverted hex(es) with only fixed corners (feature nodes)\n",
+        improve.unrepairable);
+  for (const std::string& note : improve.notes)
+    std::cout << fmt::format("improve note   {}\n", note);
 }
 
 }  // namespace flexhex::cli

@@ -5,6 +5,8 @@
 #include <string>
 
 #include "cli_common.hpp"
+#include "flexhex/hex/quality.hpp"
+#include "flexhex/hex/untangle.hpp"
 #include "quantize_options.hpp"
 
 namespace flexhex::cli {
@@ -24,5 +26,10 @@ struct BlockStructuredCliOptions {
 };
 
 ExitCode runBlockStructured(const BlockStructuredCliOptions& o);
+
+/// The `improved`, `unrepairable` and `improve note` lines of hexmesh's text output (plain and
+/// block-structured): the quality after improvement, the untangler's work, and every note —
+/// a capped phase among them — so that no cap goes unreported.
+void printImprovement(const hex::ImproveReport& improve, const hex::HexQuality& quality);
 
 }  // namespace flexhex::cli

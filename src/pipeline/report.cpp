@@ -38,6 +38,18 @@ Json qualityReport(const hex::HexQuality& q) {
           {"below_0.3", q.below(0.3)}};
 }
 
+Json improveReport(const hex::ImproveReport& improve) {
+  return {{"method", hex::untangleMethodName(improve.method)},
+          {"sweeps", improve.sweeps},
+          {"iterations", improve.iterations},
+          {"epsilon_updates", improve.epsilonUpdates},
+          {"anchored_runs", improve.anchoredRuns},
+          {"hit_cap", improve.hitCap},
+          {"unrepairable", improve.unrepairable},
+          {"notes", improve.notes},
+          {"phases", improve.phases}};
+}
+
 Json certificateReport(const hex::MeshJacobianCertificate& c) {
   return {{"certified", c.certified},
           {"uncertified", c.uncertified},
@@ -113,15 +125,7 @@ Json hexMeshReport(const Prepared& p, const HexMeshOptions& options, const HexMe
   j["placed"] = qualityReport(job.placedQuality);
   j["quality"] = qualityReport(job.quality);
   j["improve_sweeps"] = improve.sweeps;
-  j["improve"] = {{"method", hex::untangleMethodName(improve.method)},
-                  {"sweeps", improve.sweeps},
-                  {"iterations", improve.iterations},
-                  {"epsilon_updates", improve.epsilonUpdates},
-                  {"anchored_runs", improve.anchoredRuns},
-                  {"hit_cap", improve.hitCap},
-                  {"unrepairable", improve.unrepairable},
-                  {"notes", improve.notes},
-                  {"phases", improve.phases}};
+  j["improve"] = improveReport(improve);
   j["min_quality"] = options.minQuality;
   j["below_min_quality"] = job.belowMinQuality;
   j["jacobian_certificate"] = certificateReport(job.certificate);
@@ -196,6 +200,7 @@ Json blockStructuredReport(const Prepared& p, const BlockStructuredOptions& opti
   j["placed"] = qualityReport(job.placedQuality);
   j["quality"] = qualityReport(job.quality);
   j["improve_sweeps"] = job.improve.sweeps;
+  j["improve"] = improveReport(job.improve);
   j["improve_interior_points"] = {{"tried", job.interiorPointsTried},
                                   {"kept", job.interiorPointsKept}};
   j["min_quality"] = options.layout.minQuality;

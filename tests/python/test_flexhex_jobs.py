@@ -137,6 +137,17 @@ def test_block_structured_layout_rules(prism):
     assert e.value.code == flexhex.ErrorCode.INVALID_ARGUMENT
 
 
+def test_block_structured_reports_the_untangler_like_hexmesh(prism):
+    # The fine mesh's untangling is reported with the plain job's keys (caps, notes, phases),
+    # so that a capped phase is never silent in either.
+    plain = flexhex.hexmesh(str(prism), target=2000, mode="flexible").report["improve"]
+    blocks = flexhex.hexmesh(str(prism), target=2000, mode="flexible",
+                             block_structured=1).report["improve"]
+    assert list(blocks) == list(plain)
+    assert blocks["method"] == "global" and blocks["hit_cap"] is False
+    assert isinstance(blocks["notes"], list) and isinstance(blocks["phases"], list)
+
+
 def test_block_structured_bad_arguments(prism, tmp_path):
     for bad in ("abc", "1x", ""):
         with pytest.raises(flexhex.Error) as e:

@@ -10,6 +10,7 @@
 
 #include "flexhex/hex/jacobian_certificate.hpp"
 #include "flexhex/hex/quality.hpp"
+#include "flexhex/hex/untangle.hpp"
 #include "flexhex/pipeline/block_structured.hpp"
 #include "flexhex/pipeline/hex_mesh_job.hpp"
 
@@ -33,6 +34,10 @@ void addSearchReport(Json& j, const quant::QuantizationResult& r);
 
 /// certified, uncertified, negative, subdivided, max_depth.
 [[nodiscard]] Json certificateReport(const hex::MeshJacobianCertificate& certificate);
+
+/// `improve` of `hexmesh --json` (plain and block-structured): method, sweeps, iterations,
+/// epsilon_updates, anchored_runs, hit_cap, unrepairable, notes, phases.
+[[nodiscard]] Json improveReport(const hex::ImproveReport& improve);
 /// `surface_distance` of `hexmesh --json`: the two-sided distance, relative to the input's
 /// bounding-box diagonal (hex/surface_distance.hpp).
 [[nodiscard]] Json surfaceDistanceReport(const hex::SurfaceDistance& distance);
