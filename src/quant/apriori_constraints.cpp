@@ -1,44 +1,11 @@
 #include "flexhex/quant/apriori_constraints.hpp"
 
 #include <cmath>
-#include <map>
-#include <optional>
+
+#include "flexhex/quant/detail/curve_polyline.hpp"
 
 namespace flexhex::quant {
 namespace {
-
-/// The polyline of a curve's arcs walked as one chain (closed: first point repeated at the
-/// end); nullopt if the arcs branch or fall apart.
-std::optional<std::vector<core::Vec3d>> curvePolyline(const mesh::TetMesh& mesh,
-                                                      const tmesh::TMesh& tm,
-                                                      const std::vector<ArcId>& arcs) {
-  std::map<std::uint32_t, std::vector<std::size_t>> atNode;  // node → indices into arcs
-  for (std::size_t i = 0; i < arcs.size(); ++i) {
-    atNode[tm.arcs[arcs[i]].from.index()].push_back(i);
-    atNode[tm.arcs[arcs[i]].to.index()].push_back(i);
-  }
-  NodeId start = tm.arcs[arcs.front()].from;
-  for (const auto& [n, list] : atNode) {
-    if (list.size() > 2) return std::nullopt;
-    if (list.size() == 1) start = NodeId(n);
-  }
-  std::vector<std::uint8_t> used(arcs.size(), 0);
-  std::vector<core::Vec3d> points{mesh.position(tm.nodes[start].vertex)};
-  NodeId at = start;
-  for (std::size_t step = 0; step < arcs.size(); ++step) {
-    std::optional<std::size_t> next;
-    for (std::size_t i : atNode[at.index()])
-      if (!used[i]) next = i;
-    if (!next) return std::nullopt;
-    used[*next] = 1;
-    const tmesh::Arc& a = tm.arcs[arcs[*next]];
-    const bool forward = a.from == at;
-    for (std::size_t k = 1; k < a.vertices.size(); ++k)
-      points.push_back(mesh.position(a.vertices[forward ? k : a.vertices.size() - 1 - k]));
-    at = forward ? a.to : a.from;
-  }
-  return points;
-}
 
 /// The smallest chord/length ratio over k equal-length pieces of a polyline.
 double worstChordRatio(const std::vector<core::Vec3d>& points, int k) {
@@ -95,10 +62,10 @@ std::vector<Constraint> curvedCurveConstraints(const mesh::TetMesh& mesh, const 
   std::vector<Constraint> out;
   for (const CriticalEntity& e : entities.entities) {
     if (!e.isCurve() || e.arcs.empty()) continue;
-    const auto points = curvePolyline(mesh, tm, e.arcs);
-    if (!points) continue;
+    const auto chain = walkCurvePolyline(mesh, tm, e.arcs);
+    if (!chain) continue;
     int k = 1;
-    while (k < kMaxPieces && worstChordRatio(*points, k) < kMinChordRatio) ++k;
+    while (k < kMaxPieces && worstChordRatio(chain->points, k) < kMinChordRatio) ++k;
     if (k < 2) continue;
     std::vector<ArcTerm> terms;
     for (ArcId a : e.arcs) terms.push_back({a, 1});

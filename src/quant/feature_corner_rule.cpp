@@ -10,6 +10,7 @@
 #include <string>
 
 #include "check_support.hpp"
+#include "flexhex/quant/detail/curve_polyline.hpp"
 
 namespace flexhex::quant {
 namespace {
@@ -42,36 +43,11 @@ class CurvePolyline {
     std::vector<ArcId> arcs;
     for (ArcId a : tm.arcs.ids())
       if (tm.arcs[a].featureCurve == c) arcs.push_back(a);
-    std::map<std::uint32_t, std::vector<std::size_t>> atNode;
-    for (std::size_t i = 0; i < arcs.size(); ++i) {
-      atNode[tm.arcs[arcs[i]].from.index()].push_back(i);
-      atNode[tm.arcs[arcs[i]].to.index()].push_back(i);
-    }
     if (arcs.empty()) return;
-    NodeId at = tm.arcs[arcs.front()].from;
-    closed_ = true;
-    for (const auto& [n, list] : atNode) {
-      if (list.size() > 2) return;  // a branching curve: no chain, no tangents
-      if (list.size() == 1) {
-        at = NodeId(n);
-        closed_ = false;
-      }
-    }
-    std::vector<std::uint8_t> used(arcs.size(), 0);
-    std::vector<Vec3d> points{map.mesh.position(tm.nodes[at].vertex)};
-    for (std::size_t step = 0; step < arcs.size(); ++step) {
-      std::optional<std::size_t> next;
-      for (std::size_t i : atNode[at.index()])
-        if (!used[i]) next = i;
-      if (!next) return;
-      used[*next] = 1;
-      const tmesh::Arc& a = tm.arcs[arcs[*next]];
-      const bool forward = a.from == at;
-      for (std::size_t k = 1; k < a.vertices.size(); ++k)
-        points.push_back(map.mesh.position(a.vertices[forward ? k : a.vertices.size() - 1 - k]));
-      at = forward ? a.to : a.from;
-    }
-    points_ = std::move(points);
+    std::optional<CurvePolylinePoints> chain = walkCurvePolyline(map.mesh, tm, arcs);
+    if (!chain) return;  // a branching curve: no chain, no tangents
+    closed_ = chain->closed;
+    points_ = std::move(chain->points);
     cumulative_.push_back(0);
     for (std::size_t i = 1; i < points_.size(); ++i) {
       const Vec3d d = points_[i] - points_[i - 1];
