@@ -131,6 +131,12 @@ if(FLEXHEX_BUILD_CLI)
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_nonfinite_options.py
               $<TARGET_FILE:flexhex_cli>)
     set_tests_properties(cli.nonfinite_options PROPERTIES LABELS unit TIMEOUT 120)
+    # Damaged generated maps (parameters, floats, walls, indices, charts, vertices) end in a
+    # clear refusal naming the file or in a written mesh: never a signal or an internal error.
+    add_test(NAME cli.mutated_inputs
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_mutated_inputs.py
+              $<TARGET_FILE:flexhex_cli> --seeds 102)
+    set_tests_properties(cli.mutated_inputs PROPERTIES LABELS unit TIMEOUT 300)
     # hexmesh --block-structured on a generated prism, checked from the written files.
     add_test(NAME cli.block_structured
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_block_structured_cli.py
