@@ -34,6 +34,9 @@ struct HexMeshCliOptions : QuantizeCliOptions {
   std::string blockStructured, layoutOut;
   /// --layout-retries: the block-structured fallback ladder (default the library's).
   int layoutRetries = pipeline::BlockStructuredOptions{}.layoutRetries;
+  /// --layout-cuts, --no-stricter-modes: the same-target rungs before the ladder.
+  int layoutCuts = pipeline::BlockStructuredOptions{}.layoutCuts;
+  bool noStricterModes = !pipeline::BlockStructuredOptions{}.stricterModes;
   /// --layout-rules: refinable (BlockStructuredOptions::refinableLayout) or chord.
   std::string layoutRules = "refinable";
 };
@@ -49,7 +52,7 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
   if (!o.blockStructured.empty()) {
     return runBlockStructured({&o, o.blockStructured, o.output, o.layoutOut, &options,
                                o.allowInvalid, o.json, o.ascii, o.layoutRetries,
-                               o.layoutRules == "refinable"});
+                               o.layoutRules == "refinable", o.layoutCuts, !o.noStricterModes});
   }
   core::Stopwatch total, watch;
   std::optional<io::HexMeshFormat> format = io::hexMeshFormatFromPath(o.output);
@@ -204,9 +207,19 @@ void addHexMeshCommand(CLI::App& app, CommandBody& selected) {
   cmd->add_option("--layout-output", o->layoutOut,
                   "with --block-structured: also write the layout itself as a hex mesh")
       ->needs(blocks);
+  cmd->add_option("--layout-cuts", o->layoutCuts,
+                  "with --block-structured: if the mesh is refused, first re-quantize at most "
+                  "this many times at the same layout target with a cut forbidding the "
+                  "refused blocks' collapsed arcs (reported; 0: never)")
+      ->check(nonNegativeNumber())
+      ->needs(blocks);
+  cmd->add_flag("--no-stricter-modes", o->noStricterModes,
+                "with --block-structured: if the mesh is still refused, do not try the stricter "
+                "singularity modes (padded, then fixed) at the same layout target")
+      ->needs(blocks);
   cmd->add_option("--layout-retries", o->layoutRetries,
-                  "with --block-structured: if the mesh is refused, retry at most this many "
-                  "times with a layout target 10 times the last (reported; 0: never)")
+                  "with --block-structured: if the mesh is still refused, retry at most this "
+                  "many times with a layout target 10 times the last (reported; 0: never)")
       ->check(nonNegativeNumber())
       ->needs(blocks);
   cmd->add_option("--layout-rules", o->layoutRules,

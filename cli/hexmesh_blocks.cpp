@@ -57,6 +57,8 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
   options.layout = *o.job;
   options.layout.quantize = toQuantizeOptions(layoutCli, quant::kHexMeshBytesPerHex, "hex meshing");
   options.layoutRetries = o.layoutRetries;
+  options.layoutCuts = o.layoutCuts;
+  options.stricterModes = o.stricterModes;
   options.refinableLayout = o.refinableLayout;
 
   pipeline::PrepareOptions po = toPrepareOptions(qc);
@@ -95,13 +97,18 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
   } else {
     std::cout << prepareText(p.report);
     for (std::size_t k = 0; k + 1 < job.attempts.size(); ++k)
-      std::cout << fmt::format("refused layout target {:g}, {} blocks: {}\n",
-                               job.attempts[k].layoutTarget, job.attempts[k].layoutBlocks,
-                               job.attempts[k].refusal);
+      std::cout << fmt::format("refused {} ({}), {} blocks: {}\n",
+                               pipeline::describe(job.attempts[k]),
+                               pipeline::toString(job.attempts[k].kind),
+                               job.attempts[k].layoutBlocks, job.attempts[k].refusal);
     std::cout << fmt::format(
         "layout         {} blocks ({} mode, target {}), scaled Jacobian min {:.3f}{}\n",
-        job.layoutBlocks(), qc.mode,
-        job.fellBack() ? fmt::format("{:g}, fallback", job.attempts.back().layoutTarget)
+        job.layoutBlocks(), quant::toString(job.attempts.back().mode),
+        job.fellBack() ? fmt::format("{}, {}",
+                                     job.attempts.back().layoutTarget > 0
+                                         ? fmt::format("{:g}", job.attempts.back().layoutTarget)
+                                         : std::string("coarsest"),
+                                     pipeline::toString(job.attempts.back().kind))
                        : o.layoutTarget,
         layout.quality.minScaledJacobian, layoutValid ? "" : " (INVALID)");
     long minN = 0, maxN = 0;
@@ -131,14 +138,15 @@ ExitCode runBlockStructured(const BlockStructuredCliOptions& o) {
       std::cout << fmt::format("written        {} (layout){}\n", o.layoutOut,
                                layoutValid ? "" : " (INVALID: --allow-invalid)");
   }
-  // Never silent: a mesh from a finer layout than asked for says so on stderr too.
+  // Never silent: a mesh from another layout than the one asked for says so on stderr too.
   if (job.fellBack())
     std::cerr << fmt::format(
-                     "flexhex: the layout at target {} was refused ({}); {} with the layout at "
-                     "target {:g} ({} blocks, attempt {} of {})",
-                     o.layoutTarget, job.attempts.front().refusal,
-                     valid ? "meshed" : "also refused", job.attempts.back().layoutTarget,
-                     job.layoutBlocks(), job.attempts.size(), o.layoutRetries + 1)
+                     "flexhex: the layout at target {} ({} mode) was refused ({}); {} with the "
+                     "{} (attempt {}: {}, {} blocks)",
+                     o.layoutTarget, qc.mode, job.attempts.front().refusal,
+                     valid ? "meshed" : "also refused", pipeline::describe(job.attempts.back()),
+                     job.attempts.size(), pipeline::toString(job.attempts.back().kind),
+                     job.layoutBlocks())
               << std::endl;
   const char* suffix = "no mesh written (--allow-invalid writes it anyway)";
   if (!valid) {

@@ -23,6 +23,8 @@ struct BlockStructuredCliOptions {
   bool ascii = false;           ///< .vtk as ASCII text (hexmesh --ascii)
   int layoutRetries = 0;        ///< --layout-retries (BlockStructuredOptions::layoutRetries)
   bool refinableLayout = true;  ///< --layout-rules refinable|chord
+  int layoutCuts = 0;           ///< --layout-cuts (BlockStructuredOptions::layoutCuts)
+  bool stricterModes = true;    ///< not --no-stricter-modes (BlockStructuredOptions)
 };
 
 ExitCode runBlockStructured(const BlockStructuredCliOptions& o);

@@ -10,6 +10,7 @@
 #include "flexhex/core/progress.hpp"
 #include "flexhex/core/stopwatch.hpp"
 #include "flexhex/hex/hex_connectivity.hpp"
+#include "flexhex/pipeline/meshability_cut.hpp"
 
 namespace flexhex::pipeline {
 
@@ -139,55 +140,121 @@ std::string refusalOf(const BlockStructuredResult& r, double minQuality) {
 
 }  // namespace
 
+std::string_view toString(AttemptKind kind) {
+  switch (kind) {
+    case AttemptKind::kRequested:
+      return "requested";
+    case AttemptKind::kCut:
+      return "cut";
+    case AttemptKind::kStricterMode:
+      return "stricter_mode";
+    case AttemptKind::kFinerTarget:
+      return "finer_target";
+  }
+  return "?";
+}
+
+std::string describe(const LayoutAttempt& a) {
+  std::string s = "layout target " +
+                  (a.layoutTarget > 0 ? core::formatNumber(a.layoutTarget) : "coarsest") + ", " +
+                  std::string(quant::toString(a.mode));
+  if (a.cutRows > 0) s += ", " + std::to_string(a.cutRows) + " cut row(s)";
+  return s;
+}
+
 BlockStructuredResult makeBlockStructuredMesh(const Prepared& input,
                                               const BlockStructuredOptions& options) {
-  if (options.layoutRetries < 0 || !(options.layoutRetryFactor > 1))
+  if (options.layoutRetries < 0 || options.layoutCuts < 0 || !(options.layoutRetryFactor > 1))
     throw core::Error(core::ErrorCode::kInvalidArgument,
-                      "block-structured fallback: layout retries must be ≥ 0 and the factor > 1");
+                      "block-structured fallback: layout cuts and retries must be ≥ 0 and the "
+                      "factor > 1");
   core::Stopwatch total;
+  const quant::SingularityMode requested = options.layout.quantize.mode;
+  // The stricter modes, strictest last: each one's solutions are feasible for the ones before.
+  std::vector<quant::SingularityMode> stricter;
+  if (options.stricterModes && requested == quant::SingularityMode::kFlexible)
+    stricter = {quant::SingularityMode::kPadded, quant::SingularityMode::kFixed};
+  else if (options.stricterModes && requested == quant::SingularityMode::kPadded)
+    stricter = {quant::SingularityMode::kFixed};
   BlockStructuredOptions attempt = options;
   attempt.layout.quantize.refinableLayout = options.refinableLayout;
   std::vector<LayoutAttempt> attempts;
-  for (int k = 0;; ++k) {
-    const bool last = k == options.layoutRetries;
-    const quant::QuantizeOptions& qo = attempt.layout.quantize;
+  AttemptKind kind = AttemptKind::kRequested;
+  int cuts = 0, retries = 0;
+  std::size_t nextStricter = 0;
+  std::optional<BlockStructuredResult> r;
+  for (;;) {
+    quant::QuantizeOptions& qo = attempt.layout.quantize;
     LayoutAttempt a;
+    a.kind = kind;
+    a.mode = qo.mode;
+    a.cutRows = qo.extraRows.size();
     a.layoutTarget = qo.coarsest ? 0 : qo.targetHexes;
-    if (k > 0)
+    if (!attempts.empty())
       core::reportIteration(options.layout.progress, "fallback",
-                            "attempt " + std::to_string(k) + " refused (" +
-                                attempts.back().refusal + "): layout target " +
-                                core::formatNumber(a.layoutTarget),
+                            "attempt " + std::to_string(attempts.size()) + " refused (" +
+                                attempts.back().refusal + "): " + describe(a),
                             total.seconds());
-    std::optional<BlockStructuredResult> r;
+    r.reset();
+    std::optional<core::Error> error;
     try {
       r = attemptOnce(input, attempt);
-    } catch (const core::Error& e) {
-      // A layout (or its refinement) that fails verification: the next target may not.
-      if (last || e.code() != core::ErrorCode::kInvalidStructure) throw;
-      a.refusal = e.what();
-      attempts.push_back(a);
-    }
-    if (r) {
       a.layoutBlocks = r->layoutBlocks();
       a.layoutValid = r->layoutValid();
       a.valid = r->valid();
       a.refusal = refusalOf(*r, options.layout.minQuality);
-      attempts.push_back(a);
-      // The fine mesh is what the job is for; an invalid layout alone is no reason to retry
-      // when its refinement is valid, but `--layout-output` will not write it.
-      if (r->valid() || last) {
-        r->attempts = std::move(attempts);
-        r->totalSeconds = total.seconds();
-        return std::move(*r);
+    } catch (const core::Error& e) {
+      // A layout (or its refinement) that fails verification, or cut rows the lazy loop cannot
+      // satisfy: the next rung may not.
+      if (e.code() != core::ErrorCode::kInvalidStructure) throw;
+      error = e;
+      a.refusal = e.what();
+    }
+    attempts.push_back(a);
+    // The fine mesh is what the job is for; an invalid layout alone is no reason to retry
+    // when its refinement is valid, but `--layout-output` will not write it.
+    if (r && r->valid()) break;
+
+    // The next rung: cuts at this target and mode, then the stricter modes, then the ladder.
+    bool next = false;
+    if (r && (kind == AttemptKind::kRequested || kind == AttemptKind::kCut) &&
+        cuts < options.layoutCuts) {
+      std::vector<quant::Constraint> rows = meshabilityCuts(
+          input.tm, r->layout.quantization.q, refusedBlocks(*r, options.layout.minQuality));
+      if (!rows.empty()) {
+        // New rows: the refused q violates each of them, and satisfied the ones before.
+        for (quant::Constraint& c : rows) qo.extraRows.push_back(std::move(c));
+        kind = AttemptKind::kCut;
+        ++cuts;
+        next = true;
       }
     }
-    // The next, finer layout: a numeric target (coarsest mode has none to multiply).
-    const double next =
-        qo.coarsest ? options.layoutRetryFactor : qo.targetHexes * options.layoutRetryFactor;
-    attempt.layout.quantize.coarsest = false;
-    attempt.layout.quantize.targetHexes = next;
+    if (!next && kind != AttemptKind::kFinerTarget && nextStricter < stricter.size()) {
+      qo.mode = stricter[nextStricter++];
+      qo.extraRows.clear();
+      kind = AttemptKind::kStricterMode;
+      next = true;
+    }
+    if (!next && retries < options.layoutRetries) {
+      // The next, finer layout in the mode asked for: a numeric target (coarsest mode has none
+      // to multiply).
+      ++retries;
+      qo.mode = requested;
+      qo.extraRows.clear();
+      qo.targetHexes =
+          qo.coarsest ? options.layoutRetryFactor : qo.targetHexes * options.layoutRetryFactor;
+      qo.coarsest = false;
+      kind = AttemptKind::kFinerTarget;
+      next = true;
+    }
+    if (!next) {
+      if (!r) throw *error;
+      break;  // the last attempt, refused: returned with valid() false
+    }
   }
+  r->attempts = std::move(attempts);
+  r->totalSeconds = total.seconds();
+  return std::move(*r);
 }
 
 std::vector<io::HexCellField> fineCellData(const BlockStructuredResult& r) {

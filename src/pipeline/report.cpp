@@ -165,17 +165,27 @@ Json blockStructuredReport(const Prepared& p, const BlockStructuredOptions& opti
   j["block_structured"] = true;
   // The layout used; with a fallback (docs/design.md "Block-structured meshes") not the one
   // asked for, which is layout_target_requested, and layout_attempts says why.
-  const bool coarsestUsed = context.layoutCoarsest && !job.fellBack();
+  const bool coarsestUsed =
+      context.layoutCoarsest && !job.attempts.empty() && job.attempts.back().layoutTarget == 0;
   j["layout_target"] = coarsestUsed ? Json("coarsest") : Json(layout.quantization.target);
   j["layout_target_requested"] =
       context.layoutCoarsest ? Json("coarsest") : Json(options.layout.quantize.targetHexes);
   j["layout_fallback"] = job.fellBack();
+  // The kept layout's mode: a same-target rung can take a stricter one than `mode`.
+  j["layout_mode"] = std::string(quant::toString(job.attempts.empty() ? options.layout.quantize.mode
+                                                                      : job.attempts.back().mode));
+  j["layout_at_requested_target"] = job.atRequestedTarget();
+  j["layout_cuts"] = options.layoutCuts;
+  j["layout_stricter_modes"] = options.stricterModes;
   j["layout_retries"] = options.layoutRetries;
   j["layout_rules"] = options.refinableLayout ? "refinable" : "chord";
   Json attempts = Json::array();
   for (const LayoutAttempt& a : job.attempts)
     attempts.push_back(
-        {{"layout_target", a.layoutTarget > 0 ? Json(a.layoutTarget) : Json("coarsest")},
+        {{"kind", std::string(toString(a.kind))},
+         {"mode", std::string(quant::toString(a.mode))},
+         {"cut_rows", a.cutRows},
+         {"layout_target", a.layoutTarget > 0 ? Json(a.layoutTarget) : Json("coarsest")},
          {"layout_blocks", a.layoutBlocks},
          {"layout_valid", a.layoutValid},
          {"valid", a.valid},

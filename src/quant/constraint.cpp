@@ -22,6 +22,8 @@ std::string_view toString(ConstraintKind kind) {
       return "self-adjacency";
     case ConstraintKind::kMultiEdge:
       return "multi-edge";
+    case ConstraintKind::kMeshability:
+      return "meshability";
   }
   return "?";
 }

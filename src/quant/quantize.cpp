@@ -423,6 +423,14 @@ QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh
   if (options.geometryRules)
     for (Constraint& c : curvedCurveConstraints(map.mesh, tm, entities))
       constraints.push_back(std::move(c));
+  for (const Constraint& c : options.extraRows) {
+    for (const ArcTerm& t : c.terms)
+      if (t.arc.index() >= tm.arcs.size())
+        throw Error(ErrorCode::kInvalidArgument, "an extra quantization row names arc " +
+                                                     std::to_string(t.arc.index()) +
+                                                     ", which the T-mesh does not have");
+    constraints.push_back(c);
+  }
   std::set<std::vector<std::uint32_t>> lazySupports;  // supports (and rhs) of lazy rows
   auto supportKey = [](const std::vector<ArcId>& arcs, long rhs) {
     std::vector<std::uint32_t> key;

@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "flexhex/hex/grid_refinement.hpp"
@@ -28,11 +29,20 @@ struct BlockStructuredOptions {
   HexMeshOptions layout;
   /// Fine target N: the per-sheet scale is chosen so that Σ_hex n_u n_v n_w is nearest to it.
   double targetHexes = 1000;
-  /// Fallback ladder (docs/design.md "Block-structured meshes"): when the fine mesh or the
-  /// layout is refused (or the layout fails verification), the job is run again at a finer
-  /// layout target, layoutRetryFactor times the last one (in coarsest mode: starting at
-  /// layoutRetryFactor), at most layoutRetries times; the first valid attempt is kept, else
-  /// the last. Every attempt is in BlockStructuredResult::attempts. 0: no fallback.
+  /// Same-target rungs (docs/design.md "Block-structured meshes"), tried in this order when the
+  /// fine mesh or the layout is refused, before any finer layout target: up to layoutCuts
+  /// re-quantizations at the same target and mode with meshability cuts added
+  /// (meshability_cut.hpp; a rung is skipped when the refused blocks have no collapsed arc),
+  /// then, with stricterModes, the stricter singularity modes at the same target (flexible:
+  /// padded, then fixed; padded: fixed). A stricter mode's quantization satisfies every
+  /// constraint of the looser one (paper §4.3), so it is a layout at the target asked for —
+  /// only not that mode's optimum. 0 / false: off.
+  int layoutCuts = 2;
+  bool stricterModes = true;
+  /// Fallback ladder, after the same-target rungs: the job is run again at a finer layout
+  /// target in the mode asked for, layoutRetryFactor times the last one (in coarsest mode:
+  /// starting at layoutRetryFactor), at most layoutRetries times; the first valid attempt is
+  /// kept, else the last. Every attempt is in BlockStructuredResult::attempts. 0: no ladder.
   int layoutRetries = 2;
   double layoutRetryFactor = 10;
   /// Quantize the layout with the refinable-layout rules (QuantizeOptions::refinableLayout,
@@ -42,8 +52,21 @@ struct BlockStructuredOptions {
   bool refinableLayout = true;
 };
 
+/// Why an attempt ran (BlockStructuredOptions: the rungs in order).
+enum class AttemptKind : std::uint8_t {
+  kRequested,     ///< the layout asked for
+  kCut,           ///< same target and mode, with meshability cuts (layoutCuts)
+  kStricterMode,  ///< same target, a stricter singularity mode (stricterModes)
+  kFinerTarget,   ///< the fallback ladder: a finer layout target (layoutRetries)
+};
+/// "requested", "cut", "stricter_mode", "finer_target" (JSON `layout_attempts[].kind`).
+std::string_view toString(AttemptKind kind);
+
 /// One run of the layout and fine mesh (BlockStructuredResult::attempts).
 struct LayoutAttempt {
+  AttemptKind kind = AttemptKind::kRequested;
+  quant::SingularityMode mode = quant::SingularityMode::kFlexible;  ///< the layout's mode
+  std::size_t cutRows = 0;  ///< meshability cut rows the layout was quantized with
   double layoutTarget = 0;  ///< the layout's target hex count (0: coarsest)
   std::size_t layoutBlocks = 0;
   bool layoutValid = false, valid = false;
@@ -51,6 +74,8 @@ struct LayoutAttempt {
   /// fine hexes are below minQuality / not certified.
   std::string refusal;
 };
+/// "layout target 1, flexible", "…, flexible, 3 cut row(s)" (text output and progress).
+std::string describe(const LayoutAttempt& attempt);
 
 struct BlockStructuredResult {
   /// The layout: its verified quantization and its own placed (and improved) hex mesh, whose
@@ -79,7 +104,12 @@ struct BlockStructuredResult {
   /// fallback); totalSeconds covers all of them.
   std::vector<LayoutAttempt> attempts;
   double totalSeconds = 0;
+  /// Not the first attempt kept (a same-target rung or the ladder).
   [[nodiscard]] bool fellBack() const { return attempts.size() > 1; }
+  /// The kept attempt's layout target is the one asked for (first attempt or a same-target rung).
+  [[nodiscard]] bool atRequestedTarget() const {
+    return !attempts.empty() && attempts.back().layoutTarget == attempts.front().layoutTarget;
+  }
   [[nodiscard]] bool valid() const {
     return belowMinQuality == 0 && (!certificateRequired || certificate.allCertified());
   }
@@ -90,9 +120,9 @@ struct BlockStructuredResult {
 /// Runs the layout job (makeHexMesh with options.layout; its errors, e.g. kInvalidStructure for
 /// a layout that fails verification), then the fine quantization of the layout, its
 /// independent verification (kInvalidStructure if it fails — it should not, by construction),
-/// placement and improvement; then the fallback ladder (BlockStructuredOptions::layoutRetries)
-/// while the attempt is refused. kInvalidStructure of a last attempt propagates; an invalid
-/// fine mesh is returned with valid() false.
+/// placement and improvement; then, while the attempt is refused, the same-target rungs and
+/// the fallback ladder (BlockStructuredOptions). kInvalidStructure of a last attempt
+/// propagates; an invalid fine mesh is returned with valid() false.
 BlockStructuredResult makeBlockStructuredMesh(const Prepared& input,
                                               const BlockStructuredOptions& options);
 

@@ -25,6 +25,9 @@ enum class ConstraintKind : std::uint8_t {
   kSingularIndex,  ///< lazy: a singularity cluster out of the index bounds must split (§4.3.2)
   kSelfAdjacency,  ///< a priori: a block glued to itself keeps ≥ 3 hexes between its two sides
   kMultiEdge,      ///< lazy (ours): a loop of two hex edges must grow to ≥ 3 (multi_edge.hpp)
+  /// given (ours): a block-structured layout whose refinement was refused must not keep its
+  /// collapsed arcs there (pipeline/meshability_cut.hpp), QuantizeOptions::extraRows
+  kMeshability,
 };
 
 std::string_view toString(ConstraintKind kind);

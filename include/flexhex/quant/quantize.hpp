@@ -116,6 +116,11 @@ struct QuantizeOptions {
   /// preference is the paper's setting. targetHexes is ignored then.
   bool coarsest = false;
   std::function<bool(const mesh::SeamlessMap&, const tmesh::TMesh&, const Quantization&)> accept;
+  /// Rows the caller requires of every solution, added to the a priori rows of every lazy loop
+  /// (cluster branches, relax trials and coarsest targets included; relaxation never drops
+  /// them): the block-structured job's meshability cuts (pipeline/meshability_cut.hpp). Arcs
+  /// must be arcs of the T-mesh (kInvalidArgument otherwise).
+  std::vector<Constraint> extraRows;
   /// Every lazy iteration as it happens (ProgressEvent::kIteration, stage "quantize": its
   /// objective, the violations found and the rows added), and each coarsest target, cluster
   /// branch and relax trial. Empty: nothing reported.

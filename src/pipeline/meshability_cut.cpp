@@ -1,0 +1,65 @@
+// Meshability cuts of the block-structured job (pipeline/meshability_cut.hpp).
+#include "flexhex/pipeline/meshability_cut.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include "flexhex/core/error.hpp"
+#include "flexhex/hex/hex_connectivity.hpp"
+
+namespace flexhex::pipeline {
+
+namespace {
+
+bool refused(const std::vector<double>& scaledJacobian, const hex::MeshJacobianCertificate& c,
+             bool certificateRequired, double minQuality, std::size_t h) {
+  if (h < scaledJacobian.size() && scaledJacobian[h] < minQuality) return true;
+  return certificateRequired && h < c.verdict.size() &&
+         c.verdict[h] != hex::JacobianVerdict::kPositive;
+}
+
+}  // namespace
+
+std::vector<hex::HexId> refusedBlocks(const BlockStructuredResult& r, double minQuality) {
+  std::set<std::uint32_t> blocks;
+  for (hex::HexId h : r.block.ids())
+    if (refused(r.quality.scaledJacobian, r.certificate, r.certificateRequired, minQuality,
+                h.index()))
+      blocks.insert(r.block[h].index());
+  const HexMeshResult& layout = r.layout;
+  for (std::size_t h = 0; h < layout.mesh.mesh.numHexes(); ++h)
+    if (refused(layout.quality.scaledJacobian, layout.certificate, layout.certificateRequired,
+                minQuality, h))
+      blocks.insert(static_cast<std::uint32_t>(h));
+  std::vector<hex::HexId> out;
+  out.reserve(blocks.size());
+  for (std::uint32_t b : blocks) out.push_back(hex::HexId::fromIndex(b));
+  return out;
+}
+
+std::vector<quant::Constraint> meshabilityCuts(const tmesh::TMesh& tm, const quant::Quantization& q,
+                                               const std::vector<hex::HexId>& blocks) {
+  const hex::HexConnectivity coarse = hex::buildHexConnectivity(tm, q);
+  // Zero arcs by the corner they collapse into (both nodes meet there).
+  std::vector<std::vector<core::ArcId>> zeroAt(coarse.numVertices);
+  for (core::ArcId a : tm.arcs.ids())
+    if (q[a] == 0) zeroAt[coarse.nodeVertex[tm.arcs[a].from].index()].push_back(a);
+  std::vector<quant::Constraint> cuts;
+  std::set<std::vector<std::uint32_t>> seen;
+  for (hex::HexId b : blocks) {
+    if (b.index() >= coarse.hexes.size())
+      throw core::Error(core::ErrorCode::kInvalidArgument,
+                        "meshability cut: the layout has no block " + std::to_string(b.index()));
+    std::vector<core::ArcId> arcs;
+    for (hex::HexVertexId v : coarse.hexes[b])
+      arcs.insert(arcs.end(), zeroAt[v.index()].begin(), zeroAt[v.index()].end());
+    if (arcs.empty()) continue;
+    quant::Constraint c = quant::atLeastOne(std::move(arcs), quant::ConstraintKind::kMeshability);
+    std::vector<std::uint32_t> key;
+    for (const quant::ArcTerm& t : c.terms) key.push_back(t.arc.index());
+    if (seen.insert(std::move(key)).second) cuts.push_back(std::move(c));
+  }
+  return cuts;
+}
+
+}  // namespace flexhex::pipeline
