@@ -112,6 +112,8 @@ struct HexMeshArgs {
   double tolerance = -1;
   int layoutRetries = 0;                  ///< block_structured's fallback ladder (layout_retries)
   std::string layoutRules = "refinable";  ///< block_structured's layout rules (layout_rules)
+  int layoutCuts = 0;                     ///< block_structured's cut rungs (layout_cuts)
+  bool stricterModes = true;              ///< block_structured's stricter-mode rungs
 };
 
 pipeline::HexMeshOptions toOptions(const HexMeshArgs& a) {
@@ -238,6 +240,9 @@ PyHexMesh blockStructured(const HexMeshArgs& a) {
   options.layout = toOptions(layout);
   if (a.layoutRetries < 0) invalidArgument("layout_retries must be >= 0");
   options.layoutRetries = a.layoutRetries;
+  if (a.layoutCuts < 0) invalidArgument("layout_cuts must be >= 0");
+  options.layoutCuts = a.layoutCuts;
+  options.stricterModes = a.stricterModes;
   if (a.layoutRules != "refinable" && a.layoutRules != "chord")
     invalidArgument("layout_rules '" + a.layoutRules + "': give \"refinable\" or \"chord\"");
   options.refinableLayout = a.layoutRules == "refinable";
@@ -413,7 +418,8 @@ PYBIND11_MODULE(flexhex, m) {
          const std::string& untangler, int maxSweeps, int maxIterations, double minQuality,
          std::optional<std::string> output, bool allowInvalid, bool retrace, bool sanitize,
          const py::object& blockStructuredLayout, std::optional<std::string> layoutOutput,
-         double tolerance, int layoutRetries, const std::string& layoutRules) {
+         double tolerance, int layoutRetries, const std::string& layoutRules, int layoutCuts,
+         bool stricterModes) {
         HexMeshArgs a{.input = path,
                       .target = target,
                       .mode = mode,
@@ -441,7 +447,9 @@ PYBIND11_MODULE(flexhex, m) {
                       .layoutOutput = std::move(layoutOutput),
                       .tolerance = tolerance,
                       .layoutRetries = layoutRetries,
-                      .layoutRules = layoutRules};
+                      .layoutRules = layoutRules,
+                      .layoutCuts = layoutCuts,
+                      .stricterModes = stricterModes};
         if (blockStructuredLayout.is_none()) {
           if (a.layoutOutput) invalidArgument("layout_output needs block_structured");
           return hexmesh(a);
@@ -468,6 +476,8 @@ PYBIND11_MODULE(flexhex, m) {
       py::arg("layout_rules") = pipeline::BlockStructuredOptions{}.refinableLayout
                                     ? std::string("refinable")
                                     : std::string("chord"),
+      py::arg("layout_cuts") = pipeline::BlockStructuredOptions{}.layoutCuts,
+      py::arg("stricter_modes") = pipeline::BlockStructuredOptions{}.stricterModes,
       R"doc(The whole job on a .hexex map: prepare (read, sanitize, trace walls if it has none,
 T-mesh), quantize for `target` hexes (or coarsest=True) in `mode` ("fixed", "flexible",
 "padded"), verify, place, untangle, measure and certify. Returns a HexMesh (vertices, hexes,
@@ -476,7 +486,9 @@ valid False (report["valid"]); `output` (.vtk, .vtu, .mesh, .msh) is written onl
 is valid or allow_invalid. block_structured=LAYOUT (a hex count or "coarsest"): the
 block-structured mesh of `flexhex hexmesh --block-structured LAYOUT --target N` — `block` is
 then the layout hex of every hex, the report has layout_blocks, and layout_output writes the
-layout; a refused mesh is retried with the layout target x10 at most layout_retries times
+layout; a refused mesh is retried at the same layout target first (padded mode if
+stricter_modes, then at most layout_cuts meshability cuts, then fixed mode; as --layout-cuts
+and --no-stricter-modes), then with the layout target x10 at most layout_retries times
 (report["layout_attempts"], as --layout-retries); layout_rules "refinable" (default) or
 "chord" as --layout-rules. tolerance >= 0: seam residuals up to it are rounding (as --tolerance). Raises
 flexhex.Error for bad input or options.)doc");

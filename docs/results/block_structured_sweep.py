@@ -18,7 +18,8 @@ import time
 
 COLUMNS = ["file", "exit", "layout_blocks", "layout_valid", "layout_min_sj", "sheets",
            "max_sheet_count", "hexes", "verified", "valid", "below_min_quality", "placed_min_sj",
-           "min_sj", "mean_sj", "seconds", "message", "layout_target", "fallback", "attempts", "cpu_seconds"]
+           "min_sj", "mean_sj", "seconds", "message", "layout_target", "fallback", "attempts", "cpu_seconds",
+           "layout_mode", "at_requested_target"]
 
 
 def main():
@@ -59,9 +60,16 @@ def main():
                 j = {}
             q, lq, pq = j.get("quality", {}), j.get("layout_quality", {}), j.get("placed", {})
             lines = err.strip().splitlines()
-            # The fallback ladder's attempts: "target:blocks:valid" each, the kept one last.
-            attempts = " ".join(f"{a['layout_target']}:{a['layout_blocks']}:{a['valid']}"
-                                for a in j.get("layout_attempts", []))
+            # Every attempt, the kept one last: "target:blocks:valid", prefixed "kind/mode/" for a
+            # same-target rung or the ladder (kind cut: with its cut rows, "cut3").
+            def attempt(a):
+                s = f"{a['layout_target']}:{a['layout_blocks']}:{a['valid']}"
+                if a.get("kind", "requested") == "requested":
+                    return s
+                kind = {"cut": f"cut{a.get('cut_rows', '')}", "stricter_mode": "mode",
+                        "finer_target": "target"}.get(a["kind"], a["kind"])
+                return f"{kind}/{a.get('mode')}/{s}"
+            attempts = " ".join(attempt(a) for a in j.get("layout_attempts", []))
             rows.append([f, code, j.get("layout_blocks"), j.get("layout_valid"),
                          lq.get("min_scaled_jacobian"), j.get("sheets"), j.get("max_sheet_count"),
                          j.get("hexes"), j.get("verified"), j.get("valid"),
@@ -71,6 +79,7 @@ def main():
                          j.get("layout_target"), j.get("layout_fallback"), attempts])
             used = resource.getrusage(resource.RUSAGE_CHILDREN)
             rows[-1].append(round(used.ru_utime + used.ru_stime - cpu0, 2))
+            rows[-1] += [j.get("layout_mode"), j.get("layout_at_requested_target")]
             print("\t".join(str(x) for x in rows[-1]), flush=True)
     with open(a.out, "w") as o:
         o.write("\t".join(COLUMNS) + "\n")
@@ -78,7 +87,9 @@ def main():
             o.write("\t".join("" if x is None else (f"{x:.4g}" if isinstance(x, float) else str(x))
                               for x in row) + "\n")
     valid = [r for r in rows if r[9]]
-    print(f"valid {len(valid)} / {len(rows)}")
+    print(f"valid {len(valid)} / {len(rows)}, at the layout target asked for (first attempt or a "
+          f"same-target rung) {sum(1 for r in valid if r[21])}, first attempt "
+          f"{sum(1 for r in valid if not r[17])}")
     if valid:
         print(f"min SJ over valid: min {min(r[12] for r in valid):.3f}, "
               f"median {sorted(r[12] for r in valid)[len(valid) // 2]:.3f}; "

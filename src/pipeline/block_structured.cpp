@@ -181,6 +181,9 @@ BlockStructuredResult makeBlockStructuredMesh(const Prepared& input,
   std::vector<LayoutAttempt> attempts;
   AttemptKind kind = AttemptKind::kRequested;
   int cuts = 0, retries = 0;
+  // The cut rows so far (each cut rung keeps the ones before) and those of the last refused
+  // layout in the mode asked for, not yet tried.
+  std::vector<quant::Constraint> cutRows, pendingCuts;
   std::size_t nextStricter = 0;
   std::optional<BlockStructuredResult> r;
   for (;;) {
@@ -215,25 +218,39 @@ BlockStructuredResult makeBlockStructuredMesh(const Prepared& input,
     // when its refinement is valid, but `--layout-output` will not write it.
     if (r && r->valid()) break;
 
-    // The next rung: cuts at this target and mode, then the stricter modes, then the ladder.
+    // The next rung at the same target (docs/design.md "Block-structured meshes"): the
+    // stricter modes but the strictest (padded, for flexible), then the cuts in the mode asked
+    // for, then the strictest mode (fixed); then the ladder. On the 5 samples refused at
+    // flexible layout 1 this order gave the coarsest valid layouts: padded is one attempt and
+    // coarser than the cuts where it meshes (s05c 18 against 22 blocks, s11c 22 against 26);
+    // fixed is usually the finest (n09c 48 blocks against the cut's 15).
     bool next = false;
-    if (r && (kind == AttemptKind::kRequested || kind == AttemptKind::kCut) &&
-        cuts < options.layoutCuts) {
-      std::vector<quant::Constraint> rows = meshabilityCuts(
-          input.tm, r->layout.quantization.q, refusedBlocks(*r, options.layout.minQuality));
-      if (!rows.empty()) {
-        // New rows: the refused q violates each of them, and satisfied the ones before.
-        for (quant::Constraint& c : rows) qo.extraRows.push_back(std::move(c));
+    if (r && qo.mode == requested && kind != AttemptKind::kFinerTarget) {
+      // The cut answers the last refused layout in the mode asked for; the refused q violates
+      // each new row and satisfied the ones before, so the rows are new.
+      pendingCuts = meshabilityCuts(input.tm, r->layout.quantization.q,
+                                    refusedBlocks(*r, options.layout.minQuality));
+    }
+    if (kind != AttemptKind::kFinerTarget) {
+      if (nextStricter + 1 < stricter.size()) {
+        qo.mode = stricter[nextStricter++];
+        qo.extraRows.clear();
+        kind = AttemptKind::kStricterMode;
+        next = true;
+      } else if (cuts < options.layoutCuts && !pendingCuts.empty()) {
+        for (quant::Constraint& c : pendingCuts) cutRows.push_back(std::move(c));
+        pendingCuts.clear();
+        qo.mode = requested;
+        qo.extraRows = cutRows;
         kind = AttemptKind::kCut;
         ++cuts;
         next = true;
+      } else if (nextStricter < stricter.size()) {
+        qo.mode = stricter[nextStricter++];
+        qo.extraRows.clear();
+        kind = AttemptKind::kStricterMode;
+        next = true;
       }
-    }
-    if (!next && kind != AttemptKind::kFinerTarget && nextStricter < stricter.size()) {
-      qo.mode = stricter[nextStricter++];
-      qo.extraRows.clear();
-      kind = AttemptKind::kStricterMode;
-      next = true;
     }
     if (!next && retries < options.layoutRetries) {
       // The next, finer layout in the mode asked for: a numeric target (coarsest mode has none

@@ -11,6 +11,8 @@
 #include "flexhex/generate/quad_layout.hpp"
 #include "flexhex/generate/shapes.hpp"
 #include "flexhex/pipeline/block_structured.hpp"
+#include "flexhex/pipeline/meshability_cut.hpp"
+#include "flexhex/quant/quantize.hpp"
 #include "unit/block_structure_check.hpp"
 
 namespace {
@@ -236,13 +238,19 @@ namespace {
 // valence-3/5 pair at target 1 is one block (its fine mesh's minimum scaled Jacobian about
 // 0.64), at target 10 eight (about 0.87). With a --min-quality between the two minima the
 // first attempt is refused and the second (layout target 10) kept; the attempts say so.
-// Without retries the same job is refused.
-TEST(BlockStructured, FallbackLadderRetriesAFinerLayoutAndSaysSo) {
+// Without retries the same job is refused. The same-target rungs are off here (the ladder
+// alone; they are tested below).
+pipeline::Prepared singularPair() {
   generate::ExtrusionOptions e;
   e.withWalls = true;
-  const pipeline::Prepared p =
-      pipeline::prepare(generate::extrudeQuadLayout(generate::singularPairLayout(3, 5), e));
+  return pipeline::prepare(generate::extrudeQuadLayout(generate::singularPairLayout(3, 5), e));
+}
+
+TEST(BlockStructured, FallbackLadderRetriesAFinerLayoutAndSaysSo) {
+  const pipeline::Prepared p = singularPair();
   pipeline::BlockStructuredOptions o = options(quant::SingularityMode::kFlexible, 1, 800);
+  o.layoutCuts = 0;
+  o.stricterModes = false;
   o.layoutRetries = 0;
   const pipeline::BlockStructuredResult at1 = pipeline::makeBlockStructuredMesh(p, o);
   ASSERT_EQ(at1.attempts.size(), 1u);
@@ -282,6 +290,106 @@ TEST(BlockStructured, FallbackLadderRetriesAFinerLayoutAndSaysSo) {
   EXPECT_DOUBLE_EQ(none.attempts[2].layoutTarget, 100);
   o.layoutRetryFactor = 1;
   EXPECT_THROW((void)pipeline::makeBlockStructuredMesh(p, o), core::Error);
+}
+
+}  // namespace
+
+namespace {
+
+// Meshability cuts (pipeline/meshability_cut.hpp) on the refused one-block layout of the pair
+// above: the refused blocks are layout blocks, every cut row is violated by the refused
+// layout's q (all its arcs are zero there), so the next quantization must change the layout.
+TEST(BlockStructured, MeshabilityCutsForbidTheRefusedLayoutsCollapse) {
+  const pipeline::Prepared p = singularPair();
+  pipeline::BlockStructuredOptions o = options(quant::SingularityMode::kFlexible, 1, 800);
+  o.layoutCuts = 0;
+  o.stricterModes = false;
+  o.layoutRetries = 0;
+  const double q1 = pipeline::makeBlockStructuredMesh(p, o).quality.minScaledJacobian;
+  o.layout.minQuality = q1 + 0.01;  // refuses the layout-1 mesh
+  const pipeline::BlockStructuredResult refused = pipeline::makeBlockStructuredMesh(p, o);
+  ASSERT_FALSE(refused.valid());
+  const std::vector<hex::HexId> blocks = pipeline::refusedBlocks(refused, o.layout.minQuality);
+  ASSERT_FALSE(blocks.empty());
+  for (hex::HexId b : blocks) EXPECT_LT(b.index(), refused.layoutBlocks());
+  const quant::Quantization& q = refused.layout.quantization.q;
+  const std::vector<quant::Constraint> cuts = pipeline::meshabilityCuts(p.tm, q, blocks);
+  ASSERT_FALSE(cuts.empty());
+  for (const quant::Constraint& c : cuts) {
+    EXPECT_EQ(c.kind, quant::ConstraintKind::kMeshability);
+    EXPECT_FALSE(c.isSatisfied(q));
+    for (const quant::ArcTerm& t : c.terms) EXPECT_EQ(q[t.arc], 0);
+  }
+  // At the threshold of the valid mesh nothing is refused, so there is nothing to cut.
+  o.layout.minQuality = pipeline::HexMeshOptions{}.minQuality;
+  const pipeline::BlockStructuredResult valid = pipeline::makeBlockStructuredMesh(p, o);
+  ASSERT_TRUE(valid.valid());
+  EXPECT_TRUE(pipeline::refusedBlocks(valid, o.layout.minQuality).empty());
+  EXPECT_THROW(
+      (void)pipeline::meshabilityCuts(p.tm, q, {hex::HexId::fromIndex(refused.layoutBlocks())}),
+      core::Error);
+  // The rows go to the quantizer as given rows; one naming an arc the T-mesh lacks is refused.
+  quant::QuantizeOptions bad = o.layout.quantize;
+  bad.extraRows = {quant::atLeastOne({core::ArcId::fromIndex(p.tm.arcs.size())},
+                                     quant::ConstraintKind::kMeshability)};
+  try {
+    (void)quant::quantize(p.map, p.tm, bad);
+    ADD_FAILURE() << "no error";
+  } catch (const core::Error& e) {
+    EXPECT_EQ(e.code(), core::ErrorCode::kInvalidArgument);
+  }
+}
+
+// The same-target rungs (BlockStructuredOptions::layoutCuts, stricterModes) on the refused
+// layout-1 job of the pair: every attempt is at layout target 1 and in the documented order
+// (padded, the cuts in flexible mode, fixed); the job stops at the first valid one, whose cut
+// rows are in its quantization.
+TEST(BlockStructured, SameTargetRungsComeBeforeTheLadder) {
+  const pipeline::Prepared p = singularPair();
+  pipeline::BlockStructuredOptions o = options(quant::SingularityMode::kFlexible, 1, 800);
+  o.layoutRetries = 0;
+  o.layoutCuts = 0;
+  o.stricterModes = false;
+  const double q1 = pipeline::makeBlockStructuredMesh(p, o).quality.minScaledJacobian;
+  o.layout.minQuality = q1 + 0.01;
+  o.layoutCuts = 2;
+  o.stricterModes = true;
+  const pipeline::BlockStructuredResult r = pipeline::makeBlockStructuredMesh(p, o);
+  ASSERT_GE(r.attempts.size(), 2u);
+  EXPECT_EQ(r.attempts[0].kind, pipeline::AttemptKind::kRequested);
+  EXPECT_EQ(r.attempts[1].kind, pipeline::AttemptKind::kStricterMode);
+  EXPECT_EQ(r.attempts[1].mode, quant::SingularityMode::kPadded);
+  int cutAttempts = 0;
+  for (std::size_t k = 0; k < r.attempts.size(); ++k) {
+    const pipeline::LayoutAttempt& a = r.attempts[k];
+    SCOPED_TRACE(k);
+    EXPECT_DOUBLE_EQ(a.layoutTarget, 1);
+    if (k + 1 < r.attempts.size()) {
+      EXPECT_FALSE(a.valid);
+    }
+    if (a.kind == pipeline::AttemptKind::kCut) {
+      ++cutAttempts;
+      EXPECT_EQ(a.mode, quant::SingularityMode::kFlexible);
+      EXPECT_GT(a.cutRows, 0u);
+      EXPECT_GT(a.cutRows, k > 2 ? r.attempts[k - 1].cutRows : 0u);
+    } else {
+      EXPECT_EQ(a.cutRows, 0u);
+    }
+  }
+  EXPECT_LE(cutAttempts, 2);
+  EXPECT_TRUE(r.atRequestedTarget());
+  const auto& byKind = r.layout.quantization.constraintsByKind;
+  const auto it = byKind.find(quant::ConstraintKind::kMeshability);
+  EXPECT_EQ(it == byKind.end() ? 0u : it->second, r.attempts.back().cutRows);
+  if (r.valid()) testsupport::expectBlockStructure(r);
+
+  // Without the stricter modes the cut rung comes second, in flexible mode (measured: two cut
+  // rungs, each another one-block layout, both refused).
+  o.stricterModes = false;
+  const pipeline::BlockStructuredResult c = pipeline::makeBlockStructuredMesh(p, o);
+  ASSERT_GE(c.attempts.size(), 2u);
+  EXPECT_EQ(c.attempts[1].kind, pipeline::AttemptKind::kCut);
+  EXPECT_EQ(c.attempts[1].mode, quant::SingularityMode::kFlexible);
 }
 
 }  // namespace

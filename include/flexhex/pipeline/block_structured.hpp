@@ -30,13 +30,13 @@ struct BlockStructuredOptions {
   /// Fine target N: the per-sheet scale is chosen so that Σ_hex n_u n_v n_w is nearest to it.
   double targetHexes = 1000;
   /// Same-target rungs (docs/design.md "Block-structured meshes"), tried in this order when the
-  /// fine mesh or the layout is refused, before any finer layout target: up to layoutCuts
-  /// re-quantizations at the same target and mode with meshability cuts added
-  /// (meshability_cut.hpp; a rung is skipped when the refused blocks have no collapsed arc),
-  /// then, with stricterModes, the stricter singularity modes at the same target (flexible:
-  /// padded, then fixed; padded: fixed). A stricter mode's quantization satisfies every
-  /// constraint of the looser one (paper §4.3), so it is a layout at the target asked for —
-  /// only not that mode's optimum. 0 / false: off.
+  /// fine mesh or the layout is refused, before any finer layout target: with stricterModes,
+  /// padded mode (if flexible was asked for); then up to layoutCuts re-quantizations in the
+  /// mode asked for with meshability cuts added (meshability_cut.hpp; skipped when the refused
+  /// blocks have no collapsed arc); then, with stricterModes, fixed mode (if flexible or
+  /// padded was asked for). A stricter mode's quantization satisfies every constraint of the
+  /// looser one (paper §4.3), so it is a layout at the target asked for — only not that
+  /// mode's optimum. 0 / false: off.
   int layoutCuts = 2;
   bool stricterModes = true;
   /// Fallback ladder, after the same-target rungs: the job is run again at a finer layout
