@@ -23,10 +23,14 @@ using namespace flexhex;
 // time budget, so a loaded machine can give another layout. Before (main 04e139d, no ladder,
 // 9-point energy only): 35.
 constexpr std::size_t kMeasuredValid = 45;
-/// Of them at the layout asked for (no fallback), with the refinable-layout rules (branch
+/// Of them at the first attempt (no fallback), with the refinable-layout rules (branch
 /// layout, 2026-12-22, `--layout-retries 0` sweep: 42; chord rules: 38). The floor leaves 2
 /// for the auto solver's time budget on a loaded machine.
 constexpr std::size_t kMeasuredValidAtLayout = 40;
+/// Of them at the layout target asked for, the same-target rungs (padded, meshability cuts,
+/// fixed) included: the acceptance line (>= 95%, 45). Measured on branch bsrung (2026-12-25):
+/// 46 — femur-shell1 alone needs the ladder (docs/results/block-structured.md).
+constexpr std::size_t kMeasuredValidAtTarget = 45;
 
 pipeline::BlockStructuredResult run(const std::string& file, double fineTarget,
                                     bool refinableLayout = true, int layoutRetries = 2) {
@@ -104,13 +108,42 @@ TEST(BlockStructuredRefinable, LayoutEdgesOnTheSmoothCapMeshAtTargetOne) {
   testsupport::expectBlockStructure(r);
 }
 
+// The same-target rungs (BlockStructuredOptions::stricterModes, layoutCuts; docs/design.md
+// "Block-structured meshes"). n09c_pyramid's flexible layout at target 1 (8 blocks) is
+// refused: 2 fine hexes stay inverted after untangling. Padded mode at target 1 gives an
+// 8-block layout that is refused too; the first meshability cut (Σ q ≥ 1 over the zero arcs
+// in the refused blocks' corners) gives a 15-block flexible layout at target 1 whose mesh is
+// valid (measured on branch bsrung: min scaled Jacobian 0.113; the ladder's layout 10 has 40
+// blocks, fixed mode at 1 48). No ladder here: the mesh must come from layout target 1.
+// About 20 s CPU.
+TEST(BlockStructuredRungs, ACutMeshesThePyramidAtLayoutTargetOne) {
+  if (!testdata::haveSamples()) GTEST_SKIP() << "no shared data at " << testdata::dataDir();
+  const pipeline::BlockStructuredResult r = run("hexme/n09c_pyramid.hexex", 10000, true, 0);
+  ASSERT_GE(r.attempts.size(), 2u);
+  EXPECT_FALSE(r.attempts.front().valid);
+  EXPECT_NE(r.attempts.front().refusal, "");
+  for (const pipeline::LayoutAttempt& a : r.attempts) EXPECT_DOUBLE_EQ(a.layoutTarget, 1);
+  EXPECT_TRUE(r.valid()) << r.quality.minScaledJacobian;
+  EXPECT_TRUE(r.atRequestedTarget());
+  EXPECT_EQ(r.attempts.back().kind, pipeline::AttemptKind::kCut);
+  EXPECT_EQ(r.attempts.back().mode, quant::SingularityMode::kFlexible);
+  EXPECT_GT(r.attempts.back().cutRows, 0u);
+  // The cut rows are in the kept layout's quantization, and the layout is the kept one.
+  const auto& byKind = r.layout.quantization.constraintsByKind;
+  ASSERT_TRUE(byKind.contains(quant::ConstraintKind::kMeshability));
+  EXPECT_EQ(byKind.at(quant::ConstraintKind::kMeshability), r.attempts.back().cutRows);
+  EXPECT_EQ(r.attempts.back().layoutBlocks, r.layoutBlocks());
+  EXPECT_TRUE(r.fineVerification.ok());
+  testsupport::expectBlockStructure(r);
+}
+
 // All samples at the measured setting (--block-structured 1 --target 10000, flexible): the
 // structure on every one, the ladder's attempts consistent, and at least kMeasuredValid valid
 // meshes (docs/results/block-structured.md; causes of the fallbacks there).
 // Several minutes: label slow (the name has "Fine").
 TEST(BlockStructuredFine, AllSamplesAtTenThousand) {
   if (!testdata::haveSamples()) GTEST_SKIP() << "no shared data at " << testdata::dataDir();
-  std::size_t valid = 0, total = 0, fellBack = 0, validAtLayout = 0;
+  std::size_t valid = 0, total = 0, fellBack = 0, validAtLayout = 0, validAtTarget = 0;
   for (const testdata::SampleEntry& e : testdata::sampleEntries()) {
     SCOPED_TRACE(e.file);
     const pipeline::BlockStructuredResult r = run(e.file, 10000);
@@ -127,11 +160,14 @@ TEST(BlockStructuredFine, AllSamplesAtTenThousand) {
     if (r.valid()) ++valid;
     if (r.fellBack()) ++fellBack;
     if (r.valid() && !r.fellBack()) ++validAtLayout;
+    if (r.valid() && r.atRequestedTarget()) ++validAtTarget;
   }
   EXPECT_GE(valid, kMeasuredValid)
       << valid << " of " << total << " valid, " << fellBack << " of them after a fallback";
   EXPECT_GE(validAtLayout, kMeasuredValidAtLayout)
       << validAtLayout << " of " << total << " valid at the layout asked for";
+  EXPECT_GE(validAtTarget, kMeasuredValidAtTarget)
+      << validAtTarget << " of " << total << " valid at layout target 1 (same-target rungs too)";
 }
 
 }  // namespace
