@@ -208,9 +208,10 @@ void addHexMeshCommand(CLI::App& app, CommandBody& selected) {
                   "with --block-structured: also write the layout itself as a hex mesh")
       ->needs(blocks);
   cmd->add_option("--layout-cuts", o->layoutCuts,
-                  "with --block-structured: if the mesh is refused, first re-quantize at most "
-                  "this many times at the same layout target with a cut forbidding the "
-                  "refused blocks' collapsed arcs (reported; 0: never)")
+                  "with --block-structured: if the mesh is refused, re-quantize at most this "
+                  "many times at the same layout target and mode (after padded, before fixed "
+                  "mode) with a cut forbidding the refused blocks' collapsed arcs (reported; "
+                  "0: never)")
       ->check(nonNegativeNumber())
       ->needs(blocks);
   cmd->add_flag("--no-stricter-modes", o->noStricterModes,

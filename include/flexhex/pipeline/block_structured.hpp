@@ -37,7 +37,7 @@ struct BlockStructuredOptions {
   /// padded was asked for). A stricter mode's quantization satisfies every constraint of the
   /// looser one (paper §4.3), so it is a layout at the target asked for — only not that
   /// mode's optimum. 0 / false: off.
-  int layoutCuts = 2;
+  int layoutCuts = 3;
   bool stricterModes = true;
   /// Fallback ladder, after the same-target rungs: the job is run again at a finer layout
   /// target in the mode asked for, layoutRetryFactor times the last one (in coarsest mode:
