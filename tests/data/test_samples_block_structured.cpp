@@ -29,11 +29,13 @@ constexpr std::size_t kMeasuredValid = 45;
 constexpr std::size_t kMeasuredValidAtLayout = 40;
 /// Of them at the layout target asked for, the same-target rungs (padded, meshability cuts,
 /// fixed) included: the acceptance line (>= 95%, 45). Measured on branch bsrung (2026-12-25):
-/// 46 — femur-shell1 alone needs the ladder (docs/results/block-structured.md).
+/// 47 with the default 3 cuts (46 with 2: 2017_femur-shell1 meshes at the third cut;
+/// docs/results/block-structured.md).
 constexpr std::size_t kMeasuredValidAtTarget = 45;
 
 pipeline::BlockStructuredResult run(const std::string& file, double fineTarget,
-                                    bool refinableLayout = true, int layoutRetries = 2) {
+                                    bool refinableLayout = true, int layoutRetries = 2,
+                                    bool sameTargetRungs = true) {
   const pipeline::Prepared p = pipeline::prepare(testdata::dataDir() / "samples" / file);
   pipeline::BlockStructuredOptions o;
   o.layout.quantize.mode = quant::SingularityMode::kFlexible;
@@ -41,6 +43,10 @@ pipeline::BlockStructuredResult run(const std::string& file, double fineTarget,
   o.targetHexes = fineTarget;
   o.refinableLayout = refinableLayout;
   o.layoutRetries = layoutRetries;
+  if (!sameTargetRungs) {
+    o.layoutCuts = 0;
+    o.stricterModes = false;
+  }
   return pipeline::makeBlockStructuredMesh(p, o);
 }
 
@@ -77,11 +83,22 @@ INSTANTIATE_TEST_SUITE_P(Samples, BlockStructuredSample,
 // s10c_cyl_cutsphere's flexible layout at target 1 under the plain (chord) rules (7 blocks)
 // has layout edges with one hex around them on its smooth side-and-cap surface: its fine hexes
 // there are flat (scaled Jacobian ~1e-16), and so are those of the layout at 10 (11 blocks). The
-// fallback ladder meshes it with the layout at 100 and says so in the attempts
-// (docs/design.md "Block-structured").
+// fallback ladder alone (no same-target rungs) meshes it with the layout at 100 and says so in
+// the attempts (docs/design.md "Block-structured"). With the same-target rungs, padded mode at
+// layout 1 meshes it (24 blocks, measured on branch bsrung: min scaled Jacobian 0.76).
 TEST(BlockStructuredFallback, LadderMeshesAFlatLayoutEdge) {
   if (!testdata::haveSamples()) GTEST_SKIP() << "no shared data at " << testdata::dataDir();
-  const pipeline::BlockStructuredResult r = run("hexme/s10c_cyl_cutsphere.hexex", 3000, false);
+  const pipeline::BlockStructuredResult padded = run("hexme/s10c_cyl_cutsphere.hexex", 3000, false);
+  ASSERT_EQ(padded.attempts.size(), 2u);
+  EXPECT_FALSE(padded.attempts[0].valid);
+  EXPECT_EQ(padded.attempts[1].kind, pipeline::AttemptKind::kStricterMode);
+  EXPECT_EQ(padded.attempts[1].mode, quant::SingularityMode::kPadded);
+  EXPECT_TRUE(padded.valid()) << padded.quality.minScaledJacobian;
+  EXPECT_TRUE(padded.atRequestedTarget());
+  testsupport::expectBlockStructure(padded);
+
+  const pipeline::BlockStructuredResult r =
+      run("hexme/s10c_cyl_cutsphere.hexex", 3000, false, 2, false);
   ASSERT_EQ(r.attempts.size(), 3u);
   EXPECT_TRUE(r.fellBack());
   EXPECT_DOUBLE_EQ(r.attempts[0].layoutTarget, 1);
