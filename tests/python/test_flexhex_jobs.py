@@ -157,3 +157,42 @@ def test_block_structured_bad_arguments(prism, tmp_path):
         flexhex.hexmesh(str(prism), block_structured=1)  # no fine target
     with pytest.raises(flexhex.Error):
         flexhex.hexmesh(str(prism), target=2000, layout_output=str(tmp_path / "l.vtk"))
+
+
+def test_block_structured_same_target_rungs(prism, tmp_path):
+    # An unreachable min_quality refuses every attempt, so every same-target rung runs, in the
+    # documented order (padded, the cuts in flexible mode, fixed), all at layout target 1;
+    # without the ladder the last one is returned, invalid, and the CLI reports the same.
+    kw = dict(target=2000, mode="flexible", block_structured=1, min_quality=0.999,
+              layout_retries=0)
+    r = flexhex.hexmesh(str(prism), layout_cuts=1, **kw).report
+    attempts = r["layout_attempts"]
+    kinds = [a["kind"] for a in attempts]
+    assert kinds[:2] == ["requested", "stricter_mode"] and kinds[-1] == "stricter_mode"
+    assert [a["mode"] for a in attempts][:2] == ["flexible", "padded"]
+    assert attempts[-1]["mode"] == "fixed" and r["layout_mode"] == "fixed"
+    # The valence-5 prism's flexible layout at 1 (5 blocks) collapses no arc, so there is
+    # nothing to cut and the cut rung is skipped (measured).
+    assert kinds == ["requested", "stricter_mode", "stricter_mode"]
+    for a in attempts:
+        assert a["layout_target"] == 1 and a["valid"] is False and a["refusal"] != ""
+        assert (a["cut_rows"] > 0) == (a["kind"] == "cut")
+        if a["kind"] == "cut":
+            assert a["mode"] == "flexible"
+    assert r["valid"] is False and r["layout_at_requested_target"] is True
+    assert r["layout_cuts"] == 1 and r["layout_stricter_modes"] is True
+    cli = os.environ.get("FLEXHEX_CLI")
+    if cli:  # exit 5: the mesh is refused
+        run = subprocess.run([cli, "hexmesh", str(prism), "--block-structured", "1", "--target",
+                              "2000", "--mode", "flexible", "--min-quality", "0.999",
+                              "--layout-retries", "0", "--layout-cuts", "1", "-o",
+                              str(tmp_path / "cli.vtk"), "--json"], capture_output=True,
+                             text=True)
+        assert run.returncode == 5
+        assert [a["kind"] for a in json.loads(run.stdout)["layout_attempts"]] == kinds
+    # Rungs off: the requested attempt alone.
+    off = flexhex.hexmesh(str(prism), layout_cuts=0, stricter_modes=False, **kw).report
+    assert [a["kind"] for a in off["layout_attempts"]] == ["requested"]
+    with pytest.raises(flexhex.Error) as e:
+        flexhex.hexmesh(str(prism), layout_cuts=-1, **kw)
+    assert e.value.code == flexhex.ErrorCode.INVALID_ARGUMENT
