@@ -118,6 +118,16 @@ ExitCode runHexMesh(const HexMeshCliOptions& o) {
         placedQuality.minScaledJacobian, placedQuality.meanScaledJacobian,
         placedQuality.nonPositive);
     if (o.job.improve) printImprovement(improve, quality);
+    for (std::size_t k = 0; k < job.meshabilityRetries.size(); ++k) {
+      const pipeline::MeshabilityRetry& m = job.meshabilityRetries[k];
+      std::cout << fmt::format(
+          "meshability   retry {}: {} refused hex(es) → re-quantized with {} cut row(s): {}\n",
+          k + 1, m.refusedHexes, m.cutRows,
+          !m.note.empty() ? m.note
+          : m.valid       ? fmt::format("{} hexes, valid{}", m.hexes,
+                                  job.meshabilityRetryKept ? " (this mesh)" : "")
+                          : fmt::format("{} hexes, refused too", m.hexes));
+    }
     const hex::MeshJacobianCertificate& cert = job.certificate;
     std::cout << fmt::format(
         "certificate    det J > 0 on the whole hex: {} certified, {} uncertified, {} negative "
@@ -189,6 +199,11 @@ void addHexMeshCommand(CLI::App& app, CommandBody& selected) {
       ->check(nonNegativeNumber());
   cmd->add_option("--max-iterations", o->job.improveOptions.maxIterations,
                   "global untangler: L-BFGS iterations at most, all phases")
+      ->check(nonNegativeNumber());
+  cmd->add_option("--meshability-retries", o->job.meshabilityRetries,
+                  "if the mesh is refused and its refused hexes sit on collapsed arcs, "
+                  "re-quantize at most this many times at the same target with a cut forbidding "
+                  "those collapses (reported; 0: never)")
       ->check(nonNegativeNumber());
   cmd->add_flag("--allow-invalid", o->allowInvalid,
                 "write the mesh even if hexes are inverted (exit code 5 all the same)");

@@ -112,6 +112,7 @@ struct HexMeshArgs {
   double tolerance = -1;
   int layoutRetries = 0;                  ///< block_structured's fallback ladder (layout_retries)
   std::string layoutRules = "refinable";  ///< block_structured's layout rules (layout_rules)
+  int meshabilityRetries = 6;             ///< meshability_retries (--meshability-retries)
 };
 
 pipeline::HexMeshOptions toOptions(const HexMeshArgs& a) {
@@ -159,6 +160,8 @@ pipeline::HexMeshOptions toOptions(const HexMeshArgs& a) {
   if (!std::isfinite(a.minQuality) || a.minQuality < -1 || a.minQuality > 1)
     invalidArgument("min_quality must lie in [-1, 1]");
   options.minQuality = a.minQuality;
+  if (a.meshabilityRetries < 0) invalidArgument("meshability_retries must be non-negative");
+  options.meshabilityRetries = a.meshabilityRetries;
   return options;
 }
 
@@ -413,7 +416,8 @@ PYBIND11_MODULE(flexhex, m) {
          const std::string& untangler, int maxSweeps, int maxIterations, double minQuality,
          std::optional<std::string> output, bool allowInvalid, bool retrace, bool sanitize,
          const py::object& blockStructuredLayout, std::optional<std::string> layoutOutput,
-         double tolerance, int layoutRetries, const std::string& layoutRules) {
+         double tolerance, int layoutRetries, const std::string& layoutRules,
+         int meshabilityRetries) {
         HexMeshArgs a{.input = path,
                       .target = target,
                       .mode = mode,
@@ -441,7 +445,8 @@ PYBIND11_MODULE(flexhex, m) {
                       .layoutOutput = std::move(layoutOutput),
                       .tolerance = tolerance,
                       .layoutRetries = layoutRetries,
-                      .layoutRules = layoutRules};
+                      .layoutRules = layoutRules,
+                      .meshabilityRetries = meshabilityRetries};
         if (blockStructuredLayout.is_none()) {
           if (a.layoutOutput) invalidArgument("layout_output needs block_structured");
           return hexmesh(a);
@@ -468,6 +473,7 @@ PYBIND11_MODULE(flexhex, m) {
       py::arg("layout_rules") = pipeline::BlockStructuredOptions{}.refinableLayout
                                     ? std::string("refinable")
                                     : std::string("chord"),
+      py::arg("meshability_retries") = hd.meshabilityRetries,
       R"doc(The whole job on a .hexex map: prepare (read, sanitize, trace walls if it has none,
 T-mesh), quantize for `target` hexes (or coarsest=True) in `mode` ("fixed", "flexible",
 "padded"), verify, place, untangle, measure and certify. Returns a HexMesh (vertices, hexes,
@@ -478,7 +484,9 @@ block-structured mesh of `flexhex hexmesh --block-structured LAYOUT --target N` 
 then the layout hex of every hex, the report has layout_blocks, and layout_output writes the
 layout; a refused mesh is retried with the layout target x10 at most layout_retries times
 (report["layout_attempts"], as --layout-retries); layout_rules "refinable" (default) or
-"chord" as --layout-rules. tolerance >= 0: seam residuals up to it are rounding (as --tolerance). Raises
+"chord" as --layout-rules. meshability_retries: a refused mesh whose refused hexes sit on
+collapsed arcs is quantized again with cuts at most this many times (report
+["meshability_retries"], as --meshability-retries). tolerance >= 0: seam residuals up to it are rounding (as --tolerance). Raises
 flexhex.Error for bad input or options.)doc");
 
   m.def("info", &info, py::arg("path"), py::arg("tolerance") = -1.0,

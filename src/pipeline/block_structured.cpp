@@ -24,6 +24,7 @@ BlockStructuredResult attemptOnce(const Prepared& input, const BlockStructuredOp
   const core::ProgressSink& progress = options.layout.progress;
   core::Stopwatch watch;
   HexMeshOptions layoutOptions = options.layout;
+  layoutOptions.meshabilityRetries = 0;  // the job's own rungs below retry a refused fine mesh
   if (progress) {
     // The layout's stages and iterations, named as the layout's.
     layoutOptions.progress = [&progress](const core::ProgressEvent& e) {

@@ -11,6 +11,7 @@
 #include "flexhex/hex/hex_connectivity.hpp"
 #include "flexhex/io/hexex_reader.hpp"
 #include "flexhex/mesh/coordinate_scale.hpp"
+#include "flexhex/pipeline/meshability_cut.hpp"
 #include "flexhex/tmesh/build_from_walls.hpp"
 
 namespace flexhex::pipeline {
@@ -240,7 +241,9 @@ void fitSurfaceAndReimprove(HexMeshResult& r, const Prepared& input,
 
 }  // namespace
 
-HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options) {
+namespace {
+
+HexMeshResult makeHexMeshOnce(const Prepared& input, const HexMeshOptions& options) {
   HexMeshResult r;
   core::Stopwatch watch;
   {
@@ -307,6 +310,71 @@ HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options) 
     r.seconds.surface = r.surfaceDistance.seconds;
   }
   return r;
+}
+
+/// The hexes that make a mesh invalid (HexMeshResult::valid()).
+std::vector<hex::HexId> refusedHexes(const HexMeshResult& r, double minQuality) {
+  std::vector<hex::HexId> out;
+  const std::vector<double>& sj = r.quality.scaledJacobian;
+  const std::vector<hex::JacobianVerdict>& verdict = r.certificate.verdict;
+  for (std::size_t h = 0; h < r.mesh.mesh.numHexes(); ++h) {
+    const bool below = h < sj.size() && sj[h] < minQuality;
+    const bool uncertified = r.certificateRequired && h < verdict.size() &&
+                             verdict[h] != hex::JacobianVerdict::kPositive;
+    if (below || uncertified) out.push_back(hex::HexId::fromIndex(static_cast<std::uint32_t>(h)));
+  }
+  return out;
+}
+
+}  // namespace
+
+HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options) {
+  if (options.meshabilityRetries < 0)
+    throw core::Error(core::ErrorCode::kInvalidArgument, "meshability retries must be ≥ 0");
+  HexMeshResult first = makeHexMeshOnce(input, options);
+  if (first.valid() || options.meshabilityRetries == 0) return first;
+  // A refused mesh whose refused hexes sit on collapsed arcs: forbid what collapsed there and
+  // quantize again at the same target (the cut removes only the refused layout; every structure
+  // rule and the verifier still hold for the next one).
+  core::Stopwatch total;
+  HexMeshOptions retry = options;
+  std::vector<MeshabilityRetry> retries;
+  std::optional<HexMeshResult> current;
+  for (int k = 0; k < options.meshabilityRetries; ++k) {
+    const HexMeshResult& previous = current ? *current : first;
+    const std::vector<hex::HexId> refused = refusedHexes(previous, options.minQuality);
+    std::vector<quant::Constraint> cuts =
+        meshabilityCuts(input.tm, previous.quantization.q, refused);
+    if (cuts.empty()) break;
+    for (quant::Constraint& c : cuts) retry.quantize.extraRows.push_back(std::move(c));
+    MeshabilityRetry m;
+    m.refusedHexes = refused.size();
+    m.cutRows = retry.quantize.extraRows.size() - options.quantize.extraRows.size();
+    core::reportIteration(options.progress, "meshability",
+                          std::to_string(refused.size()) +
+                              " hex(es) refused: quantizing again with " +
+                              std::to_string(m.cutRows) + " meshability cut row(s)",
+                          total.seconds());
+    try {
+      current = makeHexMeshOnce(input, retry);
+    } catch (const core::Error& e) {
+      // Cut rows the lazy loop cannot satisfy, or a layout the verifier refuses.
+      if (e.code() != core::ErrorCode::kInvalidStructure) throw;
+      m.note = e.what();
+      retries.push_back(std::move(m));
+      break;
+    }
+    m.hexes = current->mesh.mesh.numHexes();
+    m.valid = current->valid();
+    retries.push_back(std::move(m));
+    if (current->valid()) {
+      current->meshabilityRetries = std::move(retries);
+      current->meshabilityRetryKept = true;
+      return std::move(*current);
+    }
+  }
+  first.meshabilityRetries = std::move(retries);
+  return first;
 }
 
 }  // namespace flexhex::pipeline

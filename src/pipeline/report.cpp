@@ -138,6 +138,16 @@ Json hexMeshReport(const Prepared& p, const HexMeshOptions& options, const HexMe
                       {"reverted", job.surfaceFit.reverted},
                       {"reverted_because", job.surfaceFit.revertReason}};
   j["valid"] = job.valid();
+  Json retries = Json::array();
+  for (const MeshabilityRetry& m : job.meshabilityRetries)
+    retries.push_back({{"refused_hexes", m.refusedHexes},
+                       {"cut_rows", m.cutRows},
+                       {"hexes", m.hexes},
+                       {"valid", m.valid},
+                       {"note", m.note}});
+  j["meshability_retries"] = {{"limit", options.meshabilityRetries},
+                              {"runs", std::move(retries)},
+                              {"kept", job.meshabilityRetryKept}};
   j["seconds"] = {
       {"prepare", p.seconds},           {"quantize", job.seconds.quantize + job.seconds.verify},
       {"place", job.seconds.place},     {"improve", improve.seconds},

@@ -29,6 +29,7 @@ Outcome run(const pipeline::Prepared& in, double target, bool geometryRules) {
   o.quantize.mode = quant::SingularityMode::kFlexible;
   o.quantize.targetHexes = target;
   o.quantize.geometryRules = geometryRules;
+  o.meshabilityRetries = 0;  // the rules' own effect on the layout
   const pipeline::HexMeshResult r = pipeline::makeHexMesh(in, o);
   const quant::IntegerGridGraph graph(in.tm, r.quantization.q, 2);
   const quant::ObjectAngles angles = quant::computeObjectAngles(in.map, in.tm);

@@ -165,6 +165,21 @@ def test_arc_candidate_keyword(prism):
     assert on.report["feature_objective"] <= off.report["feature_objective"] + 1e-9
 
 
+def test_meshability_retries_keyword(prism):
+    # At min_quality 0.5 the prism's one-hex flexible layout is refused; the retries cut its
+    # collapse and mesh a finer layout at the same target (tests/unit/test_pipeline.cpp).
+    off = flexhex.hexmesh(prism, target=0.01, mode="flexible", min_quality=0.5,
+                          meshability_retries=0)
+    on = flexhex.hexmesh(prism, target=0.01, mode="flexible", min_quality=0.5)
+    assert not off.valid and off.report["meshability_retries"]["runs"] == []
+    assert on.valid and on.report["meshability_retries"]["kept"]
+    assert on.report["meshability_retries"]["runs"][-1]["valid"]
+    assert on.report["hexes"] > off.report["hexes"]
+    with pytest.raises(flexhex.Error) as e:
+        flexhex.hexmesh(prism, target=TARGET, meshability_retries=-1)
+    assert e.value.code == flexhex.ErrorCode.INVALID_ARGUMENT
+
+
 def test_generate_prism_valence(tmp_path):
     path = tmp_path / "p5.hexex"
     flexhex.generate_prism(str(path), 5)

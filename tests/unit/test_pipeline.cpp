@@ -52,6 +52,7 @@ TEST(Pipeline, OneHexPrismAndTheQualityThreshold) {
   EXPECT_TRUE(r.valid());
   EXPECT_GT(r.quality.minScaledJacobian, 0.3);
   o.minQuality = 0.9;
+  o.meshabilityRetries = 0;  // the threshold alone (the retries: the next test)
   const pipeline::HexMeshResult strict = pipeline::makeHexMesh(p, o);
   EXPECT_FALSE(strict.valid());
   EXPECT_EQ(strict.belowMinQuality, 1u);
@@ -61,6 +62,51 @@ TEST(Pipeline, OneHexPrismAndTheQualityThreshold) {
   const pipeline::HexMeshResult fixed = pipeline::makeHexMesh(p, o);
   EXPECT_EQ(fixed.quantization.hexes, 3);
   EXPECT_TRUE(fixed.valid());
+}
+
+TEST(Pipeline, MeshabilityRetryCutsARefusedCollapse) {
+  // At --min-quality 0.5 the prism's one-hex layout is refused (its hex is below 0.5, with the
+  // valence-3 curve collapsed into its corner): the retries forbid that collapse, quantize
+  // again at the same target and keep the first mesh that passes.
+  const pipeline::Prepared p = pipeline::prepare(prism(3));
+  pipeline::HexMeshOptions o;
+  o.quantize.mode = quant::SingularityMode::kFlexible;
+  o.quantize.targetHexes = 0.01;
+  o.minQuality = 0.5;
+  o.meshabilityRetries = 0;
+  const pipeline::HexMeshResult refused = pipeline::makeHexMesh(p, o);
+  ASSERT_EQ(refused.quantization.hexes, 1);
+  EXPECT_FALSE(refused.valid());
+  EXPECT_TRUE(refused.meshabilityRetries.empty());
+  o.meshabilityRetries = 6;
+  const pipeline::HexMeshResult r = pipeline::makeHexMesh(p, o);
+  EXPECT_TRUE(r.valid()) << r.quality.minScaledJacobian;
+  EXPECT_TRUE(r.meshabilityRetryKept);
+  ASSERT_FALSE(r.meshabilityRetries.empty());
+  EXPECT_TRUE(r.meshabilityRetries.back().valid);
+  EXPECT_GT(r.quantization.hexes, 1);
+  EXPECT_GE(r.quality.minScaledJacobian, 0.5);
+  EXPECT_TRUE(r.verification.ok());
+  // Each retry adds at least one row and every earlier attempt was refused.
+  std::size_t rows = 0;
+  for (std::size_t k = 0; k < r.meshabilityRetries.size(); ++k) {
+    EXPECT_GT(r.meshabilityRetries[k].cutRows, rows);
+    rows = r.meshabilityRetries[k].cutRows;
+    if (k + 1 < r.meshabilityRetries.size()) {
+      EXPECT_FALSE(r.meshabilityRetries[k].valid);
+    }
+  }
+  // Too few retries: the first (refused) result comes back, with the retries listed.
+  o.meshabilityRetries = 1;
+  const pipeline::HexMeshResult one = pipeline::makeHexMesh(p, o);
+  if (r.meshabilityRetries.size() > 1) {
+    EXPECT_FALSE(one.valid());
+    EXPECT_FALSE(one.meshabilityRetryKept);
+    EXPECT_EQ(one.meshabilityRetries.size(), 1u);
+    EXPECT_EQ(one.quantization.hexes, 1);
+  }
+  o.meshabilityRetries = -1;
+  EXPECT_THROW(pipeline::makeHexMesh(p, o), core::Error);
 }
 
 TEST(Pipeline, MapWithoutWallsIsTracedAndMeshed) {

@@ -4,6 +4,7 @@
 /// its own module; this only strings them together and times them.
 
 #include <filesystem>
+#include <string>
 
 #include "flexhex/analysis/map_analysis.hpp"
 #include "flexhex/hex/jacobian_certificate.hpp"
@@ -108,6 +109,21 @@ struct HexMeshOptions {
   /// (hex/surface_distance.hpp) into HexMeshResult::surfaceDistance.
   bool measureSurfaceDistance = true;
   hex::SurfaceDistanceOptions surfaceDistance;
+  /// When the mesh is refused (a hex below minQuality or not certified) and the refused hexes
+  /// have collapsed (zero) arcs at their corners: quantize again at the same target and mode
+  /// with a meshability cut per refused hex (pipeline/meshability_cut.hpp) and mesh that, up to
+  /// this many times; the first valid mesh is returned, else the first attempt's. 0: never.
+  /// The block-structured job sets 0 for its layout (it has its own same-target rungs).
+  int meshabilityRetries = 6;
+};
+
+/// One re-quantization with meshability cuts (HexMeshOptions::meshabilityRetries).
+struct MeshabilityRetry {
+  std::size_t refusedHexes = 0;  ///< hexes of the attempt before it that were refused
+  std::size_t cutRows = 0;       ///< cut rows in all (cumulative) this attempt was quantized with
+  std::size_t hexes = 0;         ///< hexes of this attempt (0 if it failed to quantize/verify)
+  bool valid = false;
+  std::string note;  ///< why the attempt ended without a mesh, if it did
 };
 
 struct HexMeshResult {
@@ -124,6 +140,10 @@ struct HexMeshResult {
   bool certificateRequired = true;  ///< options.minQuality > 0
   /// Boundary of the final mesh against the input's boundary (if measured; zero otherwise).
   hex::SurfaceDistance surfaceDistance;
+  /// Re-quantizations with meshability cuts that ran after the first mesh was refused, in
+  /// order; empty if the first was valid or nothing was collapsed at the refused hexes.
+  std::vector<MeshabilityRetry> meshabilityRetries;
+  bool meshabilityRetryKept = false;  ///< the result is a retry's (the last one listed)
   struct Seconds {
     /// surface: measuring the final distance; fit: the surface-fitting pass, including its
     /// re-improvement and its two distance measurements.
@@ -138,8 +158,9 @@ struct HexMeshResult {
 /// Quantizes, verifies and builds the hex mesh. In coarsest mode without an accept test, only
 /// verified quantizations count (acceptVerifiedOnly). Throws core::Error(kInvalidStructure) if the
 /// quantization fails the independent verification — no mesh is built from it. An invalid
-/// mesh (hexes below minQuality, or not certified positive) is returned with valid() false: the
-/// caller decides whether to write it.
+/// mesh (hexes below minQuality, or not certified positive) is first retried with meshability
+/// cuts (options.meshabilityRetries) and otherwise returned with valid() false: the caller
+/// decides whether to write it.
 HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options);
 
 }  // namespace flexhex::pipeline
