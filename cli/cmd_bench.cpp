@@ -174,6 +174,13 @@ struct RunJson {
   }
 };
 
+/// hexmesh: how many meshability retries ran (empty for quantize rows).
+std::string meshabilityRuns(const Json& j) {
+  if (!j.is_object() || !j.contains("meshability_retries")) return "";
+  const Json& m = j["meshability_retries"];
+  return m.contains("runs") && m["runs"].is_array() ? std::to_string(m["runs"].size()) : "";
+}
+
 constexpr const char* kCsvHeader =
     "row,grid_rows,file,mode,objective,target,hexes,objective_value,seconds,peak_memory_mb,"
     "status,solver,solver_status,lazy_iterations,constraints,zero_arcs,arcs,verified,d_feature,"
@@ -182,7 +189,7 @@ constexpr const char* kCsvHeader =
     "quantize_seconds,verify_seconds,place_seconds,certify_seconds,write_seconds,cpu_seconds,"
     "singular_curves,interior_singular_curves,input_singular_curves,arc_candidate_taken,surface_"
     "hausdorff,"
-    "surface_mean,message\n";
+    "surface_mean,meshability_retries,meshability_kept,message\n";
 
 ExitCode runBench(const BenchOptions& o, const std::string& self) {
   std::vector<fs::path> inputs;
@@ -288,7 +295,8 @@ ExitCode runBench(const BenchOptions& o, const std::string& self) {
         << fmt::format("{:.3f}", r.cpuSeconds) << ',' << v.nested("singular_curves", "all") << ','
         << v.nested("singular_curves", "interior") << ',' << v.field("input_singular_curves") << ','
         << v.nested("arc_candidate", "taken") << ',' << v.nested("surface_distance", "hausdorff")
-        << ',' << v.nested("surface_distance", "mean") << ',' << csvField(message) << '\n';
+        << ',' << v.nested("surface_distance", "mean") << ',' << meshabilityRuns(v.j) << ','
+        << v.nested("meshability_retries", "kept") << ',' << csvField(message) << '\n';
     csv.flush();
     if (!o.quiet)
       std::cerr << fmt::format("[row {}/{}] {} {} {} target {}: {} {} ({:.2f} s)\n", row + 1,
