@@ -114,6 +114,7 @@ struct HexMeshArgs {
   std::string layoutRules = "refinable";  ///< block_structured's layout rules (layout_rules)
   int layoutCuts = 0;                     ///< block_structured's cut rungs (layout_cuts)
   bool stricterModes = true;              ///< block_structured's stricter-mode rungs
+  int meshabilityRetries = 6;             ///< meshability_retries (--meshability-retries)
 };
 
 pipeline::HexMeshOptions toOptions(const HexMeshArgs& a) {
@@ -161,6 +162,8 @@ pipeline::HexMeshOptions toOptions(const HexMeshArgs& a) {
   if (!std::isfinite(a.minQuality) || a.minQuality < -1 || a.minQuality > 1)
     invalidArgument("min_quality must lie in [-1, 1]");
   options.minQuality = a.minQuality;
+  if (a.meshabilityRetries < 0) invalidArgument("meshability_retries must be non-negative");
+  options.meshabilityRetries = a.meshabilityRetries;
   return options;
 }
 
@@ -419,7 +422,7 @@ PYBIND11_MODULE(flexhex, m) {
          std::optional<std::string> output, bool allowInvalid, bool retrace, bool sanitize,
          const py::object& blockStructuredLayout, std::optional<std::string> layoutOutput,
          double tolerance, int layoutRetries, const std::string& layoutRules, int layoutCuts,
-         bool stricterModes) {
+         bool stricterModes, int meshabilityRetries) {
         HexMeshArgs a{.input = path,
                       .target = target,
                       .mode = mode,
@@ -449,7 +452,8 @@ PYBIND11_MODULE(flexhex, m) {
                       .layoutRetries = layoutRetries,
                       .layoutRules = layoutRules,
                       .layoutCuts = layoutCuts,
-                      .stricterModes = stricterModes};
+                      .stricterModes = stricterModes,
+                      .meshabilityRetries = meshabilityRetries};
         if (blockStructuredLayout.is_none()) {
           if (a.layoutOutput) invalidArgument("layout_output needs block_structured");
           return hexmesh(a);
@@ -478,6 +482,7 @@ PYBIND11_MODULE(flexhex, m) {
                                     : std::string("chord"),
       py::arg("layout_cuts") = pipeline::BlockStructuredOptions{}.layoutCuts,
       py::arg("stricter_modes") = pipeline::BlockStructuredOptions{}.stricterModes,
+      py::arg("meshability_retries") = hd.meshabilityRetries,
       R"doc(The whole job on a .hexex map: prepare (read, sanitize, trace walls if it has none,
 T-mesh), quantize for `target` hexes (or coarsest=True) in `mode` ("fixed", "flexible",
 "padded"), verify, place, untangle, measure and certify. Returns a HexMesh (vertices, hexes,
@@ -490,7 +495,9 @@ layout; a refused mesh is retried at the same layout target first (padded mode i
 stricter_modes, then at most layout_cuts meshability cuts, then fixed mode; as --layout-cuts
 and --no-stricter-modes), then with the layout target x10 at most layout_retries times
 (report["layout_attempts"], as --layout-retries); layout_rules "refinable" (default) or
-"chord" as --layout-rules. tolerance >= 0: seam residuals up to it are rounding (as --tolerance). Raises
+"chord" as --layout-rules. meshability_retries: a refused mesh whose refused hexes sit on
+collapsed arcs is quantized again with cuts at most this many times (report
+["meshability_retries"], as --meshability-retries). tolerance >= 0: seam residuals up to it are rounding (as --tolerance). Raises
 flexhex.Error for bad input or options.)doc");
 
   m.def("info", &info, py::arg("path"), py::arg("tolerance") = -1.0,
