@@ -1,6 +1,7 @@
 #include "flexhex/analysis/map_summary.hpp"
 
 #include "flexhex/mesh/components.hpp"
+#include "flexhex/mesh/param_volume.hpp"
 
 namespace flexhex::analysis {
 
@@ -14,9 +15,11 @@ MapSummary summarize(const mesh::SeamlessMap& map, const MapAnalysis& a) {
   for (FaceId f : mesh.faces()) s.boundaryFaces += mesh.isBoundary(f);
   s.meshComponents = mesh::tetComponents(mesh, {}).count;
   s.boundaryEuler = mesh::boundaryComponents(mesh).eulerCharacteristic;
-  s.paramVolume = 0;
-  for (core::TetId t : mesh.tets()) s.paramVolume += mesh::parametricVolume6(map, t);
-  s.paramVolume /= 6;
+  {
+    mesh::Volume6Sum volume6;  // exact, on machine words where the packed values allow
+    for (core::TetId t : mesh.tets()) volume6.add(map.params, t);
+    s.paramVolume = volume6.value() / 6;
+  }
 
   s.wallFacets = map.walls.size();
   core::IdVector<FaceId, std::uint8_t> isWall(mesh.numFaces(), 0);

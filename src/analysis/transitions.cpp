@@ -11,6 +11,7 @@
 #include "flexhex/core/dyadic.hpp"
 #include "flexhex/core/error.hpp"
 #include "flexhex/core/format.hpp"
+#include "flexhex/mesh/packed_common.hpp"
 
 namespace flexhex::analysis {
 namespace {
@@ -81,6 +82,64 @@ class FaceCornersMpz {
   mpz_class scratch_;
 };
 
+/// The six face corners read from the packed store over their common denominator on machine
+/// words (mesh/packed_common.hpp): the exact test and the translation without GMP or loading
+/// rationals. Declines for GMP fallback values and numbers beyond the word capacity.
+class FaceCornersWide {
+ public:
+  /// Corners ca of ta and cb of tb (the face's vertices in the same order).
+  bool assign(const mesh::ParamStore& params, core::TetId ta, const std::array<int, 3>& ca,
+              core::TetId tb, const std::array<int, 3>& cb) {
+    std::array<std::pair<core::TetId, std::size_t>, 18> refs;
+    for (std::size_t j = 0; j < 3; ++j) {
+      for (std::size_t k = 0; k < 3; ++k) {
+        refs[3 * j + k] = {ta, static_cast<std::size_t>(3 * ca[j]) + k};
+        refs[9 + 3 * j + k] = {tb, static_cast<std::size_t>(3 * cb[j]) + k};
+      }
+    }
+    if (!common_.assign(params, refs)) return false;
+    // Edges a1 − a0, a2 − a0, b1 − b0, b2 − b0 (values 3j + k; b from 9).
+    static constexpr std::array<std::array<std::size_t, 2>, 4> kEdges{
+        {{1, 0}, {2, 0}, {4, 3}, {5, 3}}};
+    for (std::size_t e = 0; e < 4; ++e)
+      for (std::size_t k = 0; k < 3; ++k)
+        if (!sub(common_.num(3 * kEdges[e][0] + k), common_.num(3 * kEdges[e][1] + k), edge_[e][k]))
+          return false;
+    return true;
+  }
+  /// r·(a1 − a0) = b1 − b0 and r·(a2 − a0) = b2 − b0, exactly.
+  [[nodiscard]] bool maps(Rotation r) const {
+    const core::IntMatrix3& m = r.matrix();
+    for (std::size_t e = 0; e < 2; ++e)
+      for (std::size_t i = 0; i < 3; ++i)
+        for (std::size_t j = 0; j < 3; ++j)
+          if (m[i][j] != 0 && !equalTimesSign(edge_[e][j], m[i][j], edge_[2 + e][i])) return false;
+    return true;
+  }
+  /// b0 − r·a0 (false only if the words overflow, which the edges already rule out).
+  bool translation(Rotation r, Vec3Q& out) {
+    const core::IntMatrix3& m = r.matrix();
+    for (std::size_t i = 0; i < 3; ++i) {
+      out[i] = 0;
+      for (std::size_t j = 0; j < 3; ++j) {
+        if (m[i][j] == 0) continue;
+        const bool ok = m[i][j] > 0 ? sub(common_.num(9 + i), common_.num(j), scratch_)
+                                    : add(common_.num(9 + i), common_.num(j), scratch_);
+        if (!ok) return false;
+        if (!scratch_.isZero())
+          out[i] = core::toRational(scratch_, common_.shift(), common_.odd(), 1,
+                                    common_.oddFactors(), common_.oddFactorsComplete());
+      }
+    }
+    return true;
+  }
+
+ private:
+  mesh::PackedCommon common_;
+  std::array<std::array<core::WideInt, 3>, 4> edge_;
+  core::WideInt scratch_;
+};
+
 /// The six face corners (three per side) as int64 numerators over one power of two, if they
 /// all fit (core/dyadic.hpp): the exact test and the translation then need no GMP arithmetic.
 struct FaceCornersInt {
@@ -110,6 +169,7 @@ FaceTransitions computeTransitions(const mesh::SeamlessMap& map, const Transitio
   FaceTransitions out;
   out.perHalfFace_.assignIdentity(4 * mesh.numTets());
   std::vector<SeamProblem> failures;
+  FaceCornersWide packed;  // reused
   FaceCornersMpz general;  // reused: its integers stop allocating once grown
   mesh::TetParams pa, pb;  // likewise
 
@@ -123,8 +183,12 @@ FaceTransitions computeTransitions(const mesh::SeamlessMap& map, const Transitio
               a2 = mesh.localCorner(ta, v[2]);
     const int b0 = mesh.localCorner(tb, v[0]), b1 = mesh.localCorner(tb, v[1]),
               b2 = mesh.localCorner(tb, v[2]);
-    map.params.load(ta, pa);
-    map.params.load(tb, pb);
+    // Most faces lie inside a chart: equal corner parameters on both sides make the identity
+    // the only exact transition (two independent edges fix no other rotation), which the
+    // table stores by default — no rotation search, no exact arithmetic.
+    if (map.params.sameCorner(ta, a0, tb, b0) && map.params.sameCorner(ta, a1, tb, b1) &&
+        map.params.sameCorner(ta, a2, tb, b2))
+      continue;
     const auto& da = map.paramsD[ta];
     const auto& db = map.paramsD[tb];
 
@@ -141,11 +205,18 @@ FaceTransitions computeTransitions(const mesh::SeamlessMap& map, const Transitio
         best = r;
       }
     }
-    // Scaled numerators below 2^62: their differences fit int64 exactly.
-    const std::optional<FaceCornersInt> fi =
-        faceCornersInt({&pa[a0], &pa[a1], &pa[a2], &pb[b0], &pb[b1], &pb[b2]});
-    if (!fi) general.assign({&pa[a0], &pa[a1], &pa[a2], &pb[b0], &pb[b1], &pb[b2]});
+    // Machine words straight from the packed store; otherwise the loaded rationals as int64
+    // numerators over a power of two, or GMP integers over their common denominator.
+    const bool wide = packed.assign(map.params, ta, {a0, a1, a2}, tb, {b0, b1, b2});
+    std::optional<FaceCornersInt> fi;
+    if (!wide) {
+      map.params.load(ta, pa);
+      map.params.load(tb, pb);
+      fi = faceCornersInt({&pa[a0], &pa[a1], &pa[a2], &pb[b0], &pb[b1], &pb[b2]});
+      if (!fi) general.assign({&pa[a0], &pa[a1], &pa[a2], &pb[b0], &pb[b1], &pb[b2]});
+    }
     auto exactFor = [&](Rotation r) {
+      if (wide) return packed.maps(r);
       if (fi) {
         const auto& q = fi->p;
         return r.apply(core::Vec3i(q[1] - q[0])) == q[4] - q[3] &&
@@ -173,7 +244,16 @@ FaceTransitions computeTransitions(const mesh::SeamlessMap& map, const Transitio
       out.maxResidual_ = std::max(out.maxResidual_, res);
     }
     Vec3Q translation;
-    if (fi) {
+    if (wide && !packed.translation(best, translation)) {
+      // Words overflowed (not seen on any sample): the same on GMP integers.
+      map.params.load(ta, pa);
+      map.params.load(tb, pb);
+      general.assign({&pa[a0], &pa[a1], &pa[a2], &pb[b0], &pb[b1], &pb[b2]});
+      translation = general.translation(best);
+    }
+    if (wide) {
+      if (best.isIdentity() && translation == Vec3Q(0, 0, 0)) continue;
+    } else if (fi) {
       const core::Vec3i d = fi->p[3] - best.apply(fi->p[0]);
       if (d == core::Vec3i(0, 0, 0)) {
         if (best.isIdentity()) continue;  // the table's default: nothing to store

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <istream>
 #include <limits>
+#include <numeric>
 #include <string>
 
 #include "hexex_raw.hpp"
@@ -203,6 +204,79 @@ bool isShortPlainDecimal(std::string_view token) {
   return digits > 0 && digits <= 40;
 }
 
+/// A parameter token ±n/d (or ±n) read on machine words, in lowest terms:
+/// ±mag / (2^shift · odd) as mesh::ParamStore packs it.
+struct PackedToken {
+  bool negative = false;
+  core::WideU128 mag = 0;
+  int shift = 0;
+  std::uint64_t odd = 1;
+};
+
+/// Up to 38 digits (10^38 < 2^127) as an integer; false for no digits or more than 38.
+bool digits128(std::string_view s, std::size_t& pos, core::WideU128& out) {
+  const std::size_t start = pos;
+  std::uint64_t head = 0;  // the first 19 digits in one word: cheaper than 128-bit steps
+  while (pos < s.size() && pos - start < 19 && s[pos] >= '0' && s[pos] <= '9')
+    head = head * 10 + static_cast<std::uint64_t>(s[pos++] - '0');
+  core::WideU128 v = head;
+  while (pos < s.size() && s[pos] >= '0' && s[pos] <= '9') {
+    if (pos - start == 38) return false;
+    v = v * 10 + static_cast<unsigned>(s[pos++] - '0');
+  }
+  out = v;
+  return pos > start;
+}
+
+int trailingZeros128(core::WideU128 x) {  // x != 0
+  const auto lo = static_cast<std::uint64_t>(x);
+  return lo != 0 ? __builtin_ctzll(lo) : 64 + __builtin_ctzll(static_cast<std::uint64_t>(x >> 64));
+}
+
+/// The exact `[+-]digits[/digits]` syntax with at most 38 digits per integer, a non-zero
+/// denominator and an odd part of the reduced denominator below 2^64: the parameters of
+/// every sample. False for anything else (decimals, errors, larger numbers), which
+/// core::parseRational then reads or refuses with its message; equal results either way.
+bool parsePackedToken(std::string_view s, PackedToken& out) {
+  std::size_t pos = 0;
+  bool negative = false;
+  if (!s.empty() && (s[0] == '+' || s[0] == '-')) {
+    negative = s[0] == '-';
+    pos = 1;
+  }
+  core::WideU128 num = 0, den = 1;
+  if (!digits128(s, pos, num)) return false;
+  if (pos < s.size()) {
+    if (s[pos] != '/') return false;
+    ++pos;
+    if (!digits128(s, pos, den) || pos != s.size() || den == 0) return false;
+  }
+  if (num == 0) {
+    out = PackedToken{};
+    return true;
+  }
+  const int twos = std::min(trailingZeros128(num), trailingZeros128(den));
+  num >>= twos;
+  den >>= twos;
+  const int shift = trailingZeros128(den);
+  const core::WideU128 oddPart = den >> shift;
+  if ((oddPart >> 64) != 0) return false;
+  auto odd = static_cast<std::uint64_t>(oddPart);
+  // gcd(n, 2^s · o) = gcd(n, o) now that n is odd or s = 0; gcd(n, o) = gcd(n mod o, o).
+  if (odd != 1) {
+    const std::uint64_t g = std::gcd(static_cast<std::uint64_t>(num % odd), odd);
+    if (g != 1) {
+      num /= g;
+      odd /= g;
+    }
+  }
+  out.negative = negative;
+  out.mag = num;
+  out.shift = shift;
+  out.odd = odd;
+  return true;
+}
+
 std::string quoted(std::string_view token) {
   constexpr std::size_t kMax = 40;
   std::string s(token.substr(0, kMax));
@@ -301,14 +375,15 @@ class Parser {
     v.reserve(std::min(n, (in_.remainingBytes() + 1) / (2 * tokens)));
   }
 
-  std::uint64_t parseUnsigned(std::string_view token, const std::string& what) {
+  /// `what` names the number in messages (a string is built only for one: "tet vertex index"
+  /// is too long for the short-string buffer, an allocation per index read).
+  std::uint64_t parseUnsigned(std::string_view token, std::string_view what) {
     std::uint64_t n = 0;
     const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), n);
-    if (ec == std::errc::result_out_of_range) in_.fail(what + " is too large: " + quoted(token));
-    if (ec != std::errc() || ptr != token.data() + token.size()) {
-      in_.fail(what + " is not a non-negative integer: " + quoted(token));
-    }
-    return n;
+    if (ec == std::errc() && ptr == token.data() + token.size()) return n;
+    if (ec == std::errc::result_out_of_range)
+      in_.fail(std::string(what) + " is too large: " + quoted(token));
+    in_.fail(std::string(what) + " is not a non-negative integer: " + quoted(token));
   }
 
   std::size_t parseCount(std::string_view token, const char* what) {
@@ -316,7 +391,7 @@ class Parser {
   }
 
   std::uint64_t parseIndex(std::string_view token, const char* what) {
-    return parseUnsigned(token, std::string(what));
+    return parseUnsigned(token, what);
   }
 
   double parseDouble(std::string_view token, const char* what) {
@@ -373,27 +448,31 @@ class Parser {
     RawTet t{};
     t.line = in_.line();
     for (int k = 0; k < 4; ++k) t.vertices[k] = parseIndex(tokens_[k], "tet vertex index");
-    // Parsed into reused rationals, then packed (mesh::ParamStore).
-    mesh::TetParams& params = tetParams_;
-    for (int c = 0; c < 4; ++c) {
-      for (int k = 0; k < 3; ++k) {
-        const std::string_view token = tokens_[4 + 3 * c + k];
-        core::RationalParseError err{};
-        std::optional<core::Rational> q = core::parseRational(token, &err);
-        if (!q) {
-          in_.fail("tet " + std::to_string(i) + " parameter: " + std::string(core::describe(err)) +
-                   ": " + quoted(token));
-        }
-        // The map keeps a double mirror of every parameter (SeamlessMap::paramsD).
-        if (!fitsDouble(*q)) {
-          in_.fail("tet " + std::to_string(i) +
-                   " parameter is out of the double range: " + quoted(token));
-        }
-        if (!core::isIntegerOrFractionSyntax(token)) raw_.exactSyntax = false;
-        params[c][k].swap(*q);
+    // Packed as read: fractions and integers of up to 38 digits straight into the store's
+    // words; anything else through an exact rational (mesh::ParamStore).
+    const core::TetId id = core::TetId::fromIndex(raw_.params.size());
+    raw_.params.resize(raw_.params.size() + 1);
+    for (std::size_t v = 0; v < mesh::ParamStore::kValuesPerTet; ++v) {
+      const std::string_view token = tokens_[4 + v];
+      PackedToken p;
+      if (parsePackedToken(token, p)) {
+        raw_.params.setPacked(id, v, p.negative, p.mag, p.shift, p.odd);
+        continue;
       }
+      core::RationalParseError err{};
+      std::optional<core::Rational> q = core::parseRational(token, &err);
+      if (!q) {
+        in_.fail("tet " + std::to_string(i) + " parameter: " + std::string(core::describe(err)) +
+                 ": " + quoted(token));
+      }
+      // The map keeps a double mirror of every parameter (SeamlessMap::paramsD).
+      if (!fitsDouble(*q)) {
+        in_.fail("tet " + std::to_string(i) +
+                 " parameter is out of the double range: " + quoted(token));
+      }
+      if (!core::isIntegerOrFractionSyntax(token)) raw_.exactSyntax = false;
+      raw_.params.set(id, static_cast<int>(v / 3), static_cast<int>(v % 3), *q);
     }
-    raw_.params.push_back(params);
     raw_.tets.push_back(t);
   }
 
@@ -427,7 +506,6 @@ class Parser {
   LineReader in_;
   RawHexex raw_;
   std::vector<std::string_view> tokens_;
-  mesh::TetParams tetParams_;  ///< the tet being read
 };
 
 }  // namespace

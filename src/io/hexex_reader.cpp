@@ -2,6 +2,7 @@
 #include "flexhex/io/hexex_reader.hpp"
 
 #include "flexhex/mesh/coordinate_scale.hpp"
+#include "flexhex/mesh/param_volume.hpp"
 
 #include <algorithm>
 #include <array>
@@ -14,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "flexhex/core/array_key.hpp"
 #include "flexhex/core/error.hpp"
 #include "flexhex/core/format.hpp"
 #include "flexhex/mesh/coordinate_scale.hpp"
@@ -120,9 +122,12 @@ void validateIndices(const RawHexex& raw, const HexexReadOptions& options) {
       std::sort(k.begin(), k.end());
       keys.emplace_back(k, i);
     }
-    std::sort(keys.begin(), keys.end());
+    std::sort(keys.begin(), keys.end(), [](const auto& a, const auto& b) {
+      return !core::keyEqual(a.first, b.first) ? core::keyLess(a.first, b.first)
+                                               : a.second < b.second;
+    });
     for (std::size_t i = 1; i < keys.size(); ++i) {
-      if (keys[i].first == keys[i - 1].first) {
+      if (core::keyEqual(keys[i].first, keys[i - 1].first)) {
         problems.add(raw.tets[keys[i].second].line, "tet " + std::to_string(keys[i].second) +
                                                         " duplicates " +
                                                         tetAt(raw, keys[i - 1].second));
@@ -146,11 +151,11 @@ void validateIndices(const RawHexex& raw, const HexexReadOptions& options) {
     }
   }
   std::sort(halfFaces.begin(), halfFaces.end(), [](const RawHalfFace& a, const RawHalfFace& b) {
-    return a.key != b.key ? a.key < b.key : a.tet < b.tet;
+    return !core::keyEqual(a.key, b.key) ? core::keyLess(a.key, b.key) : a.tet < b.tet;
   });
   for (std::size_t i = 0; i < halfFaces.size();) {
     std::size_t j = i;
-    while (j < halfFaces.size() && halfFaces[j].key == halfFaces[i].key) ++j;
+    while (j < halfFaces.size() && core::keyEqual(halfFaces[j].key, halfFaces[i].key)) ++j;
     if (j - i > 2) {
       // List a few tets only: a face in 10^5 tets must not make a message of megabytes.
       constexpr std::size_t kListed = 4;
@@ -169,10 +174,10 @@ void validateIndices(const RawHexex& raw, const HexexReadOptions& options) {
 
   // Exact parametric orientation.
   for (std::size_t i = 0; i < raw.tets.size(); ++i) {
-    // On machine integers where the parameters allow (mesh/seamless_map.hpp), not with a
-    // rational operation and gcd per product.
-    const core::Rational det = mesh::parametricVolume6(raw.params, core::TetId::fromIndex(i));
-    if (sgn(det) <= 0) {
+    // The sign only, on machine words where the packed values allow (mesh/param_volume.hpp);
+    // the rational volume is built for the message alone.
+    if (mesh::parametricVolumeSign(raw.params, core::TetId::fromIndex(i)) <= 0) {
+      const core::Rational det = mesh::parametricVolume6(raw.params, core::TetId::fromIndex(i));
       problems.add(raw.tets[i].line, "tet " + std::to_string(i) + " has " +
                                          (sgn(det) == 0 ? "zero" : "negative") +
                                          " parametric volume (" + shortNumber(det / 6) + ")");
@@ -185,7 +190,7 @@ void validateIndices(const RawHexex& raw, const HexexReadOptions& options) {
   std::vector<std::uint32_t> neighbour(4 * raw.tets.size(), kNoTet);
   for (std::size_t i = 0; i < halfFaces.size();) {
     std::size_t j = i;
-    while (j < halfFaces.size() && halfFaces[j].key == halfFaces[i].key) ++j;
+    while (j < halfFaces.size() && core::keyEqual(halfFaces[j].key, halfFaces[i].key)) ++j;
     if (j - i == 2) {
       const RawHalfFace& a = halfFaces[i];
       const RawHalfFace& b = halfFaces[i + 1];
@@ -218,7 +223,7 @@ void validateIndices(const RawHexex& raw, const HexexReadOptions& options) {
       }
     }
     std::sort(edges.begin(), edges.end(), [](const RawEdgeEntry& a, const RawEdgeEntry& b) {
-      return a.key != b.key ? a.key < b.key : a.tet < b.tet;
+      return !core::keyEqual(a.key, b.key) ? core::keyLess(a.key, b.key) : a.tet < b.tet;
     });
     // Per-tet stamps (edge group start + 1) instead of per-edge sets: O(1) to reset.
     std::vector<std::size_t> inFan(raw.tets.size(), 0);
@@ -226,7 +231,7 @@ void validateIndices(const RawHexex& raw, const HexexReadOptions& options) {
     std::vector<std::uint32_t> stack;
     for (std::size_t i = 0; i < edges.size();) {
       std::size_t j = i;
-      while (j < edges.size() && edges[j].key == edges[i].key) ++j;
+      while (j < edges.size() && core::keyEqual(edges[j].key, edges[i].key)) ++j;
       const std::size_t stamp = i + 1;
       for (std::size_t k = i; k < j; ++k) inFan[edges[k].tet] = stamp;
       stack.assign(1, edges[i].tet);

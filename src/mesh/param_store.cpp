@@ -80,21 +80,46 @@ void ParamStore::store(PackedTet& tet, std::size_t i, const core::Rational& q) {
     const unsigned r = s % 64;
     std::uint64_t o = mpz_getlimbn(d, static_cast<mp_size_t>(w)) >> r;
     if (r != 0) o |= mpz_getlimbn(d, static_cast<mp_size_t>(w + 1)) << (64 - r);
-    const auto found = oddIndex_.find(o);
-    if (found != oddIndex_.end()) {
-      index = found->second;
-    } else {
-      if (odds_.size() >= kMaxOdds) return fallback();  // index kMaxOdds could read as kFallback
-      index = static_cast<std::uint32_t>(odds_.size());
-      odds_.push_back(o);
-      oddIndex_.emplace(o, index);
-    }
+    if (!oddCode(o, index)) return fallback();
   }
   if (tet.den[i] == kFallback) fallback_[tet.num[2 * i]] = 0;  // that entry stays unused
   const UInt128 value = sgn(q) < 0 ? UInt128(0) - num : num;
   tet.num[2 * i] = static_cast<std::uint64_t>(value);
   tet.num[2 * i + 1] = static_cast<std::uint64_t>(value >> 64);
   tet.den[i] = static_cast<std::uint32_t>(s) | index << 7;
+}
+
+bool ParamStore::oddCode(std::uint64_t o, std::uint32_t& index) {
+  const auto found = oddIndex_.find(o);
+  if (found != oddIndex_.end()) {
+    index = found->second;
+    return true;
+  }
+  if (odds_.size() >= kMaxOdds) return false;  // index kMaxOdds could read as kFallback
+  index = static_cast<std::uint32_t>(odds_.size());
+  odds_.push_back(o);
+  oddIndex_.emplace(o, index);
+  return true;
+}
+
+void ParamStore::setPacked(core::TetId t, std::size_t i, bool negative, UInt128 mag, int shift,
+                           std::uint64_t odd) {
+  PackedTet& tet = tets_[t.index()];
+  std::uint32_t index = 0;
+  if (odd != 1 && !oddCode(odd, index)) {
+    // Odd table full (2^25 distinct factors): the rational goes to the fallback table.
+    core::Rational q;
+    setMagnitude(q.get_num_mpz_t(), mag, negative);
+    mpz_set_ui(q.get_den_mpz_t(), odd);
+    mpz_mul_2exp(q.get_den_mpz_t(), q.get_den_mpz_t(), static_cast<mp_bitcnt_t>(shift));
+    store(tet, i, q);
+    return;
+  }
+  if (tet.den[i] == kFallback) fallback_[tet.num[2 * i]] = 0;  // that entry stays unused
+  const UInt128 value = negative ? UInt128(0) - mag : mag;
+  tet.num[2 * i] = static_cast<std::uint64_t>(value);
+  tet.num[2 * i + 1] = static_cast<std::uint64_t>(value >> 64);
+  tet.den[i] = static_cast<std::uint32_t>(shift) | index << 7;
 }
 
 void ParamStore::read(const PackedTet& tet, std::size_t i, core::Rational& q) const {
@@ -174,6 +199,26 @@ bool ParamStore::smallDyadics(core::TetId t, std::span<std::int64_t, kValuesPerT
     out[i] = tet.num[2 * i + 1] != 0 ? -n : n;
   }
   shift = common;
+  return true;
+}
+
+bool ParamStore::sameCorner(core::TetId a, int ca, core::TetId b, int cb) const {
+  const PackedTet& ta = tets_[a.index()];
+  const PackedTet& tb = tets_[b.index()];
+  for (int k = 0; k < 3; ++k) {
+    const auto i = static_cast<std::size_t>(3 * ca + k), j = static_cast<std::size_t>(3 * cb + k);
+    const std::uint32_t da = ta.den[i], db = tb.den[j];
+    if (da == kFallback || db == kFallback) {
+      // Compared as rationals when both are fallbacks; a packed and a fallback value are
+      // reported different (they could be equal only once the odd table is full: callers
+      // use sameCorner as a shortcut, where a false "different" costs time, not exactness).
+      if (da != db || fallback_[ta.num[2 * i]] != fallback_[tb.num[2 * j]]) return false;
+      continue;
+    }
+    // Lowest terms in one odd table: equal values have equal words and codes.
+    if (da != db || ta.num[2 * i] != tb.num[2 * j] || ta.num[2 * i + 1] != tb.num[2 * j + 1])
+      return false;
+  }
   return true;
 }
 

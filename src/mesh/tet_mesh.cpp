@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 
+#include "flexhex/core/array_key.hpp"
 #include "flexhex/core/error.hpp"
 
 namespace flexhex::mesh {
@@ -50,12 +51,12 @@ void TetMesh::buildFaces() {
     }
   }
   std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
-    return a.key != b.key ? a.key < b.key : a.halfFace < b.halfFace;
+    return !core::keyEqual(a.key, b.key) ? core::keyLess(a.key, b.key) : a.halfFace < b.halfFace;
   });
   tetFaces_.assign(tets_.size(), {});
   for (std::size_t i = 0; i < entries.size();) {
     std::size_t j = i;
-    while (j < entries.size() && entries[j].key == entries[i].key) ++j;
+    while (j < entries.size() && core::keyEqual(entries[j].key, entries[i].key)) ++j;
     if (j - i > 2) {
       throw core::Error(core::ErrorCode::kInvalidInput,
                         "non-manifold face (" + std::to_string(entries[i].key[0]) + ", " +
@@ -91,12 +92,12 @@ void TetMesh::buildEdges() {
     }
   }
   std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
-    return a.key != b.key ? a.key < b.key : a.tet < b.tet;
+    return !core::keyEqual(a.key, b.key) ? core::keyLess(a.key, b.key) : a.tet < b.tet;
   });
   tetEdges_.assign(tets_.size(), {});
   for (std::size_t i = 0; i < entries.size();) {
     std::size_t j = i;
-    while (j < entries.size() && entries[j].key == entries[i].key) ++j;
+    while (j < entries.size() && core::keyEqual(entries[j].key, entries[i].key)) ++j;
     const EdgeId edge =
         edgeVertices_.push_back({VertexId(entries[i].key[0]), VertexId(entries[i].key[1])});
     for (std::size_t k = i; k < j; ++k) tetEdges_[entries[k].tet][entries[k].local] = edge;

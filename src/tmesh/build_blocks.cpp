@@ -3,6 +3,7 @@
 
 #include "build_detail.hpp"
 #include "flexhex/core/format.hpp"
+#include "flexhex/mesh/param_volume.hpp"
 
 namespace flexhex::tmesh::detail {
 
@@ -103,9 +104,9 @@ void buildBlocks(BuildContext& ctx) {
   for (BlockId b : tm.blocks.ids()) {
     Block& block = tm.blocks[b];
     bool first = true;
-    Rational volume6 = 0;
+    mesh::Volume6Sum volumeSum;  // exact, on machine words where the packed values allow
     for (TetId t : block.tets) {
-      volume6 += mesh::parametricVolume6(ctx.map, t);
+      volumeSum.add(ctx.map.params, t);
       ctx.map.params.load(t, corners);
       for (int c = 0; c < 4; ++c) {
         const Vec3Q p = tm.tetToBlock.apply(t, corners[c]);
@@ -120,6 +121,7 @@ void buildBlocks(BuildContext& ctx) {
         }
       }
     }
+    const Rational volume6 = volumeSum.value();
     const Vec3Q ext = block.boxMax - block.boxMin;
     const Rational boxVolume6 = ext[0] * ext[1] * ext[2] * 6;
     if (volume6 != boxVolume6) {

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "flexhex/core/error.hpp"
+#include "flexhex/mesh/param_volume.hpp"
 
 namespace flexhex::tmesh {
 namespace {
@@ -94,9 +95,9 @@ class Validator {
     for (BlockId b : tm_.blocks.ids()) {
       const Block& block = tm_.blocks[b];
       const std::string name = "block " + std::to_string(b.index());
-      Rational volume6 = 0;
+      mesh::Volume6Sum volumeSum;  // exact, on machine words where the packed values allow
       for (TetId t : block.tets) {
-        volume6 += mesh::parametricVolume6(map_, t);
+        volumeSum.add(map_.params, t);
         for (VertexId v : mesh().tetVertices(t)) {
           const Vec3Q p = inBlock(t, v);
           for (int i = 0; i < 3; ++i)
@@ -121,7 +122,7 @@ class Validator {
       const Vec3Q ext = block.boxMax - block.boxMin;
       for (int i = 0; i < 3; ++i)
         if (sgn(ext[i]) <= 0) problem(name + ": box has non-positive extent");
-      if (volume6 != ext[0] * ext[1] * ext[2] * 6)
+      if (volumeSum.value() != ext[0] * ext[1] * ext[2] * 6)
         problem(name + ": tets do not fill its box exactly");
     }
   }

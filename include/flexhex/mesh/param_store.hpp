@@ -17,6 +17,7 @@
 
 #include "flexhex/core/id.hpp"
 #include "flexhex/core/rational.hpp"
+#include "flexhex/core/wide_int.hpp"
 
 namespace flexhex::mesh {
 
@@ -70,6 +71,38 @@ class ParamStore {
   /// paths of core/dyadic.hpp without reading GMP values.
   bool smallDyadics(core::TetId t, std::span<std::int64_t, kValuesPerTet> out, int& shift) const;
 
+  /// One value as stored: n / (2^shift · odd) in lowest terms, n the two's-complement word pair
+  /// (lo, hi), odd an odd factor below 2^64 (1 for a dyadic value). For the machine-word exact
+  /// paths (mesh/param_volume.hpp), which read the store without building rationals.
+  struct PackedValue {
+    std::uint64_t lo = 0, hi = 0;
+    int shift = 0;
+    std::uint64_t odd = 1;
+  };
+  /// Value i (corner i / 3, axis i % 3) of t; false if it is a GMP fallback value.
+  bool packed(core::TetId t, std::size_t i, PackedValue& out) const {
+    const PackedTet& tet = tets_[t.index()];
+    const std::uint32_t code = tet.den[i];
+    if (code == kFallback) return false;
+    out.lo = tet.num[2 * i];
+    out.hi = tet.num[2 * i + 1];
+    out.shift = static_cast<int>(code & 0x7f);
+    out.odd = oddOf(code);
+    return true;
+  }
+  /// Whether corner ca of a and corner cb of b have the same parameters (exactly; packed
+  /// values are compared by their words, with no rational built).
+  [[nodiscard]] bool sameCorner(core::TetId a, int ca, core::TetId b, int cb) const;
+
+  /// Value i of t where packed() declined: the GMP rational it is kept as.
+  [[nodiscard]] const core::Rational& fallbackValue(core::TetId t, std::size_t i) const {
+    return fallback_[tets_[t.index()].num[2 * i]];
+  }
+  /// Sets value i of t to ±mag / (2^shift · odd), which must be in lowest terms (0 as 0 / 1)
+  /// with mag < 2^127, shift <= 127 and odd odd: the parser's path, without a GMP rational.
+  void setPacked(core::TetId t, std::size_t i, bool negative, core::WideU128 mag, int shift,
+                 std::uint64_t odd);
+
   /// Values kept as GMP rationals (those that do not fit the packed form).
   [[nodiscard]] std::size_t fallbackCount() const { return fallback_.size(); }
 
@@ -86,6 +119,8 @@ class ParamStore {
   };
 
   void store(PackedTet& tet, std::size_t i, const core::Rational& q);
+  /// The index of odd factor o in odds_ (added if new); false if the table is full.
+  bool oddCode(std::uint64_t o, std::uint32_t& index);
   void read(const PackedTet& tet, std::size_t i, core::Rational& q) const;
   [[nodiscard]] std::uint64_t oddOf(std::uint32_t code) const { return odds_[code >> 7]; }
 
