@@ -16,10 +16,13 @@ add_library(flexhex_fuzz_reader STATIC
   ${PROJECT_SOURCE_DIR}/src/core/error.cpp
   ${PROJECT_SOURCE_DIR}/src/core/format.cpp
   ${PROJECT_SOURCE_DIR}/src/core/rational.cpp
+  ${PROJECT_SOURCE_DIR}/src/core/wide_int.cpp
   ${PROJECT_SOURCE_DIR}/src/io/hexex_parse.cpp
   ${PROJECT_SOURCE_DIR}/src/io/hexex_reader.cpp
   ${PROJECT_SOURCE_DIR}/src/mesh/coordinate_scale.cpp
+  ${PROJECT_SOURCE_DIR}/src/mesh/packed_common.cpp
   ${PROJECT_SOURCE_DIR}/src/mesh/param_store.cpp
+  ${PROJECT_SOURCE_DIR}/src/mesh/param_volume.cpp
   ${PROJECT_SOURCE_DIR}/src/mesh/seamless_map.cpp
   ${PROJECT_SOURCE_DIR}/src/mesh/tet_mesh.cpp)
 target_include_directories(flexhex_fuzz_reader PUBLIC ${PROJECT_SOURCE_DIR}/include)
