@@ -13,6 +13,7 @@
 
 #include "flexhex/hex/detail/hex_energy.hpp"
 #include "flexhex/hex/detail/lbfgs.hpp"
+#include "flexhex/hex/detail/region_smoothing.hpp"
 #include "flexhex/hex/quality.hpp"
 
 namespace flexhex::hex {
@@ -96,9 +97,15 @@ class MeshProblem final : public LbfgsProblem {
   void setGuard(bool on) {
     guard_ = on;
     for (std::uint32_t h : active_)
-      positive_[h] = hexMinNormalizedDet(corners(h), size_[h], points_) > 0;
+      positive_[h] = hexMinNormalizedDet(corners(h), size_[h], pointsOf(h)) > 0;
   }
   std::vector<double>& weights() { return weight_; }
+  /// From now on these hexes' energy, D⁻ and guard use the 5×5×5 lattice (kDenseLattice).
+  void setDense(const std::vector<std::uint32_t>& hexes) {
+    dense_.assign(p_.mesh.hexes.size(), 0);
+    for (std::uint32_t h : hexes) dense_[h] = 1;
+    minDet_ = computeMinDet();
+  }
   /// From now on the energy has a spring weight · |x − x_now|² / s² per variable (s: the
   /// smallest reference size of its hexes).
   void anchor(double weight) {
@@ -114,7 +121,7 @@ class MeshProblem final : public LbfgsProblem {
   [[nodiscard]] double computeMinDet() const {
     double m = std::numeric_limits<double>::infinity();
     for (std::uint32_t h : active_)
-      m = std::min(m, hexMinNormalizedDet(corners(h), size_[h], points_));
+      m = std::min(m, hexMinNormalizedDet(corners(h), size_[h], pointsOf(h)));
     return m;
   }
 
@@ -138,7 +145,7 @@ class MeshProblem final : public LbfgsProblem {
     std::array<Vec3d, 8> hg;
     for (std::uint32_t h : active_) {
       double md = 0;
-      const double eh = hexEnergy(corners(h), size_[h], eps_, &hg, &md, points_);
+      const double eh = hexEnergy(corners(h), size_[h], eps_, &hg, &md, pointsOf(h));
       if (guard_ && positive_[h] && !(md > 0)) return std::numeric_limits<double>::infinity();
       dmin = std::min(dmin, md);
       const double w = weight_[h];
@@ -191,6 +198,10 @@ class MeshProblem final : public LbfgsProblem {
   }
 
  private:
+  [[nodiscard]] EnergyPoints pointsOf(std::size_t h) const {
+    return !dense_.empty() && dense_[h] ? EnergyPoints::kDenseLattice : points_;
+  }
+
   [[nodiscard]] std::array<Vec3d, 8> corners(std::size_t h) const {
     std::array<Vec3d, 8> c;
     for (std::size_t k = 0; k < 8; ++k) c[k] = p_.mesh.positions[p_.mesh.hexes[h][k]];
@@ -239,6 +250,7 @@ class MeshProblem final : public LbfgsProblem {
   std::vector<std::uint32_t> vars_, active_;
   std::vector<double> vertexSize_, weight_;
   std::vector<std::uint8_t> positive_;
+  std::vector<std::uint8_t> dense_;  ///< per hex: kDenseLattice (setDense); empty: none
   std::vector<Vec3d> frame_, trialFrame_, gradient_;
   std::vector<Vec3d> anchor_;  ///< per variable: where its spring holds it (anchor())
   double anchorWeight_ = 0;
@@ -296,6 +308,39 @@ struct Score {
   }
 };
 
+/// Hexes inverted at the energy's points (normalised determinant ≤ 0 at one of them), and the
+/// smallest determinant among them: the escape's measure of progress.
+struct Inversion {
+  std::vector<double> minDet;  ///< per hex
+  std::size_t count = 0;
+  double worst = std::numeric_limits<double>::infinity();
+
+  [[nodiscard]] bool betterThan(const Inversion& o) const {
+    return count != o.count ? count < o.count : worst > o.worst;
+  }
+};
+
+Inversion inversionOf(const PlacedHexMesh& p, const std::vector<double>& sizes,
+                      EnergyPoints points) {
+  Inversion r;
+  r.minDet = std::vector<double>(p.mesh.hexes.size(), 0.0);
+  for (std::size_t h = 0; h < r.minDet.size(); ++h) {
+    std::array<Vec3d, 8> c;
+    bool movable = false;
+    for (std::size_t k = 0; k < 8; ++k) {
+      const auto v = p.mesh.hexes[h][k];
+      c[k] = p.mesh.positions[v];
+      movable = movable || p.constraint[v] != VertexConstraint::kFeatureNode;
+    }
+    // A hex with only fixed corners cannot change: left out, as in the energy.
+    r.minDet[h] = movable ? hexMinNormalizedDet(c, sizes[h], points)
+                          : std::numeric_limits<double>::infinity();
+    r.worst = std::min(r.worst, r.minDet[h]);
+    if (!(r.minDet[h] > 0)) ++r.count;
+  }
+  return r;
+}
+
 std::string shortNumber(double v) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.3g", v);
@@ -342,6 +387,63 @@ std::string describeHex(const PlacedHexMesh& p, std::size_t h, double q) {
   return s;
 }
 
+/// Phase 1: ε continuation until no hex with a movable corner of `problem` is inverted (its own
+/// count of ε updates, capped at maxEpsilonUpdates; L-BFGS iterations taken from `budget`).
+/// Returns D⁻ at its end; x holds the variables.
+double continuation(MeshProblem& problem, VectorXd& x, const ImproveOptions& o, int& budget,
+                    ImproveReport& report, const std::string& label) {
+  double dmin = problem.minDet();
+  if (dmin > 0) return dmin;
+  double eps = std::sqrt(1e-8 + 0.04 * dmin * dmin);
+  int creeping = 0, updates = 0;
+  for (;;) {
+    if (updates >= o.maxEpsilonUpdates) {
+      report.hitCap = true;
+      report.notes.push_back(label + " stopped by the ε-update cap (" +
+                             std::to_string(o.maxEpsilonUpdates) +
+                             ") with smallest normalised determinant " + shortNumber(dmin));
+      break;
+    }
+    if (budget <= 0) {
+      report.hitCap = true;
+      report.notes.push_back(label + " stopped by an iteration cap (" +
+                             std::to_string(o.maxIterations) +
+                             ", the whole budget --max-iterations)");
+      break;
+    }
+    problem.setEpsilon(eps);
+    LbfgsOptions lo;
+    lo.maxIterations = std::min(o.untangleIterations, budget);
+    lo.relativeTolerance = 1e-6;
+    const LbfgsResult r = minimizeLbfgs(problem, x, lo);
+    budget -= r.iterations;
+    report.iterations += r.iterations;
+    ++updates;
+    ++report.epsilonUpdates;
+    dmin = problem.minDet();
+    report.phases.push_back(label + " ε=" + shortNumber(eps) + ": " + std::to_string(r.iterations) +
+                            " it, " + stopName(r.stop) + ", D⁻ " + shortNumber(dmin));
+    if (dmin > 0) break;
+    // D⁻ creeping up to 0 from below over many updates: the hexes are being squeezed flat
+    // (a corner whose feature constraints force its edges into a plane), not untangled.
+    creeping = dmin > -1e-5 ? creeping + 1 : 0;
+    if (creeping >= 10) {
+      report.notes.push_back(label +
+                             " gave up: the smallest normalised determinant tends to 0 from "
+                             "below (" +
+                             shortNumber(dmin) + " after " + std::to_string(updates) +
+                             " ε updates), i.e. hexes are squeezed flat rather than untangled");
+      break;
+    }
+    const double sigma = std::max(1 - r.energy / r.initialEnergy, 0.1);
+    const double mu = (1 - sigma) * chi(dmin, eps);
+    // The ε with χ(D⁻, ε) = μ: χ at the worst corner shrinks by (1 − σ) per update.
+    // (Garanzha et al. write χ with ε² where ours has 4ε², hence no factor 2 here.)
+    eps = dmin < mu ? std::sqrt(mu * (mu - dmin)) : kTinyEpsilon;
+  }
+  return dmin;
+}
+
 }  // namespace
 
 void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
@@ -385,50 +487,57 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
                            (budget <= 0 ? ", the whole budget --max-iterations" : "") + ")");
   };
 
-  // Phase 1: ε continuation until no hex with a movable corner is inverted.
-  double dmin = problem->minDet();
-  if (!(dmin > 0)) {
-    double eps = std::sqrt(1e-8 + 0.04 * dmin * dmin);
-    int creeping = 0;
-    for (;;) {
-      if (report.epsilonUpdates >= o.maxEpsilonUpdates) {
-        report.hitCap = true;
-        report.notes.push_back("untangling stopped by the ε-update cap (" +
-                               std::to_string(o.maxEpsilonUpdates) +
-                               ") with smallest normalised determinant " + shortNumber(dmin));
-        break;
+  // Phase 1 on the problem set up now; returns D⁻ at its end.
+  auto untangle = [&](const std::string& label) {
+    const double dmin = continuation(*problem, x, o, budget, report, label);
+    problem->store(x);
+    problem->updateQualities(q);
+    return dmin;
+  };
+  double dmin = untangle("untangling");
+  // Phase 1b, the local escape (only where phase 1 leaves hexes inverted, i.e. where the mesh
+  // would be refused): re-initialise the inverted hexes' neighbourhood by Laplacian smoothing
+  // (region_smoothing.hpp) and run the continuation on it alone, keeping a round only if it
+  // leaves fewer hexes inverted (or as many, less deeply). Each round grows the region by
+  // escapeRingStep rings. The escape has its own iteration allowance on top of the budget.
+  if (!(dmin > 0) && o.escapeRounds > 0) {
+    budget = std::max(budget, 0) + o.escapeIterations;
+    Inversion now = inversionOf(placed, referenceSizes, points);
+    for (int round = 0; round < o.escapeRounds && now.count > 0 && budget > 0; ++round) {
+      const int rings = o.escapeRings + round * o.escapeRingStep;
+      const std::vector<std::uint8_t> mark =
+          regionAround(placed, now.minDet, std::numeric_limits<double>::min(), rings);
+      const std::vector<Vec3d> saved = placed.mesh.positions;
+      const std::vector<double> savedQ = q;
+      const std::size_t moved = smoothRegion(placed, features, mark, o.escapeSmoothing);
+      problem = std::make_unique<MeshProblem>(placed, features, referenceSizes, mark, points);
+      x = problem->current();
+      const std::string label = "escape " + std::to_string(round + 1);
+      const double d = untangle(label);
+      const Inversion after = inversionOf(placed, referenceSizes, points);
+      const bool keep = after.betterThan(now);
+      ++report.escapeRounds;
+      report.phases.push_back(label + ": " + std::to_string(moved) + " vertices smoothed (" +
+                              std::to_string(rings) + " rings), inverted " +
+                              std::to_string(now.count) + " → " + std::to_string(after.count) +
+                              (keep ? ", kept" : ", undone"));
+      if (keep) {
+        ++report.escapesKept;
+        now = after;
+        dmin = d;
+      } else {
+        placed.mesh.positions = saved;
+        q = savedQ;
       }
-      if (budget <= 0) {
-        capNote("untangling", o.maxIterations);
-        break;
-      }
-      problem->setEpsilon(eps);
-      const LbfgsResult r = run(o.untangleIterations, 1e-6);
-      ++report.epsilonUpdates;
-      dmin = problem->minDet();
-      report.phases.push_back("untangle ε=" + shortNumber(eps) + ": " +
-                              std::to_string(r.iterations) + " it, " + stopName(r.stop) + ", D⁻ " +
-                              shortNumber(dmin));
-      if (dmin > 0) break;
-      // D⁻ creeping up to 0 from below over many updates: the hexes are being squeezed flat
-      // (a corner whose feature constraints force its edges into a plane), not untangled.
-      creeping = dmin > -1e-5 ? creeping + 1 : 0;
-      if (creeping >= 10) {
-        report.notes.push_back(
-            "untangling gave up: the smallest normalised determinant tends to 0 from below (" +
-            shortNumber(dmin) + " after " + std::to_string(report.epsilonUpdates) +
-            " ε updates), i.e. hexes are squeezed flat rather than untangled");
-        break;
-      }
-      const double sigma = std::max(1 - r.energy / r.initialEnergy, 0.1);
-      const double mu = (1 - sigma) * chi(dmin, eps);
-      // The ε with χ(D⁻, ε) = μ: χ at the worst corner shrinks by (1 − σ) per update.
-      // (Garanzha et al. write χ with ε² where ours has 4ε², hence no factor 2 here.)
-      eps = dmin < mu ? std::sqrt(mu * (mu - dmin)) : kTinyEpsilon;
+    }
+    if (now.count == 0) {
+      dmin = now.worst;
+    } else {
+      report.notes.push_back("local escape: " + std::to_string(now.count) +
+                             " hex(es) still inverted after " +
+                             std::to_string(report.escapeRounds) + " round(s)");
     }
   }
-  problem->store(x);
-  problem->updateQualities(q);
   if (!(dmin > 0)) {
     int listed = 0;
     for (std::size_t h = 0; h < q.size() && listed < 3; ++h)
@@ -531,6 +640,42 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
   }
   placed.mesh.positions = best;
   q = bestQ;
+}
+
+void pushHexes(PlacedHexMesh& placed, const FeatureProjectors& features,
+               const std::vector<double>& referenceSizes, const ImproveOptions& o,
+               const std::vector<std::uint32_t>& hexes, ImproveReport& report) {
+  const EnergyPoints points =
+      o.interiorPoints ? EnergyPoints::kLattice : EnergyPoints::kCornersAndCentre;
+  // The pushed hexes and regionRings rings around them (regionAround marks hexes below 0.5).
+  std::vector<double> mark(placed.mesh.hexes.size(), 1.0);
+  for (std::uint32_t h : hexes) mark[h] = 0;
+  const std::vector<std::uint8_t> region = regionAround(placed, mark, 0.5, o.regionRings);
+  MeshProblem problem(placed, features, referenceSizes, region, points);
+  if (problem.numVars() == 0) return;
+  problem.setDense(hexes);
+  VectorXd x = problem.current();
+  int budget = o.maxIterations;
+  const double dmin = continuation(problem, x, o, budget, report, "dense untangling");
+  problem.store(x);
+  if (!(dmin > 0) || budget <= 0) return;
+  // A barrier run at tiny ε with the guard: the continuation's last ε was larger, so the
+  // hexes around can be poor; this keeps every point of every hex positive.
+  problem.setEpsilon(kTinyEpsilon);
+  problem.setGuard(true);
+  LbfgsOptions lo;
+  lo.maxIterations = std::min(o.qualityIterations, budget);
+  lo.relativeTolerance = 1e-6;
+  const LbfgsResult r = minimizeLbfgs(problem, x, lo);
+  problem.store(x);
+  report.iterations += r.iterations;
+  report.phases.push_back("dense quality: " + std::to_string(r.iterations) + " it, " +
+                          stopName(r.stop));
+  if (r.stop == LbfgsStop::kIterationCap) {
+    report.hitCap = true;
+    report.notes.push_back("dense quality run stopped by an iteration cap (" +
+                           std::to_string(lo.maxIterations) + ")");
+  }
 }
 
 }  // namespace flexhex::hex

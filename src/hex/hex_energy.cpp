@@ -37,9 +37,9 @@ void inverseCbrts(const double* x, double* y, std::size_t n) {
       y[i] = 1 / std::cbrt(x[i]);
 }
 
-/// Up to 27 points' Jacobians (9 without the lattice's interior points) and, per point, the
-/// energy f and its derivatives in F = |J|²_F and D = det J.
-constexpr std::size_t kMaxPoints = 27;
+/// Up to 125 points' Jacobians (9 without a lattice's further points, 27 with kLattice) and, per
+/// point, the energy f and its derivatives in F = |J|²_F and D = det J.
+constexpr std::size_t kMaxPoints = 125;
 
 struct Points {
   // j is left uninitialised: the points below n are written before they are read, and zeroing
@@ -131,6 +131,40 @@ const std::array<PointWeights, 18>& interiorPointWeights() {
   return table;
 }
 
+/// The 116 points of the 5×5×5 lattice {0, ¼, ½, ¾, 1}³ that are neither corners nor the
+/// centre (kDenseLattice).
+const std::array<PointWeights, 116>& denseInteriorPointWeights() {
+  static const std::array<PointWeights, 116> table = [] {
+    std::array<PointWeights, 116> out{};
+    std::size_t n = 0;
+    for (int i = 0; i < 125; ++i) {
+      const std::array<int, 3> d{i % 5, (i / 5) % 5, i / 25};
+      const bool corner = (d[0] % 4 == 0) && (d[1] % 4 == 0) && (d[2] % 4 == 0);
+      const bool centre = d[0] == 2 && d[1] == 2 && d[2] == 2;
+      if (corner || centre) continue;
+      out[n++] = pointWeights({0.25 * d[0], 0.25 * d[1], 0.25 * d[2]});
+    }
+    return out;
+  }();
+  return table;
+}
+
+/// The points beyond the 9 of the scaled Jacobian for `points`.
+const PointWeights* extraPoints(EnergyPoints points, std::size_t& n) {
+  switch (points) {
+    case EnergyPoints::kLattice:
+      n = interiorPointWeights().size();
+      return interiorPointWeights().data();
+    case EnergyPoints::kDenseLattice:
+      n = denseInteriorPointWeights().size();
+      return denseInteriorPointWeights().data();
+    case EnergyPoints::kCornersAndCentre:
+      break;
+  }
+  n = 0;
+  return nullptr;
+}
+
 Columns columnsAt(const PointWeights& w, const std::array<Vec3d, 8>& corners, double inv) {
   Columns j;
   for (std::size_t a = 0; a < 3; ++a) {
@@ -168,8 +202,9 @@ double hexEnergy(const std::array<Vec3d, 8>& corners, double size, double eps,
     }
   for (Vec3d& col : p.j[8]) col *= 0.25 * inv;
   p.n = 9;
-  if (points == EnergyPoints::kLattice)
-    for (const PointWeights& w : interiorPointWeights()) p.j[p.n++] = columnsAt(w, corners, inv);
+  std::size_t extra = 0;
+  const PointWeights* weights = extraPoints(points, extra);
+  for (std::size_t i = 0; i < extra; ++i) p.j[p.n++] = columnsAt(weights[i], corners, inv);
   pointTerms(p, eps, gradient != nullptr);
   double e = 0;
   double smallest = std::numeric_limits<double>::infinity();
@@ -196,7 +231,7 @@ double hexEnergy(const std::array<Vec3d, 8>& corners, double size, double eps,
       for (std::size_t k = 0; k < 8; ++k) (*gradient)[k] += g[a] * (axisSign(k, a) * 0.25 * inv);
   }
   for (std::size_t i = 9; i < p.n; ++i) {
-    const PointWeights& w = interiorPointWeights()[i - 9];
+    const PointWeights& w = weights[i - 9];
     const Columns g = columnGradient(p, i);
     for (std::size_t a = 0; a < 3; ++a)
       for (std::size_t k = 0; k < 8; ++k)
@@ -229,11 +264,12 @@ double hexMinNormalizedDet(const std::array<Vec3d, 8>& corners, double size, Ene
     const double scale = (p < 8 ? inv : 0.25 * inv);
     m = std::min(m, core::tripleProduct(j[p][0], j[p][1], j[p][2]) * (scale * scale * scale));
   }
-  if (points == EnergyPoints::kLattice)
-    for (const PointWeights& w : interiorPointWeights()) {
-      const Columns c = columnsAt(w, corners, inv);
-      m = std::min(m, core::tripleProduct(c[0], c[1], c[2]));
-    }
+  std::size_t extra = 0;
+  const PointWeights* weights = extraPoints(points, extra);
+  for (std::size_t i = 0; i < extra; ++i) {
+    const Columns c = columnsAt(weights[i], corners, inv);
+    m = std::min(m, core::tripleProduct(c[0], c[1], c[2]));
+  }
   return m;
 }
 

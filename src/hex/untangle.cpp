@@ -287,4 +287,21 @@ ImproveReport improveHexMesh(PlacedHexMesh& placed, const mesh::SeamlessMap& map
   return r;
 }
 
+ImproveReport untangleDensely(PlacedHexMesh& placed, const mesh::SeamlessMap& map,
+                              const tmesh::TMesh& tm, const ImproveOptions& options,
+                              const std::vector<std::uint32_t>& hexes) {
+  core::Stopwatch clock;
+  ImproveReport r;
+  r.method = options.method;
+  const FeatureProjectors features(map, tm);
+  const std::vector<double> sizes = hexReferenceSizes(placed, map, tm);
+  pushHexes(placed, features, sizes, options, hexes, r);
+  r.scaledJacobians = qualitiesOf(placed);
+  r.minScaledJacobianAfter = Improver::minOf(r.scaledJacobians);
+  r.meanScaledJacobianAfter = meanOf(r.scaledJacobians);
+  r.invertedAfter = Improver::countNonPositive(r.scaledJacobians);
+  r.seconds = clock.seconds();
+  return r;
+}
+
 }  // namespace flexhex::hex

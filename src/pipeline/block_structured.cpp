@@ -2,6 +2,7 @@
 // (pipeline/block_structured.hpp).
 #include "flexhex/pipeline/block_structured.hpp"
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -114,6 +115,51 @@ BlockStructuredResult attemptOnce(const Prepared& input, const BlockStructuredOp
       r.quality = firstQuality;
       r.certificate = firstCertificate;
       r.belowMinQuality = firstBelow;
+    }
+  }
+  // Hexes that pass at the energy's points but that the certificate still refuses (on
+  // 2017_femur-shell1 det J < 0 at quarter points such as (0, 1, ¼), between the 27): untangle
+  // them and the hexes sharing a vertex with them again with the energy on the 5×5×5 lattice
+  // there (hex::untangleDensely), from the result so far; kept only if fewer hexes are refused.
+  if (options.layout.improve && required && r.belowMinQuality == 0 &&
+      !r.certificate.allCertified()) {
+    std::vector<std::uint8_t> touched(r.mesh.mesh.positions.size(), 0);
+    for (std::size_t h = 0; h < r.certificate.verdict.size(); ++h)
+      if (r.certificate.verdict[h] != hex::JacobianVerdict::kPositive)
+        for (auto v : r.mesh.mesh.hexes[h]) touched[v] = 1;
+    std::vector<std::uint32_t> dense;
+    for (std::uint32_t h = 0; h < r.mesh.mesh.hexes.size(); ++h) {
+      bool t = false;
+      for (auto v : r.mesh.mesh.hexes[h]) t = t || touched[v];
+      if (t) dense.push_back(h);
+    }
+    stage.emplace(progress, "improve");
+    const std::vector<core::Vec3d> kept = r.mesh.mesh.positions;
+    hex::ImproveOptions io = options.layout.improveOptions;
+    io.interiorPoints = io.interiorPoints || r.interiorPointsKept;
+    const hex::ImproveReport dr = hex::untangleDensely(r.mesh, input.map, input.tm, io, dense);
+    r.seconds.improve += dr.seconds;
+    const hex::HexQuality quality = hex::measureQuality(r.mesh.mesh);
+    stage.emplace(progress, "certify");
+    const hex::MeshJacobianCertificate certificate =
+        hex::certifyMeshJacobians(r.mesh.mesh, options.layout.certificate);
+    r.seconds.certify += certificate.seconds;
+    const std::size_t below = quality.below(options.layout.minQuality);
+    r.denseTried = true;
+    r.denseHexes = dense.size();
+    if (below + (certificate.verdict.size() - certificate.certified) <
+        r.certificate.verdict.size() - r.certificate.certified) {
+      r.denseKept = true;
+      r.quality = quality;
+      r.certificate = certificate;
+      r.belowMinQuality = below;
+      r.improve.iterations += dr.iterations;
+      r.improve.epsilonUpdates += dr.epsilonUpdates;
+      r.improve.hitCap = r.improve.hitCap || dr.hitCap;
+      for (const auto& line : dr.phases) r.improve.phases.push_back(line);
+      for (const auto& line : dr.notes) r.improve.notes.push_back(line);
+    } else {
+      r.mesh.mesh.positions = kept;
     }
   }
   stage.reset();

@@ -44,6 +44,8 @@ Json improveReport(const hex::ImproveReport& improve) {
           {"iterations", improve.iterations},
           {"epsilon_updates", improve.epsilonUpdates},
           {"anchored_runs", improve.anchoredRuns},
+          {"escape_rounds", improve.escapeRounds},
+          {"escapes_kept", improve.escapesKept},
           {"hit_cap", improve.hitCap},
           {"unrepairable", improve.unrepairable},
           {"notes", improve.notes},
@@ -203,6 +205,8 @@ Json blockStructuredReport(const Prepared& p, const BlockStructuredOptions& opti
   j["improve"] = improveReport(job.improve);
   j["improve_interior_points"] = {{"tried", job.interiorPointsTried},
                                   {"kept", job.interiorPointsKept}};
+  j["improve_dense"] = {
+      {"tried", job.denseTried}, {"kept", job.denseKept}, {"hexes", job.denseHexes}};
   j["min_quality"] = options.layout.minQuality;
   j["below_min_quality"] = job.belowMinQuality;
   j["jacobian_certificate"] = certificateReport(job.certificate);

@@ -1,6 +1,7 @@
 // Hex-mesh geometry: placement through the seamless map, feature projection, untangling.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -197,6 +198,38 @@ TEST(HexEnergy, LatticePointsSeeAHexInvertedInside) {
   EXPECT_GT(hex::scaledJacobian(x), 0);
   EXPECT_NEAR(hex::hexMinNormalizedDet(x, 1.0, hex::EnergyPoints::kLattice), -0.0625, 1e-12);
   EXPECT_EQ(hex::certifyHexJacobian(x).verdict, hex::JacobianVerdict::kNonPositive);
+}
+
+TEST(HexEnergy, DenseLatticeSeesAHexInvertedBetweenThe27Points) {
+  // A fine hex of 2017_femur-shell1's block-structured mesh (flexible, layout target 1, 10⁴
+  // hexes; coordinates rounded to 1e-4): positive at the 27 points of {0, ½, 1}³ (normalised
+  // det ≥ 6.1e-4 at size 1) but det J ≈ −1.0e-3 at (0, 1, ¼), a point of {0, ¼, ½, ¾, 1}³.
+  const std::array<Vec3d, 8> x{Vec3d(-0.757, 0.7903, 1.416),   Vec3d(-0.6409, 1.0093, 1.4086),
+                               Vec3d(-0.7263, 0.9818, 1.1037), Vec3d(-0.8474, 0.7029, 1.3058),
+                               Vec3d(-1.1365, 0.8394, 1.2991), Vec3d(-0.8255, 1.0738, 1.4539),
+                               Vec3d(-0.8918, 1.1078, 1.3589), Vec3d(-0.7581, 0.9236, 1.1828)};
+  EXPECT_GT(hex::scaledJacobian(x), 0);
+  EXPECT_GT(hex::hexMinNormalizedDet(x, 1.0, hex::EnergyPoints::kLattice), 5e-4);
+  EXPECT_LT(hex::hexMinNormalizedDet(x, 1.0, hex::EnergyPoints::kDenseLattice), -9e-4);
+  EXPECT_EQ(hex::certifyHexJacobian(x).verdict, hex::JacobianVerdict::kNonPositive);
+  // The energy's own D⁻ agrees with hexMinNormalizedDet, and its gradient is the energy's: a
+  // central difference along one corner coordinate.
+  double md = 0;
+  std::array<Vec3d, 8> g;
+  const double eps = 1e-3;
+  (void)hex::hexEnergy(x, 1.0, eps, &g, &md, hex::EnergyPoints::kDenseLattice);
+  EXPECT_DOUBLE_EQ(md, hex::hexMinNormalizedDet(x, 1.0, hex::EnergyPoints::kDenseLattice));
+  for (std::size_t k : {0u, 4u, 6u}) {
+    std::array<Vec3d, 8> plus = x, minus = x;
+    const double h = 1e-7;
+    plus[k][1] += h;
+    minus[k][1] -= h;
+    const double fd =
+        (hex::hexEnergy(plus, 1.0, eps, nullptr, nullptr, hex::EnergyPoints::kDenseLattice) -
+         hex::hexEnergy(minus, 1.0, eps, nullptr, nullptr, hex::EnergyPoints::kDenseLattice)) /
+        (2 * h);
+    EXPECT_NEAR(g[k][1], fd, 1e-4 * std::max(1.0, std::abs(fd))) << k;
+  }
 }
 
 TEST(HexUntangle, RepairsInvertedHexesAndKeepsFeatures) {

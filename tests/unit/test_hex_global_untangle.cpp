@@ -109,6 +109,7 @@ TEST(HexGlobalUntangle, UntanglesAndKeepsFeaturesOnTheirCurvesAndSurfaces) {
   EXPECT_FALSE(r.hitCap);
   EXPECT_GT(r.iterations, 0);
   EXPECT_GT(r.epsilonUpdates, 0);
+  EXPECT_EQ(r.escapeRounds, 0);  // the continuation untangled it: no escape
   const hex::HexQuality q = hex::measureQuality(p.mesh);
   EXPECT_EQ(q.nonPositive, 0u);
   EXPECT_DOUBLE_EQ(q.minScaledJacobian, r.minScaledJacobianAfter);
@@ -136,6 +137,58 @@ TEST(HexGlobalUntangle, UntanglesAndKeepsFeaturesOnTheirCurvesAndSurfaces) {
   EXPECT_NEAR(p.mesh.positions[onEdge][2], 0.0, 1e-12);
   EXPECT_LT(p.mesh.positions[onEdge][0], 1.5);
   EXPECT_NEAR(p.mesh.positions[onFace][2], 0.0, 1e-12);
+}
+
+// Phase 1 held to one ε update of one L-BFGS iteration cannot undo two interior vertices
+// pushed through their neighbours, so the hexes stay inverted without the escape; the escape's
+// Laplacian re-initialisation of the inverted hexes' neighbourhood unfolds them (on this grid
+// the uniform cube grid is its fixed point) and the continuation there finds nothing inverted.
+TEST(HexGlobalUntangle, TheLocalEscapeUnfoldsWhatTheContinuationLeftInverted) {
+  const Built b = featureBox(2, 2, 2);
+  hex::PlacedHexMesh start = place(b, 2);
+  start.mesh.positions[vertexAt(start, Vec3d(0.5, 0.5, 0.5))] = Vec3d(1.4, 1.3, 1.2);
+  start.mesh.positions[vertexAt(start, Vec3d(1.5, 1.0, 1.0))] = Vec3d(0.3, 0.6, 0.4);
+  ASSERT_GT(hex::measureQuality(start.mesh).nonPositive, 2u);
+  hex::ImproveOptions o;
+  o.maxEpsilonUpdates = 1;
+  o.untangleIterations = 1;
+
+  o.escapeRounds = 0;
+  hex::PlacedHexMesh without = start;
+  const hex::ImproveReport r0 = hex::improveHexMesh(without, b.map, b.tm, o);
+  EXPECT_GT(r0.invertedAfter, 0u);
+  EXPECT_EQ(r0.escapeRounds, 0);
+  EXPECT_TRUE(r0.hitCap);
+
+  o.escapeRounds = 4;
+  hex::PlacedHexMesh with = start;
+  const hex::ImproveReport r = hex::improveHexMesh(with, b.map, b.tm, o);
+  EXPECT_EQ(r.invertedAfter, 0u);
+  EXPECT_GE(r.escapeRounds, 1);
+  EXPECT_EQ(r.escapesKept, 1);
+  bool listed = false;
+  for (const auto& phase : r.phases) listed = listed || phase.find("escape 1") != phase.npos;
+  EXPECT_TRUE(listed);
+  const hex::HexQuality q = hex::measureQuality(with.mesh);
+  EXPECT_EQ(q.nonPositive, 0u);
+  EXPECT_GT(q.minScaledJacobian, 0.9);
+  // Features are kept through the smoothing: every vertex on its curve or surface.
+  for (std::size_t v = 0; v < with.mesh.positions.size(); ++v) {
+    const Vec3d& x = with.mesh.positions[v];
+    switch (with.constraint[v]) {
+      case hex::VertexConstraint::kFeatureNode:
+        EXPECT_EQ(x, start.mesh.positions[v]);
+        break;
+      case hex::VertexConstraint::kFeatureCurve:
+        EXPECT_GE(onBoxFaces(x, 2), 2) << x;
+        break;
+      case hex::VertexConstraint::kSurface:
+        EXPECT_GE(onBoxFaces(x, 2), 1) << x;
+        break;
+      case hex::VertexConstraint::kFree:
+        break;
+    }
+  }
 }
 
 TEST(HexGlobalUntangle, RaisesMinimumAndMeanQualityOfAValidMesh) {

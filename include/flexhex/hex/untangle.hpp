@@ -25,6 +25,7 @@
 /// Every cap that stops a phase before it converged is recorded in the report (hitCap, notes).
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,16 @@ struct ImproveOptions {
   /// kGlobal: ε updates at most in the untangling phase, L-BFGS iterations per update.
   int maxEpsilonUpdates = 100;
   int untangleIterations = 50;
+  /// kGlobal, only where the ε continuation ends with hexes still inverted (global_untangle.hpp,
+  /// phase 1b): rounds at most of the local escape — the inverted hexes and escapeRings rings
+  /// (+ escapeRingStep per round) re-initialised by escapeSmoothing Laplacian sweeps, then the
+  /// continuation on that region; a round is kept only if fewer hexes are left inverted. The
+  /// escape adds escapeIterations L-BFGS iterations to the budget. 0 rounds: no escape.
+  int escapeRounds = 4;
+  int escapeRings = 2;
+  int escapeRingStep = 1;
+  int escapeSmoothing = 50;
+  int escapeIterations = 3000;
   /// kGlobal: L-BFGS iterations at most per quality / max-min run.
   int qualityIterations = 1000;
   /// kGlobal: reweighting rounds at most of the max-min phase (it stops at the first round
@@ -90,6 +101,8 @@ struct ImproveReport {
   int iterations = 0;      ///< kGlobal: L-BFGS iterations, all phases
   int epsilonUpdates = 0;  ///< kGlobal: ε continuation steps
   int anchoredRuns = 0;    ///< kGlobal: runs with the spring (regionAnchor)
+  int escapeRounds = 0;    ///< kGlobal: local escape rounds run (phase 1b)
+  int escapesKept = 0;     ///< kGlobal: of those, kept (fewer hexes inverted after them)
   /// A sweep or iteration cap stopped a phase before it converged; `notes` says which.
   bool hitCap = false;
   std::vector<std::string> notes;
@@ -111,5 +124,13 @@ ImproveReport improveHexMesh(PlacedHexMesh& placed, const mesh::SeamlessMap& map
 ImproveReport improveHexMesh(PlacedHexMesh& placed, const mesh::SeamlessMap& map,
                              const tmesh::TMesh& tm, const ImproveOptions& options,
                              std::vector<double> startQualities);
+
+/// For hexes that pass at the energy's points but that the Jacobian certificate refuses
+/// (detail/global_untangle.hpp pushHexes): untangles them again with their energy sampled on the
+/// 5×5×5 lattice, on them and regionRings rings around. The report has the iterations, phases,
+/// notes and every hex's scaled Jacobian after it; the caller certifies and keeps or undoes it.
+ImproveReport untangleDensely(PlacedHexMesh& placed, const mesh::SeamlessMap& map,
+                              const tmesh::TMesh& tm, const ImproveOptions& options,
+                              const std::vector<std::uint32_t>& hexes);
 
 }  // namespace flexhex::hex

@@ -67,6 +67,11 @@ struct BlockStructuredResult {
   /// The first improvement left hexes uncertified, so it was run again from the placement
   /// with ImproveOptions::interiorPoints (tried), and that result was kept (kept).
   bool interiorPointsTried = false, interiorPointsKept = false;
+  /// Hexes were still refused by the certificate alone, so those and the hexes sharing a vertex
+  /// with them (denseHexes) were untangled again on the 5×5×5 lattice (hex::untangleDensely;
+  /// tried), and that result was kept (kept: fewer refused hexes).
+  bool denseTried = false, denseKept = false;
+  std::size_t denseHexes = 0;
   std::size_t belowMinQuality = 0;  ///< fine hexes below minQuality
   /// det J > 0 on the whole of every fine hex (as for HexMeshResult), required when
   /// minQuality > 0.

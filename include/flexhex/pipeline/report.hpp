@@ -36,7 +36,8 @@ void addSearchReport(Json& j, const quant::QuantizationResult& r);
 [[nodiscard]] Json certificateReport(const hex::MeshJacobianCertificate& certificate);
 
 /// `improve` of `hexmesh --json` (plain and block-structured): method, sweeps, iterations,
-/// epsilon_updates, anchored_runs, hit_cap, unrepairable, notes, phases.
+/// epsilon_updates, anchored_runs, escape_rounds, escapes_kept, hit_cap, unrepairable, notes,
+/// phases.
 [[nodiscard]] Json improveReport(const hex::ImproveReport& improve);
 /// `surface_distance` of `hexmesh --json`: the two-sided distance, relative to the input's
 /// bounding-box diagonal (hex/surface_distance.hpp).

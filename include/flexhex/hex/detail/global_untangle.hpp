@@ -16,6 +16,7 @@
 ///     with the best (fewest inverted, largest minimum, largest mean) scaled Jacobian.
 /// Hexes whose 8 corners are all fixed are left out: nothing can move them.
 
+#include <cstdint>
 #include <vector>
 
 #include "flexhex/hex/feature_projection.hpp"
@@ -31,5 +32,14 @@ namespace flexhex::hex {
 void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
                     const std::vector<double>& referenceSizes, const ImproveOptions& options,
                     ImproveReport& report, std::vector<double>& quality);
+
+/// For hexes that pass at the energy's points but that the Jacobian certificate refuses: the
+/// phase-1 continuation, then a guarded barrier run, on them and regionRings rings around, with
+/// their energy, D⁻ and guard at the 5×5×5 lattice (EnergyPoints::kDenseLattice) and every
+/// other hex's at the usual points. Positions updated in place (the caller certifies and
+/// decides whether to keep them).
+void pushHexes(PlacedHexMesh& placed, const FeatureProjectors& features,
+               const std::vector<double>& referenceSizes, const ImproveOptions& options,
+               const std::vector<std::uint32_t>& hexes, ImproveReport& report);
 
 }  // namespace flexhex::hex

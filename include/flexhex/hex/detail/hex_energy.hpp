@@ -7,7 +7,10 @@
 /// of the lattice {0, ½, 1}³ (edge midpoints and face centres; J = the trilinear map's
 /// derivatives there): a hex can be inverted inside with its 9 points positive, and the
 /// Jacobian certificate (jacobian_certificate.hpp) refuses it; the barrier at 27 points keeps
-/// det J positive on a much finer sample of the hex.
+/// det J positive on a much finer sample of the hex. EnergyPoints::kDenseLattice samples the
+/// 5×5×5 lattice {0, ¼, ½, ¾, 1}³ (125 points, ~12× the 9-point cost): only for the few hexes
+/// that pass at 27 points but that the certificate still refuses (their det J < 0 lies at
+/// quarter points, e.g. (0, 1, ¼) on 2017_femur-shell1's block-structured mesh).
 
 #include <array>
 #include <vector>
@@ -19,7 +22,7 @@
 
 namespace flexhex::hex {
 
-enum class EnergyPoints { kCornersAndCentre, kLattice };
+enum class EnergyPoints { kCornersAndCentre, kLattice, kDenseLattice };
 
 /// Energy of a hex with the given corners (VTK order), reference size and ε; if `gradient` is
 /// given, it receives ∂E/∂corner for each of the 8 corners; if `minDet` is given, the smallest
@@ -42,7 +45,8 @@ double hexEnergy(const std::array<core::Vec3d, 8>& corners, double size, double 
                                                     const mesh::SeamlessMap& map,
                                                     const tmesh::TMesh& tm);
 
-/// The smallest determinant among the nine (kLattice: 27) normalised Jacobians.
+/// The smallest determinant among the nine (kLattice: 27, kDenseLattice: 125) normalised
+/// Jacobians.
 double hexMinNormalizedDet(const std::array<core::Vec3d, 8>& corners, double size,
                            EnergyPoints points = EnergyPoints::kCornersAndCentre);
 
