@@ -14,7 +14,9 @@
 ///
 /// Two minimisers of that energy (ImproveOptions::method):
 ///  - kGlobal (default, hex/global_untangle.hpp): L-BFGS over all movable vertices at once,
-///    with Garanzha et al.'s ε continuation until no hex is inverted, then a quality phase at
+///    with Garanzha et al.'s ε continuation until no hex is inverted (where it stops with hexes
+///    still inverted, a local escape: their neighbourhood re-initialised by Laplacian smoothing
+///    and the continuation run again there), then a quality phase at
 ///    small ε whose line search never lets a hex invert, then a max-min phase that reweights
 ///    the worst hexes (raises the minimum scaled Jacobian, not only the energy).
 ///  - kLocal: the older Gauss–Seidel pass over the vertices of poor hexes and their

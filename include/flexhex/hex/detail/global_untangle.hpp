@@ -9,6 +9,10 @@
 ///     then σ = max(1 − E/E_prev, 0.1), μ = (1 − σ) χ(D⁻, ε) and ε ← √(μ(μ − D⁻)) (so that
 ///     χ(D⁻, ε) = μ; their 2√… is for χ written with ε² instead of our 4ε²) if the smallest
 ///     normalised determinant D⁻ < μ, else a tiny ε — until D⁻ > 0.
+///  1b. Local escape (only if phase 1 ends with a hex inverted): the inverted hexes and a few
+///     rings around them are re-initialised by Laplacian smoothing (region_smoothing.hpp) and
+///     phase 1 runs again on that region alone; a round is kept only if fewer hexes are left
+///     inverted (ImproveOptions::escapeRounds …; report escapeRounds, escapesKept).
 ///  2. Quality: minimise at a tiny ε (a barrier); the line search rejects any step that makes a
 ///     non-inverted hex inverted (at any of its 9 Jacobian points), so phase 2 never inverts.
 ///  3. Max-min: the energy optimum is not the best worst hex; the hexes below a quality
