@@ -156,6 +156,17 @@ std::string describeHex(const PlacedHexMesh& p, std::size_t h, double q) {
   return s;
 }
 
+/// The L-BFGS iterations allowed in all: --max-iterations, plus the escape's allowance once it
+/// ran; and how the notes name that budget.
+int budgetTotal(const ImproveOptions& o, const ImproveReport& report) {
+  return o.maxIterations + (report.escapeRounds > 0 ? o.escapeIterations : 0);
+}
+
+std::string budgetName(const ImproveReport& report) {
+  return report.escapeRounds > 0 ? "the whole budget --max-iterations and the escape's"
+                                 : "the whole budget --max-iterations";
+}
+
 /// Phase 1: ε continuation until no hex with a movable corner of `problem` is inverted (its own
 /// count of ε updates, capped at maxEpsilonUpdates; L-BFGS iterations taken from `budget`).
 /// Returns D⁻ at its end; x holds the variables.
@@ -176,8 +187,8 @@ double continuation(MeshProblem& problem, VectorXd& x, const ImproveOptions& o, 
     if (budget <= 0) {
       report.hitCap = true;
       report.notes.push_back(label + " stopped by an iteration cap (" +
-                             std::to_string(o.maxIterations) +
-                             ", the whole budget --max-iterations)");
+                             std::to_string(budgetTotal(o, report)) + ", " + budgetName(report) +
+                             ")");
       break;
     }
     problem.setEpsilon(eps);
@@ -253,7 +264,7 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
   auto capNote = [&](const std::string& phase, int cap) {
     report.hitCap = true;
     report.notes.push_back(phase + " stopped by an iteration cap (" + std::to_string(cap) +
-                           (budget <= 0 ? ", the whole budget --max-iterations" : "") + ")");
+                           (budget <= 0 ? std::string(", ") + budgetName(report) : "") + ")");
   };
 
   // Phase 1 on the problem set up now; returns D⁻ at its end.
@@ -282,10 +293,10 @@ void globalUntangle(PlacedHexMesh& placed, const FeatureProjectors& features,
       problem = std::make_unique<MeshProblem>(placed, features, referenceSizes, mark, points);
       x = problem->current();
       const std::string label = "escape " + std::to_string(round + 1);
+      ++report.escapeRounds;
       const double d = untangle(label);
       const Inversion after = inversionOf(placed, referenceSizes, points);
       const bool keep = after.betterThan(now);
-      ++report.escapeRounds;
       report.phases.push_back(label + ": " + std::to_string(moved) + " vertices smoothed (" +
                               std::to_string(rings) + " rings), inverted " +
                               std::to_string(now.count) + " → " + std::to_string(after.count) +
