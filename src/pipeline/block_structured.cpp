@@ -156,6 +156,11 @@ BlockStructuredResult attemptOnce(const Prepared& input, const BlockStructuredOp
       r.improve.iterations += dr.iterations;
       r.improve.epsilonUpdates += dr.epsilonUpdates;
       r.improve.hitCap = r.improve.hitCap || dr.hitCap;
+      r.improve.minScaledJacobianAfter = dr.minScaledJacobianAfter;
+      r.improve.meanScaledJacobianAfter = dr.meanScaledJacobianAfter;
+      r.improve.invertedAfter = dr.invertedAfter;
+      r.improve.scaledJacobians = dr.scaledJacobians;
+      r.improve.seconds += dr.seconds;
       for (const auto& line : dr.phases) r.improve.phases.push_back(line);
       for (const auto& line : dr.notes) r.improve.notes.push_back(line);
     } else {
