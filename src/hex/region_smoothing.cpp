@@ -5,24 +5,11 @@
 #include <array>
 #include <utility>
 
+#include "flexhex/hex/detail/hex_topology.hpp"
+
 namespace flexhex::hex {
-namespace {
 
-/// The 12 edges of a hex in VTK corner order.
-constexpr std::array<std::pair<int, int>, 12> kHexEdges{{{0, 1},
-                                                         {1, 2},
-                                                         {2, 3},
-                                                         {3, 0},
-                                                         {4, 5},
-                                                         {5, 6},
-                                                         {6, 7},
-                                                         {7, 4},
-                                                         {0, 4},
-                                                         {1, 5},
-                                                         {2, 6},
-                                                         {3, 7}}};
-
-}  // namespace
+using detail::kHexEdges;
 
 std::size_t smoothRegion(PlacedHexMesh& placed, const FeatureProjectors& features,
                          const std::vector<std::uint8_t>& region, int iterations) {

@@ -4,6 +4,7 @@
 #include <string>
 #include <unordered_map>
 
+#include "flexhex/hex/detail/hex_topology.hpp"
 #include "flexhex/hex/detail/union_find.hpp"
 #include "flexhex/hex/detail/vertex_key_counts.hpp"
 #include "flexhex/mesh/components.hpp"
@@ -21,18 +22,7 @@ using QuadCounts = detail::VertexKeyCounts<4>;
 
 constexpr std::array<std::array<int, 4>, 6> kHexQuads{
     {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}}};
-constexpr std::array<std::array<int, 2>, 12> kHexEdges{{{0, 1},
-                                                        {1, 2},
-                                                        {2, 3},
-                                                        {3, 0},
-                                                        {4, 5},
-                                                        {5, 6},
-                                                        {6, 7},
-                                                        {7, 4},
-                                                        {0, 4},
-                                                        {1, 5},
-                                                        {2, 6},
-                                                        {3, 7}}};
+using detail::kHexEdges;
 
 Edge edgeKey(HexVertexId a, HexVertexId b) {
   return a < b ? Edge{a, b} : Edge{b, a};
