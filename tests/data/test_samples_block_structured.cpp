@@ -35,7 +35,7 @@ constexpr std::size_t kMeasuredValidAtTarget = 45;
 
 pipeline::BlockStructuredResult run(const std::string& file, double fineTarget,
                                     bool refinableLayout = true, int layoutRetries = 2,
-                                    bool sameTargetRungs = true) {
+                                    bool sameTargetRungs = true, bool untanglerEscape = true) {
   const pipeline::Prepared p = pipeline::prepare(testdata::dataDir() / "samples" / file);
   pipeline::BlockStructuredOptions o;
   o.layout.quantize.mode = quant::SingularityMode::kFlexible;
@@ -47,6 +47,7 @@ pipeline::BlockStructuredResult run(const std::string& file, double fineTarget,
     o.layoutCuts = 0;
     o.stricterModes = false;
   }
+  if (!untanglerEscape) o.layout.improveOptions.escapeRounds = 0;
   return pipeline::makeBlockStructuredMesh(p, o);
 }
 
@@ -135,7 +136,10 @@ TEST(BlockStructuredRefinable, LayoutEdgesOnTheSmoothCapMeshAtTargetOne) {
 // About 20 s CPU.
 TEST(BlockStructuredRungs, ACutMeshesThePyramidAtLayoutTargetOne) {
   if (!testdata::haveSamples()) GTEST_SKIP() << "no shared data at " << testdata::dataDir();
-  const pipeline::BlockStructuredResult r = run("hexme/n09c_pyramid.hexex", 10000, true, 0);
+  // Without the untangler's local escape (which since meshes n09c's first attempt, 0.047 min
+  // scaled Jacobian): the rungs are what this test is about.
+  const pipeline::BlockStructuredResult r =
+      run("hexme/n09c_pyramid.hexex", 10000, true, 0, true, /*untanglerEscape=*/false);
   ASSERT_GE(r.attempts.size(), 2u);
   EXPECT_FALSE(r.attempts.front().valid);
   EXPECT_NE(r.attempts.front().refusal, "");
