@@ -312,20 +312,6 @@ HexMeshResult makeHexMeshOnce(const Prepared& input, const HexMeshOptions& optio
   return r;
 }
 
-/// The hexes that make a mesh invalid (HexMeshResult::valid()).
-std::vector<hex::HexId> refusedHexes(const HexMeshResult& r, double minQuality) {
-  std::vector<hex::HexId> out;
-  const std::vector<double>& sj = r.quality.scaledJacobian;
-  const std::vector<hex::JacobianVerdict>& verdict = r.certificate.verdict;
-  for (std::size_t h = 0; h < r.mesh.mesh.numHexes(); ++h) {
-    const bool below = h < sj.size() && sj[h] < minQuality;
-    const bool uncertified = r.certificateRequired && h < verdict.size() &&
-                             verdict[h] != hex::JacobianVerdict::kPositive;
-    if (below || uncertified) out.push_back(hex::HexId::fromIndex(static_cast<std::uint32_t>(h)));
-  }
-  return out;
-}
-
 }  // namespace
 
 HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options) {
@@ -342,7 +328,8 @@ HexMeshResult makeHexMesh(const Prepared& input, const HexMeshOptions& options) 
   std::optional<HexMeshResult> current;
   for (int k = 0; k < options.meshabilityRetries; ++k) {
     const HexMeshResult& previous = current ? *current : first;
-    const std::vector<hex::HexId> refused = refusedHexes(previous, options.minQuality);
+    const std::vector<hex::HexId> refused = refusedHexes(
+        previous.quality, previous.certificate, previous.certificateRequired, options.minQuality);
     std::vector<quant::Constraint> cuts =
         meshabilityCuts(input.tm, previous.quantization.q, refused);
     if (cuts.empty()) break;

@@ -9,28 +9,29 @@
 
 namespace flexhex::pipeline {
 
-namespace {
-
-bool refused(const std::vector<double>& scaledJacobian, const hex::MeshJacobianCertificate& c,
-             bool certificateRequired, double minQuality, std::size_t h) {
-  if (h < scaledJacobian.size() && scaledJacobian[h] < minQuality) return true;
-  return certificateRequired && h < c.verdict.size() &&
-         c.verdict[h] != hex::JacobianVerdict::kPositive;
+std::vector<hex::HexId> refusedHexes(const hex::HexQuality& quality,
+                                     const hex::MeshJacobianCertificate& certificate,
+                                     bool certificateRequired, double minQuality) {
+  const std::vector<double>& sj = quality.scaledJacobian;
+  const std::vector<hex::JacobianVerdict>& verdict = certificate.verdict;
+  std::vector<hex::HexId> out;
+  for (std::size_t h = 0; h < std::max(sj.size(), verdict.size()); ++h) {
+    const bool below = h < sj.size() && sj[h] < minQuality;
+    const bool uncertified =
+        certificateRequired && h < verdict.size() && verdict[h] != hex::JacobianVerdict::kPositive;
+    if (below || uncertified) out.push_back(hex::HexId::fromIndex(static_cast<std::uint32_t>(h)));
+  }
+  return out;
 }
-
-}  // namespace
 
 std::vector<hex::HexId> refusedBlocks(const BlockStructuredResult& r, double minQuality) {
   std::set<std::uint32_t> blocks;
-  for (hex::HexId h : r.block.ids())
-    if (refused(r.quality.scaledJacobian, r.certificate, r.certificateRequired, minQuality,
-                h.index()))
-      blocks.insert(r.block[h].index());
+  for (hex::HexId h : refusedHexes(r.quality, r.certificate, r.certificateRequired, minQuality))
+    if (h.index() < r.block.size()) blocks.insert(r.block[h].index());
   const HexMeshResult& layout = r.layout;
-  for (std::size_t h = 0; h < layout.mesh.mesh.numHexes(); ++h)
-    if (refused(layout.quality.scaledJacobian, layout.certificate, layout.certificateRequired,
-                minQuality, h))
-      blocks.insert(static_cast<std::uint32_t>(h));
+  for (hex::HexId h :
+       refusedHexes(layout.quality, layout.certificate, layout.certificateRequired, minQuality))
+    blocks.insert(h.index());
   std::vector<hex::HexId> out;
   out.reserve(blocks.size());
   for (std::uint32_t b : blocks) out.push_back(hex::HexId::fromIndex(b));

@@ -21,6 +21,12 @@
 
 namespace flexhex::pipeline {
 
+/// The hexes that make a mesh invalid: scaled Jacobian below minQuality, or (if the
+/// certificate is required) not certified positive. Ascending.
+[[nodiscard]] std::vector<hex::HexId> refusedHexes(const hex::HexQuality& quality,
+                                                   const hex::MeshJacobianCertificate& certificate,
+                                                   bool certificateRequired, double minQuality);
+
 /// The layout blocks (layout hex ids) of a refused attempt: those holding a fine hex below
 /// minQuality or not certified positive (if the certificate is required), and the layout's
 /// own hexes that are refused the same way. Ascending, without repeats.
