@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "flexhex/core/error.hpp"
@@ -324,6 +325,20 @@ BlockStructuredResult makeBlockStructuredMesh(const Prepared& input,
   r->attempts = std::move(attempts);
   r->totalSeconds = total.seconds();
   return std::move(*r);
+}
+
+std::vector<hex::HexId> refusedBlocks(const BlockStructuredResult& r, double minQuality) {
+  std::set<std::uint32_t> blocks;
+  for (hex::HexId h : refusedHexes(r.quality, r.certificate, r.certificateRequired, minQuality))
+    if (h.index() < r.block.size()) blocks.insert(r.block[h].index());
+  const HexMeshResult& layout = r.layout;
+  for (hex::HexId h :
+       refusedHexes(layout.quality, layout.certificate, layout.certificateRequired, minQuality))
+    blocks.insert(h.index());
+  std::vector<hex::HexId> out;
+  out.reserve(blocks.size());
+  for (std::uint32_t b : blocks) out.push_back(hex::HexId::fromIndex(b));
+  return out;
 }
 
 std::vector<io::HexCellField> fineCellData(const BlockStructuredResult& r) {

@@ -1,4 +1,4 @@
-// Meshability cuts of the block-structured job (pipeline/meshability_cut.hpp).
+// Meshability cuts (pipeline/meshability_cut.hpp).
 #include "flexhex/pipeline/meshability_cut.hpp"
 
 #include <algorithm>
@@ -21,20 +21,6 @@ std::vector<hex::HexId> refusedHexes(const hex::HexQuality& quality,
         certificateRequired && h < verdict.size() && verdict[h] != hex::JacobianVerdict::kPositive;
     if (below || uncertified) out.push_back(hex::HexId::fromIndex(static_cast<std::uint32_t>(h)));
   }
-  return out;
-}
-
-std::vector<hex::HexId> refusedBlocks(const BlockStructuredResult& r, double minQuality) {
-  std::set<std::uint32_t> blocks;
-  for (hex::HexId h : refusedHexes(r.quality, r.certificate, r.certificateRequired, minQuality))
-    if (h.index() < r.block.size()) blocks.insert(r.block[h].index());
-  const HexMeshResult& layout = r.layout;
-  for (hex::HexId h :
-       refusedHexes(layout.quality, layout.certificate, layout.certificateRequired, minQuality))
-    blocks.insert(h.index());
-  std::vector<hex::HexId> out;
-  out.reserve(blocks.size());
-  for (std::uint32_t b : blocks) out.push_back(hex::HexId::fromIndex(b));
   return out;
 }
 

@@ -134,6 +134,12 @@ BlockStructuredResult makeBlockStructuredMesh(const Prepared& input,
 /// The cell data `hexmesh --block-structured` writes (CLI and Python alike): for the fine mesh
 /// `scaled_jacobian` and `block` (its layout hex), for the layout `scaled_jacobian` and `block`
 /// (its own hex index, so that both files colour alike).
+/// The layout blocks (layout hex ids) of a refused attempt: those holding a fine hex below
+/// minQuality or not certified positive (if the certificate is required), and the layout's
+/// own hexes that are refused the same way. Ascending, without repeats.
+[[nodiscard]] std::vector<hex::HexId> refusedBlocks(const BlockStructuredResult& r,
+                                                    double minQuality);
+
 [[nodiscard]] std::vector<io::HexCellField> fineCellData(const BlockStructuredResult& result);
 [[nodiscard]] std::vector<io::HexCellField> layoutCellData(const BlockStructuredResult& result);
 

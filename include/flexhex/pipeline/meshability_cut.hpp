@@ -1,7 +1,9 @@
 #pragma once
-/// Meshability cuts (docs/design.md "Block-structured meshes", same-target rungs): when the
-/// refinement of a block-structured layout is refused, the layout is quantized again at the
-/// same target with a row that forbids what it collapsed where the refused hexes are.
+/// Meshability cuts (docs/design.md "Block-structured meshes", same-target rungs, and
+/// "Meshability retries"): when a mesh (or the refinement of a block-structured layout) is
+/// refused, the layout is quantized again at the same target with a row that forbids what it
+/// collapsed where the refused hexes are. Shared by the plain and the block-structured job, so
+/// it knows neither (the block-structured job maps its fine hexes to blocks itself).
 ///
 /// A layout hex's corners are the grid points where T-mesh nodes meet; where q_a = 0 an arc's
 /// two nodes meet in one corner (a merge of the map's structure: singular arcs, feature
@@ -16,8 +18,12 @@
 #include <cstddef>
 #include <vector>
 
-#include "flexhex/pipeline/block_structured.hpp"
+#include "flexhex/hex/hex_connectivity.hpp"
+#include "flexhex/hex/jacobian_certificate.hpp"
+#include "flexhex/hex/quality.hpp"
 #include "flexhex/quant/constraint.hpp"
+#include "flexhex/quant/quantization.hpp"
+#include "flexhex/tmesh/tmesh.hpp"
 
 namespace flexhex::pipeline {
 
@@ -26,12 +32,6 @@ namespace flexhex::pipeline {
 [[nodiscard]] std::vector<hex::HexId> refusedHexes(const hex::HexQuality& quality,
                                                    const hex::MeshJacobianCertificate& certificate,
                                                    bool certificateRequired, double minQuality);
-
-/// The layout blocks (layout hex ids) of a refused attempt: those holding a fine hex below
-/// minQuality or not certified positive (if the certificate is required), and the layout's
-/// own hexes that are refused the same way. Ascending, without repeats.
-[[nodiscard]] std::vector<hex::HexId> refusedBlocks(const BlockStructuredResult& r,
-                                                    double minQuality);
 
 /// One row per refused block with at least one zero arc in its corners (identical rows once);
 /// empty if no refused block has one (nothing is collapsed there, e.g. s17u_sphere's layout
