@@ -32,6 +32,9 @@ def main():
     ap.add_argument("--mode", default="flexible")
     ap.add_argument("--layout-retries", default=None, help="default: the CLI's")
     ap.add_argument("--layout-rules", default=None, help="default: the CLI's")
+    ap.add_argument("--min-quality", default=None,
+                    help="default: the CLI's (1e-6); a floor above it makes the rungs go on "
+                         "past a valid but poorer mesh")
     a = ap.parse_args()
     files = [l.split("\t")[0] for l in open(os.path.join(a.samples, "index.tsv")).read().splitlines()[1:] if l]
     extra = []
@@ -39,6 +42,8 @@ def main():
         extra += ["--layout-retries", a.layout_retries]
     if a.layout_rules is not None:
         extra += ["--layout-rules", a.layout_rules]
+    if a.min_quality is not None:
+        extra += ["--min-quality", a.min_quality]
     rows = []
     with tempfile.TemporaryDirectory() as work:
         for f in files:
