@@ -178,37 +178,49 @@ double triangleArea(const Vec3d& a, const Vec3d& b, const Vec3d& c) {
   return 0.5 * std::sqrt(core::dot(x, x));
 }
 
+/// Where each arc occurs in the blocks: (block, index into block.arcs), in block order and
+/// block-arc order (the order dualArea sums in), so that dualArea does not scan every block
+/// for every arc (quadratic in the arcs).
+using ArcOccurrences = core::IdVector<ArcId, std::vector<std::pair<BlockId, std::uint32_t>>>;
+
+ArcOccurrences arcOccurrences(const TMesh& tm) {
+  ArcOccurrences out(tm.arcs.size());
+  for (BlockId b : tm.blocks.ids()) {
+    const tmesh::Block& block = tm.blocks[b];
+    for (std::uint32_t i = 0; i < block.arcs.size(); ++i) out[block.arcs[i].arc].push_back({b, i});
+  }
+  return out;
+}
+
 /// Dual area of arc a (barycentric dual in the parameter space, summed over its blocks).
-double dualArea(const TMesh& tm, ArcId a, double scale) {
+double dualArea(const TMesh& tm, const ArcOccurrences& occurrences, ArcId a, double scale) {
   double area = 0;
-  for (const tmesh::Block& block : tm.blocks) {
+  const std::vector<core::PatchId>& arcPatches = tm.arcs[a].patches;
+  for (const auto& [b, i] : occurrences[a]) {
+    const tmesh::Block& block = tm.blocks[b];
+    const tmesh::BlockArc& ba = block.arcs[i];
     const Vec3d mb = core::toDouble(block.boxMin + block.boxMax) * 0.5;
-    for (const tmesh::BlockArc& ba : block.arcs) {
-      if (ba.arc != a) continue;
-      const core::Vec3Q from = block.nodes[ba.from].position;
-      const core::Vec3Q to = block.nodes[ba.to].position;
-      const Vec3d ma = core::toDouble(from + to) * 0.5;
-      std::vector<Vec3d> patchMids;
-      for (const tmesh::BlockPatch& bp : block.patches) {
-        const tmesh::Patch& patch = tm.patches[bp.patch];
-        if (!std::binary_search(tm.arcs[a].patches.begin(), tm.arcs[a].patches.end(), bp.patch))
-          continue;
-        const core::Vec3Q& c = block.nodes[bp.corner].position;
-        const core::Vec3Q s = bp.dirS.vector<core::Rational>(),
-                          t = bp.dirT.vector<core::Rational>();
-        // The arc lies on this patch half if its midpoint is inside the rectangle.
-        const core::Vec3Q mid = (from + to) * core::Rational(1, 2);
-        const core::Vec3Q rel = mid - c;
-        const core::Rational ls = core::dot(rel, s), lt = core::dot(rel, t);
-        const int k = core::axisIndex(bp.side.axis());
-        if (rel[static_cast<std::size_t>(k)] != 0 || ls < 0 || lt < 0 || ls > patch.width ||
-            lt > patch.height)
-          continue;
-        patchMids.push_back(core::toDouble(c + s * (patch.width / 2) + t * (patch.height / 2)));
-      }
-      if (patchMids.size() != 2) continue;
-      area += triangleArea(ma, patchMids[0], mb) + triangleArea(ma, mb, patchMids[1]);
+    const core::Vec3Q from = block.nodes[ba.from].position;
+    const core::Vec3Q to = block.nodes[ba.to].position;
+    const Vec3d ma = core::toDouble(from + to) * 0.5;
+    const core::Vec3Q mid = (from + to) * core::Rational(1, 2);
+    std::vector<Vec3d> patchMids;
+    for (const tmesh::BlockPatch& bp : block.patches) {
+      const tmesh::Patch& patch = tm.patches[bp.patch];
+      if (!std::binary_search(arcPatches.begin(), arcPatches.end(), bp.patch)) continue;
+      const core::Vec3Q& c = block.nodes[bp.corner].position;
+      const core::Vec3Q s = bp.dirS.vector<core::Rational>(), t = bp.dirT.vector<core::Rational>();
+      // The arc lies on this patch half if its midpoint is inside the rectangle.
+      const core::Vec3Q rel = mid - c;
+      const core::Rational ls = core::dot(rel, s), lt = core::dot(rel, t);
+      const int k = core::axisIndex(bp.side.axis());
+      if (rel[static_cast<std::size_t>(k)] != 0 || ls < 0 || lt < 0 || ls > patch.width ||
+          lt > patch.height)
+        continue;
+      patchMids.push_back(core::toDouble(c + s * (patch.width / 2) + t * (patch.height / 2)));
     }
+    if (patchMids.size() != 2) continue;
+    area += triangleArea(ma, patchMids[0], mb) + triangleArea(ma, mb, patchMids[1]);
   }
   return area * scale * scale;
 }
@@ -302,6 +314,7 @@ FeatureObjective buildFeatureObjective(const TMesh& tm, const ArcLengths& ell, d
   out.interfaces = interfaces.size();
 
   FrameTransport transport(tm);
+  const ArcOccurrences occurrences = arcOccurrences(tm);
   auto treePath = [&](NodeId n) {  // arcs from the seed of n down to n
     std::vector<ArcId> arcs;
     for (NodeId v = n; sp.viaArc[v].isValid();) {
@@ -353,7 +366,7 @@ FeatureObjective buildFeatureObjective(const TMesh& tm, const ArcLengths& ell, d
     }
     if (length2 <= 0) continue;
     double area = 0;
-    for (ArcId a : arcs) area += dualArea(tm, a, scale);
+    for (ArcId a : arcs) area += dualArea(tm, occurrences, a, scale);
     fp.weight = area / (3 * std::sqrt(length2));
     if (fp.weight > 0) out.paths.push_back(std::move(fp));
   }
