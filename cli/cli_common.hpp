@@ -46,6 +46,10 @@ void addBenchCommand(CLI::App& app, CommandBody& selected, const std::string& se
 /// Absolute path of the running executable.
 std::string selfPath(const char* argv0);
 
+/// Grows the heap by 64 MiB up front and advises that range to use transparent huge pages
+/// (heap_pages.cpp): small runs spent ~12% of their CPU time in page faults.
+void adviseHeapHugePages();
+
 /// Prints a JSON value (pretty) to stdout.
 void printJson(const Json& j);
 

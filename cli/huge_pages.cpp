@@ -1,5 +1,6 @@
 // The CLI's global operator new: as the default (malloc, the new-handler loop, bad_alloc), and
-// large blocks are advised to use transparent huge pages.
+// large blocks are advised to use transparent huge pages (heap_pages.cpp does the same for the
+// first 64 MiB of heap, where the small blocks go).
 //
 // Why: at 10⁶ hexes (2012_fandisk) page faults on fresh memory were ~18% of the job's samples
 // (verification, connectivity and placement fill new vectors of 10–100 MB). This machine's

@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
   using namespace flexhex::cli;
   flexhex::core::useThrowingGmpAllocator();  // GMP out of memory: exit 8, not abort()
   flexhex::core::keepFreedMemory();          // large vectors reuse freed pages
+  adviseHeapHugePages();                     // the first 64 MiB of heap on huge pages
   CLI::App app{"flexhex: hexahedral meshing from seamless maps with flexible singularities"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "flexhex 0.1.0");
