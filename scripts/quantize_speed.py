@@ -4,7 +4,7 @@ sample at least 5x faster than today's main in the same benchmark run" (docs/res
 
 Usage: quantize_speed.py SAMPLES_DIR OUT.tsv --bin LABEL=FLEXHEX [--bin LABEL=FLEXHEX ...]
        [--target 10000] [--repeat 1] [--only SUBSTRING] [--json-dir DIR]
-       quantize_speed.py --summary OUT.tsv
+       quantize_speed.py --summary OUT.tsv [--table]
 
 Runs `flexhex quantize SAMPLE --target N --json` with every binary on every sample of
 SAMPLES_DIR/index.tsv, interleaved (bin1, bin2, ..., bin1, bin2, ... per sample and repeat) so
@@ -15,6 +15,9 @@ wall_s, exit, hexes. A sample's figure per binary is the minimum CPU over its re
 disturbed run). The summary gives, for every binary against the first one: median / min / max
 per-sample speed-up and the CPU totals, and fails (exit 1) if a run did not exit 0 or the hex
 counts of one sample differ between binaries.
+
+--table also prints the per-sample figures as a Markdown table (CPU ms per binary, speed-ups of
+the others against the first).
 
 --json-dir DIR writes each binary's JSON of the first repeat without the timing and memory
 fields (DIR/LABEL/SAMPLE.json, keys sorted) so that two builds' results can be compared
@@ -54,6 +57,16 @@ def run_one(cmd):
     return proc.returncode, out, usage.ru_utime + usage.ru_stime, wall
 
 
+TETS = {}  # sample → tets, from index.tsv when the samples directory is known
+
+
+def load_tets(samples):
+    for line in open(os.path.join(samples, "index.tsv")).read().splitlines()[1:]:
+        cols = line.split("\t")
+        if len(cols) > 1:
+            TETS[cols[0]] = cols[1]
+
+
 def run(a):
     bins = []
     for spec in a.bin:
@@ -87,10 +100,10 @@ def run(a):
                         pass
                     out.write(f"{f}\t{label}\t{rep}\t{cpu:.3f}\t{wall:.3f}\t{code}\t{hexes}\n")
                     out.flush()
-    return summary(a.out)
+    return summary(a.out, a.table)
 
 
-def summary(path):
+def summary(path, table=False):
     rows = [dict(zip(COLUMNS, l.split("\t"))) for l in open(path).read().splitlines()[1:] if l]
     labels = list(dict.fromkeys(r["binary"] for r in rows))
     best, hexes, bad = {}, {}, []
@@ -116,7 +129,20 @@ def summary(path):
             line += (f"; speed-up vs {base}: median {statistics.median(ups):.2f}x, "
                      f"min {ups[0]:.2f}x ({os.path.basename(slowest)}), max {ups[-1]:.2f}x, "
                      f"total {sum(best[(s, base)] for s in samples) / total:.2f}x")
+        if labels.index(label) >= 2:  # and against the second binary (e.g. branch vs main)
+            second = labels[1]
+            ups = sorted(best[(s, second)] / best[(s, label)] for s in samples)
+            line += (f"; vs {second}: median {statistics.median(ups):.2f}x, min {ups[0]:.2f}x, "
+                     f"max {ups[-1]:.2f}x")
         print(line)
+    if table:
+        print("\n| sample | tets | " + " | ".join(f"{l} ms" for l in labels) + " | " +
+              " | ".join(f"{l} vs {base}" for l in labels[1:]) + " |")
+        print("|---|---:|" + "---:|" * (2 * len(labels) - 1))
+        for s in samples:
+            cells = [f"{1000 * best[(s, l)]:.0f}" for l in labels]
+            cells += [f"{best[(s, base)] / best[(s, l)]:.2f}x" for l in labels[1:]]
+            print(f"| {s} | {TETS.get(s, '')} | " + " | ".join(cells) + " |")
     for b in bad:
         print("PROBLEM:", b)
     return 1 if bad else 0
@@ -124,7 +150,7 @@ def summary(path):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("samples", nargs="?")
+    p.add_argument("samples", nargs="?", help="SAMPLES_DIR (with --summary: optional, for tets)")
     p.add_argument("out", nargs="?")
     p.add_argument("--bin", action="append", default=[])
     p.add_argument("--target", default="10000")
@@ -132,9 +158,12 @@ def main():
     p.add_argument("--only", action="append", help="run only samples containing this string")
     p.add_argument("--json-dir")
     p.add_argument("--summary")
+    p.add_argument("--table", action="store_true")
     a = p.parse_args()
+    if a.samples and os.path.isdir(a.samples):
+        load_tets(a.samples)
     if a.summary:
-        return summary(a.summary)
+        return summary(a.summary, a.table)
     if not (a.samples and a.out and a.bin):
         p.error("SAMPLES_DIR, OUT.tsv and at least one --bin are required")
     return run(a)
