@@ -61,6 +61,11 @@ void addQuantizeOptions(CLI::App* cmd, QuantizeCliOptions& o) {
                   "it split merged and lay a further singularity onto it instead, keeping a "
                   "better result (-1: 8 with --coarsest, else 0; 0: off)")
       ->check(finiteNumber(-1, quant::kMaxRetrials));
+  cmd->add_option("--coarsest-restarts", o.quantize.coarsestRestarts,
+                  "with --coarsest: after the sweep, N arc-objective loops at target 1 with "
+                  "jittered arc targets, each taken only if it has fewer verified hexes (-1: " +
+                      std::to_string(quant::kCoarsestRestarts) + "; 0: off)")
+      ->check(finiteNumber(-1, quant::kMaxRetrials));
   addPrepareOptions(cmd, o.prepare, o.tolerance);
 }
 

@@ -28,6 +28,7 @@ void addSearchReport(Json& j, const quant::QuantizationResult& r) {
   j["cluster_branches"] = r.clusterBranches;
   j["cluster_branches_kept"] = r.clusterBranchesKept;
   j["arc_candidate"] = {{"run", r.arcCandidateRun}, {"taken", r.arcCandidateTaken}};
+  j["coarsest_restarts"] = {{"run", r.coarsestRestarts}, {"taken", r.coarsestRestartTaken}};
   j["feature_objective"] = r.featureObjective;
 }
 

@@ -1,6 +1,7 @@
 #include "flexhex/quant/quantize.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <set>
@@ -55,6 +56,18 @@ std::unique_ptr<solve::Solver> makeSolver(const QuantizeOptions& options) {
       return solve::makeBruteForceSolver();
   }
   throw Error(ErrorCode::kInvalidArgument, "unknown solver");
+}
+
+/// QuantizeOptions::targetJitter's factor for one arc: e^{1.5 (2u − 1)}, u uniform in [0, 1)
+/// from splitmix64 of (seed, arc) — the same on every platform, unlike <random>'s
+/// distributions.
+double jitterFactor(std::uint64_t seed, std::uint32_t arc) {
+  std::uint64_t z = seed * 0x9E3779B97F4A7C15ULL + arc + 1;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  z ^= z >> 31;
+  const double u = static_cast<double>(z >> 11) * 0x1.0p-53;
+  return std::exp(1.5 * (2 * u - 1));
 }
 
 }  // namespace
@@ -309,7 +322,10 @@ QuantizationResult quantizeRelaxed(const mesh::SeamlessMap& map, const tmesh::TM
       solveSeconds += r.solveSeconds;
       checkSeconds += r.checkSeconds;
       iterations += r.lazyIterations;
-      if (r.objective < best.objective - 1e-9 * std::max(1.0, std::abs(best.objective))) {
+      // In coarsest mode (fewerHexes) a drop must give fewer hexes (or as many at a lower
+      // objective) that the verifier accepts, as a cluster branch must; a lower objective
+      // alone could trade the coarsest layout for a finer one.
+      if (better(r, best, fewerHexes) && (!options.accept || options.accept(map, tm, r.q))) {
         r.objectiveBeforeRelax = best.objectiveBeforeRelax;
         best = std::move(r);
         // Rows the re-run added go to the end; the older rows keep their positions below k.
@@ -331,6 +347,56 @@ QuantizationResult quantizeRelaxed(const mesh::SeamlessMap& map, const tmesh::TM
     tryArcCandidate(map, tm, options, fewerHexes, total, best);
   best.seconds = total.seconds();
   return best;
+}
+
+/// Coarsest restarts (QuantizeOptions::coarsestRestarts): arc-objective loops with jittered
+/// targets; one replaces `best` only with strictly fewer hexes that options.accept takes, so
+/// the sweep's result stays unless a restart finds a coarser layout that passes every check
+/// and the verifier. A restart that throws is ignored; none runs once best has one hex.
+void restartCoarsest(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
+                     const QuantizeOptions& options, const core::Stopwatch& total,
+                     QuantizationResult& best, double& solveSeconds, double& checkSeconds) {
+  const int restarts = options.coarsestRestarts < 0 ? kCoarsestRestarts : options.coarsestRestarts;
+  int run = 0;
+  std::uint64_t taken = 0;
+  // A verified layout has at least one hex: nothing below one to look for.
+  for (int k = 1; k <= restarts && best.hexes > 1; ++k) {
+    for (double target : kCoarsestRestartTargets) {
+      QuantizeOptions o = options;
+      o.coarsest = false;
+      o.targetHexes = target;
+      o.objective = ObjectiveKind::kArc;
+      o.targetJitter = static_cast<std::uint64_t>(k);
+      o.relaxTrials = 0;
+      o.clusterBranches = 0;
+      o.arcCandidate = false;
+      o.progress = {};
+      o.timeLimitSeconds = std::max(1.0, options.timeLimitSeconds - total.seconds());
+      ++run;
+      try {
+        QuantizationResult r = quantizeRelaxed(map, tm, o, true);
+        solveSeconds += r.solveSeconds;
+        checkSeconds += r.checkSeconds;
+        const bool fewer = r.hexes < best.hexes;
+        const bool accepted = fewer && (!options.accept || options.accept(map, tm, r.q));
+        core::reportIteration(options.progress, "quantize",
+                              "restart " + std::to_string(k) + " (target " +
+                                  core::formatNumber(target) + "): " + std::to_string(r.hexes) +
+                                  " hexes" +
+                                  (fewer && !accepted ? " (not accepted by the verifier)" : ""),
+                              total.seconds());
+        if (!accepted) continue;
+        // Reported in the objective asked for, at the true targets (the rows are the loop's).
+        if (options.objective == ObjectiveKind::kFeature) r.objective = r.featureObjective;
+        best = std::move(r);
+        taken = o.targetJitter;
+      } catch (const Error& e) {
+        if (e.code() == ErrorCode::kInvalidArgument) throw;
+      }
+    }
+  }
+  best.coarsestRestarts = run;
+  best.coarsestRestartTaken = taken;
 }
 
 /// Coarsest mode: the fewest accepted hexes over kCoarsestTargets (ties: the larger target).
@@ -385,6 +451,7 @@ QuantizationResult quantizeCoarsest(const mesh::SeamlessMap& map, const tmesh::T
     throw Error(ErrorCode::kInvalidStructure,
                 "coarsest: no target gave a quantization that passes verification");
   }
+  restartCoarsest(map, tm, options, total, *best, solveSeconds, checkSeconds);
   best->coarsestRuns = std::move(runs);
   best->solveSeconds = solveSeconds;
   best->checkSeconds = checkSeconds;
@@ -414,7 +481,12 @@ QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh
   if (options.objective == ObjectiveKind::kFeature) {
     program.objective = featureForms(featureObjective, ell);
   } else {
-    for (ArcId a : ell.ids()) program.objective.push_back({{{a.index(), 1}}, ell[a], 1.0});
+    for (ArcId a : ell.ids()) {
+      const double target = options.targetJitter != 0
+                                ? ell[a] * jitterFactor(options.targetJitter, a.index())
+                                : ell[a];
+      program.objective.push_back({{{a.index(), 1}}, target, 1.0});
+    }
   }
 
   std::vector<Constraint> constraints = consistencyConstraints(tm);
@@ -524,6 +596,9 @@ QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh
   r.featureDistortion = featureDistortion(featureObjective, ell, q);
   r.arcDistortion = arcDistortion(ell, q);
   r.featureObjective = r.featureDistortion + featureObjective.lambda * r.arcDistortion;
+  // A jittered objective's value means nothing outside its run; report d_arc at the true ℓ.
+  if (options.targetJitter != 0 && options.objective == ObjectiveKind::kArc)
+    r.objective = r.arcDistortion;
   r.featurePaths = featureObjective.paths.size();
   r.thicknessPaths = featureObjective.thickness.size();
   r.constraints = constraints.size();

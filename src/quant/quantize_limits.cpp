@@ -82,6 +82,11 @@ void checkQuantizeOptions(const QuantizeOptions& options) {
                                                  std::to_string(kMaxRetrials) + ", not " +
                                                  std::to_string(options.clusterBranches));
   }
+  if (options.coarsestRestarts < -1 || options.coarsestRestarts > kMaxRetrials) {
+    throw Error(ErrorCode::kInvalidArgument, "the coarsest restarts must be −1 (default) … " +
+                                                 std::to_string(kMaxRetrials) + ", not " +
+                                                 std::to_string(options.coarsestRestarts));
+  }
 }
 
 }  // namespace flexhex::quant

@@ -4,6 +4,7 @@
 /// solution, add constraints for them, repeat until none is found.
 
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <optional>
@@ -115,6 +116,19 @@ struct QuantizeOptions {
   /// the independent verifier) takes; ties go to the largest target, whose arc (or feature)
   /// preference is the paper's setting. targetHexes is ignored then.
   bool coarsest = false;
+  /// Coarsest mode: restarts after the sweep of kCoarsestTargets (−1: kCoarsestRestarts; 0:
+  /// off). Restart k runs the arc objective's loop at each of kCoarsestRestartTargets with
+  /// targetJitter = k (no relaxation, cluster branches or arc candidate) and replaces the
+  /// result only with strictly fewer hexes that `accept` takes. The lazy rows a loop collects
+  /// depend on the path its objective leads it along; different targets lead along different
+  /// paths, and on s11c_cube_cyl one of them ends at 10 hexes (meshable) where every target of
+  /// the sweep ends at 11 (not meshable). Every check runs as in any loop.
+  int coarsestRestarts = -1;
+  /// Arc objective only: multiply each target ℓ_a of the objective by a pseudo-random factor
+  /// in [e^−1.5, e^1.5], deterministic in (seed, arc) (0: off). Only the objective changes —
+  /// every check, and the reported distortions, use the true ℓ; the reported objective is
+  /// d_arc at the true ℓ. For coarsest restarts.
+  std::uint64_t targetJitter = 0;
   std::function<bool(const mesh::SeamlessMap&, const tmesh::TMesh&, const Quantization&)> accept;
   /// Rows the caller requires of every solution, added to the a priori rows of every lazy loop
   /// (cluster branches, relax trials and coarsest targets included; relaxation never drops
@@ -132,6 +146,9 @@ struct QuantizeOptions {
 /// ratios and often finds fewer hexes (docs/results/quantize-coarsest.md); none of them is
 /// best on every model, hence the sweep.
 inline constexpr std::array<double, 3> kCoarsestTargets{1.0, 1e-2, 1e-4};
+/// Coarsest restarts by default (QuantizeOptions::coarsestRestarts) and their targets.
+inline constexpr int kCoarsestRestarts = 8;
+inline constexpr std::array<double, 1> kCoarsestRestartTargets{1.0};
 /// Cluster branches per coarsest target by default (QuantizeOptions::clusterBranches): on the
 /// 47 samples 8 find every improvement that 32 find (docs/results/coarsest.md).
 inline constexpr int kCoarsestClusterBranches = 8;
@@ -168,6 +185,10 @@ struct QuantizationResult {
   double featureObjective = 0;
   /// Arc candidate (QuantizeOptions::arcCandidate): whether it ran, and whether it was taken.
   bool arcCandidateRun = false, arcCandidateTaken = false;
+  /// Coarsest restarts (QuantizeOptions::coarsestRestarts): loops run, and the seed of the one
+  /// whose result was returned (0: none; the sweep's result was kept).
+  int coarsestRestarts = 0;
+  std::uint64_t coarsestRestartTaken = 0;
 };
 
 /// Runs the lazy loop (or, with options.coarsest, one per kCoarsestTargets). Throws
