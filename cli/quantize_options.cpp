@@ -64,7 +64,8 @@ void addQuantizeOptions(CLI::App* cmd, QuantizeCliOptions& o) {
   cmd->add_option("--coarsest-restarts", o.quantize.coarsestRestarts,
                   "with --coarsest: after the sweep, N arc-objective loops at target 1 with "
                   "jittered arc targets, each taken only if it has fewer verified hexes (-1: " +
-                      std::to_string(quant::kCoarsestRestarts) + "; 0: off)")
+                      std::to_string(quant::kCoarsestRestarts) +
+                      " in flexible mode, 0 in fixed and padded mode; 0: off)")
       ->check(finiteNumber(-1, quant::kMaxRetrials));
   addPrepareOptions(cmd, o.prepare, o.tolerance);
 }

@@ -356,7 +356,11 @@ QuantizationResult quantizeRelaxed(const mesh::SeamlessMap& map, const tmesh::TM
 void restartCoarsest(const mesh::SeamlessMap& map, const tmesh::TMesh& tm,
                      const QuantizeOptions& options, const core::Stopwatch& total,
                      QuantizationResult& best, double& solveSeconds, double& checkSeconds) {
-  const int restarts = options.coarsestRestarts < 0 ? kCoarsestRestarts : options.coarsestRestarts;
+  // Default: flexible mode only — in fixed and padded mode the restarts changed no count on
+  // the 47 samples and nearly doubled the CPU (docs/results/coarsest.md).
+  const int restarts = options.coarsestRestarts >= 0                ? options.coarsestRestarts
+                       : options.mode == SingularityMode::kFlexible ? kCoarsestRestarts
+                                                                    : 0;
   int run = 0;
   std::uint64_t taken = 0;
   // A verified layout has at least one hex: nothing below one to look for.

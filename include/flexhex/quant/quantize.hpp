@@ -116,13 +116,14 @@ struct QuantizeOptions {
   /// the independent verifier) takes; ties go to the largest target, whose arc (or feature)
   /// preference is the paper's setting. targetHexes is ignored then.
   bool coarsest = false;
-  /// Coarsest mode: restarts after the sweep of kCoarsestTargets (−1: kCoarsestRestarts; 0:
-  /// off). Restart k runs the arc objective's loop at each of kCoarsestRestartTargets with
-  /// targetJitter = k (no relaxation, cluster branches or arc candidate) and replaces the
-  /// result only with strictly fewer hexes that `accept` takes. The lazy rows a loop collects
-  /// depend on the path its objective leads it along; different targets lead along different
-  /// paths, and on s11c_cube_cyl one of them ends at 10 hexes (meshable) where every target of
-  /// the sweep ends at 11 (not meshable). Every check runs as in any loop.
+  /// Coarsest mode: restarts after the sweep of kCoarsestTargets (−1: kCoarsestRestarts in
+  /// flexible mode, 0 in fixed and padded mode, where they changed no sample's count; 0: off).
+  /// Restart k runs the arc objective's loop at each of kCoarsestRestartTargets with targetJitter =
+  /// k (no relaxation, cluster branches or arc candidate) and replaces the result only with
+  /// strictly fewer hexes that `accept` takes. The lazy rows a loop collects depend on the path its
+  /// objective leads it along; different targets lead along different paths, and on s11c_cube_cyl
+  /// one of them ends at 10 hexes (meshable) where every target of the sweep ends at 11 (not
+  /// meshable). Every check runs as in any loop.
   int coarsestRestarts = -1;
   /// Arc objective only: multiply each target ℓ_a of the objective by a pseudo-random factor
   /// in [e^−1.5, e^1.5], deterministic in (seed, arc) (0: off). Only the objective changes —
