@@ -20,6 +20,7 @@
 #include "flexhex/quant/multi_edge.hpp"
 #include "flexhex/quant/quantize_limits.hpp"
 #include "flexhex/quant/structure_check.hpp"
+#include "flexhex/quant/target_jitter.hpp"
 #include "flexhex/quant/topology.hpp"
 #include "flexhex/solve/auto_solver.hpp"
 #include "flexhex/solve/solver.hpp"
@@ -56,18 +57,6 @@ std::unique_ptr<solve::Solver> makeSolver(const QuantizeOptions& options) {
       return solve::makeBruteForceSolver();
   }
   throw Error(ErrorCode::kInvalidArgument, "unknown solver");
-}
-
-/// QuantizeOptions::targetJitter's factor for one arc: e^{1.5 (2u − 1)}, u uniform in [0, 1)
-/// from splitmix64 of (seed, arc) — the same on every platform, unlike <random>'s
-/// distributions.
-double jitterFactor(std::uint64_t seed, std::uint32_t arc) {
-  std::uint64_t z = seed * 0x9E3779B97F4A7C15ULL + arc + 1;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  z ^= z >> 31;
-  const double u = static_cast<double>(z >> 11) * 0x1.0p-53;
-  return std::exp(1.5 * (2 * u - 1));
 }
 
 }  // namespace
@@ -487,7 +476,7 @@ QuantizationResult quantizeOnce(const mesh::SeamlessMap& map, const tmesh::TMesh
   } else {
     for (ArcId a : ell.ids()) {
       const double target = options.targetJitter != 0
-                                ? ell[a] * jitterFactor(options.targetJitter, a.index())
+                                ? ell[a] * targetJitterFactor(options.targetJitter, a.index())
                                 : ell[a];
       program.objective.push_back({{{a.index(), 1}}, target, 1.0});
     }

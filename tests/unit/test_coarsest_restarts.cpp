@@ -3,10 +3,14 @@
 // checks and the verifier accept, and the jitter changes the objective's targets only.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
+
 #include "built_tmesh.hpp"
 #include "flexhex/core/error.hpp"
 #include "flexhex/hex/verify.hpp"
 #include "flexhex/quant/quantize.hpp"
+#include "flexhex/quant/target_jitter.hpp"
 
 namespace {
 
@@ -29,6 +33,25 @@ quant::QuantizeOptions coarsestOptions(const Built& b, int restarts) {
     return verified(b, q);
   };
   return o;
+}
+
+TEST(QuantTargetJitter, FactorsAreInRangeDeterministicAndSpread) {
+  const double lo = std::exp(-quant::kTargetJitterLog), hi = std::exp(quant::kTargetJitterLog);
+  int below = 0, above = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    for (std::uint32_t arc = 0; arc < 500; ++arc) {
+      const double f = quant::targetJitterFactor(seed, arc);
+      ASSERT_GE(f, lo);
+      ASSERT_LE(f, hi);
+      ASSERT_EQ(f, quant::targetJitterFactor(seed, arc));
+      below += f < 1;
+      above += f > 1;
+    }
+  }
+  // Symmetric in the log: about half on each side of 1 (4000 draws).
+  EXPECT_GT(below, 1800);
+  EXPECT_GT(above, 1800);
+  EXPECT_NE(quant::targetJitterFactor(1, 0), quant::targetJitterFactor(2, 0));
 }
 
 TEST(QuantTargetJitter, ChangesTheObjectiveOnlyAndIsDeterministic) {
