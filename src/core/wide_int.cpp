@@ -35,6 +35,44 @@ bool WideInt::setMpz(mpz_srcptr z) {
   return true;
 }
 
+bool WideInt::setWords(std::span<const std::uint64_t> mag, bool negative) {
+  std::size_t n = mag.size();
+  while (n > 0 && mag[n - 1] == 0) --n;
+  if (n > static_cast<std::size_t>(kCapacity)) return false;
+  std::copy_n(mag.begin(), n, words_.begin());
+  size_ = static_cast<int>(n);
+  negative_ = negative && size_ != 0;
+  return true;
+}
+
+bool WideInt::setDecimal(std::string_view digits) {
+  size_ = 0;
+  negative_ = false;
+  // 19 digits at a time: value = value · 10^k + chunk, on words.
+  for (std::size_t pos = 0; pos < digits.size();) {
+    const std::size_t k = std::min<std::size_t>(19, digits.size() - pos);
+    std::uint64_t chunk = 0, scale = 1;
+    for (std::size_t i = 0; i < k; ++i, ++pos) {
+      const char c = digits[pos];
+      if (c < '0' || c > '9') return false;
+      chunk = chunk * 10 + static_cast<std::uint64_t>(c - '0');
+      scale *= 10;
+    }
+    std::uint64_t carry = chunk;
+    for (int i = 0; i < size_; ++i) {
+      const auto j = static_cast<std::size_t>(i);
+      const WideU128 t = WideU128(words_[j]) * scale + carry;
+      words_[j] = static_cast<std::uint64_t>(t);
+      carry = static_cast<std::uint64_t>(t >> 64);
+    }
+    if (carry != 0) {
+      if (size_ == kCapacity) return false;
+      words_[static_cast<std::size_t>(size_++)] = carry;
+    }
+  }
+  return !digits.empty();
+}
+
 int WideInt::trailingZeros() const {
   int bits = 0;
   for (int i = 0; i < size_; ++i, bits += 64) {
@@ -205,6 +243,27 @@ bool shiftLeft(const WideInt& a, int bits, WideInt& out) {
   out.size_ = size;
   out.negative_ = a.negative_;
   return true;
+}
+
+void shiftRight(const WideInt& a, int bits, WideInt& out) {
+  const int words = bits / 64;
+  const int r = bits % 64;
+  if (words >= a.size_) {
+    out.size_ = 0;
+    out.negative_ = false;
+    return;
+  }
+  // From the bottom up: each step reads words at or above the one it writes (out may alias a).
+  const int n = a.size_ - words;
+  const auto at = [&](int i) { return a.words_[static_cast<std::size_t>(i)]; };
+  for (int i = 0; i < n; ++i) {
+    std::uint64_t w = at(i + words) >> r;
+    if (r != 0 && i + words + 1 < a.size_) w |= at(i + words + 1) << (64 - r);
+    out.words_[static_cast<std::size_t>(i)] = w;
+  }
+  out.size_ = n;
+  out.negative_ = a.negative_;
+  out.trim();
 }
 
 void divExactU64(const WideInt& a, std::uint64_t d, WideInt& out) {

@@ -277,6 +277,59 @@ bool parsePackedToken(std::string_view s, PackedToken& out) {
   return true;
 }
 
+/// A `[+-]digits[/digits]` token past the packed form, read on words in lowest terms:
+/// ±num / (2^shift · odd), as mesh::ParamStore keeps it in its pool.
+struct WideToken {
+  bool negative = false;
+  core::WideInt num, odd;
+  std::uint64_t shift = 0;
+};
+
+/// At most this many digits per integer: 10^288 < 2^957, so the value is inside the double
+/// range (the map's double mirror) and 15 words.
+constexpr std::size_t kMaxWideDigits = 288;
+
+/// The exact syntax with up to kMaxWideDigits digits per integer and a non-zero numerator and
+/// denominator; the gcd of the numerator and the odd part is checked on words (GMP only for an
+/// odd part of two words or more, on views of the words). False for anything else (also a
+/// token not in lowest terms), which core::parseRational then reads: equal results either way.
+bool parseWideToken(std::string_view s, WideToken& out) {
+  std::size_t pos = 0;
+  out.negative = false;
+  if (!s.empty() && (s[0] == '+' || s[0] == '-')) {
+    out.negative = s[0] == '-';
+    pos = 1;
+  }
+  const std::size_t slash = s.find('/', pos);
+  const std::string_view numDigits =
+      s.substr(pos, slash == std::string_view::npos ? s.npos : slash - pos);
+  const std::string_view denDigits = slash == std::string_view::npos ? "1" : s.substr(slash + 1);
+  if (numDigits.size() > kMaxWideDigits || denDigits.size() > kMaxWideDigits) return false;
+  core::WideInt& num = out.num;
+  core::WideInt& den = out.odd;
+  if (!num.setDecimal(numDigits) || !den.setDecimal(denDigits) || num.isZero() || den.isZero())
+    return false;
+  const int twos = std::min(num.trailingZeros(), den.trailingZeros());
+  shiftRight(num, twos, num);
+  shiftRight(den, twos, den);
+  const int shift = den.trailingZeros();
+  shiftRight(den, shift, den);  // now the odd part
+  out.shift = static_cast<std::uint64_t>(shift);
+  if (den.size() == 1) {
+    const std::uint64_t o = den.word(0);
+    return o == 1 || std::gcd(num.modU64(o), o) == 1;
+  }
+  // Read-only GMP views of the words (no copy, no allocation), gcd into a reused integer.
+  static_assert(sizeof(mp_limb_t) == sizeof(std::uint64_t));
+  mpz_t a, b;
+  const std::span<const std::uint64_t> nw = num.words(), dw = den.words();
+  mpz_roinit_n(a, reinterpret_cast<const mp_limb_t*>(nw.data()), static_cast<mp_size_t>(nw.size()));
+  mpz_roinit_n(b, reinterpret_cast<const mp_limb_t*>(dw.data()), static_cast<mp_size_t>(dw.size()));
+  static thread_local mpz_class g;  // the library is single-threaded
+  mpz_gcd(g.get_mpz_t(), a, b);
+  return mpz_cmp_ui(g.get_mpz_t(), 1) == 0;
+}
+
 std::string quoted(std::string_view token) {
   constexpr std::size_t kMax = 40;
   std::string s(token.substr(0, kMax));
@@ -449,7 +502,8 @@ class Parser {
     t.line = in_.line();
     for (int k = 0; k < 4; ++k) t.vertices[k] = parseIndex(tokens_[k], "tet vertex index");
     // Packed as read: fractions and integers of up to 38 digits straight into the store's
-    // words; anything else through an exact rational (mesh::ParamStore).
+    // words, wider ones (midpoints over two or more charts) into its pool on words; anything
+    // else through an exact rational (mesh::ParamStore).
     const core::TetId id = core::TetId::fromIndex(raw_.params.size());
     raw_.params.resize(raw_.params.size() + 1);
     for (std::size_t v = 0; v < mesh::ParamStore::kValuesPerTet; ++v) {
@@ -457,6 +511,11 @@ class Parser {
       PackedToken p;
       if (parsePackedToken(token, p)) {
         raw_.params.setPacked(id, v, p.negative, p.mag, p.shift, p.odd);
+        continue;
+      }
+      if (parseWideToken(token, wide_)) {
+        raw_.params.setWide(id, v, wide_.negative, wide_.num.words(), wide_.shift,
+                            wide_.odd.words());
         continue;
       }
       core::RationalParseError err{};
@@ -506,6 +565,7 @@ class Parser {
   LineReader in_;
   RawHexex raw_;
   std::vector<std::string_view> tokens_;
+  WideToken wide_;  ///< scratch for parseWideToken (two 2 KiB integers)
 };
 
 }  // namespace

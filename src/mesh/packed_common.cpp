@@ -55,20 +55,17 @@ bool PackedCommon::assign(const ParamStore& params,
       shifts_[i] = v.shift;
       o = v.odd;
     } else {
-      const core::Rational& q = params.fallbackValue(refs[i].first, refs[i].second);
-      if (!num_[i].setMpz(q.get_num_mpz_t())) return false;
-      const mpz_srcptr d = q.get_den_mpz_t();
-      const auto s = static_cast<int>(mpz_scan1(d, 0));
-      if (s > 64 * WideInt::kCapacity) return false;
-      shifts_[i] = s;
-      WideScratch& w = wideScratch();
-      mpz_tdiv_q_2exp(w.g.get_mpz_t(), d, static_cast<mp_bitcnt_t>(s));
-      if (mpz_size(w.g.get_mpz_t()) > 1) {
-        if (!scratch_.setMpz(w.g.get_mpz_t()) || !addWideOdd(scratch_, slot_[i])) return false;
-        shift_ = std::max(shift_, s);
+      // A pool value: its words as they are stored.
+      const ParamStore::WideValue w = params.fallbackValue(refs[i].first, refs[i].second);
+      if (!num_[i].setWords(w.num, w.negative)) return false;
+      if (w.shift > static_cast<std::uint64_t>(64 * WideInt::kCapacity)) return false;
+      shifts_[i] = static_cast<int>(w.shift);
+      if (w.odd.size() > 1) {
+        if (!scratch_.setWords(w.odd, false) || !addWideOdd(scratch_, slot_[i])) return false;
+        shift_ = std::max(shift_, shifts_[i]);
         continue;
       }
-      o = mpz_getlimbn(w.g.get_mpz_t(), 0);
+      o = w.odd[0];
     }
     shift_ = std::max(shift_, shifts_[i]);
     if (o == 1) {

@@ -35,15 +35,38 @@ int bitLength(std::uint64_t x) {
   return x == 0 ? 0 : 64 - __builtin_clzll(x);
 }
 
+std::span<const std::uint64_t> trimmed(std::span<const std::uint64_t> w) {
+  std::size_t n = w.size();
+  while (n > 0 && w[n - 1] == 0) --n;
+  return w.first(n);
+}
+
+std::span<const std::uint64_t> limbsOf(mpz_srcptr z) {
+  return {mpz_limbs_read(z), mpz_size(z)};
+}
+
+/// z = ±words (least significant first), in place.
+void setLimbs(mpz_ptr z, std::span<const std::uint64_t> words, bool negative) {
+  const auto n = static_cast<mp_size_t>(words.size());
+  mp_limb_t* limbs = mpz_limbs_write(z, n);
+  std::copy(words.begin(), words.end(), limbs);
+  mpz_limbs_finish(z, negative ? -n : n);
+}
+
+constexpr std::uint64_t kSignBit = std::uint64_t{1} << 63;
+
 }  // namespace
 
 void ParamStore::resize(std::size_t tets) {
+  for (std::size_t t = tets; t < tets_.size(); ++t)
+    for (std::size_t i = 0; i < kValuesPerTet; ++i) dropWide(tets_[t], i);
   tets_.resize(tets);
 }
 
 void ParamStore::clear() {
   tets_.clear();
-  fallback_.clear();
+  wide_.clear();
+  wideCount_ = 0;
   odds_.assign(1, 1);
   oddIndex_.clear();
 }
@@ -56,37 +79,74 @@ core::TetId ParamStore::push_back(const TetParams& p) {
 }
 
 void ParamStore::store(PackedTet& tet, std::size_t i, const core::Rational& q) {
-  const auto fallback = [&] {
-    if (tet.den[i] == kFallback) {  // reuse its entry
-      fallback_[tet.num[2 * i]] = q;
-      return;
-    }
-    tet.den[i] = kFallback;
-    tet.num[2 * i] = fallback_.size();
-    tet.num[2 * i + 1] = 0;
-    fallback_.push_back(q);
-  };
-  UInt128 num = 0;
-  if (!magnitude128(q.get_num_mpz_t(), num) || (num >> 127) != 0) return fallback();
-  // den = 2^s · o with o odd and below 2^64.
+  const mpz_srcptr n = q.get_num_mpz_t();
   const mpz_srcptr d = q.get_den_mpz_t();
+  // den = 2^s · o with o odd.
   const mp_bitcnt_t s = mpz_scan1(d, 0);
   const std::size_t bits = mpz_sizeinbase(d, 2);
-  if (s > 127 || bits - s > 64) return fallback();
+  UInt128 num = 0;
+  bool fits = magnitude128(n, num) && (num >> 127) == 0 && s <= 127 && bits - s <= 64;
   std::uint32_t index = 0;
-  if (bits > s + 1) {  // an odd part > 1
+  if (fits && bits > s + 1) {  // an odd part > 1 below 2^64
     // The odd part from the limbs at bit s (the denominator itself may be wider than 128 bits).
     const std::size_t w = s / 64;
     const unsigned r = s % 64;
     std::uint64_t o = mpz_getlimbn(d, static_cast<mp_size_t>(w)) >> r;
     if (r != 0) o |= mpz_getlimbn(d, static_cast<mp_size_t>(w + 1)) << (64 - r);
-    if (!oddCode(o, index)) return fallback();
+    fits = oddCode(o, index);
   }
-  if (tet.den[i] == kFallback) fallback_[tet.num[2 * i]] = 0;  // that entry stays unused
+  if (!fits) {
+    // The odd part's words, shifted down in a scratch integer (the library is single-threaded).
+    static thread_local mpz_class odd;
+    mpz_tdiv_q_2exp(odd.get_mpz_t(), d, s);
+    storeWide(tet, i, sgn(q) < 0, limbsOf(n), s, limbsOf(odd.get_mpz_t()));
+    return;
+  }
+  dropWide(tet, i);
   const UInt128 value = sgn(q) < 0 ? UInt128(0) - num : num;
   tet.num[2 * i] = static_cast<std::uint64_t>(value);
   tet.num[2 * i + 1] = static_cast<std::uint64_t>(value >> 64);
   tet.den[i] = static_cast<std::uint32_t>(s) | index << 7;
+}
+
+void ParamStore::storeWide(PackedTet& tet, std::size_t i, bool negative,
+                           std::span<const std::uint64_t> num, std::uint64_t shift,
+                           std::span<const std::uint64_t> odd) {
+  num = trimmed(num);
+  odd = trimmed(odd);
+  const std::size_t words = 2 + num.size() + odd.size();
+  std::size_t at = wide_.size();
+  if (tet.den[i] == kFallback) {
+    const WideValue old = wideAt(tet.num[2 * i]);
+    // Reused if large enough (it shrinks then; the words past the new value stay unused).
+    if (old.num.size() + old.odd.size() >= num.size() + odd.size()) at = tet.num[2 * i];
+  } else {
+    ++wideCount_;
+  }
+  if (at == wide_.size()) wide_.resize(wide_.size() + words);
+  std::uint64_t* w = wide_.data() + at;
+  w[0] = num.size() | static_cast<std::uint64_t>(odd.size()) << 32;
+  w[1] = shift | (negative ? kSignBit : 0);
+  std::copy(num.begin(), num.end(), w + 2);
+  std::copy(odd.begin(), odd.end(), w + 2 + num.size());
+  tet.den[i] = kFallback;
+  tet.num[2 * i] = at;
+  tet.num[2 * i + 1] = 0;
+}
+
+void ParamStore::dropWide(PackedTet& tet, std::size_t i) {
+  if (tet.den[i] == kFallback) --wideCount_;  // its entry stays unused
+}
+
+ParamStore::WideValue ParamStore::wideAt(std::uint64_t offset) const {
+  const std::uint64_t* w = wide_.data() + offset;
+  const std::size_t n = w[0] & 0xffffffff, m = w[0] >> 32;
+  WideValue v;
+  v.num = {w + 2, n};
+  v.odd = {w + 2 + n, m};
+  v.negative = (w[1] & kSignBit) != 0;
+  v.shift = w[1] & ~kSignBit;
+  return v;
 }
 
 bool ParamStore::oddCode(std::uint64_t o, std::uint32_t& index) {
@@ -115,17 +175,38 @@ void ParamStore::setPacked(core::TetId t, std::size_t i, bool negative, UInt128 
     store(tet, i, q);
     return;
   }
-  if (tet.den[i] == kFallback) fallback_[tet.num[2 * i]] = 0;  // that entry stays unused
+  dropWide(tet, i);
   const UInt128 value = negative ? UInt128(0) - mag : mag;
   tet.num[2 * i] = static_cast<std::uint64_t>(value);
   tet.num[2 * i + 1] = static_cast<std::uint64_t>(value >> 64);
   tet.den[i] = static_cast<std::uint32_t>(shift) | index << 7;
 }
 
+void ParamStore::setWide(core::TetId t, std::size_t i, bool negative,
+                         std::span<const std::uint64_t> num, std::uint64_t shift,
+                         std::span<const std::uint64_t> odd) {
+  num = trimmed(num);
+  odd = trimmed(odd);
+  if (num.size() <= 2 && odd.size() == 1 && shift <= 127) {
+    const UInt128 mag = num.empty()       ? 0
+                        : num.size() == 1 ? UInt128(num[0])
+                                          : static_cast<UInt128>(num[1]) << 64 | num[0];
+    if ((mag >> 127) == 0) {
+      setPacked(t, i, negative, mag, static_cast<int>(shift), odd[0]);
+      return;
+    }
+  }
+  storeWide(tets_[t.index()], i, negative, num, shift, odd);
+}
+
 void ParamStore::read(const PackedTet& tet, std::size_t i, core::Rational& q) const {
   const std::uint32_t code = tet.den[i];
   if (code == kFallback) {
-    q = fallback_[tet.num[2 * i]];
+    const WideValue w = wideAt(tet.num[2 * i]);
+    setLimbs(q.get_num_mpz_t(), w.num, w.negative);
+    mpz_ptr d = q.get_den_mpz_t();
+    setLimbs(d, w.odd, false);
+    mpz_mul_2exp(d, d, static_cast<mp_bitcnt_t>(w.shift));
     return;
   }
   const UInt128 value = static_cast<UInt128>(tet.num[2 * i + 1]) << 64 | tet.num[2 * i];
@@ -209,10 +290,14 @@ bool ParamStore::sameCorner(core::TetId a, int ca, core::TetId b, int cb) const 
     const auto i = static_cast<std::size_t>(3 * ca + k), j = static_cast<std::size_t>(3 * cb + k);
     const std::uint32_t da = ta.den[i], db = tb.den[j];
     if (da == kFallback || db == kFallback) {
-      // Compared as rationals when both are fallbacks; a packed and a fallback value are
+      // Pool entries in lowest terms compare by their words; a packed and a pool value are
       // reported different (they could be equal only once the odd table is full: callers
       // use sameCorner as a shortcut, where a false "different" costs time, not exactness).
-      if (da != db || fallback_[ta.num[2 * i]] != fallback_[tb.num[2 * j]]) return false;
+      if (da != db) return false;
+      const WideValue va = wideAt(ta.num[2 * i]), vb = wideAt(tb.num[2 * j]);
+      if (va.negative != vb.negative || va.shift != vb.shift ||
+          !std::ranges::equal(va.num, vb.num) || !std::ranges::equal(va.odd, vb.odd))
+        return false;
       continue;
     }
     // Lowest terms in one odd table: equal values have equal words and codes.

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <string_view>
 
 #include "flexhex/core/rational.hpp"
 
@@ -56,11 +57,20 @@ class WideInt {
   }
   /// The value of z; false if it needs more than kCapacity words.
   bool setMpz(mpz_srcptr z);
+  /// ±mag (least significant word first, high zero words allowed); false beyond kCapacity.
+  bool setWords(std::span<const std::uint64_t> mag, bool negative);
+  /// The decimal digits (all '0'–'9', at least one) as a non-negative value; false beyond
+  /// kCapacity.
+  bool setDecimal(std::string_view digits);
 
   [[nodiscard]] int size() const { return size_; }
   [[nodiscard]] bool isZero() const { return size_ == 0; }
   [[nodiscard]] int sign() const { return size_ == 0 ? 0 : negative_ ? -1 : 1; }
   [[nodiscard]] std::uint64_t word(int i) const { return words_[static_cast<std::size_t>(i)]; }
+  /// The magnitude's words in use, least significant first.
+  [[nodiscard]] std::span<const std::uint64_t> words() const {
+    return {words_.data(), static_cast<std::size_t>(size_)};
+  }
   /// Number of trailing zero bits (the value must be non-zero).
   [[nodiscard]] int trailingZeros() const;
   /// |value| mod m (m > 0).
@@ -75,6 +85,8 @@ class WideInt {
   friend bool mulU64(const WideInt& a, std::uint64_t m, WideInt& out);
   /// out = a · 2^bits; out may alias a.
   friend bool shiftLeft(const WideInt& a, int bits, WideInt& out);
+  /// out = a / 2^bits, rounded toward zero (bits >= 0); out may alias a.
+  friend void shiftRight(const WideInt& a, int bits, WideInt& out);
   /// out = a / d for a multiple a of d (d > 0); out may alias a.
   friend void divExactU64(const WideInt& a, std::uint64_t d, WideInt& out);
 

@@ -3,8 +3,9 @@
 /// words: value i = num(i) / (2^shift() · odd()), shift the largest power of two and odd the
 /// lcm of the odd parts of the denominators. Integer arithmetic on the numerators then replaces
 /// rational arithmetic in exact predicates (volumes, face transitions). Packed values are read
-/// from their words; GMP fallback values (wide numerators, odd parts of 64 bits or more, as
-/// midpoint subdivision makes them) from their limbs, with a GMP gcd for a wide odd part only.
+/// from their words; the store's pool values (wide numerators, odd parts of 64 bits or more,
+/// as midpoint subdivision makes them) from their pool words, with a GMP gcd for a wide odd
+/// part's lcm only.
 /// Declines (false) for numbers beyond core::WideInt's capacity.
 
 #include <array>

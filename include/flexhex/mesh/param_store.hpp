@@ -5,8 +5,10 @@
 /// a 128-bit numerator and a 32-bit code (the power of two and the index of q in a table of
 /// the store's distinct odd factors below 2^64): 20 bytes, where a GMP rational takes 32 bytes
 /// of struct and 16–32 of limbs. Values that do not fit (a numerator of 127 bits or more, an
-/// odd factor of 64 bits or more, ...) stay GMP rationals in a side table. Values are in
-/// lowest terms, so reading one back is a copy (no gcd).
+/// odd factor of 64 bits or more, ...: midpoint subdivision makes them) are kept as words in a
+/// side pool instead: the numerator's and the odd part's words and the power of two, with no
+/// GMP object and no allocation of their own. Values are in lowest terms, so reading one back
+/// is a copy (no gcd).
 
 #include <array>
 #include <cstddef>
@@ -94,23 +96,35 @@ class ParamStore {
   /// values are compared by their words, with no rational built).
   [[nodiscard]] bool sameCorner(core::TetId a, int ca, core::TetId b, int cb) const;
 
-  /// Value i of t where packed() declined: the GMP rational it is kept as.
-  [[nodiscard]] const core::Rational& fallbackValue(core::TetId t, std::size_t i) const {
-    return fallback_[tets_[t.index()].num[2 * i]];
+  /// A value that does not fit the packed form: ±num / (2^shift · odd), in lowest terms, odd
+  /// odd; the words least significant first, the top word non-zero.
+  struct WideValue {
+    std::span<const std::uint64_t> num, odd;
+    bool negative = false;
+    std::uint64_t shift = 0;
+  };
+  /// Value i of t where packed() declined, viewed in the pool (valid until the store changes).
+  [[nodiscard]] WideValue fallbackValue(core::TetId t, std::size_t i) const {
+    return wideAt(tets_[t.index()].num[2 * i]);
   }
   /// Sets value i of t to ±mag / (2^shift · odd), which must be in lowest terms (0 as 0 / 1)
   /// with mag < 2^127, shift <= 127 and odd odd: the parser's path, without a GMP rational.
   void setPacked(core::TetId t, std::size_t i, bool negative, core::WideU128 mag, int shift,
                  std::uint64_t odd);
+  /// Sets value i of t to ±num / (2^shift · odd), which must be in lowest terms with num > 0
+  /// and odd odd (word arrays least significant first; high zero words allowed): the parser's
+  /// path for wide tokens. Packed if it fits, else kept in the pool.
+  void setWide(core::TetId t, std::size_t i, bool negative, std::span<const std::uint64_t> num,
+               std::uint64_t shift, std::span<const std::uint64_t> odd);
 
-  /// Values kept as GMP rationals (those that do not fit the packed form).
-  [[nodiscard]] std::size_t fallbackCount() const { return fallback_.size(); }
+  /// Values kept off the packed form (in the pool).
+  [[nodiscard]] std::size_t fallbackCount() const { return wideCount_; }
 
   friend bool operator==(const ParamStore& a, const ParamStore& b);
 
  private:
   /// den[i]: bits 0–6 the power of two, bits 7–31 the index into odds_ (0: no odd factor);
-  /// kFallback: the value is fallback_[num[2i]].
+  /// kFallback: the value is the pool entry at wide_[num[2i]].
   static constexpr std::uint32_t kFallback = 0xffffffff;
   static constexpr std::uint32_t kMaxOdds = (std::uint32_t{1} << 25) - 1;
   struct PackedTet {
@@ -119,13 +133,22 @@ class ParamStore {
   };
 
   void store(PackedTet& tet, std::size_t i, const core::Rational& q);
+  /// Writes value i as a pool entry (reusing its old entry if that is large enough).
+  void storeWide(PackedTet& tet, std::size_t i, bool negative, std::span<const std::uint64_t> num,
+                 std::uint64_t shift, std::span<const std::uint64_t> odd);
+  /// Value i becomes packed: its pool entry, if any, is no longer counted.
+  void dropWide(PackedTet& tet, std::size_t i);
+  [[nodiscard]] WideValue wideAt(std::uint64_t offset) const;
   /// The index of odd factor o in odds_ (added if new); false if the table is full.
   bool oddCode(std::uint64_t o, std::uint32_t& index);
   void read(const PackedTet& tet, std::size_t i, core::Rational& q) const;
   [[nodiscard]] std::uint64_t oddOf(std::uint32_t code) const { return odds_[code >> 7]; }
 
   std::vector<PackedTet> tets_;
-  std::vector<core::Rational> fallback_;
+  /// Pool entries: a word (num words | odd words << 32), a word (shift | negative << 63), the
+  /// numerator's words, the odd part's words.
+  std::vector<std::uint64_t> wide_;
+  std::size_t wideCount_ = 0;           ///< values currently in the pool
   std::vector<std::uint64_t> odds_{1};  ///< distinct odd factors; odds_[0] = 1
   std::unordered_map<std::uint64_t, std::uint32_t> oddIndex_;  ///< odds_ → index
 };
