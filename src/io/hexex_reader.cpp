@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "flexhex/core/array_key.hpp"
+#include "flexhex/core/bucket_sort.hpp"
 #include "flexhex/core/error.hpp"
 #include "flexhex/core/format.hpp"
 #include "flexhex/mesh/coordinate_scale.hpp"
@@ -115,17 +116,21 @@ void validateIndices(const RawHexex& raw, const HexexReadOptions& options) {
 
   // Duplicate tets (same vertex set), reported with both lines.
   {
-    std::vector<std::pair<std::array<std::uint32_t, 4>, std::uint32_t>> keys;
-    keys.reserve(raw.tets.size());
-    for (std::uint32_t i = 0; i < nTets; ++i) {
-      std::array<std::uint32_t, 4> k{vertex(i, 0), vertex(i, 1), vertex(i, 2), vertex(i, 3)};
-      std::sort(k.begin(), k.end());
-      keys.emplace_back(k, i);
-    }
-    std::sort(keys.begin(), keys.end(), [](const auto& a, const auto& b) {
-      return !core::keyEqual(a.first, b.first) ? core::keyLess(a.first, b.first)
-                                               : a.second < b.second;
-    });
+    using Key = std::pair<std::array<std::uint32_t, 4>, std::uint32_t>;
+    const std::vector<Key> keys = core::bucketSorted<Key>(
+        n,
+        [&](auto&& emit) {
+          for (std::uint32_t i = 0; i < nTets; ++i) {
+            std::array<std::uint32_t, 4> k{vertex(i, 0), vertex(i, 1), vertex(i, 2), vertex(i, 3)};
+            std::sort(k.begin(), k.end());
+            emit(Key{k, i});
+          }
+        },
+        [](const Key& k) { return k.first[0]; },
+        [](const Key& a, const Key& b) {
+          return !core::keyEqual(a.first, b.first) ? core::keyLess(a.first, b.first)
+                                                   : a.second < b.second;
+        });
     for (std::size_t i = 1; i < keys.size(); ++i) {
       if (core::keyEqual(keys[i].first, keys[i - 1].first)) {
         problems.add(raw.tets[keys[i].second].line, "tet " + std::to_string(keys[i].second) +
@@ -137,22 +142,26 @@ void validateIndices(const RawHexex& raw, const HexexReadOptions& options) {
   }
 
   // Non-manifold faces: a triangle in more than two tets.
-  std::vector<RawHalfFace> halfFaces;
-  halfFaces.reserve(4 * raw.tets.size());
-  for (std::uint32_t i = 0; i < nTets; ++i) {
-    for (std::size_t f = 0; f < 4; ++f) {
-      std::array<std::uint32_t, 3> k{};
-      for (std::size_t c = 0; c < 3; ++c)
-        k[c] = vertex(i, static_cast<std::size_t>(mesh::kFaceCorners[f][c]));
-      const int inversions = int{k[0] > k[1]} + int{k[0] > k[2]} + int{k[1] > k[2]};
-      std::sort(k.begin(), k.end());
-      halfFaces.push_back(
-          {k, i, static_cast<std::uint8_t>(f), static_cast<std::uint8_t>(inversions % 2)});
-    }
-  }
-  std::sort(halfFaces.begin(), halfFaces.end(), [](const RawHalfFace& a, const RawHalfFace& b) {
-    return !core::keyEqual(a.key, b.key) ? core::keyLess(a.key, b.key) : a.tet < b.tet;
-  });
+  // Sorted by key, then tet (bucketed on the smallest vertex: core/bucket_sort.hpp).
+  std::vector<RawHalfFace> halfFaces = core::bucketSorted<RawHalfFace>(
+      n,
+      [&](auto&& emit) {
+        for (std::uint32_t i = 0; i < nTets; ++i) {
+          for (std::size_t f = 0; f < 4; ++f) {
+            std::array<std::uint32_t, 3> k{};
+            for (std::size_t c = 0; c < 3; ++c)
+              k[c] = vertex(i, static_cast<std::size_t>(mesh::kFaceCorners[f][c]));
+            const int inversions = int{k[0] > k[1]} + int{k[0] > k[2]} + int{k[1] > k[2]};
+            std::sort(k.begin(), k.end());
+            emit(RawHalfFace{k, i, static_cast<std::uint8_t>(f),
+                             static_cast<std::uint8_t>(inversions % 2)});
+          }
+        }
+      },
+      [](const RawHalfFace& h) { return h.key[0]; },
+      [](const RawHalfFace& a, const RawHalfFace& b) {
+        return !core::keyEqual(a.key, b.key) ? core::keyLess(a.key, b.key) : a.tet < b.tet;
+      });
   for (std::size_t i = 0; i < halfFaces.size();) {
     std::size_t j = i;
     while (j < halfFaces.size() && core::keyEqual(halfFaces[j].key, halfFaces[i].key)) ++j;
@@ -212,19 +221,22 @@ void validateIndices(const RawHexex& raw, const HexexReadOptions& options) {
   // Non-manifold edges: the tets around an edge must form one fan (connected through faces
   // containing the edge). Faces are in at most two tets, so each fan is a path or a cycle.
   {
-    std::vector<RawEdgeEntry> edges;
-    edges.reserve(6 * raw.tets.size());
-    for (std::uint32_t i = 0; i < nTets; ++i) {
-      for (const auto& ec : mesh::kEdgeCorners) {
-        std::uint32_t a = vertex(i, static_cast<std::size_t>(ec[0]));
-        std::uint32_t b = vertex(i, static_cast<std::size_t>(ec[1]));
-        if (a > b) std::swap(a, b);
-        edges.push_back({{a, b}, i});
-      }
-    }
-    std::sort(edges.begin(), edges.end(), [](const RawEdgeEntry& a, const RawEdgeEntry& b) {
-      return !core::keyEqual(a.key, b.key) ? core::keyLess(a.key, b.key) : a.tet < b.tet;
-    });
+    const std::vector<RawEdgeEntry> edges = core::bucketSorted<RawEdgeEntry>(
+        n,
+        [&](auto&& emit) {
+          for (std::uint32_t i = 0; i < nTets; ++i) {
+            for (const auto& ec : mesh::kEdgeCorners) {
+              std::uint32_t a = vertex(i, static_cast<std::size_t>(ec[0]));
+              std::uint32_t b = vertex(i, static_cast<std::size_t>(ec[1]));
+              if (a > b) std::swap(a, b);
+              emit(RawEdgeEntry{{a, b}, i});
+            }
+          }
+        },
+        [](const RawEdgeEntry& e) { return e.key[0]; },
+        [](const RawEdgeEntry& a, const RawEdgeEntry& b) {
+          return !core::keyEqual(a.key, b.key) ? core::keyLess(a.key, b.key) : a.tet < b.tet;
+        });
     // Per-tet stamps (edge group start + 1) instead of per-edge sets: O(1) to reset.
     std::vector<std::size_t> inFan(raw.tets.size(), 0);
     std::vector<std::size_t> reached(raw.tets.size(), 0);

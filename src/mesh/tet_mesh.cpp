@@ -4,6 +4,7 @@
 #include <string>
 
 #include "flexhex/core/array_key.hpp"
+#include "flexhex/core/bucket_sort.hpp"
 #include "flexhex/core/error.hpp"
 
 namespace flexhex::mesh {
@@ -29,6 +30,14 @@ bool isEvenPermutation(const std::array<int, 4>& p) {
 
 TetMesh::TetMesh(IdVector<VertexId, Vec3d> positions, IdVector<TetId, TetVertices> tets)
     : positions_(std::move(positions)), tets_(std::move(tets)) {
+  // The incidence builders index per-vertex arrays (buckets, counts) by these ids.
+  for (TetId t : tets_.ids())
+    for (VertexId v : tets_[t])
+      if (v.index() >= positions_.size())
+        throw core::Error(core::ErrorCode::kInvalidInput,
+                          "tet " + std::to_string(t.index()) + " references vertex " +
+                              std::to_string(v.index()) + ", but there are only " +
+                              std::to_string(positions_.size()) + " vertices");
   buildFaces();
   buildEdges();
   buildVertexAdjacency();
@@ -40,19 +49,24 @@ void TetMesh::buildFaces() {
     std::array<std::uint32_t, 3> key;
     HalfFaceId halfFace;
   };
-  std::vector<Entry> entries;
-  entries.reserve(4 * tets_.size());
-  for (TetId t : tets_.ids()) {
-    for (int f = 0; f < 4; ++f) {
-      std::array<std::uint32_t, 3> key{};
-      for (int i = 0; i < 3; ++i) key[i] = tets_[t][kFaceCorners[f][i]].index();
-      std::sort(key.begin(), key.end());
-      entries.push_back({key, halfFace(t, f)});
-    }
-  }
-  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
-    return !core::keyEqual(a.key, b.key) ? core::keyLess(a.key, b.key) : a.halfFace < b.halfFace;
-  });
+  // Sorted by key, then half-face (bucketed on the smallest vertex: core/bucket_sort.hpp).
+  const std::vector<Entry> entries = core::bucketSorted<Entry>(
+      positions_.size(),
+      [&](auto&& emit) {
+        for (TetId t : tets_.ids()) {
+          for (int f = 0; f < 4; ++f) {
+            std::array<std::uint32_t, 3> key{};
+            for (int i = 0; i < 3; ++i) key[i] = tets_[t][kFaceCorners[f][i]].index();
+            std::sort(key.begin(), key.end());
+            emit(Entry{key, halfFace(t, f)});
+          }
+        }
+      },
+      [](const Entry& e) { return e.key[0]; },
+      [](const Entry& a, const Entry& b) {
+        return !core::keyEqual(a.key, b.key) ? core::keyLess(a.key, b.key)
+                                             : a.halfFace < b.halfFace;
+      });
   tetFaces_.assign(tets_.size(), {});
   for (std::size_t i = 0; i < entries.size();) {
     std::size_t j = i;
@@ -81,19 +95,22 @@ void TetMesh::buildEdges() {
     TetId tet;
     int local;
   };
-  std::vector<Entry> entries;
-  entries.reserve(6 * tets_.size());
-  for (TetId t : tets_.ids()) {
-    for (int e = 0; e < 6; ++e) {
-      std::uint32_t a = tets_[t][kEdgeCorners[e][0]].index();
-      std::uint32_t b = tets_[t][kEdgeCorners[e][1]].index();
-      if (a > b) std::swap(a, b);
-      entries.push_back({{a, b}, t, e});
-    }
-  }
-  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
-    return !core::keyEqual(a.key, b.key) ? core::keyLess(a.key, b.key) : a.tet < b.tet;
-  });
+  const std::vector<Entry> entries = core::bucketSorted<Entry>(
+      positions_.size(),
+      [&](auto&& emit) {
+        for (TetId t : tets_.ids()) {
+          for (int e = 0; e < 6; ++e) {
+            std::uint32_t a = tets_[t][kEdgeCorners[e][0]].index();
+            std::uint32_t b = tets_[t][kEdgeCorners[e][1]].index();
+            if (a > b) std::swap(a, b);
+            emit(Entry{{a, b}, t, e});
+          }
+        }
+      },
+      [](const Entry& e) { return e.key[0]; },
+      [](const Entry& a, const Entry& b) {
+        return !core::keyEqual(a.key, b.key) ? core::keyLess(a.key, b.key) : a.tet < b.tet;
+      });
   tetEdges_.assign(tets_.size(), {});
   for (std::size_t i = 0; i < entries.size();) {
     std::size_t j = i;
