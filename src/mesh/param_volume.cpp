@@ -1,6 +1,7 @@
 #include "flexhex/mesh/param_volume.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "flexhex/mesh/seamless_map.hpp"
 
@@ -89,7 +90,65 @@ Rational Volume6Sum::value() const {
   return sum;
 }
 
+int filteredVolumeSign(const ParamStore& params, core::TetId t) {
+  constexpr double u = 0x1p-53;  // unit roundoff
+  // Each value to within 5.01u of itself (relative):
+  // - packed: x~ = fl(fl(n) · 2^-s / fl(q)), three roundings (no underflow: |n| >= 1,
+  //   s <= 127, q < 2^64; no overflow: |n| < 2^127);
+  // - pool: n and q as d · 2^e with d truncated to 53 bits (2u each, GMP's mpz_get_d_2exp),
+  //   one rounded division, the power of two applied exactly (declined beyond ±900).
+  std::array<double, ParamStore::kValuesPerTet> x{};
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    ParamStore::PackedValue v;
+    if (params.packed(t, i, v)) {
+      __extension__ using Int128 = __int128;
+      const auto n = static_cast<Int128>(static_cast<core::WideU128>(v.hi) << 64 | v.lo);
+      x[i] = std::ldexp(static_cast<double>(n), -v.shift) / static_cast<double>(v.odd);
+      continue;
+    }
+    const ParamStore::WideValue w = params.fallbackValue(t, i);
+    static_assert(sizeof(mp_limb_t) == sizeof(std::uint64_t));
+    mpz_t n, q;
+    mpz_roinit_n(n, reinterpret_cast<const mp_limb_t*>(w.num.data()),
+                 static_cast<mp_size_t>(w.negative ? -static_cast<mp_size_t>(w.num.size())
+                                                   : static_cast<mp_size_t>(w.num.size())));
+    mpz_roinit_n(q, reinterpret_cast<const mp_limb_t*>(w.odd.data()),
+                 static_cast<mp_size_t>(w.odd.size()));
+    long en = 0, eq = 0;
+    const double dn = mpz_get_d_2exp(&en, n), dq = mpz_get_d_2exp(&eq, q);
+    if (w.shift > 900) return kSignUnknown;
+    const long e = en - eq - static_cast<long>(w.shift);
+    if (e < -900 || e > 900) return kSignUnknown;
+    x[i] = std::ldexp(dn / dq, static_cast<int>(e));
+  }
+  // Edges e = x_c − x_0 with magnitude bounds m = |x~_c| + |x~_0|: |e~ − e| <= 6.1u · m.
+  std::array<double, 9> e{}, m{};
+  for (std::size_t c = 0; c < 3; ++c) {
+    for (std::size_t k = 0; k < 3; ++k) {
+      e[3 * c + k] = x[3 * (c + 1) + k] - x[k];
+      m[3 * c + k] = std::abs(x[3 * (c + 1) + k]) + std::abs(x[k]);
+    }
+  }
+  // det(e0, e1, e2) = Σ_i (e_j e'_k − e_k e'_j) e''_i: each of the three terms is within
+  // ~21.3u · (m m' + m m') m'' of its exact value (three edges at 6.1u, three roundings),
+  // the two additions add 2u, so the error is below ~23.5u · bound (the bound's own roundings
+  // included): 48u · bound leaves a margin of 2.
+  double det = 0, bound = 0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const std::size_t j = (i + 1) % 3, k = (i + 2) % 3;
+    det += (e[j] * e[3 + k] - e[k] * e[3 + j]) * e[6 + i];
+    bound += (m[j] * m[3 + k] + m[k] * m[3 + j]) * m[6 + i];
+  }
+  // Products below 2^-900 could have lost bits to underflow: decided exactly instead.
+  if (!(bound > 0x1p-900) || !std::isfinite(bound)) return kSignUnknown;
+  const double err = 48 * u * bound;
+  if (det > err) return 1;
+  if (det < -err) return -1;
+  return kSignUnknown;
+}
+
 int parametricVolumeSign(const ParamStore& params, core::TetId t) {
+  if (const int s = filteredVolumeSign(params, t); s != kSignUnknown) return s;
   // The library is single-threaded: one scratch instance, reused.
   static thread_local PackedVolume6 volume;
   if (volume.assign(params, t)) return volume.sign();

@@ -61,7 +61,15 @@ class Volume6Sum {
   mpz_class term_;
 };
 
-/// The sign of t's parametric volume (what the reader's orientation check needs).
+/// The sign of t's parametric volume (what the reader's orientation check needs): decided by
+/// filteredVolumeSign where it can, else exactly on words (or rationals).
 int parametricVolumeSign(const ParamStore& params, core::TetId t);
+
+inline constexpr int kSignUnknown = 2;
+/// The sign of t's parametric volume from a double evaluation with a rigorous error bound
+/// (a static filter, as in Shewchuk's or CGAL's filtered predicates): ±1 where the computed
+/// value is farther from zero than the bound, kSignUnknown otherwise (near-zero or zero
+/// volumes, magnitudes where underflow could matter). Never a wrong sign.
+int filteredVolumeSign(const ParamStore& params, core::TetId t);
 
 }  // namespace flexhex::mesh
