@@ -9,6 +9,7 @@
 #include <numeric>
 #include <string>
 
+#include "flexhex/core/coprime_test.hpp"
 #include "hexex_raw.hpp"
 
 namespace flexhex::io::detail {
@@ -290,10 +291,11 @@ struct WideToken {
 constexpr std::size_t kMaxWideDigits = 288;
 
 /// The exact syntax with up to kMaxWideDigits digits per integer and a non-zero numerator and
-/// denominator; the gcd of the numerator and the odd part is checked on words (GMP only for an
-/// odd part of two words or more, on views of the words). False for anything else (also a
-/// token not in lowest terms), which core::parseRational then reads: equal results either way.
-bool parseWideToken(std::string_view s, WideToken& out) {
+/// denominator; lowest terms are checked by core::CoprimeTest (word gcds over the factors of
+/// the odd part among `candidates`, else GMP). False for anything else (also a token not in
+/// lowest terms), which core::parseRational then reads: equal results either way.
+bool parseWideToken(std::string_view s, WideToken& out, core::CoprimeTest& coprime,
+                    std::span<const std::uint64_t> candidates) {
   std::size_t pos = 0;
   out.negative = false;
   if (!s.empty() && (s[0] == '+' || s[0] == '-')) {
@@ -315,19 +317,7 @@ bool parseWideToken(std::string_view s, WideToken& out) {
   const int shift = den.trailingZeros();
   shiftRight(den, shift, den);  // now the odd part
   out.shift = static_cast<std::uint64_t>(shift);
-  if (den.size() == 1) {
-    const std::uint64_t o = den.word(0);
-    return o == 1 || std::gcd(num.modU64(o), o) == 1;
-  }
-  // Read-only GMP views of the words (no copy, no allocation), gcd into a reused integer.
-  static_assert(sizeof(mp_limb_t) == sizeof(std::uint64_t));
-  mpz_t a, b;
-  const std::span<const std::uint64_t> nw = num.words(), dw = den.words();
-  mpz_roinit_n(a, reinterpret_cast<const mp_limb_t*>(nw.data()), static_cast<mp_size_t>(nw.size()));
-  mpz_roinit_n(b, reinterpret_cast<const mp_limb_t*>(dw.data()), static_cast<mp_size_t>(dw.size()));
-  static thread_local mpz_class g;  // the library is single-threaded
-  mpz_gcd(g.get_mpz_t(), a, b);
-  return mpz_cmp_ui(g.get_mpz_t(), 1) == 0;
+  return coprime.coprime(num, den, candidates);
 }
 
 std::string quoted(std::string_view token) {
@@ -513,7 +503,7 @@ class Parser {
         raw_.params.setPacked(id, v, p.negative, p.mag, p.shift, p.odd);
         continue;
       }
-      if (parseWideToken(token, wide_)) {
+      if (parseWideToken(token, wide_, coprime_, raw_.params.oddFactors())) {
         raw_.params.setWide(id, v, wide_.negative, wide_.num.words(), wide_.shift,
                             wide_.odd.words());
         continue;
@@ -566,6 +556,7 @@ class Parser {
   RawHexex raw_;
   std::vector<std::string_view> tokens_;
   WideToken wide_;  ///< scratch for parseWideToken (two 2 KiB integers)
+  core::CoprimeTest coprime_;
 };
 
 }  // namespace

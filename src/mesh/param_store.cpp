@@ -115,7 +115,7 @@ void ParamStore::storeWide(PackedTet& tet, std::size_t i, bool negative,
   num = trimmed(num);
   odd = trimmed(odd);
   const std::size_t words = 2 + num.size() + odd.size();
-  std::size_t at = wide_.size();
+  std::uint64_t at = kNoEntry;
   if (tet.den[i] == kFallback) {
     const WideValue old = wideAt(tet.num[2 * i]);
     // Reused if large enough (it shrinks then; the words past the new value stay unused).
@@ -123,8 +123,17 @@ void ParamStore::storeWide(PackedTet& tet, std::size_t i, bool negative,
   } else {
     ++wideCount_;
   }
-  if (at == wide_.size()) wide_.resize(wide_.size() + words);
-  std::uint64_t* w = wide_.data() + at;
+  if (at == kNoEntry) {
+    // Appended to the last block, or to a new one (blocks are never moved or grown past their
+    // reserved size, so no entry is copied as the pool grows).
+    if (wide_.empty() || wide_.back().size() + words > wide_.back().capacity()) {
+      wide_.emplace_back().reserve(std::max(kBlockWords, words));
+    }
+    std::vector<std::uint64_t>& block = wide_.back();
+    at = (wide_.size() - 1) << 32 | block.size();
+    block.resize(block.size() + words);
+  }
+  std::uint64_t* w = entry(at);
   w[0] = num.size() | static_cast<std::uint64_t>(odd.size()) << 32;
   w[1] = shift | (negative ? kSignBit : 0);
   std::copy(num.begin(), num.end(), w + 2);
@@ -139,7 +148,7 @@ void ParamStore::dropWide(PackedTet& tet, std::size_t i) {
 }
 
 ParamStore::WideValue ParamStore::wideAt(std::uint64_t offset) const {
-  const std::uint64_t* w = wide_.data() + offset;
+  const std::uint64_t* w = entry(offset);
   const std::size_t n = w[0] & 0xffffffff, m = w[0] >> 32;
   WideValue v;
   v.num = {w + 2, n};

@@ -12,6 +12,7 @@ set(FLEXHEX_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=a
 # break the fuzz build).
 add_library(flexhex_fuzz_reader STATIC
   ${PROJECT_SOURCE_DIR}/src/core/common_denominator.cpp
+  ${PROJECT_SOURCE_DIR}/src/core/coprime_test.cpp
   ${PROJECT_SOURCE_DIR}/src/core/dyadic.cpp
   ${PROJECT_SOURCE_DIR}/src/core/error.cpp
   ${PROJECT_SOURCE_DIR}/src/core/format.cpp

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "flexhex/core/coprime_test.hpp"
 #include "flexhex/core/rational.hpp"
 #include "flexhex/core/wide_int.hpp"
 #include "flexhex/io/hexex_reader.hpp"
@@ -135,6 +136,40 @@ TEST(WidePool, WideTokensSameAsTheRationalParser) {
     EXPECT_TRUE(map.params.sameCorner(TetId(0), 0, TetId(0), 0));
     EXPECT_TRUE(map.exactSyntax);
   }
+}
+
+TEST(WidePool, CoprimeTestAgreesWithGmp) {
+  // Odd parts of one word, two words split by a candidate (with and without a common factor
+  // with the numerator), two words with no candidate (GMP), three words (GMP).
+  std::mt19937_64 rng(9);
+  const std::vector<std::uint64_t> candidates{1, 3, 17592186044399ULL, 17592186044423ULL,
+                                              (std::uint64_t{1} << 63) - 25};
+  flexhex::core::CoprimeTest test;
+  WideInt num, odd;
+  int checked = 0, common = 0;
+  for (int rep = 0; rep < 3000; ++rep) {
+    mpz_class o(1);
+    const int parts = 1 + static_cast<int>(rng() % 3);
+    for (int k = 0; k < parts; ++k) {
+      const std::uint64_t c = rng() % 4 == 0 ? ((rng() >> 20) | 1) : candidates[1 + rng() % 4];
+      o *= mpz_class(std::to_string(c), 10);
+    }
+    mpz_class n(randomDigits(rng, 1 + rng() % 60), 10);
+    n = n * 2 + 1;
+    if (rng() % 3 == 0) n *= mpz_class(std::to_string(candidates[1 + rng() % 4]), 10);
+    ASSERT_TRUE(num.setDecimal(n.get_str()));
+    ASSERT_TRUE(odd.setDecimal(o.get_str()));
+    mpz_class g;
+    mpz_gcd(g.get_mpz_t(), n.get_mpz_t(), o.get_mpz_t());
+    const bool expected = g == 1;
+    EXPECT_EQ(test.coprime(num, odd, candidates), expected) << n << " / " << o;
+    EXPECT_EQ(test.coprime(num, odd, candidates), expected) << n << " / " << o << " (cached)";
+    EXPECT_EQ(test.coprime(num, odd, {}), expected) << n << " / " << o << " (no candidates)";
+    ++checked;
+    common += expected ? 0 : 1;
+  }
+  EXPECT_GT(common, 300);
+  EXPECT_LT(common, 2700);
 }
 
 TEST(WidePool, EntriesAreReusedAndCounted) {

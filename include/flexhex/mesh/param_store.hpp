@@ -117,6 +117,9 @@ class ParamStore {
   void setWide(core::TetId t, std::size_t i, bool negative, std::span<const std::uint64_t> num,
                std::uint64_t shift, std::span<const std::uint64_t> odd);
 
+  /// The distinct odd factors of the packed values (and 1), in the order first stored.
+  [[nodiscard]] std::span<const std::uint64_t> oddFactors() const { return odds_; }
+
   /// Values kept off the packed form (in the pool).
   [[nodiscard]] std::size_t fallbackCount() const { return wideCount_; }
 
@@ -124,7 +127,7 @@ class ParamStore {
 
  private:
   /// den[i]: bits 0–6 the power of two, bits 7–31 the index into odds_ (0: no odd factor);
-  /// kFallback: the value is the pool entry at wide_[num[2i]].
+  /// kFallback: the value is the pool entry at num[2i].
   static constexpr std::uint32_t kFallback = 0xffffffff;
   static constexpr std::uint32_t kMaxOdds = (std::uint32_t{1} << 25) - 1;
   struct PackedTet {
@@ -146,8 +149,17 @@ class ParamStore {
 
   std::vector<PackedTet> tets_;
   /// Pool entries: a word (num words | odd words << 32), a word (shift | negative << 63), the
-  /// numerator's words, the odd part's words.
-  std::vector<std::uint64_t> wide_;
+  /// numerator's words, the odd part's words; in blocks of kBlockWords (or one larger entry),
+  /// addressed as block << 32 | position.
+  static constexpr std::size_t kBlockWords = std::size_t{1} << 16;
+  static constexpr std::uint64_t kNoEntry = ~std::uint64_t{0};
+  [[nodiscard]] std::uint64_t* entry(std::uint64_t at) {
+    return wide_[at >> 32].data() + (at & 0xffffffff);
+  }
+  [[nodiscard]] const std::uint64_t* entry(std::uint64_t at) const {
+    return wide_[at >> 32].data() + (at & 0xffffffff);
+  }
+  std::vector<std::vector<std::uint64_t>> wide_;
   std::size_t wideCount_ = 0;           ///< values currently in the pool
   std::vector<std::uint64_t> odds_{1};  ///< distinct odd factors; odds_[0] = 1
   std::unordered_map<std::uint64_t, std::uint32_t> oddIndex_;  ///< odds_ → index
