@@ -125,9 +125,11 @@ void ParamStore::storeWide(PackedTet& tet, std::size_t i, bool negative,
   }
   if (at == kNoEntry) {
     // Appended to the last block, or to a new one (blocks are never moved or grown past their
-    // reserved size, so no entry is copied as the pool grows).
+    // reserved size, so no entry is copied as the pool grows). Block sizes double from 64 words
+    // up to kBlockWords, so a small input's pool stays small.
     if (wide_.empty() || wide_.back().size() + words > wide_.back().capacity()) {
-      wide_.emplace_back().reserve(std::max(kBlockWords, words));
+      const std::size_t last = wide_.empty() ? 32 : wide_.back().capacity();
+      wide_.emplace_back().reserve(std::max(std::min(kBlockWords, 2 * last), words));
     }
     std::vector<std::uint64_t>& block = wide_.back();
     at = (wide_.size() - 1) << 32 | block.size();
