@@ -9,6 +9,7 @@
 #include <numeric>
 #include <string>
 
+#include "flexhex/core/coprime_test.hpp"
 #include "hexex_raw.hpp"
 
 namespace flexhex::io::detail {
@@ -277,6 +278,48 @@ bool parsePackedToken(std::string_view s, PackedToken& out) {
   return true;
 }
 
+/// A `[+-]digits[/digits]` token past the packed form, read on words in lowest terms:
+/// ±num / (2^shift · odd), as mesh::ParamStore keeps it in its pool.
+struct WideToken {
+  bool negative = false;
+  core::WideInt num, odd;
+  std::uint64_t shift = 0;
+};
+
+/// At most this many digits per integer: 10^288 < 2^957, so the value is inside the double
+/// range (the map's double mirror) and 15 words.
+constexpr std::size_t kMaxWideDigits = 288;
+
+/// The exact syntax with up to kMaxWideDigits digits per integer and a non-zero numerator and
+/// denominator; lowest terms are checked by core::CoprimeTest (word gcds over the factors of
+/// the odd part among `candidates`, else GMP). False for anything else (also a token not in
+/// lowest terms), which core::parseRational then reads: equal results either way.
+bool parseWideToken(std::string_view s, WideToken& out, core::CoprimeTest& coprime,
+                    std::span<const std::uint64_t> candidates) {
+  std::size_t pos = 0;
+  out.negative = false;
+  if (!s.empty() && (s[0] == '+' || s[0] == '-')) {
+    out.negative = s[0] == '-';
+    pos = 1;
+  }
+  const std::size_t slash = s.find('/', pos);
+  const std::string_view numDigits =
+      s.substr(pos, slash == std::string_view::npos ? s.npos : slash - pos);
+  const std::string_view denDigits = slash == std::string_view::npos ? "1" : s.substr(slash + 1);
+  if (numDigits.size() > kMaxWideDigits || denDigits.size() > kMaxWideDigits) return false;
+  core::WideInt& num = out.num;
+  core::WideInt& den = out.odd;
+  if (!num.setDecimal(numDigits) || !den.setDecimal(denDigits) || num.isZero() || den.isZero())
+    return false;
+  const int twos = std::min(num.trailingZeros(), den.trailingZeros());
+  shiftRight(num, twos, num);
+  shiftRight(den, twos, den);
+  const int shift = den.trailingZeros();
+  shiftRight(den, shift, den);  // now the odd part
+  out.shift = static_cast<std::uint64_t>(shift);
+  return coprime.coprime(num, den, candidates);
+}
+
 std::string quoted(std::string_view token) {
   constexpr std::size_t kMax = 40;
   std::string s(token.substr(0, kMax));
@@ -449,7 +492,8 @@ class Parser {
     t.line = in_.line();
     for (int k = 0; k < 4; ++k) t.vertices[k] = parseIndex(tokens_[k], "tet vertex index");
     // Packed as read: fractions and integers of up to 38 digits straight into the store's
-    // words; anything else through an exact rational (mesh::ParamStore).
+    // words, wider ones (midpoints over two or more charts) into its pool on words; anything
+    // else through an exact rational (mesh::ParamStore).
     const core::TetId id = core::TetId::fromIndex(raw_.params.size());
     raw_.params.resize(raw_.params.size() + 1);
     for (std::size_t v = 0; v < mesh::ParamStore::kValuesPerTet; ++v) {
@@ -457,6 +501,11 @@ class Parser {
       PackedToken p;
       if (parsePackedToken(token, p)) {
         raw_.params.setPacked(id, v, p.negative, p.mag, p.shift, p.odd);
+        continue;
+      }
+      if (parseWideToken(token, wide_, coprime_, raw_.params.oddFactors())) {
+        raw_.params.setWide(id, v, wide_.negative, wide_.num.words(), wide_.shift,
+                            wide_.odd.words());
         continue;
       }
       core::RationalParseError err{};
@@ -506,6 +555,8 @@ class Parser {
   LineReader in_;
   RawHexex raw_;
   std::vector<std::string_view> tokens_;
+  WideToken wide_;  ///< scratch for parseWideToken (two 2 KiB integers)
+  core::CoprimeTest coprime_;
 };
 
 }  // namespace
