@@ -8,7 +8,6 @@
 #include <string>
 
 #include "flexhex/core/common_denominator.hpp"
-#include "flexhex/core/dyadic.hpp"
 #include "flexhex/core/error.hpp"
 #include "flexhex/core/format.hpp"
 #include "flexhex/mesh/packed_common.hpp"
@@ -28,7 +27,8 @@ double residual(Rotation r, const Vec3d& a1, const Vec3d& a2, const Vec3d& b1, c
   return m;
 }
 
-/// The six face corners over their common denominator (when they are not small dyadics):
+/// The six face corners over their common denominator on GMP integers (where FaceCornersWide
+/// overflows its words):
 /// edge vectors as integer numerators, compared without rational arithmetic.
 class FaceCornersMpz {
  public:
@@ -140,24 +140,6 @@ class FaceCornersWide {
   core::WideInt scratch_;
 };
 
-/// The six face corners (three per side) as int64 numerators over one power of two, if they
-/// all fit (core/dyadic.hpp): the exact test and the translation then need no GMP arithmetic.
-struct FaceCornersInt {
-  std::array<core::Vec3i, 6> p;  ///< a0, a1, a2, b0, b1, b2
-  int shift = 0;
-};
-
-std::optional<FaceCornersInt> faceCornersInt(const std::array<const Vec3Q*, 6>& corners) {
-  std::array<const core::Rational*, 18> values{};
-  for (std::size_t j = 0; j < 6; ++j)
-    for (std::size_t k = 0; k < 3; ++k) values[3 * j + k] = &(*corners[j])[k];
-  std::array<std::int64_t, 18> n{};
-  FaceCornersInt out;
-  if (!core::toCommonShift(values, n, out.shift)) return std::nullopt;
-  for (std::size_t j = 0; j < 6; ++j) out.p[j] = core::Vec3i(n[3 * j], n[3 * j + 1], n[3 * j + 2]);
-  return out;
-}
-
 std::string describeFace(const mesh::TetMesh& mesh, FaceId f) {
   return mesh::faceName(mesh, f);
 }
@@ -205,25 +187,16 @@ FaceTransitions computeTransitions(const mesh::SeamlessMap& map, const Transitio
         best = r;
       }
     }
-    // Machine words straight from the packed store; otherwise the loaded rationals as int64
-    // numerators over a power of two, or GMP integers over their common denominator.
+    // Machine words straight from the packed store (every packed and pool value); GMP
+    // integers over the common denominator of the loaded rationals where the words overflow.
     const bool wide = packed.assign(map.params, ta, {a0, a1, a2}, tb, {b0, b1, b2});
-    std::optional<FaceCornersInt> fi;
-    if (!wide) {
+    const auto assignGeneral = [&] {
       map.params.load(ta, pa);
       map.params.load(tb, pb);
-      fi = faceCornersInt({&pa[a0], &pa[a1], &pa[a2], &pb[b0], &pb[b1], &pb[b2]});
-      if (!fi) general.assign({&pa[a0], &pa[a1], &pa[a2], &pb[b0], &pb[b1], &pb[b2]});
-    }
-    auto exactFor = [&](Rotation r) {
-      if (wide) return packed.maps(r);
-      if (fi) {
-        const auto& q = fi->p;
-        return r.apply(core::Vec3i(q[1] - q[0])) == q[4] - q[3] &&
-               r.apply(core::Vec3i(q[2] - q[0])) == q[5] - q[3];
-      }
-      return general.maps(r);
+      general.assign({&pa[a0], &pa[a1], &pa[a2], &pb[b0], &pb[b1], &pb[b2]});
     };
+    if (!wide) assignGeneral();
+    auto exactFor = [&](Rotation r) { return wide ? packed.maps(r) : general.maps(r); };
     bool exact = exactFor(best);
     if (!exact) {
       // Double rounding may have hidden the exact match among near-ties: try all.
@@ -244,29 +217,11 @@ FaceTransitions computeTransitions(const mesh::SeamlessMap& map, const Transitio
       out.maxResidual_ = std::max(out.maxResidual_, res);
     }
     Vec3Q translation;
-    if (wide && !packed.translation(best, translation)) {
-      // Words overflowed (not seen on any sample): the same on GMP integers.
-      map.params.load(ta, pa);
-      map.params.load(tb, pb);
-      general.assign({&pa[a0], &pa[a1], &pa[a2], &pb[b0], &pb[b1], &pb[b2]});
+    if (!wide || !packed.translation(best, translation)) {
+      if (wide) assignGeneral();  // the words overflowed (not seen on any sample)
       translation = general.translation(best);
     }
-    if (wide) {
-      if (best.isIdentity() && translation == Vec3Q(0, 0, 0)) continue;
-    } else if (fi) {
-      const core::Vec3i d = fi->p[3] - best.apply(fi->p[0]);
-      if (d == core::Vec3i(0, 0, 0)) {
-        if (best.isIdentity()) continue;  // the table's default: nothing to store
-        translation = Vec3Q(0, 0, 0);
-      } else {
-        translation =
-            Vec3Q(core::dyadicToRational(d[0], fi->shift), core::dyadicToRational(d[1], fi->shift),
-                  core::dyadicToRational(d[2], fi->shift));
-      }
-    } else {
-      translation = general.translation(best);
-      if (best.isIdentity() && translation == Vec3Q(0, 0, 0)) continue;
-    }
+    if (best.isIdentity() && translation == Vec3Q(0, 0, 0)) continue;  // the table's default
     Transition t(best, std::move(translation));
     if (!t.isIdentity()) ++out.nonIdentity_;
     out.perHalfFace_.set(hf[1], t.inverse());

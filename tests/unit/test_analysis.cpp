@@ -68,6 +68,32 @@ TEST(AnalysisTransitions, OneReChartedTetCarriesTheTransitionOnItsInteriorFaces)
   }
 }
 
+// A translation whose three odd denominators (3^500, 5^340, 7^280: ~790 bits each, pairwise
+// coprime) have a common denominator of ~2 370 bits, past the 32 words of mesh::PackedCommon:
+// the transitions are found on GMP integers instead, exactly as on words.
+TEST(AnalysisTransitions, TranslationPastTheWordCapacityIsFoundOnGmpIntegers) {
+  const SeamlessMap box = makeBox(2, 2, 2);
+  mpz_class d3, d5, d7;
+  mpz_ui_pow_ui(d3.get_mpz_t(), 3, 500);
+  mpz_ui_pow_ui(d5.get_mpz_t(), 5, 340);
+  mpz_ui_pow_ui(d7.get_mpz_t(), 7, 280);
+  const Transition T(Rotation::aboutAxis(Direction(Axis::kV, false), 1),
+                     Vec3Q(Rational(1, d3), Rational(-2, d5), Rational(5, d7)));
+  SeamlessMap map = box;
+  const TetId t(20);
+  syn::transformTet(map, t, T);
+  const FaceTransitions tr = computeTransitions(map);
+  const std::vector<int> interior = syn::interiorLocalFaces(map.mesh, t);
+  ASSERT_FALSE(interior.empty());
+  EXPECT_TRUE(tr.isExact());
+  EXPECT_EQ(tr.numNonIdentity(), interior.size());
+  for (int f : interior) {
+    const HalfFaceId h = TetMesh::halfFace(t, f);
+    EXPECT_EQ(tr.across(h), T.inverse());
+    EXPECT_EQ(tr.across(map.mesh.opposite(h)), T);
+  }
+}
+
 TEST(AnalysisTransitions, NonSeamlessFaceIsReportedByName) {
   const SeamlessMap box = makeBox(2, 2, 2);
   const VertexId centre = syn::vertexAt(box.mesh, 1, 1, 1);
