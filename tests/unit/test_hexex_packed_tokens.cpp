@@ -14,6 +14,8 @@
 #include "flexhex/mesh/param_store.hpp"
 #include "flexhex/mesh/seamless_map.hpp"
 
+#include "exact_test_support.hpp"
+
 namespace {
 
 using flexhex::core::Rational;
@@ -21,11 +23,7 @@ using flexhex::core::TetId;
 using flexhex::mesh::ParamStore;
 using flexhex::mesh::TetParams;
 
-Rational q(const mpz_class& num, const mpz_class& den) {
-  Rational r(num, den);
-  r.canonicalize();
-  return r;
-}
+using exact_test::q;
 
 /// `num/den` times k/k (not in lowest terms unless k = 1).
 std::string spelled(const Rational& v, const mpz_class& k) {

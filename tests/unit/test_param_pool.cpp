@@ -16,6 +16,8 @@
 #include "flexhex/mesh/param_store.hpp"
 #include "flexhex/mesh/seamless_map.hpp"
 
+#include "exact_test_support.hpp"
+
 namespace {
 
 using flexhex::core::Rational;
@@ -24,11 +26,7 @@ using flexhex::core::WideInt;
 using flexhex::mesh::ParamStore;
 using flexhex::mesh::TetParams;
 
-mpz_class toMpz(const WideInt& w) {
-  mpz_class z;
-  w.toMpz(z.get_mpz_t());
-  return z;
-}
+using exact_test::toMpz;
 
 std::string randomDigits(std::mt19937_64& rng, std::size_t n) {
   std::string s;
@@ -80,11 +78,7 @@ TEST(WidePool, ShiftRightAgreesWithGmp) {
   }
 }
 
-Rational q(const mpz_class& num, const mpz_class& den) {
-  Rational r(num, den);
-  r.canonicalize();
-  return r;
-}
+using exact_test::q;
 
 /// A unit tet translated by `value` along x, the corners' x spelled `token` (corner 1: value + 1).
 std::string oneTet(const std::string& token, const Rational& value) {

@@ -10,6 +10,8 @@
 #include "flexhex/mesh/param_store.hpp"
 #include "flexhex/mesh/seamless_map.hpp"
 
+#include "exact_test_support.hpp"
+
 namespace {
 
 using flexhex::core::Rational;
@@ -18,11 +20,7 @@ using flexhex::core::Vec3Q;
 using flexhex::mesh::ParamStore;
 using flexhex::mesh::TetParams;
 
-Rational q(const mpz_class& num, const mpz_class& den) {
-  Rational r(num, den);
-  r.canonicalize();
-  return r;
-}
+using exact_test::q;
 
 /// Values on both sides of every limit of the packed form.
 std::array<Rational, 12> edgeValues() {

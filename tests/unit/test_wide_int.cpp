@@ -15,6 +15,8 @@
 #include "flexhex/mesh/param_volume.hpp"
 #include "flexhex/mesh/seamless_map.hpp"
 
+#include "exact_test_support.hpp"
+
 namespace {
 
 using flexhex::core::Rational;
@@ -25,11 +27,7 @@ using flexhex::core::WideU128;
 using flexhex::mesh::ParamStore;
 using flexhex::mesh::TetParams;
 
-mpz_class toMpz(const WideInt& w) {
-  mpz_class z;
-  w.toMpz(z.get_mpz_t());
-  return z;
-}
+using exact_test::toMpz;
 
 /// A random WideInt of `words` words (built by shifts and adds, themselves checked below).
 WideInt randomWide(std::mt19937_64& rng, int words) {
@@ -106,11 +104,7 @@ TEST(WideInt, ReportsOverflowAtCapacity) {
   EXPECT_EQ(toMpz(WideInt::fromTwosComplement(~0ULL, ~0ULL)), -1);
 }
 
-Rational q(const mpz_class& num, const mpz_class& den) {
-  Rational r(num, den);
-  r.canonicalize();
-  return r;
-}
+using exact_test::q;
 
 Rational expectedVolume6(const TetParams& p) {
   const Vec3Q e1 = p[1] - p[0], e2 = p[2] - p[0], e3 = p[3] - p[0];
